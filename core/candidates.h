@@ -1,0 +1,25 @@
+// Grasp candidates over the object's bounding box (DESIGN.md section 6, paper Fig. 1).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/scene.h"
+
+namespace graspsim {
+
+struct Candidate {
+  int id{0};                      // index in the scene's candidate list
+  std::string face;               // "+x", "-x", ... : the box face approached
+  double roll_deg{0.0};           // hand roll about the approach
+  Vec3 approach{Vec3::UnitZ()};   // unit approach direction, object frame (the face's inward normal)
+  Vec3 face_point{Vec3::Zero()};  // grid point on the box face, object frame
+  Pose start{Pose::Identity()};   // hand (palm) frame in the object frame, outside the box
+};
+
+// Deterministic candidate list for the scene: for each face in planner.faces, each roll, each
+// grid point (spacing planner.spacing, centred on the face), the hand placed `standoff` outside
+// the box with its +z along the approach and its +x along one face axis rotated by the roll.
+std::vector<Candidate> GenerateCandidates(const Scene& scene);
+
+}  // namespace graspsim

@@ -1,0 +1,52 @@
+// Collision queries between hand links and the object (Bullet's collision library, used only
+// inside collision.cc). Built once per scene; a query with new joint angles moves the link
+// shapes, it does not rebuild anything.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/scene.h"
+
+namespace graspsim {
+
+// A contact or closest-point pair, object frame.
+struct ContactPoint {
+  int link{-1};
+  int part{-1};                 // object part index
+  Vec3 point{Vec3::Zero()};     // on the object surface (object frame)
+  Vec3 link_point{Vec3::Zero()};// on the link surface (object frame)
+  Vec3 normal{Vec3::UnitZ()};   // unit, from the hand into the object (the way the link pushes)
+  double distance{0.0};         // signed: > 0 apart, < 0 penetrating (m)
+};
+
+class CollisionWorld {
+ public:
+  explicit CollisionWorld(const Scene& scene);
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  // Places the hand: palm frame in the object frame, joint angles q.
+  void SetHandState(const Pose& palm_in_object, const VecX& q);
+  const std::vector<Pose>& LinkPoses() const { return link_poses_; }
+
+  // Signed distance from `link` to the object (min over object parts and link shapes);
+  // `closest` (if not null) receives the closest pair. +infinity when far beyond `max_distance`.
+  double LinkDistance(int link, ContactPoint* closest = nullptr, double max_distance = 1.0) const;
+  // Min of LinkDistance over all links (the palm included).
+  double HandDistance(int* closest_link = nullptr) const;
+  // Contact points of `link` with the object: one per object part within `tolerance` (m).
+  std::vector<ContactPoint> LinkContacts(int link, double tolerance) const;
+
+  int NumQueries() const { return num_queries_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<Pose> link_poses_;
+  const Hand* hand_;
+  mutable int num_queries_{0};
+};
+
+}  // namespace graspsim

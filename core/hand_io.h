@@ -1,0 +1,29 @@
+// Loading a hand: a hand YAML names the URDF and adds actuation (DESIGN.md section 4).
+//
+//   urdf: sdm.urdf              # relative to the YAML file
+//   palm: palm                  # the root link (hand frame)
+//   max_force: 40.0             # N
+//   design: {torque_ratio: 0.6, stiffness_ratio: 0.6}   # optional; sets the non-root joints
+//   joints:
+//     f1_proximal: {moment_arm: 0.010, stiffness: 0.25, rest_deg: -35, damping: 0.002}
+//     f1_distal: {rest_deg: 45}  # moment_arm/stiffness from the design ratios
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/hand.h"
+
+namespace graspsim {
+
+// Throws InputError naming the file (and the YAML line or URDF element).
+// Every file read is appended to `files_read` when not null.
+Hand LoadHand(const std::string& yaml_path, std::vector<std::string>* files_read = nullptr);
+
+// Kinematics, geometry and inertias only (no actuation): from a URDF file or string.
+Hand LoadUrdf(const std::string& urdf_path, const std::string& palm_link,
+              std::vector<std::string>* files_read = nullptr);
+Hand ParseUrdf(const std::string& urdf_xml, const std::string& source, const std::string& palm_link,
+               const std::string& mesh_base_dir, std::vector<std::string>* files_read = nullptr);
+
+}  // namespace graspsim

@@ -1,0 +1,81 @@
+// The immutable, validated scene: a hand, an object and the run parameters
+// (DESIGN.md section 4). Every field maps to one YAML key; defaults are the documented ones.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/hand.h"
+#include "core/mesh.h"
+#include "core/types.h"
+
+namespace graspsim {
+
+struct ContactParams {
+  double friction{1.0};      // Coulomb mu between hand pads and object
+  int friction_edges{8};     // edges of the linearized friction cone
+};
+
+struct QuasistaticParams {
+  double tendon_force{40.0};         // final actuator force alpha (N)
+  double unbalanced_threshold{1.0};  // |o_f| above which a closing contact pushes the object (N)
+  double epsilon_min{0.05};          // GWS epsilon below which a final grasp is pruned
+  double contact_tolerance{1e-4};    // distance at which a link touches the object (m)
+};
+
+struct PlannerParams {
+  double spacing{0.015};                          // grid spacing over a bounding-box face (m)
+  std::vector<double> rolls_deg{0.0, 90.0};       // hand roll about the approach (deg)
+  std::vector<std::string> faces{"+x", "-x", "+y", "-y", "+z", "-z"};  // box faces to approach
+  int top{10};                                    // number of best grasps kept
+  double standoff{0.02};                          // start distance outside the box (m)
+};
+
+enum class Support { kVirtual, kTable };
+
+struct DynamicsParams {
+  double timestep{0.001};      // s
+  double close_time{1.0};      // s, tendon ramp 0 -> tendon_force
+  double hold_time{1.5};       // s, gravity on, support off
+  Support support{Support::kVirtual};
+  int solver_iterations{50};
+  double joint_damping{0.002}; // N m s / rad
+};
+
+struct RenderParams {
+  int width{800};
+  int height{600};
+};
+
+struct SceneObject {
+  std::string mesh_path;        // absolute path of the mesh file
+  double scale{1.0};
+  Mesh mesh;                    // object frame (= mesh frame, scale applied)
+  double mass{0.0};             // kg
+  Pose pose{Pose::Identity()};  // object frame in the world (z up)
+  MassProperties mass_properties;
+  BoundingBox bbox;             // object frame
+  double rho{0.0};              // largest com-to-vertex distance (m)
+};
+
+struct Scene {
+  std::string name;
+  std::string path;                  // the scene file
+  std::vector<std::string> files_read;
+  Hand hand;
+  SceneObject object;
+  ContactParams contact;
+  QuasistaticParams quasistatic;
+  PlannerParams planner;
+  DynamicsParams dynamics;
+  RenderParams render;
+};
+
+// Loads and validates a scene YAML file and everything it names (hand YAML, URDF, meshes).
+// Throws InputError naming the file, the line and what is wrong.
+Scene LoadScene(const std::string& path);
+
+// Builds the object of a scene from a mesh already in memory (tests, generated objects).
+SceneObject MakeSceneObject(Mesh mesh, double mass, const std::string& source);
+
+}  // namespace graspsim

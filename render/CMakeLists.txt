@@ -1,0 +1,3 @@
+file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(render ${RENDER_SOURCES})
+target_link_libraries(render PUBLIC core PRIVATE PkgConfig::OSMESA PNG::PNG)

@@ -1,0 +1,15 @@
+# One GoogleTest executable per library folder: tests/<folder>/*_test.cc.
+foreach(suite core quasistatic dynamics render tools)
+  file(GLOB SUITE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*_test.cc)
+  if(SUITE_SOURCES)
+    add_executable(${suite}_tests ${SUITE_SOURCES})
+    target_link_libraries(${suite}_tests PRIVATE ${suite} GTest::gtest GTest::gtest_main)
+    if(suite STREQUAL "tools")
+      target_link_libraries(${suite}_tests PRIVATE tools_lib)
+    endif()
+    target_compile_definitions(${suite}_tests PRIVATE
+      GRASPSIM_SOURCE_DIR="${GRASPSIM_SOURCE_DIR}" GRASPSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    gtest_discover_tests(${suite}_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/..
+      DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+endforeach()

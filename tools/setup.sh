@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# graspsim set-up: installs the Debian packages graspsim needs, builds it and runs it.
+#
+#   bash tools/setup.sh run [simulate flags...]   install, Release build, run `simulate` (mug scene)
+#   bash tools/setup.sh test                      install, Release build, run every test (ctest)
+#   bash tools/setup.sh sanitize                  install, ASan+UBSan build, run every test
+#   bash tools/setup.sh deps                      install only
+#
+# This list is the one place where the project's dependencies are named.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config git
+  libeigen3-dev          # Eigen: linear algebra
+  libbullet-dev          # Bullet (double precision: bullet-float64): collision and multibody dynamics
+  coinor-libipopt-dev    # Ipopt with MUMPS: the contact-force QP
+  libassimp-dev          # assimp: OBJ/STL/PLY mesh loading
+  liburdfdom-dev         # urdfdom: URDF parsing
+  libosmesa6-dev         # OSMesa: off-screen OpenGL rendering
+  libyaml-cpp-dev        # yaml-cpp: scene and hand files
+  libqhull-dev           # qhull: 6D convex hull for the GWS epsilon
+  libcli11-dev           # CLI11: command lines
+  libtbb-dev             # oneTBB: parallel candidate analysis
+  nlohmann-json3-dev     # nlohmann-json: results.json, QP dumps
+  libpng-dev             # libpng: PNG writing
+  libgtest-dev           # GoogleTest
+  libfreetype-dev fonts-dejavu-core   # text labels in rendered pictures
+)
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+JOBS="$(nproc 2>/dev/null || echo 2)"
+
+install_deps() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -eq 0 ]; then return 0; fi
+  echo "setup: installing ${missing[*]}" >&2
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+build() {  # build DIR [cmake args...]
+  local dir="$1"; shift
+  cmake -S "$ROOT" -B "$dir" -G Ninja "$@" >/dev/null
+  cmake --build "$dir" -j "$JOBS"
+}
+
+cmd="${1:-run}"; shift || true
+case "$cmd" in
+  deps) install_deps ;;
+  run)
+    install_deps
+    build "$ROOT/build" -DCMAKE_BUILD_TYPE=Release
+    cd "$ROOT"
+    exec "$ROOT/build/tools/simulate" "$@"
+    ;;
+  test)
+    install_deps
+    build "$ROOT/build" -DCMAKE_BUILD_TYPE=Release
+    cd "$ROOT/build"
+    ctest --output-on-failure -j "$JOBS" --timeout 600
+    ;;
+  sanitize)
+    install_deps
+    build "$ROOT/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRASPSIM_SANITIZE=ON
+    cd "$ROOT/build-asan"
+    # Leak checking is off: MUMPS and Mesa keep process-lifetime allocations.
+    ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      GRASPSIM_SANITIZED=1 ctest --output-on-failure -j "$JOBS" --timeout 1200
+    ;;
+  *) echo "usage: bash tools/setup.sh run|test|sanitize|deps" >&2; exit 2 ;;
+esac
