@@ -1,0 +1,39 @@
+// The approach: conservative advancement of the rest-posture hand along its +z.
+#include "core/approach.h"
+
+#include <cmath>
+
+namespace graspsim {
+
+ApproachResult Approach(const Scene& scene, const Candidate& candidate, CollisionWorld* world,
+                        double gap) {
+  const VecX rest = scene.hand.RestPosture();
+  const Vec3 dir = candidate.start.linear().col(2);
+  // Far enough to cross the whole box from the start point.
+  const double reach = (scene.object.bbox.Size().norm()) +
+                       (candidate.face_point - candidate.start.translation()).norm();
+  const double tolerance = 0.25 * scene.quasistatic.contact_tolerance;
+  ApproachResult result;
+  double travel = 0.0;
+  for (int iter = 0; iter < 200 && travel <= reach; ++iter) {
+    Pose palm = candidate.start;
+    palm.translation() += travel * dir;
+    world->SetHandState(palm, rest);
+    int link = -1;
+    const double d = world->HandDistance(&link);
+    if (!std::isfinite(d)) break;
+    if (d <= gap + tolerance) {
+      if (d < gap - tolerance) break;  // started in penetration: not a valid approach
+      result.contact = true;
+      result.palm = palm;
+      result.travel = travel;
+      result.first_link = link;
+      return result;
+    }
+    // Moving by the clearance along any direction cannot cause penetration.
+    travel += d - gap;
+  }
+  return result;
+}
+
+}  // namespace graspsim

@@ -1,0 +1,71 @@
+// Bounding-box grasp candidates (DESIGN.md section 6).
+#include "core/candidates.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace graspsim {
+namespace {
+
+// How far the hand reaches along its +z in the rest posture (palm origin to the farthest vertex).
+double RestReach(const Hand& hand) {
+  std::vector<Pose> poses;
+  ForwardKinematics(hand, Pose::Identity(), hand.RestPosture(), &poses);
+  double reach = 0.0;
+  for (int l = 0; l < hand.NumLinks(); ++l)
+    for (const Shape& s : hand.links[l].shapes)
+      for (const MeshPart& part : s.ToMesh().parts)
+        for (const Vec3& v : part.vertices) reach = std::max(reach, (poses[l] * v).z());
+  return reach;
+}
+
+// Grid offsets of `n` points `spacing` apart, centred on 0, covering `extent`.
+std::vector<double> GridOffsets(double extent, double spacing) {
+  const int n = static_cast<int>(std::floor(extent / spacing + 1e-9)) + 1;
+  std::vector<double> out;
+  for (int i = 0; i < n; ++i) out.push_back((i - 0.5 * (n - 1)) * spacing);
+  return out;
+}
+
+}  // namespace
+
+std::vector<Candidate> GenerateCandidates(const Scene& scene) {
+  const BoundingBox& box = scene.object.bbox;
+  const Vec3 centre = box.Center();
+  const Vec3 size = box.Size();
+  const double back = RestReach(scene.hand) + scene.planner.standoff;
+  std::vector<Candidate> out;
+  for (const std::string& face : scene.planner.faces) {
+    const int axis = face[1] - 'x';
+    const double sign = face[0] == '+' ? 1.0 : -1.0;
+    // The two in-face axes, in cyclic order after the face's own axis.
+    const int u_axis = (axis + 1) % 3, v_axis = (axis + 2) % 3;
+    const Vec3 approach = -sign * Vec3::Unit(axis);  // inward normal of the face
+    Vec3 face_centre = centre;
+    face_centre[axis] = sign > 0 ? box.max[axis] : box.min[axis];
+    for (double roll_deg : scene.planner.rolls_deg) {
+      const double roll = Deg2Rad(roll_deg);
+      const Vec3 u = Vec3::Unit(u_axis);
+      const Vec3 x_axis = std::cos(roll) * u + std::sin(roll) * approach.cross(u);
+      Pose start = Pose::Identity();
+      start.linear().col(0) = x_axis;
+      start.linear().col(1) = approach.cross(x_axis);
+      start.linear().col(2) = approach;
+      for (double du : GridOffsets(size[u_axis], scene.planner.spacing))
+        for (double dv : GridOffsets(size[v_axis], scene.planner.spacing)) {
+          Candidate c;
+          c.id = static_cast<int>(out.size());
+          c.face = face;
+          c.roll_deg = roll_deg;
+          c.approach = approach;
+          c.face_point = face_centre + du * Vec3::Unit(u_axis) + dv * Vec3::Unit(v_axis);
+          c.start = start;
+          c.start.translation() = c.face_point - back * approach;
+          out.push_back(c);
+        }
+    }
+  }
+  return out;
+}
+
+}  // namespace graspsim

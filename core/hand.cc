@@ -1,0 +1,119 @@
+#include "core/hand.h"
+
+#include <algorithm>
+
+namespace graspsim {
+
+Mesh Shape::ToMesh() const {
+  Mesh out;
+  switch (type) {
+    case Type::kBox: out.parts.push_back(MakeBoxPart(box_size)); break;
+    case Type::kCylinder: out.parts.push_back(MakeCylinderPart(radius, length, 24)); break;
+    case Type::kSphere: out.parts.push_back(MakeSpherePart(radius, 12, 24)); break;
+    case Type::kMesh: out = mesh; break;
+  }
+  TransformMesh(origin, 1.0, &out);
+  return out;
+}
+
+int Hand::LinkIndex(const std::string& link_name) const {
+  for (int i = 0; i < NumLinks(); ++i)
+    if (links[i].name == link_name) return i;
+  return -1;
+}
+
+int Hand::JointIndex(const std::string& joint_name) const {
+  for (int i = 0; i < NumJoints(); ++i)
+    if (joints[i].name == joint_name) return i;
+  return -1;
+}
+
+VecX Hand::Clamp(const VecX& q) const {
+  VecX out = q;
+  for (int j = 0; j < NumJoints(); ++j) out[j] = std::clamp(q[j], joints[j].lower, joints[j].upper);
+  return out;
+}
+
+VecX Hand::RestPosture() const {
+  VecX q(NumJoints());
+  for (int j = 0; j < NumJoints(); ++j) q[j] = joints[j].rest;
+  return Clamp(q);
+}
+
+VecX Hand::FreePosture(double alpha) const {
+  VecX q(NumJoints());
+  for (int j = 0; j < NumJoints(); ++j) {
+    const Joint& jt = joints[j];
+    q[j] = jt.stiffness > 0.0 ? jt.rest + jt.moment_arm * alpha / jt.stiffness : jt.rest;
+  }
+  return Clamp(q);
+}
+
+VecX Hand::ActuationTorque(double alpha, const VecX& q) const {
+  VecX tau(NumJoints());
+  for (int j = 0; j < NumJoints(); ++j) {
+    const Joint& jt = joints[j];
+    tau[j] = jt.moment_arm * alpha - jt.stiffness * (q[j] - jt.rest);
+  }
+  return tau;
+}
+
+std::vector<int> Hand::JointsToRoot(int link) const {
+  std::vector<int> out;
+  for (int l = link; l >= 0 && links[l].parent_joint >= 0;) {
+    const int j = links[l].parent_joint;
+    out.push_back(j);
+    l = joints[j].parent_link;
+  }
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+void Hand::ApplyDesignRatios(double new_torque_ratio, double new_stiffness_ratio) {
+  torque_ratio = new_torque_ratio;
+  stiffness_ratio = new_stiffness_ratio;
+  for (const Finger& finger : fingers) {
+    if (finger.joints.empty()) continue;
+    const Joint& root = joints[finger.joints.front()];
+    for (size_t i = 1; i < finger.joints.size(); ++i) {
+      Joint& jt = joints[finger.joints[i]];
+      jt.moment_arm = torque_ratio * root.moment_arm;
+      jt.stiffness = stiffness_ratio * root.stiffness;
+    }
+  }
+}
+
+void ForwardKinematics(const Hand& hand, const Pose& palm_pose, const VecX& q,
+                       std::vector<Pose>* link_poses) {
+  link_poses->resize(hand.links.size());
+  (*link_poses)[0] = palm_pose;
+  // Joints are stored parent-first, so each parent link pose is ready when its joint comes.
+  for (int j = 0; j < hand.NumJoints(); ++j) {
+    const Joint& jt = hand.joints[j];
+    Pose motion = Pose::Identity();
+    motion.linear() = Eigen::AngleAxisd(q[j], jt.axis).toRotationMatrix();
+    (*link_poses)[jt.child_link] = (*link_poses)[jt.parent_link] * jt.origin * motion;
+  }
+}
+
+void JointAxisWorld(const Hand& hand, const std::vector<Pose>& link_poses, int joint, Vec3* axis,
+                    Vec3* origin) {
+  const Joint& jt = hand.joints[joint];
+  // The child link frame coincides with the joint frame (URDF convention).
+  const Pose& child = link_poses[jt.child_link];
+  *axis = child.linear() * jt.axis;
+  *origin = child.translation();
+}
+
+Mat3X PointJacobian(const Hand& hand, const std::vector<Pose>& link_poses, int link,
+                    const Vec3& point) {
+  Mat3X jac = Mat3X::Zero(3, hand.NumJoints());
+  for (int j : hand.JointsToRoot(link)) {
+    Vec3 axis, origin;
+    JointAxisWorld(hand, link_poses, j, &axis, &origin);
+    jac.col(j) = axis.cross(point - origin);  // J_ij = z_j x (p_i - o_j)
+  }
+  return jac;
+}
+
+}  // namespace graspsim

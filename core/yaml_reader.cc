@@ -1,0 +1,147 @@
+#include "core/yaml_reader.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace graspsim {
+
+YAML::Node LoadYamlFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open file (missing or unreadable)");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    YAML::Node root = YAML::Load(text.str());
+    if (!root.IsDefined() || root.IsNull()) throw InputError(path, "file is empty");
+    return root;
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path, "YAML syntax error: " + e.msg, e.mark.line + 1);
+  }
+}
+
+YamlReader::YamlReader(const YAML::Node& node, const std::string& file, const std::string& context)
+    : node_(node), file_(file), context_(context) {}
+
+void YamlReader::Fail(const std::string& key, const std::string& message) const {
+  std::string where = context_;
+  if (!key.empty()) where += where.empty() ? key : "." + key;
+  const int line = key.empty() || !Has(key) ? Line() : LineOf(key);
+  throw InputError(file_, (where.empty() ? "" : "'" + where + "': ") + message, line);
+}
+
+void YamlReader::RequireMap() const {
+  if (!node_.IsMap()) Fail("", "expected a map of keys");
+}
+
+void YamlReader::AllowOnly(const std::set<std::string>& allowed) const {
+  RequireMap();
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (!allowed.count(key)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError(file_,
+                       "unknown key '" + key + "'" +
+                           (context_.empty() ? "" : " in '" + context_ + "'") + " (allowed: " + list + ")",
+                       kv.first.Mark().line + 1);
+    }
+  }
+}
+
+bool YamlReader::Has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
+
+int YamlReader::LineOf(const std::string& key) const {
+  for (const auto& kv : node_)
+    if (kv.first.as<std::string>() == key) return kv.second.Mark().line + 1;
+  return Line();
+}
+
+YamlReader YamlReader::Child(const std::string& key) const {
+  if (!Has(key)) Fail(key, "missing required key");
+  return YamlReader(node_[key], file_, context_.empty() ? key : context_ + "." + key);
+}
+
+std::string YamlReader::String(const std::string& key) const {
+  if (!Has(key)) Fail(key, "missing required key");
+  const YAML::Node v = node_[key];
+  if (!v.IsScalar()) Fail(key, "must be a string");
+  return v.as<std::string>();
+}
+
+std::string YamlReader::String(const std::string& key, const std::string& fallback) const {
+  return Has(key) ? String(key) : fallback;
+}
+
+double YamlReader::ToNumber(const YAML::Node& value, const std::string& key) const {
+  if (!value.IsScalar()) Fail(key, "must be a number");
+  const std::string text = value.as<std::string>();
+  double out = 0.0;
+  try {
+    out = value.as<double>();
+  } catch (const YAML::Exception&) {
+    Fail(key, "must be a number, got '" + text + "'");
+  }
+  if (!std::isfinite(out)) Fail(key, "must be a finite number, got '" + text + "'");
+  return out;
+}
+
+double YamlReader::Number(const std::string& key) const {
+  if (!Has(key)) Fail(key, "missing required key");
+  return ToNumber(node_[key], key);
+}
+
+double YamlReader::Number(const std::string& key, double fallback) const {
+  return Has(key) ? Number(key) : fallback;
+}
+
+double YamlReader::Positive(const std::string& key, double fallback) const {
+  const double v = Number(key, fallback);
+  if (!(v > 0.0)) Fail(key, "must be positive, got " + std::to_string(v));
+  return v;
+}
+
+double YamlReader::NonNegative(const std::string& key, double fallback) const {
+  const double v = Number(key, fallback);
+  if (!(v >= 0.0)) Fail(key, "must not be negative, got " + std::to_string(v));
+  return v;
+}
+
+int YamlReader::Integer(const std::string& key, int fallback) const {
+  if (!Has(key)) return fallback;
+  const double v = Number(key);
+  if (v != std::floor(v)) Fail(key, "must be an integer");
+  return static_cast<int>(v);
+}
+
+std::vector<double> YamlReader::Numbers(const std::string& key,
+                                        const std::vector<double>& fallback) const {
+  if (!Has(key)) return fallback;
+  const YAML::Node v = node_[key];
+  if (!v.IsSequence()) Fail(key, "must be a list of numbers");
+  std::vector<double> out;
+  for (const auto& item : v) out.push_back(ToNumber(item, key));
+  return out;
+}
+
+std::vector<std::string> YamlReader::Strings(const std::string& key,
+                                             const std::vector<std::string>& fallback) const {
+  if (!Has(key)) return fallback;
+  const YAML::Node v = node_[key];
+  if (!v.IsSequence()) Fail(key, "must be a list of strings");
+  std::vector<std::string> out;
+  for (const auto& item : v) {
+    if (!item.IsScalar()) Fail(key, "must be a list of strings");
+    out.push_back(item.as<std::string>());
+  }
+  return out;
+}
+
+Vec3 YamlReader::Vector3(const std::string& key, const Vec3& fallback) const {
+  if (!Has(key)) return fallback;
+  const std::vector<double> v = Numbers(key, {});
+  if (v.size() != 3) Fail(key, "must be a list of 3 numbers");
+  return Vec3(v[0], v[1], v[2]);
+}
+
+}  // namespace graspsim

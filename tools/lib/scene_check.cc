@@ -1,0 +1,69 @@
+#include "tools/lib/scene_check.h"
+
+#include <cstdarg>
+#include <cstdio>
+#include <string>
+
+namespace graspsim {
+namespace {
+
+std::string Format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string Format(const char* fmt, ...) {
+  char buf[512];
+  va_list args;
+  va_start(args, fmt);
+  vsnprintf(buf, sizeof(buf), fmt, args);
+  va_end(args);
+  return buf;
+}
+
+}  // namespace
+
+void PrintSceneCheck(const Scene& scene, std::ostream& out) {
+  const Hand& hand = scene.hand;
+  const SceneObject& obj = scene.object;
+  out << "scene " << scene.name << " (" << scene.path << "): OK\n";
+  out << "files read:\n";
+  for (const std::string& f : scene.files_read) out << "  " << f << "\n";
+  out << Format("hand %s: %d links, %d joints, %zu fingers, max tendon force %.1f N\n",
+                hand.name.c_str(), hand.NumLinks(), hand.NumJoints(), hand.fingers.size(), hand.max_force);
+  if (hand.torque_ratio > 0.0)
+    out << Format("  design: torque ratio %.3f, stiffness ratio %.3f\n", hand.torque_ratio,
+                  hand.stiffness_ratio);
+  out << Format("  %-14s %-6s %9s %9s %9s %12s %14s %12s\n", "joint", "finger", "lower", "upper",
+                "rest", "moment_arm", "stiffness", "free@alpha");
+  out << Format("  %-14s %-6s %9s %9s %9s %12s %14s %12s\n", "", "", "(deg)", "(deg)", "(deg)", "(mm)",
+                "(N m/rad)", "(deg)");
+  const VecX free_q = hand.FreePosture(scene.quasistatic.tendon_force);
+  for (int j = 0; j < hand.NumJoints(); ++j) {
+    const Joint& jt = hand.joints[j];
+    out << Format("  %-14s %-6s %9.1f %9.1f %9.1f %12.2f %14.4f %12.1f\n", jt.name.c_str(),
+                  hand.fingers[jt.finger].name.substr(0, 6).c_str(), Rad2Deg(jt.lower), Rad2Deg(jt.upper),
+                  Rad2Deg(jt.rest), jt.moment_arm * 1e3, jt.stiffness, Rad2Deg(free_q[j]));
+  }
+  out << Format("  (free@alpha: the unobstructed posture at the tendon force %.1f N)\n",
+                scene.quasistatic.tendon_force);
+  const Vec3 size = obj.bbox.Size() * 1e3;
+  const Vec3 com = obj.mass_properties.com * 1e3;
+  out << Format("object %s: %zu parts, %d vertices, %d triangles\n", obj.mesh_path.c_str(),
+                obj.mesh.parts.size(), obj.mesh.NumVertices(), obj.mesh.NumTriangles());
+  out << Format("  bounding box: %.1f x %.1f x %.1f mm (min %.1f %.1f %.1f, max %.1f %.1f %.1f mm)\n",
+                size.x(), size.y(), size.z(), obj.bbox.min.x() * 1e3, obj.bbox.min.y() * 1e3,
+                obj.bbox.min.z() * 1e3, obj.bbox.max.x() * 1e3, obj.bbox.max.y() * 1e3,
+                obj.bbox.max.z() * 1e3);
+  out << Format("  mass %.3f kg, volume %.1f cm^3, centre of mass (%.1f, %.1f, %.1f) mm, rho %.1f mm\n",
+                obj.mass, obj.mass_properties.volume * 1e6, com.x(), com.y(), com.z(), obj.rho * 1e3);
+  const Mat3& I = obj.mass_properties.inertia;
+  out << Format("  inertia about com (kg m^2): xx %.3e yy %.3e zz %.3e xy %.3e xz %.3e yz %.3e\n", I(0, 0),
+                I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
+  out << Format("contact: friction %.2f, %d cone edges\n", scene.contact.friction,
+                scene.contact.friction_edges);
+  out << Format("quasistatic: tendon force %.1f N, unbalanced threshold %.2f N, epsilon_min %.3f\n",
+                scene.quasistatic.tendon_force, scene.quasistatic.unbalanced_threshold,
+                scene.quasistatic.epsilon_min);
+  out << Format("dynamics: step %.4f s, close %.2f s, hold %.2f s, support %s\n", scene.dynamics.timestep,
+                scene.dynamics.close_time, scene.dynamics.hold_time,
+                scene.dynamics.support == Support::kVirtual ? "virtual" : "table");
+}
+
+}  // namespace graspsim
