@@ -1,0 +1,240 @@
+// Mesh files: OBJ groups survive a write-read round trip, STL and PLY load, errors name the file.
+#include "core/mesh_io.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+namespace graspsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh directory under the system temp dir, removed with the test.
+class MeshIoTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("graspsim_mesh_io_" + std::string(info->name()) + "_" +
+                                        std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string Write(const std::string& name, const std::string& text) const {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+std::vector<std::array<double, 3>> SortedVertices(const MeshPart& part) {
+  std::vector<std::array<double, 3>> out;
+  for (const Vec3& v : part.vertices) out.push_back({v.x(), v.y(), v.z()});
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The file holds the shortest decimal of each double, but assimp (as Debian builds it) stores
+// coordinates as float: a vertex of size < 1 m comes back within 2^-24 ~ 6e-8 m.
+void ExpectSameVertices(const MeshPart& expected, const MeshPart& actual) {
+  const auto e = SortedVertices(expected);
+  const auto a = SortedVertices(actual);
+  ASSERT_EQ(e.size(), a.size());
+  for (size_t i = 0; i < e.size(); ++i) {
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(e[i][k], a[i][k], 1e-7) << "vertex " << i;
+  }
+}
+
+double Volume(const MeshPart& part) {
+  double volume;
+  Vec3 first;
+  Mat3 second;
+  PartMoments(part, &volume, &first, &second);
+  return volume;
+}
+
+// A unit cube [0,1]^3 as ASCII STL: 12 facets, outward CCW, each vertex repeated per facet.
+std::string CubeStl() {
+  const int quads[6][4][3] = {
+      {{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}, {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
+      {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}, {{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}},
+      {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}};
+  std::string s = "solid cube\n";
+  for (const auto& q : quads) {
+    const int order[2][3] = {{0, 1, 2}, {0, 2, 3}};
+    for (const auto& o : order) {
+      s += "facet normal 0 0 0\nouter loop\n";
+      for (int k : o) {
+        s += "vertex " + std::to_string(q[k][0]) + " " + std::to_string(q[k][1]) + " " +
+             std::to_string(q[k][2]) + "\n";
+      }
+      s += "endloop\nendfacet\n";
+    }
+  }
+  return s + "endsolid cube\n";
+}
+
+// The same cube as ASCII PLY with quad faces (assimp triangulates them).
+const char kCubePly[] = R"(ply
+format ascii 1.0
+element vertex 8
+property float x
+property float y
+property float z
+element face 6
+property list uchar int vertex_indices
+end_header
+0 0 0
+1 0 0
+1 1 0
+0 1 0
+0 0 1
+1 0 1
+1 1 1
+0 1 1
+4 0 3 2 1
+4 4 5 6 7
+4 0 1 5 4
+4 3 7 6 2
+4 0 4 7 3
+4 1 2 6 5
+)";
+
+TEST_F(MeshIoTest, ObjRoundTripKeepsGroupsAndVertices) {
+  Mesh mesh;
+  mesh.parts.push_back(MakeBoxPart(Vec3(0.1, 0.2, 0.3), "body"));
+  MeshPart handle = MakeCylinderPart(0.01, 0.05, 8, "handle");
+  for (Vec3& v : handle.vertices) v += Vec3(0.2, 1.0 / 3.0, 0.0);  // digits that need care
+  mesh.parts.push_back(handle);
+  const std::string path = Path("two.obj");
+  WriteObj(mesh, path, "two parts\nsecond line");
+  EXPECT_FALSE(fs::exists(path + ".tmp"));
+
+  const Mesh loaded = LoadMesh(path);
+  ASSERT_EQ(loaded.parts.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(loaded.parts[i].name, mesh.parts[i].name);
+    EXPECT_EQ(loaded.parts[i].triangles.size(), mesh.parts[i].triangles.size());
+    ExpectSameVertices(mesh.parts[i], loaded.parts[i]);
+    EXPECT_TRUE(IsClosed(loaded.parts[i]));
+    // Same winding: the same positive volume (to single precision, see ExpectSameVertices).
+    EXPECT_NEAR(Volume(loaded.parts[i]), Volume(mesh.parts[i]), 1e-6 * Volume(mesh.parts[i]));
+    EXPECT_GT(Volume(loaded.parts[i]), 0.0);
+  }
+  std::ifstream in(path);
+  std::string first_line;
+  std::getline(in, first_line);
+  EXPECT_EQ(first_line, "# two parts");
+}
+
+TEST_F(MeshIoTest, ScaleMultipliesCoordinates) {
+  Mesh mesh;
+  mesh.parts.push_back(MakeBoxPart(Vec3(10, 20, 30), "box_mm"));
+  const std::string path = Path("box_mm.obj");
+  WriteObj(mesh, path);
+  const Mesh loaded = LoadMesh(path, 0.001);
+  EXPECT_TRUE(ComputeBoundingBox(loaded).Size().isApprox(Vec3(0.01, 0.02, 0.03), 1e-12));
+  EXPECT_THROW(LoadMesh(path, 0.0), InputError);
+  EXPECT_THROW(LoadMesh(path, -1.0), InputError);
+}
+
+// Assimp's OBJ reader splits a group at a material change; the pieces are one part again.
+TEST_F(MeshIoTest, ObjGroupSplitByMaterialStaysOnePart) {
+  const std::string obj = R"(# unit cube in one group, two materials
+v 0 0 0
+v 1 0 0
+v 1 1 0
+v 0 1 0
+v 0 0 1
+v 1 0 1
+v 1 1 1
+v 0 1 1
+g cube
+f 1 3 2
+f 1 4 3
+f 5 6 7
+f 5 7 8
+usemtl red
+f 1 2 6
+f 1 6 5
+f 4 8 7
+f 4 7 3
+f 1 5 8
+f 1 8 4
+f 2 3 7
+f 2 7 6
+)";
+  const Mesh loaded = LoadMesh(Write("cube.obj", obj));
+  ASSERT_EQ(loaded.parts.size(), 1u);
+  EXPECT_EQ(loaded.parts[0].name, "cube");
+  EXPECT_EQ(loaded.parts[0].vertices.size(), 8u);
+  EXPECT_TRUE(IsClosed(loaded.parts[0]));
+  EXPECT_NEAR(Volume(loaded.parts[0]), 1.0, 1e-12);
+}
+
+// STL repeats each vertex per facet; the loader merges them so the cube is closed.
+TEST_F(MeshIoTest, LoadsAsciiStl) {
+  const Mesh loaded = LoadMesh(Write("cube.stl", CubeStl()), 2.0);
+  ASSERT_EQ(loaded.parts.size(), 1u);
+  EXPECT_EQ(loaded.parts[0].vertices.size(), 8u);
+  EXPECT_EQ(loaded.parts[0].triangles.size(), 12u);
+  EXPECT_TRUE(IsClosed(loaded.parts[0]));
+  EXPECT_NEAR(Volume(loaded.parts[0]), 8.0, 1e-12);  // scaled by 2: 2^3
+}
+
+TEST_F(MeshIoTest, LoadsAsciiPly) {
+  const Mesh loaded = LoadMesh(Write("cube.ply", kCubePly));
+  ASSERT_EQ(loaded.parts.size(), 1u);
+  EXPECT_EQ(loaded.parts[0].vertices.size(), 8u);
+  EXPECT_EQ(loaded.parts[0].triangles.size(), 12u);
+  EXPECT_TRUE(IsClosed(loaded.parts[0]));
+  EXPECT_NEAR(Volume(loaded.parts[0]), 1.0, 1e-12);  // positive: the file's winding kept
+}
+
+void ExpectInputErrorNaming(const std::string& path) {
+  try {
+    LoadMesh(path);
+    FAIL() << "expected InputError for " << path;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(MeshIoTest, MissingFileNamesThePath) { ExpectInputErrorNaming(Path("no_such_mesh.obj")); }
+
+TEST_F(MeshIoTest, ObjWithoutTrianglesIsAnError) {
+  ExpectInputErrorNaming(Write("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"));
+  ExpectInputErrorNaming(Write("empty.obj", ""));
+}
+
+TEST_F(MeshIoTest, GarbageFilesAreErrors) {
+  std::string bytes;
+  for (int i = 0; i < 3000; ++i) bytes += static_cast<char>((i * 7919 + 13) % 256);
+  ExpectInputErrorNaming(Write("garbage.obj", bytes));
+  ExpectInputErrorNaming(Write("garbage.stl", bytes));
+  ExpectInputErrorNaming(Write("garbage.ply", "this is not a mesh\n"));
+  ExpectInputErrorNaming(Write("garbage.xyz123", "neither is this\n"));
+}
+
+TEST_F(MeshIoTest, WriteIntoMissingDirectoryFailsCleanly) {
+  Mesh mesh;
+  mesh.parts.push_back(MakeBoxPart(Vec3(1, 1, 1)));
+  EXPECT_THROW(WriteObj(mesh, Path("no/such/dir/box.obj")), InputError);
+}
+
+}  // namespace
+}  // namespace graspsim
