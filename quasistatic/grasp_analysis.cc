@@ -1,0 +1,355 @@
+#include "quasistatic/grasp_analysis.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <set>
+
+#include "quasistatic/contact_qp.h"
+#include "quasistatic/friction.h"
+#include "quasistatic/gws.h"
+
+namespace graspsim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Joint-by-joint state of the closing hand.
+struct ClosingState {
+  double alpha{0.0};
+  VecX q;
+  std::vector<bool> blocked;   // frozen by a contact on a link at or below the joint
+  std::vector<int> limit;      // -1 at lower limit, +1 at upper limit, 0 inside
+  std::vector<QsContact> contacts;
+  std::vector<bool> link_touching;
+};
+
+// Posture-independent bound on how far link l's points are from joint j's axis origin, for
+// every joint j above l: the chain's segment lengths plus the link's own radius.
+std::vector<std::vector<double>> ReachBounds(const Hand& hand) {
+  std::vector<std::vector<double>> reach(hand.links.size(), std::vector<double>(hand.joints.size(), 0.0));
+  for (int l = 0; l < hand.NumLinks(); ++l) {
+    const std::vector<int> chain = hand.JointsToRoot(l);
+    if (chain.empty()) continue;
+    double own = 0.0;
+    for (const Shape& s : hand.links[l].shapes)
+      for (const MeshPart& part : s.ToMesh().parts)
+        for (const Vec3& v : part.vertices) own = std::max(own, v.norm());
+    double sum = own;
+    for (int k = static_cast<int>(chain.size()) - 1; k >= 0; --k) {
+      reach[l][chain[k]] = sum;
+      if (k > 0) sum += hand.joints[chain[k]].origin.translation().norm();
+    }
+  }
+  return reach;
+}
+
+// The free angle of joint j at tendon force alpha, and which limit (if any) clamps it.
+double FreeAngle(const Joint& jt, double alpha, int* limit) {
+  const double raw = jt.rest + jt.moment_arm * alpha / jt.stiffness;
+  *limit = raw >= jt.upper ? 1 : (raw <= jt.lower ? -1 : 0);
+  return std::clamp(raw, jt.lower, jt.upper);
+}
+
+class Closer {
+ public:
+  Closer(const Scene& scene, const Pose& palm, QsWorkspace* ws, const QsOptions& options, int candidate_id,
+         QsResult* result)
+      : scene_(scene), hand_(scene.hand), palm_(palm), ws_(ws), options_(options),
+        candidate_id_(candidate_id), result_(result), reach_(ReachBounds(hand_)) {
+    const double tol = scene.quasistatic.contact_tolerance;
+    tol_ = tol;
+    state_.q = hand_.RestPosture();
+    state_.blocked.assign(hand_.NumJoints(), false);
+    state_.limit.assign(hand_.NumJoints(), 0);
+    state_.link_touching.assign(hand_.NumLinks(), false);
+    for (int j = 0; j < hand_.NumJoints(); ++j) FreeAngle(hand_.joints[j], 0.0, &state_.limit[j]);
+  }
+
+  // Runs Algorithm 1; fills the result's outcome and figures.
+  void Run() {
+    const double alpha_max = scene_.quasistatic.tendon_force;
+    ws_->world()->SetHandState(palm_, state_.q);
+    if (!HandleNewContacts()) return;
+    while (state_.alpha < alpha_max && AnyLinkMoving()) {
+      if (!AdvanceToNextEvent(alpha_max)) return;
+    }
+    state_.alpha = alpha_max;
+    SetFreeJoints(alpha_max);
+    Finish();
+  }
+
+ private:
+  bool JointMoving(int j) const { return !state_.blocked[j] && state_.limit[j] == 0; }
+
+  // Speed bound (m per N of tendon force) of link l's points; 0 when the link does not move.
+  double LinkSpeedBound(int l) const {
+    double v = 0.0;
+    for (int j : hand_.JointsToRoot(l))
+      if (JointMoving(j)) v += std::abs(hand_.joints[j].moment_arm / hand_.joints[j].stiffness) * reach_[l][j];
+    return v;
+  }
+
+  bool AnyLinkMoving() const {
+    for (int l = 0; l < hand_.NumLinks(); ++l)
+      if (!state_.link_touching[l] && LinkSpeedBound(l) > 0.0) return true;
+    return false;
+  }
+
+  void SetFreeJoints(double alpha) {
+    for (int j = 0; j < hand_.NumJoints(); ++j)
+      if (!state_.blocked[j]) state_.q[j] = FreeAngle(hand_.joints[j], alpha, &state_.limit[j]);
+    ws_->world()->SetHandState(palm_, state_.q);
+  }
+
+  // The tendon force at which a moving joint next reaches a limit (infinity if none).
+  double NextLimitAlpha() const {
+    double next = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < hand_.NumJoints(); ++j) {
+      if (!JointMoving(j)) continue;
+      const Joint& jt = hand_.joints[j];
+      if (jt.moment_arm == 0.0) continue;
+      const double target = jt.moment_arm > 0.0 ? jt.upper : jt.lower;
+      next = std::min(next, (target - jt.rest) * jt.stiffness / jt.moment_arm);
+    }
+    return next;
+  }
+
+  // Conservative advancement in alpha until a moving link touches, a joint reaches a limit or
+  // alpha reaches alpha_max. Returns false when the analysis has ended (unstable grasp).
+  bool AdvanceToNextEvent(double alpha_max) {
+    for (int step = 0; step < options_.max_advance_steps; ++step) {
+      double dalpha = std::numeric_limits<double>::infinity();
+      for (int l = 0; l < hand_.NumLinks(); ++l) {
+        if (state_.link_touching[l]) continue;
+        const double v = LinkSpeedBound(l);
+        if (v <= 0.0) continue;
+        const double d = ws_->world()->LinkDistance(l, nullptr, 1.0);
+        if (d <= tol_) return HandleNewContacts();
+        dalpha = std::min(dalpha, std::max(d - 0.5 * tol_, 0.5 * tol_) / v);
+      }
+      const double limit_alpha = NextLimitAlpha();
+      double next = std::min({state_.alpha + dalpha, limit_alpha, alpha_max});
+      if (!(next > state_.alpha)) next = std::min(alpha_max, state_.alpha + 1e-9);
+      state_.alpha = next;
+      SetFreeJoints(next);
+      if (next >= alpha_max || next >= limit_alpha || !AnyLinkMoving()) return true;
+    }
+    return true;  // many small steps: the outer loop continues from here
+  }
+
+  // Adds the contacts of every link now touching, blocks joints, solves the closing QP.
+  bool HandleNewContacts() {
+    std::vector<int> new_links;
+    for (int l = 0; l < hand_.NumLinks(); ++l) {
+      if (state_.link_touching[l]) continue;
+      const std::vector<ContactPoint> points = ws_->world()->LinkContacts(l, tol_);
+      if (points.empty()) continue;
+      new_links.push_back(l);
+      state_.link_touching[l] = true;
+      for (const ContactPoint& cp : points)
+        state_.contacts.push_back({l, hand_.links[l].name, cp.point, cp.normal, scene_.contact.friction});
+      for (int j : hand_.JointsToRoot(l)) state_.blocked[j] = true;
+    }
+    if (new_links.empty()) return true;
+    QsEvent event;
+    if (!SolveQp("closing", new_links, &event)) return false;
+    if (event.unbalanced_force > scene_.quasistatic.unbalanced_threshold) {
+      End(QsOutcome::kPushed, "unbalanced force " + std::to_string(event.unbalanced_force) +
+                                  " N above the threshold at alpha " + std::to_string(state_.alpha) + " N");
+      return false;
+    }
+    result_->max_unbalanced = std::max(result_->max_unbalanced, event.unbalanced_force);
+    return true;
+  }
+
+  // Builds the QP of the current contacts (eq. 1-7), in the generator form of the friction cone.
+  QpProblem BuildQp() const {
+    const int k = scene_.contact.friction_edges;
+    const int n = k * static_cast<int>(state_.contacts.size());
+    const Vec3 com = scene_.object.mass_properties.com;
+    const double rho = scene_.object.rho;
+    QpProblem qp;
+    qp.G.setZero(6, n);
+    std::vector<int> eq_rows, in_rows;
+    for (int j = 0; j < hand_.NumJoints(); ++j)
+      if (state_.blocked[j]) (state_.limit[j] == 0 ? eq_rows : in_rows).push_back(j);
+    MatX torque_rows = MatX::Zero(hand_.NumJoints(), n);  // J^T D: joint torque per unit beta
+    const std::vector<Pose>& poses = ws_->world()->LinkPoses();
+    for (size_t i = 0; i < state_.contacts.size(); ++i) {
+      const QsContact& c = state_.contacts[i];
+      const Mat3X edges = FrictionEdges(c.normal, c.mu, k);                    // eq. (2), (5)
+      const Mat3X jac = PointJacobian(hand_, poses, c.link, c.point);          // J_c
+      for (int e = 0; e < k; ++e) {
+        const int col = static_cast<int>(i) * k + e;
+        qp.G.col(col).head<3>() = edges.col(e);                                // eq. (7): G = S R D
+        qp.G.col(col).tail<3>() = (c.point - com).cross(Vec3(edges.col(e))) / rho;
+        torque_rows.col(col) = jac.transpose() * edges.col(e);
+      }
+    }
+    const VecX tau = hand_.ActuationTorque(state_.alpha, state_.q);           // A alpha - K (q - q0)
+    qp.Aeq.resize(eq_rows.size(), n);
+    qp.beq.resize(eq_rows.size());
+    for (size_t r = 0; r < eq_rows.size(); ++r) {                              // eq. (1)
+      qp.Aeq.row(r) = torque_rows.row(eq_rows[r]);
+      qp.beq[r] = tau[eq_rows[r]];
+    }
+    // A joint at a limit: the stop only pushes back, J^T c = tau + tau_stop with
+    // tau_stop <= 0 at the upper limit (so J^T c <= tau) and >= 0 at the lower one.
+    qp.Ain.resize(in_rows.size(), n);
+    qp.bin.resize(in_rows.size());
+    for (size_t r = 0; r < in_rows.size(); ++r) {
+      const double s = state_.limit[in_rows[r]] > 0 ? -1.0 : 1.0;
+      qp.Ain.row(r) = s * torque_rows.row(in_rows[r]);
+      qp.bin[r] = s * tau[in_rows[r]];
+    }
+    return qp;
+  }
+
+  // Solves the QP of the current contacts; false when the analysis ends (infeasible, error).
+  bool SolveQp(const std::string& stage, const std::vector<int>& new_links, QsEvent* event) {
+    const QpProblem qp = BuildQp();
+    const Clock::time_point t0 = Clock::now();
+    const QpResult qr = ws_->solver()->Solve(qp);
+    result_->qp_seconds += SecondsSince(t0);
+    result_->num_qps++;
+    event->stage = stage;
+    event->alpha = state_.alpha;
+    event->new_links = new_links;
+    event->num_contacts = static_cast<int>(state_.contacts.size());
+    event->qp_status = qr.status == QpStatus::kOptimal ? "optimal"
+                       : qr.status == QpStatus::kInfeasible ? "infeasible" : "error";
+    if (qr.status == QpStatus::kOptimal) {
+      event->unbalanced_force = qr.wrench.head<3>().norm();
+      event->unbalanced_torque = qr.wrench.tail<3>().norm() * scene_.object.rho;
+      event->unbalanced = qr.wrench.norm();
+    }
+    if (!options_.dump_qp_dir.empty()) {
+      const std::string name = "qp_c" + std::to_string(candidate_id_) + "_e" +
+                               std::to_string(result_->events.size()) + "_" + stage + ".json";
+      WriteQpJson((std::filesystem::path(options_.dump_qp_dir) / name).string(), candidate_id_,
+                  static_cast<int>(result_->events.size()), stage, state_.alpha, qp, qr);
+    }
+    result_->events.push_back(*event);
+    if (qr.status == QpStatus::kError) {
+      End(QsOutcome::kSolverError, "QP solver error: " + qr.message);
+      return false;
+    }
+    if (qr.status == QpStatus::kInfeasible) {
+      End(stage == "final" ? QsOutcome::kFinalSlip : QsOutcome::kSlip,
+          "no contact forces balance the joints at alpha " + std::to_string(state_.alpha) +
+              " N (finger slip): " + qr.message);
+      return false;
+    }
+    return true;
+  }
+
+  void End(QsOutcome outcome, const std::string& message) {
+    result_->outcome = outcome;
+    result_->message = message;
+    result_->final_q = state_.q;
+    result_->contacts = state_.contacts;
+  }
+
+  void Finish() {
+    QsEvent event;
+    if (!SolveQp("final", {}, &event)) return;
+    result_->final_unbalanced = event.unbalanced;
+    result_->final_unbalanced_force = event.unbalanced_force;
+    result_->final_unbalanced_torque = event.unbalanced_torque;
+    result_->quality = event.unbalanced;
+    std::set<int> links;
+    for (const QsContact& c : state_.contacts) links.insert(c.link);
+    std::vector<GwsContact> gws;
+    for (const QsContact& c : state_.contacts) gws.push_back({c.point, c.normal, c.mu});
+    const GwsResult g = ComputeGwsEpsilon(gws, scene_.object.mass_properties.com, scene_.object.rho,
+                                          scene_.contact.friction_edges);
+    result_->epsilon = g.epsilon;
+    if (links.size() < 2) {
+      End(QsOutcome::kTooFewContacts, "the final grasp touches the object with " +
+                                          std::to_string(links.size()) + " link(s)");
+    } else if (g.epsilon < scene_.quasistatic.epsilon_min) {
+      End(QsOutcome::kLowEpsilon, "GWS epsilon " + std::to_string(g.epsilon) + " below epsilon_min");
+    } else {
+      End(QsOutcome::kStable, "stable throughout");
+    }
+  }
+
+  const Scene& scene_;
+  const Hand& hand_;
+  Pose palm_;
+  QsWorkspace* ws_;
+  const QsOptions& options_;
+  int candidate_id_;
+  QsResult* result_;
+  std::vector<std::vector<double>> reach_;
+  double tol_{1e-4};
+  ClosingState state_;
+};
+
+}  // namespace
+
+const char* OutcomeName(QsOutcome outcome) {
+  switch (outcome) {
+    case QsOutcome::kStable: return "stable";
+    case QsOutcome::kSlip: return "slip";
+    case QsOutcome::kPushed: return "pushed";
+    case QsOutcome::kFinalSlip: return "final_slip";
+    case QsOutcome::kNoContact: return "no_contact";
+    case QsOutcome::kTooFewContacts: return "too_few_contacts";
+    case QsOutcome::kLowEpsilon: return "low_epsilon";
+    case QsOutcome::kSolverError: return "solver_error";
+  }
+  return "?";
+}
+
+bool IsStableOutcome(QsOutcome outcome) { return outcome == QsOutcome::kStable; }
+
+QsWorkspace::QsWorkspace(const Scene& scene)
+    : world_(std::make_unique<CollisionWorld>(scene)), solver_(std::make_unique<ContactQpSolver>()) {}
+
+QsWorkspace::~QsWorkspace() = default;
+
+QsResult AnalyzeFromPose(const Scene& scene, const Pose& palm_in_object, QsWorkspace* workspace,
+                         const QsOptions& options, int candidate_id) {
+  const Clock::time_point t0 = Clock::now();
+  const int queries0 = workspace->world()->NumQueries();
+  QsResult result;
+  result.palm = palm_in_object;
+  result.com = scene.object.mass_properties.com;
+  result.rho = scene.object.rho;
+  Closer closer(scene, palm_in_object, workspace, options, candidate_id, &result);
+  closer.Run();
+  result.num_distance_queries = workspace->world()->NumQueries() - queries0;
+  result.seconds = SecondsSince(t0);
+  return result;
+}
+
+QsResult AnalyzeCandidate(const Scene& scene, const Candidate& candidate, QsWorkspace* workspace,
+                          const QsOptions& options) {
+  const Clock::time_point t0 = Clock::now();
+  const ApproachResult approach =
+      Approach(scene, candidate, workspace->world(), 0.5 * scene.quasistatic.contact_tolerance);
+  if (!approach.contact) {
+    QsResult result;
+    result.outcome = QsOutcome::kNoContact;
+    result.message = "the hand never touched the object along the approach";
+    result.palm = candidate.start;
+    result.final_q = scene.hand.RestPosture();
+    result.com = scene.object.mass_properties.com;
+    result.rho = scene.object.rho;
+    result.seconds = SecondsSince(t0);
+    return result;
+  }
+  QsResult result = AnalyzeFromPose(scene, approach.palm, workspace, options, candidate.id);
+  result.seconds = SecondsSince(t0);
+  return result;
+}
+
+}  // namespace graspsim
