@@ -1,0 +1,101 @@
+// Benchmark of the dynamic cross-check: wall time per candidate, steps per second and creep
+// (slip speed) over the first N candidates of a scene, with the scene's protocol.
+//
+//   bench_dynamics [--scene scenes/mug.yaml] [--n 20] [--stride 1] [--iterations K]
+//                  [--timestep S] [--gjk] [--verbose]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "core/candidates.h"
+#include "core/collision.h"
+#include "core/scene.h"
+#include "dynamics/dynamic_grasp.h"
+
+namespace {
+
+void Usage() {
+  std::fprintf(stderr,
+               "usage: bench_dynamics [--scene FILE] [--n N] [--stride K] [--iterations K]\n"
+               "                      [--timestep S] [--gjk] [--verbose]\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace graspsim;
+  std::string scene_path = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug.yaml";
+  int n = 20, stride = 1, iterations = -1;
+  double timestep = -1.0;
+  bool verbose = false;
+  DynamicsOptions options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> const char* {
+      if (i + 1 >= argc) { Usage(); std::exit(2); }
+      return argv[++i];
+    };
+    if (a == "--scene") scene_path = next();
+    else if (a == "--n") n = std::atoi(next());
+    else if (a == "--stride") stride = std::max(1, std::atoi(next()));
+    else if (a == "--iterations") iterations = std::atoi(next());
+    else if (a == "--timestep") timestep = std::atof(next());
+    else if (a == "--gjk") options.polyhedral_contacts = false;
+    else if (a == "--verbose") verbose = true;
+    else { Usage(); return 2; }
+  }
+
+  Scene scene = LoadScene(scene_path);
+  if (iterations > 0) scene.dynamics.solver_iterations = iterations;
+  if (timestep > 0.0) scene.dynamics.timestep = timestep;
+  const std::vector<Candidate> candidates = GenerateCandidates(scene);
+  std::printf("scene %s: %zu candidates; protocol %.2f s close + %.2f s hold at %.4f s, %d iterations, %s contacts\n",
+              scene.name.c_str(), candidates.size(), scene.dynamics.close_time, scene.dynamics.hold_time,
+              scene.dynamics.timestep, scene.dynamics.solver_iterations,
+              options.polyhedral_contacts ? "polyhedral" : "GJK");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  GraspSimulator sim(scene, options);
+  CollisionWorld collision(scene);
+  const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  int runs = 0, held = 0, steps = 0;
+  int counts[5] = {0, 0, 0, 0, 0};
+  double wall = 0.0, wall_max = 0.0, slip_held = 0.0, slip_held_max = 0.0;
+  const auto t1 = std::chrono::steady_clock::now();
+  int tried = 0;
+  for (size_t c = 0; c < candidates.size() && tried < n; c += stride, ++tried) {
+    const DynamicResult r = sim.SimulateCandidate(candidates[c], &collision);
+    ++counts[static_cast<int>(r.verdict)];
+    if (r.verdict == DynamicResult::Verdict::kNoContact) continue;
+    ++runs;
+    steps += r.steps;
+    wall += r.wall_seconds;
+    wall_max = std::max(wall_max, r.wall_seconds);
+    if (r.verdict == DynamicResult::Verdict::kHeld) {
+      ++held;
+      slip_held += r.slip_speed;
+      slip_held_max = std::max(slip_held_max, r.slip_speed);
+    }
+    if (verbose)
+      std::printf("  #%-4d %-3s roll %3.0f  %-9s %6.3f s %5d steps  disp %6.2f mm  rot %5.1f deg  slip %8.3f mm/s  links %d  pen %.2f mm\n",
+                  candidates[c].id, candidates[c].face.c_str(), candidates[c].roll_deg, VerdictName(r.verdict),
+                  r.wall_seconds, r.steps, r.displacement * 1e3, r.rotation_deg, r.slip_speed * 1e3,
+                  r.links_touching, r.max_penetration * 1e3);
+  }
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  std::printf("setup (shapes + collision world): %.3f s\n", setup);
+  std::printf("candidates tried %d: held %d, dropped %d, ejected %d, sim_error %d, no_contact %d\n", tried,
+              counts[0], counts[1], counts[2], counts[3], counts[4]);
+  if (runs > 0) {
+    std::printf("simulated %d: %.3f s per candidate (max %.3f), %.0f steps/s, %.1f us/step; total %.2f s (with approach)\n",
+                runs, wall / runs, wall_max, steps / wall, 1e6 * wall / steps, total);
+    std::printf("held fraction %.1f%%; creep of held grasps over the last 0.5 s: mean %.3f mm/s, max %.3f mm/s\n",
+                100.0 * held / runs, held ? 1e3 * slip_held / held : 0.0, 1e3 * slip_held_max);
+  }
+  return 0;
+}

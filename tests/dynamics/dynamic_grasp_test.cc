@@ -1,0 +1,193 @@
+// Tests of the Bullet dynamic cross-check (DESIGN.md section 7).
+#include "dynamics/dynamic_grasp.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cstdio>
+
+#include "core/approach.h"
+#include "core/collision.h"
+#include "core/hand_io.h"
+#include "tests/dynamics/test_hand.h"
+
+namespace graspsim {
+namespace {
+
+using testing_dyn::MakeBoxScene;
+using testing_dyn::MakeSdmHand;
+using testing_dyn::PalmPose;
+using testing_dyn::Sanitized;
+using Verdict = DynamicResult::Verdict;
+
+void Print(const char* what, const DynamicResult& r) {
+  std::printf("[%s] %s: %s | disp %.2f mm rot %.2f deg slip %.3f mm/s close %.2f mm links %d "
+              "pen %.3f mm steps %d %.3f s\n",
+              what, VerdictName(r.verdict), r.message.c_str(), r.displacement * 1e3, r.rotation_deg,
+              r.slip_speed * 1e3, r.close_displacement * 1e3, r.links_touching,
+              r.max_penetration * 1e3, r.steps, r.wall_seconds);
+}
+
+// A 60 mm, 200 g cube, the hand's joint axes vertical (hand +y = world +z), approaching the
+// cube's -x face with the palm on it: the cube is squeezed between the finger rows and gravity
+// pulls it along the fingers' width, so only friction holds it.
+Pose SidePinchPose() {
+  return PalmPose(/*approach=*/Vec3::UnitX(), /*closing=*/Vec3::UnitY(), Vec3(-0.030, 0, 0));
+}
+
+TEST(DynamicGraspTest, VerdictNames) {
+  EXPECT_STREQ(VerdictName(Verdict::kHeld), "held");
+  EXPECT_STREQ(VerdictName(Verdict::kDropped), "dropped");
+  EXPECT_STREQ(VerdictName(Verdict::kEjected), "ejected");
+  EXPECT_STREQ(VerdictName(Verdict::kSimError), "sim_error");
+  EXPECT_STREQ(VerdictName(Verdict::kNoContact), "no_contact");
+}
+
+TEST(DynamicGraspTest, OptionsValidate) {
+  DynamicsOptions options;
+  std::string error;
+  EXPECT_TRUE(options.IsValid(&error)) << error;
+  options.margin = 0.0;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("margin"), std::string::npos);
+  const Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  EXPECT_THROW(GraspSimulator(scene, options), std::invalid_argument);
+}
+
+// The in-code hand has the numbers of the hand file the scenes use.
+TEST(DynamicGraspTest, TestHandMatchesSdmFile) {
+  const Hand file = LoadHand(GRASPSIM_SOURCE_DIR "/scenes/hands/sdm.yaml");
+  const Hand code = MakeSdmHand();
+  ASSERT_EQ(file.NumJoints(), code.NumJoints());
+  ASSERT_EQ(file.NumLinks(), code.NumLinks());
+  std::vector<Pose> pf, pc;
+  const VecX q = file.FreePosture(20.0);
+  ForwardKinematics(file, Pose::Identity(), q, &pf);
+  ForwardKinematics(code, Pose::Identity(), q, &pc);
+  for (int l = 0; l < file.NumLinks(); ++l) {
+    EXPECT_LT((pf[l].matrix() - pc[l].matrix()).norm(), 1e-9) << file.links[l].name;
+    EXPECT_NEAR(file.links[l].mass, code.links[l].mass, 1e-12);
+  }
+  for (int j = 0; j < file.NumJoints(); ++j) {
+    EXPECT_NEAR(file.joints[j].moment_arm, code.joints[j].moment_arm, 1e-12);
+    EXPECT_NEAR(file.joints[j].stiffness, code.joints[j].stiffness, 1e-12);
+    EXPECT_NEAR(file.joints[j].rest, code.joints[j].rest, 1e-9);
+    EXPECT_NEAR(file.joints[j].lower, code.joints[j].lower, 1e-6);
+    EXPECT_NEAR(file.joints[j].upper, code.joints[j].upper, 1e-6);
+  }
+}
+
+// The object's mass, principal inertia and com in Bullet are core's mass properties; the hand's
+// links sit where core's forward kinematics puts them.
+TEST(DynamicGraspTest, WorldMatchesCoreModel) {
+  Hand hand = MakeSdmHand();
+  // An object whose frame is neither at its com nor along its principal axes: two boxes, turned.
+  Mesh mesh;
+  mesh.parts.push_back(MakeBoxPart(Vec3(0.04, 0.06, 0.10), "a"));
+  MeshPart b = MakeBoxPart(Vec3(0.02, 0.02, 0.05), "b");
+  for (Vec3& v : b.vertices) v += Vec3(0.03, 0.0, 0.02);
+  mesh.parts.push_back(b);
+  TransformMesh(PoseFromXyzRpy(Vec3(0.01, -0.02, 0.03), Vec3(0.3, -0.5, 0.8)), 1.0, &mesh);
+  Scene scene;
+  scene.hand = hand;
+  scene.object = MakeSceneObject(mesh, 0.3, "two_boxes");
+  scene.object.pose = PoseFromXyzRpy(Vec3(0.1, 0.2, 0.3), Vec3(0.1, 0.2, -0.4));
+  const MassProperties& mp = scene.object.mass_properties;
+
+  GraspSimulator sim(scene);
+  const Pose palm = PalmPose(Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(0.02, 0.01, 0.2));
+  const VecX q = hand.FreePosture(15.0);
+  const DynamicsWorldInfo info = sim.Inspect(palm, q);
+
+  EXPECT_NEAR(info.object_mass, mp.mass, 1e-12);
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(mp.inertia);
+  Vec3 bullet = info.object_inertia;
+  std::sort(bullet.data(), bullet.data() + 3);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(bullet[i], eig.eigenvalues()[i], 1e-12 * eig.eigenvalues()[2]);
+  EXPECT_LT((info.object_body_in_object.translation() - mp.com).norm(), 1e-12);
+  // The body frame diagonalizes core's tensor: R^T I R = diag(bullet inertia).
+  const Mat3 r = info.object_body_in_object.linear();
+  const Mat3 diag = r.transpose() * mp.inertia * r;
+  EXPECT_LT((diag - Mat3(info.object_inertia.asDiagonal())).norm(), 1e-12 * mp.inertia.norm());
+  EXPECT_NEAR(r.determinant(), 1.0, 1e-12);
+
+  std::vector<Pose> expected;
+  ForwardKinematics(hand, palm, q, &expected);
+  ASSERT_EQ(info.link_poses.size(), expected.size());
+  for (size_t l = 0; l < expected.size(); ++l) {
+    EXPECT_LT((info.link_poses[l].matrix() - expected[l].matrix()).norm(), 1e-9) << hand.links[l].name;
+    EXPECT_NEAR(info.link_masses[l], hand.links[l].mass, 1e-12);
+  }
+  for (int j = 0; j < hand.NumJoints(); ++j) EXPECT_NEAR(info.q[j], q[j], 1e-12);
+}
+
+// With nothing to touch, every joint settles at clamp(theta0 + r alpha / k): the posture
+// Hand::FreePosture(alpha) predicts. The joint axes are vertical, so gravity gives no torque.
+TEST(DynamicGraspTest, FreeClosingSettlesAtFreePosture) {
+  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  if (Sanitized()) {
+    scene.dynamics.close_time = 0.3;
+    scene.dynamics.hold_time = 0.3;
+  }
+  const Pose far = PalmPose(Vec3::UnitX(), Vec3::UnitY(), Vec3(-1.0, 0.0, 0.0));
+  DynamicsOptions options;
+  options.early_exit = false;
+  const DynamicResult r = SimulateGrasp(scene, far, options);
+  Print("free", r);
+  EXPECT_EQ(r.links_touching, 0);
+  EXPECT_NE(r.verdict, Verdict::kHeld);
+  const VecX expected = scene.hand.FreePosture(scene.quasistatic.tendon_force);
+  ASSERT_EQ(r.final_q.size(), expected.size());
+  for (int j = 0; j < expected.size(); ++j)
+    EXPECT_NEAR(Rad2Deg(r.final_q[j]), Rad2Deg(expected[j]), 1.0) << scene.hand.joints[j].name;
+}
+
+TEST(DynamicGraspTest, PinchedCubeHeldWithFrictionDroppedWithout) {
+  if (Sanitized()) GTEST_SKIP() << "long run; skipped under sanitizers";
+  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  const DynamicResult grip = SimulateGrasp(scene, SidePinchPose());
+  Print("mu 1.0", grip);
+  EXPECT_EQ(grip.verdict, Verdict::kHeld) << grip.message;
+  EXPECT_GE(grip.links_touching, 2);
+  EXPECT_LT(grip.max_penetration, 0.002);
+
+  scene.contact.friction = 0.05;
+  const DynamicResult slip = SimulateGrasp(scene, SidePinchPose());
+  Print("mu 0.05", slip);
+  EXPECT_EQ(slip.verdict, Verdict::kDropped) << slip.message;
+}
+
+// The fingers pass beside the cube: the palm alone cannot hold it.
+TEST(DynamicGraspTest, MissedGraspNotHeld) {
+  if (Sanitized()) GTEST_SKIP() << "long run; skipped under sanitizers";
+  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  // From above, the palm on the top face, shifted 77 mm along the fingers' width: the
+  // fingers close beside the cube and only a 3 mm strip of the palm touches it.
+  const Pose palm = PalmPose(Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(0.0, -0.077, 0.030));
+  const DynamicResult r = SimulateGrasp(scene, palm);
+  Print("miss", r);
+  EXPECT_NE(r.verdict, Verdict::kHeld) << r.message;
+  EXPECT_NE(r.verdict, Verdict::kSimError) << r.message;
+}
+
+TEST(DynamicGraspTest, RepeatableRuns) {
+  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  if (Sanitized()) {
+    scene.dynamics.close_time = 0.2;
+    scene.dynamics.hold_time = 0.1;
+  }
+  GraspSimulator sim(scene);
+  const DynamicResult a = sim.Simulate(SidePinchPose());
+  const DynamicResult b = sim.Simulate(SidePinchPose());
+  const DynamicResult c = SimulateGrasp(scene, SidePinchPose());
+  EXPECT_EQ(a.verdict, b.verdict);
+  EXPECT_EQ(a.verdict, c.verdict);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_LE((a.final_object_in_palm.matrix() - b.final_object_in_palm.matrix()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LE((a.final_object_in_palm.matrix() - c.final_object_in_palm.matrix()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LE((a.final_q - b.final_q).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+}  // namespace
+}  // namespace graspsim
