@@ -1,0 +1,464 @@
+// make_objects: writes the paper's five test objects (mug, glass, flask, phone, toy airplane) as
+// OBJ files of closed convex parts, one `g` group each, into scenes/objects/.
+//
+//   make_objects [--out DIR]
+//
+// DIR defaults to scenes/objects of the first directory, from the working directory upwards,
+// that has one. Output is deterministic; the committed files are this tool's output.
+//
+// Conventions of every object: metres, z up, the object frame is the mesh frame. The origin is on
+// the bottom face: on the axis of revolution for the mug, glass and flask (so the mug's handle
+// makes its box asymmetric in x), at the centre of the bounding box's bottom face for the phone
+// and the airplane. Parts touch along shared faces but never overlap, so an object's mass
+// properties are the sum of its parts' (uniform density from the mass in the scene file).
+//
+// Modelling choices (all sizes in mm, from DESIGN.md section 4):
+// - mug, 133 x 100 x 105, 200 g: hollow ceramic cup, 24 segments around, 6 mm wall, 8 mm bottom;
+//   a half-ring handle on +x (8 segments, 10 mm x 12 mm section, 23 mm inner radius) whose ends
+//   sit flat on the body's +x face (the 24-gon is turned half a step so a face is centred on +x).
+// - glass, 104 x 104 x 184, 200 g: hollow tumbler tapering from 76 mm across at the bottom to
+//   104 mm at the rim, 28 segments, 4 mm wall, solid 15 mm base.
+// - flask, 136 x 136 x 207, 300 g: hollow Erlenmeyer flask, 4 mm glass: 5 mm bottom, 15 mm
+//   vertical heel, cone from 136 mm to a 42 mm neck (32 segments), neck 50 mm tall and a 48 mm
+//   lip 7 mm tall (24 segments).
+// - phone, 57 x 52 x 203, 500 g: solid handset standing on its mouthpiece: a 28.5 x 36 mm
+//   chamfered handle along z at the back (+x), round 52 mm earpiece and mouthpiece cups (24-gon
+//   prisms, 28.5 mm deep) at its two ends facing -x.
+// - plane, 431 x 358 x 114, 750 g: solid toy airplane resting on its belly, nose toward +y:
+//   a 60 mm fuselage (24-gon, a flat face below, on top and on each side), an elliptical nose in
+//   four slices, a tapered tail cone, tapered swept wings, tail planes and fin, each resting
+//   flat on a fuselage face.
+// The vessels are hollow because a hand grasps their outer surface and their mass lies in the
+// walls; walls are a little thicker than real glass so that thin convex pieces stay robust in
+// collision and dynamics. The phone and the airplane are solid.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/mesh.h"
+#include "core/mesh_io.h"
+
+namespace graspsim {
+namespace {
+
+// Dimensions below are millimetres; meshes are scaled to metres when written.
+constexpr double kMetresPerMm = 0.001;
+
+struct GeneratedObject {
+  std::string name;
+  std::string description;  // one line for the file header
+  Vec3 size_mm;             // bounding box required by DESIGN.md
+  double mass_kg{0.0};      // mass given by DESIGN.md (scene files repeat it)
+  Mesh mesh;                // in metres once built
+};
+
+// cos and sin that return exact zeros at quarter turns, so extreme vertices land exactly.
+double Cos(double angle) {
+  const double c = std::cos(angle);
+  return std::abs(c) < 1e-12 ? 0.0 : c;
+}
+double Sin(double angle) {
+  const double s = std::sin(angle);
+  return std::abs(s) < 1e-12 ? 0.0 : s;
+}
+
+// Angle of vertex k of a regular n-gon turned by `phase`; k is taken modulo n so that the last
+// segment ends on exactly the numbers the first one starts with.
+double PolygonAngle(int k, int n, double phase) { return phase + 2.0 * kPi * (k % n) / n; }
+
+// Vertex k of a regular n-gon of circumradius `radius`, in its own plane (u, v).
+Eigen::Vector2d PolygonVertex(double radius, int k, int n, double phase) {
+  const double a = PolygonAngle(k, n, phase);
+  return {radius * Cos(a), radius * Sin(a)};
+}
+
+// A cross-section of a surface of revolution: height along the axis and circumradii.
+struct Station {
+  double axial;
+  double inner;  // 0 for a solid section
+  double outer;
+};
+
+// Maps (u, v) in a cross-section plane and the axial coordinate to object coordinates.
+using AxisFrame = Vec3 (*)(const Eigen::Vector2d& uv, double axial, const Vec3& origin);
+
+Vec3 AxisZ(const Eigen::Vector2d& uv, double axial, const Vec3& origin) {
+  return origin + Vec3(uv.x(), uv.y(), axial);
+}
+// Axis along y, sections in the xz plane (u = x, v = z).
+Vec3 AxisY(const Eigen::Vector2d& uv, double axial, const Vec3& origin) {
+  return origin + Vec3(uv.x(), axial, uv.y());
+}
+// Axis along x, sections in the yz plane (u = y, v = z).
+Vec3 AxisX(const Eigen::Vector2d& uv, double axial, const Vec3& origin) {
+  return origin + Vec3(axial, uv.x(), uv.y());
+}
+
+// Segment k of n of a hollow n-gon wall between two stations: a convex hexahedron with planar
+// faces (inner and outer trapezoids, two radial quadrilaterals, two end trapezoids).
+std::vector<Vec3> WallSegmentPoints(const Station& a, const Station& b, int k, int n, double phase,
+                                    AxisFrame frame, const Vec3& origin) {
+  std::vector<Vec3> points;
+  for (const Station& s : {a, b}) {
+    for (double r : {s.inner, s.outer}) {
+      for (int j : {k, k + 1}) points.push_back(frame(PolygonVertex(r, j, n, phase), s.axial, origin));
+    }
+  }
+  return points;
+}
+
+// A solid n-gon frustum between two stations (their outer radii).
+std::vector<Vec3> FrustumPoints(const Station& a, const Station& b, int n, double phase,
+                                AxisFrame frame, const Vec3& origin) {
+  std::vector<Vec3> points;
+  for (const Station& s : {a, b}) {
+    for (int j = 0; j < n; ++j) points.push_back(frame(PolygonVertex(s.outer, j, n, phase), s.axial, origin));
+  }
+  return points;
+}
+
+std::string Numbered(const std::string& prefix, int k) {
+  char buffer[16];
+  std::snprintf(buffer, sizeof(buffer), "_%02d", k);
+  return prefix + buffer;
+}
+
+void AddPart(const std::string& name, const std::vector<Vec3>& points, Mesh* mesh) {
+  mesh->parts.push_back(ConvexHullPart(points, name));
+}
+
+// n wall segments between two stations, named prefix_00, prefix_01, ...
+void AddWall(const std::string& prefix, const Station& a, const Station& b, int n, double phase,
+             AxisFrame frame, const Vec3& origin, Mesh* mesh) {
+  for (int k = 0; k < n; ++k) {
+    AddPart(Numbered(prefix, k), WallSegmentPoints(a, b, k, n, phase, frame, origin), mesh);
+  }
+}
+
+// ---- mug ----
+
+// Half-ring handle in the xz plane centred on the body's +x face at height `centre_z`, from
+// straight down (-90 deg) to straight up (+90 deg): each end face lies in the plane x = face_x.
+void AddMugHandle(double face_x, double centre_z, double inner, double outer, double half_width,
+                  int segments, Mesh* mesh) {
+  for (int j = 0; j < segments; ++j) {
+    std::vector<Vec3> points;
+    for (int end : {j, j + 1}) {
+      const double a = -0.5 * kPi + kPi * end / segments;
+      for (double r : {inner, outer}) {
+        for (double y : {-half_width, half_width}) {
+          points.emplace_back(face_x + r * Cos(a), y, centre_z + r * Sin(a));
+        }
+      }
+    }
+    AddPart(Numbered("handle", j), points, mesh);
+  }
+}
+
+Mesh BuildMug() {
+  const int n = 24;
+  const double phase = kPi / n;                  // a face, not a vertex, centred on +x
+  const double apothem_to_radius = 1.0 / std::cos(kPi / n);
+  const double outer = 50.0 * apothem_to_radius;  // faces 50 mm from the axis: 100 mm across
+  const double inner = 44.0 * apothem_to_radius;  // 6 mm wall
+  const double bottom = 8.0, height = 105.0;
+  Mesh mesh;
+  AddPart("bottom", FrustumPoints({0, 0, outer}, {bottom, 0, outer}, n, phase, AxisZ, Vec3::Zero()),
+          &mesh);
+  AddWall("wall", {bottom, inner, outer}, {height, inner, outer}, n, phase, AxisZ, Vec3::Zero(),
+          &mesh);
+  // The +x face spans |y| <= outer sin(pi/n) = 6.6 mm; the 12 mm handle sits within it and
+  // reaches x = 50 + 33 = 83 mm, 133 mm from the body's -x face.
+  AddMugHandle(50.0, 55.0, 23.0, 33.0, 6.0, 8, &mesh);
+  return mesh;
+}
+
+// ---- glass ----
+
+Mesh BuildGlass() {
+  const int n = 28;
+  const double height = 184.0, base = 15.0, wall = 4.0;
+  const double bottom_radius = 38.0, top_radius = 52.0;
+  auto outer = [&](double z) { return bottom_radius + (top_radius - bottom_radius) * z / height; };
+  Mesh mesh;
+  AddPart("base", FrustumPoints({0, 0, outer(0)}, {base, 0, outer(base)}, n, 0.0, AxisZ, Vec3::Zero()),
+          &mesh);
+  AddWall("wall", {base, outer(base) - wall, outer(base)}, {height, top_radius - wall, top_radius},
+          n, 0.0, AxisZ, Vec3::Zero(), &mesh);
+  return mesh;
+}
+
+// ---- flask ----
+
+Mesh BuildFlask() {
+  const int n_body = 32, n_neck = 24;
+  const double glass = 4.0;
+  const double body_radius = 68.0, neck_radius = 21.0, lip_radius = 24.0;
+  const double bottom = 5.0, heel_top = 20.0, cone_top = 150.0, neck_top = 200.0, height = 207.0;
+  // The cone's wall is `glass` thick along its normal: horizontally glass / cos(half angle).
+  const double half_angle = std::atan((body_radius - neck_radius) / (cone_top - heel_top));
+  const double cone_wall = glass / std::cos(half_angle);
+  const double neck_inner = neck_radius - glass;
+  const Vec3 o = Vec3::Zero();
+  Mesh mesh;
+  AddPart("bottom", FrustumPoints({0, 0, body_radius}, {bottom, 0, body_radius}, n_body, 0.0, AxisZ, o),
+          &mesh);
+  const Station heel_low{bottom, body_radius - cone_wall, body_radius};
+  const Station heel_high{heel_top, body_radius - cone_wall, body_radius};
+  const Station cone_high{cone_top, neck_radius - cone_wall, neck_radius};
+  AddWall("heel", heel_low, heel_high, n_body, 0.0, AxisZ, o, &mesh);
+  AddWall("cone", heel_high, cone_high, n_body, 0.0, AxisZ, o, &mesh);
+  AddWall("neck", {cone_top, neck_inner, neck_radius}, {neck_top, neck_inner, neck_radius}, n_neck,
+          0.0, AxisZ, o, &mesh);
+  AddWall("lip", {neck_top, neck_inner, lip_radius}, {height, neck_inner, lip_radius}, n_neck, 0.0,
+          AxisZ, o, &mesh);
+  return mesh;
+}
+
+// ---- phone ----
+
+Mesh BuildPhone() {
+  const double depth = 57.0, height = 203.0, cup_radius = 26.0;
+  const double handle_half_width = 18.0, chamfer = 5.0;
+  const double back = 0.5 * depth;  // handle x in [0, back], cups x in [-back, 0]
+  Mesh mesh;
+  // Cups: 24-gon prisms along x, vertices at quarter turns, so 52 mm in y and z.
+  const int n = 24;
+  for (const auto& [name, centre_z] : {std::pair<const char*, double>{"mouthpiece", cup_radius},
+                                       std::pair<const char*, double>{"earpiece", height - cup_radius}}) {
+    AddPart(name, FrustumPoints({-back, 0, cup_radius}, {0.0, 0, cup_radius}, n, 0.0, AxisX,
+                                Vec3(0, 0, centre_z)), &mesh);
+  }
+  // Handle: an octagon (a rectangle with chamfered corners) in the xy plane, extruded along z.
+  const double w = handle_half_width, c = chamfer;
+  const Eigen::Vector2d section[8] = {{0, -w + c}, {c, -w}, {back - c, -w}, {back, -w + c},
+                                      {back, w - c}, {back - c, w}, {c, w}, {0, w - c}};
+  std::vector<Vec3> points;
+  for (double z : {0.0, height}) {
+    for (const Eigen::Vector2d& p : section) points.emplace_back(p.x(), p.y(), z);
+  }
+  AddPart("handle", points, &mesh);
+  return mesh;
+}
+
+// ---- airplane ----
+
+// A flat slab (wing, tail plane or fin) from a root quadrilateral lying on a fuselage face to a
+// tip rectangle: the hull of the four root and four tip corners.
+void AddSlab(const std::string& name, const std::vector<Vec3>& root, const std::vector<Vec3>& tip,
+             Mesh* mesh) {
+  std::vector<Vec3> points = root;
+  points.insert(points.end(), tip.begin(), tip.end());
+  AddPart(name, points, mesh);
+}
+
+struct Fuselage {
+  int n{24};
+  double phase{kPi / 24};  // faces centred below, above and on both sides
+  double radius{30.0};     // circumradius of the main section
+  double centre_z{0.0};    // axis height: the bottom face at z = 0
+  double tail_start{-110.0}, tail_end{-179.0}, tail_radius{12.0};
+  double RadiusAt(double y) const {  // along the tail cone, linear; elsewhere `radius`
+    if (y >= tail_start) return radius;
+    return radius + (tail_radius - radius) * (y - tail_start) / (tail_end - tail_start);
+  }
+  double Apothem(double y) const { return RadiusAt(y) * std::cos(kPi / n); }
+  double FaceHalfWidth(double y) const { return RadiusAt(y) * std::sin(kPi / n); }
+};
+
+void AddFuselage(const Fuselage& f, double nose_start, double nose_end, Mesh* mesh) {
+  const Vec3 axis(0, 0, f.centre_z);
+  // Nose: elliptical profile r = R sqrt(1 - s^2), s in [0, 1] along the nose, blunt 6 mm tip.
+  const double stations[] = {0.0, 0.4, 0.7, 0.9, 1.0};
+  for (int i = 0; i + 1 < 5; ++i) {
+    auto station = [&](double s) {
+      const double r = std::max(f.radius * std::sqrt(1.0 - s * s), 6.0);
+      return Station{nose_start + s * (nose_end - nose_start), 0.0, r};
+    };
+    AddPart(Numbered("nose", i),
+            FrustumPoints(station(stations[i]), station(stations[i + 1]), f.n, f.phase, AxisY, axis),
+            mesh);
+  }
+  AddPart("fuselage", FrustumPoints({f.tail_start, 0, f.radius}, {nose_start, 0, f.radius}, f.n,
+                                    f.phase, AxisY, axis), mesh);
+  AddPart("tail_cone", FrustumPoints({f.tail_end, 0, f.tail_radius}, {f.tail_start, 0, f.radius},
+                                     f.n, f.phase, AxisY, axis), mesh);
+}
+
+// Root corners on the fuselage's side face (x = +-apothem) between y0 and y1, full face height.
+std::vector<Vec3> SideRoot(const Fuselage& f, double side, double y0, double y1) {
+  std::vector<Vec3> root;
+  for (double y : {y0, y1}) {
+    for (double dz : {-1.0, 1.0}) {
+      root.emplace_back(side * f.Apothem(y), y, f.centre_z + dz * f.FaceHalfWidth(y));
+    }
+  }
+  return root;
+}
+
+// Tip rectangle in the plane x = tip_x, chord y0..y1, thickness 2 half_thickness about the axis.
+std::vector<Vec3> SideTip(const Fuselage& f, double tip_x, double y0, double y1, double half_thickness) {
+  std::vector<Vec3> tip;
+  for (double y : {y0, y1}) {
+    for (double dz : {-1.0, 1.0}) tip.emplace_back(tip_x, y, f.centre_z + dz * half_thickness);
+  }
+  return tip;
+}
+
+Mesh BuildPlane() {
+  const double span = 431.0, length = 358.0, height = 114.0;
+  Fuselage f;
+  f.centre_z = f.Apothem(0.0);
+  Mesh mesh;
+  AddFuselage(f, 139.0, 0.5 * length, &mesh);
+  // Wings: root chord y in [-40, 60] on the side faces, tip chord [-35, 5] at x = +-span/2.
+  for (double side : {1.0, -1.0}) {
+    AddSlab(side > 0 ? "wing_right" : "wing_left", SideRoot(f, side, -40.0, 60.0),
+            SideTip(f, side * 0.5 * span, -35.0, 5.0, 2.0), &mesh);
+  }
+  // Tail planes on the tail cone's side faces, 170 mm span.
+  for (double side : {1.0, -1.0}) {
+    AddSlab(side > 0 ? "tailplane_right" : "tailplane_left", SideRoot(f, side, -170.0, -120.0),
+            SideTip(f, side * 85.0, -175.0, -155.0, 1.5), &mesh);
+  }
+  // Fin on the tail cone's top face, up to the object's full height.
+  std::vector<Vec3> root, tip;
+  for (double y : {-175.0, -115.0}) {
+    for (double side : {-1.0, 1.0}) {
+      root.emplace_back(side * f.FaceHalfWidth(y), y, f.centre_z + f.Apothem(y));
+    }
+  }
+  for (double y : {-178.0, -155.0}) {
+    for (double side : {-1.0, 1.0}) tip.emplace_back(side * 1.5, y, height);
+  }
+  AddSlab("fin", root, tip, &mesh);
+  return mesh;
+}
+
+// ---- generation, checks and output ----
+
+// Rounds coordinates to 1 nm, which keeps the files short (0.052, not 0.052000000000000005).
+// Vertices shared by touching parts are equal doubles, so they stay equal; the shift is far
+// below the 1e-6 m convexity tolerance and below assimp's single-precision reading (~1e-8 m).
+void RoundToNanometres(Mesh* mesh) {
+  for (MeshPart& part : mesh->parts) {
+    for (Vec3& v : part.vertices) {
+      for (int k = 0; k < 3; ++k) v[k] = std::round(v[k] * 1e9) / 1e9 + 0.0;  // + 0.0: no -0
+    }
+  }
+}
+
+std::vector<GeneratedObject> BuildObjects() {
+  std::vector<GeneratedObject> objects = {
+      {"mug", "mug: hollow cup with a handle on +x, origin on the cup's axis at the bottom",
+       Vec3(133, 100, 105), 0.200, BuildMug()},
+      {"glass", "glass: hollow tapered tumbler, origin on its axis at the bottom",
+       Vec3(104, 104, 184), 0.200, BuildGlass()},
+      {"flask", "flask: hollow conical Erlenmeyer flask with a neck, origin on its axis at the bottom",
+       Vec3(136, 136, 207), 0.300, BuildFlask()},
+      {"phone", "phone: solid telephone handset standing on its mouthpiece, origin at the bottom centre",
+       Vec3(57, 52, 203), 0.500, BuildPhone()},
+      {"plane", "plane: solid toy airplane, nose +y, wings along x, origin at the bottom centre",
+       Vec3(431, 358, 114), 0.750, BuildPlane()},
+  };
+  for (GeneratedObject& object : objects) {
+    TransformMesh(Pose::Identity(), kMetresPerMm, &object.mesh);
+    RoundToNanometres(&object.mesh);
+  }
+  return objects;
+}
+
+// Every part closed and convex, the box as required (2 mm): returns the first problem, or "".
+std::string CheckObject(const GeneratedObject& object) {
+  for (const MeshPart& part : object.mesh.parts) {
+    if (!IsClosed(part)) return "part " + part.name + " is not closed";
+    if (!IsConvex(part)) return "part " + part.name + " is not convex";
+  }
+  const Vec3 size_mm = ComputeBoundingBox(object.mesh).Size() / kMetresPerMm;
+  if ((size_mm - object.size_mm).cwiseAbs().maxCoeff() > 2.0) return "bounding box off by > 2 mm";
+  return "";
+}
+
+std::string Header(const GeneratedObject& object) {
+  const BoundingBox box = ComputeBoundingBox(object.mesh);
+  const Vec3 lo = box.min / kMetresPerMm, hi = box.max / kMetresPerMm, size = hi - lo;
+  char dims[256];
+  std::snprintf(dims, sizeof(dims),
+                "bounding box %.1f x %.1f x %.1f mm: x [%.1f, %.1f], y [%.1f, %.1f], z [%.1f, %.1f]",
+                size.x(), size.y(), size.z(), lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z());
+  char mass[128];
+  std::snprintf(mass, sizeof(mass), "mass %.0f g (set in the scene file), %zu convex parts",
+                object.mass_kg * 1000.0, object.mesh.parts.size());
+  return "Generated by tools/make_objects; do not edit, re-run the tool.\n" + object.description +
+         "\n" + dims + "\nunits: metres, z up; " + mass +
+         " (one group each, closed, touching but not overlapping)";
+}
+
+void PrintSummary(const GeneratedObject& object, const std::string& path) {
+  const MassProperties props = ComputeMassProperties(object.mesh, object.mass_kg, path);
+  const Vec3 size = ComputeBoundingBox(object.mesh).Size() / kMetresPerMm;
+  // Printed to 0.1 mm; a component that rounds to zero prints as 0.0, not -0.0.
+  const Vec3 com = (props.com / kMetresPerMm).unaryExpr([](double x) {
+    return std::abs(x) < 0.05 ? 0.0 : x;
+  });
+  const double rho = MaxVertexDistance(object.mesh, props.com) / kMetresPerMm;
+  std::fprintf(stderr,
+               "%-6s %6.1f x %6.1f x %6.1f mm, %3zu parts, volume %7.1f cm^3, mass %.3f kg, "
+               "com (%.1f, %.1f, %.1f) mm, rho %.1f mm -> %s\n",
+               object.name.c_str(), size.x(), size.y(), size.z(), object.mesh.parts.size(),
+               props.volume * 1e6, props.mass, com.x(), com.y(), com.z(), rho, path.c_str());
+}
+
+// scenes/objects of the first directory from the working directory upwards that has one.
+std::string DefaultOutputDirectory() {
+  namespace fs = std::filesystem;
+  for (fs::path dir = fs::current_path(); ; dir = dir.parent_path()) {
+    if (fs::is_directory(dir / "scenes" / "objects")) return (dir / "scenes" / "objects").string();
+    if (dir == dir.parent_path()) return "";
+  }
+}
+
+int Run(int argc, char** argv) {
+  std::string out;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--out" && i + 1 < argc) {
+      out = argv[++i];
+    } else {
+      std::fprintf(stderr, "usage: make_objects [--out DIR]\n");
+      return arg == "--help" || arg == "-h" ? 0 : 2;
+    }
+  }
+  if (out.empty()) out = DefaultOutputDirectory();
+  if (out.empty()) {
+    std::fprintf(stderr, "make_objects: no scenes/objects here or above; pass --out DIR\n");
+    return 2;
+  }
+  for (const GeneratedObject& object : BuildObjects()) {
+    const std::string problem = CheckObject(object);
+    if (!problem.empty()) {
+      std::fprintf(stderr, "make_objects: %s: %s\n", object.name.c_str(), problem.c_str());
+      return 1;
+    }
+    const std::string path = (std::filesystem::path(out) / (object.name + ".obj")).string();
+    WriteObj(object.mesh, path, Header(object));
+    PrintSummary(object, path);
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace graspsim
+
+int main(int argc, char** argv) {
+  try {
+    return graspsim::Run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "make_objects: %s\n", e.what());
+    return 2;
+  }
+}
