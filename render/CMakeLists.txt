@@ -1,3 +1,7 @@
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+find_package(Freetype REQUIRED)
 add_library(render ${RENDER_SOURCES})
-target_link_libraries(render PUBLIC core PRIVATE PkgConfig::OSMESA PNG::PNG)
+target_link_libraries(render PUBLIC core PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype
+  Threads::Threads)
+
+add_subdirectory(bench)
