@@ -151,6 +151,7 @@ bool DynamicsOptions::IsValid(std::string* error) const {
   if (!(support_travel > 0.0)) return fail("support_travel must be > 0");
   if (!(table_friction >= 0.0)) return fail("table_friction must be >= 0");
   if (!(approach_gap >= 0.0)) return fail("approach_gap must be >= 0");
+  if (!(solver_residual >= 0.0)) return fail("solver_residual must be >= 0");
   return true;
 }
 
@@ -317,6 +318,7 @@ class BulletWorld {
     btContactSolverInfo& info = world_.getSolverInfo();
     info.m_numIterations = std::max(1, scene.dynamics.solver_iterations);
     info.m_timeStep = scene.dynamics.timestep;
+    info.m_leastSquaresResidualThreshold = model.options.solver_residual;
     palm_world_ = scene.object.pose * palm_in_object;
     BuildHand(q);
     BuildObject();
@@ -600,10 +602,14 @@ DynamicResult GraspSimulator::Simulate(const Pose& palm_in_object) {
     support.start_rotation = FromBt(t).linear();
     support.max_force = scene.quasistatic.unbalanced_threshold;
     support.max_torque = scene.quasistatic.unbalanced_threshold * scene.object.rho;
-    support.k_lin = support.max_force / opt.support_travel;
+    // Stiffness from the travel at which the clamp is reached, capped so that the explicit
+    // spring-damper stays well inside its stability limit (omega dt <= 0.5 on every axis).
+    const double cap = 0.25 / (dt * dt);
+    const Vec3& moments = impl_->object_frame.moments;
+    support.k_lin = std::min(support.max_force / opt.support_travel, cap * impl_->object_mass);
     support.c_lin = 2.0 * std::sqrt(support.k_lin * impl_->object_mass);
     const double rho = std::max(scene.object.rho, 1e-3);
-    support.k_rot = support.max_torque / (opt.support_travel / rho);
+    support.k_rot = std::min(support.max_torque / (opt.support_travel / rho), cap * moments.minCoeff());
     support.sqrt_moments = impl_->object_frame.moments.cwiseSqrt();
   } else {
     bw.SetGravity(opt.gravity);
@@ -696,6 +702,8 @@ DynamicResult GraspSimulator::Simulate(const Pose& palm_in_object) {
   result.links_touching = static_cast<int>(result.touching_links.size());
   if (!com_track.empty()) {
     const int last = static_cast<int>(com_track.size()) - 1;
+    const int close_last = std::min(last, close_steps - 1);
+    if (close_last >= 0) result.close_displacement = std::max(result.close_displacement, (com_track[close_last] - com0).norm());
     const int window = std::max(1, static_cast<int>(std::lround(opt.slip_window / dt)));
     const int first = std::max(std::max(0, hold_start_step - 1), last - window);
     if (last > first) result.slip_speed = (com_track[last] - com_track[first]).norm() / ((last - first) * dt);

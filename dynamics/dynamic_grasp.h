@@ -52,6 +52,8 @@ struct DynamicsOptions {
   double support_travel{0.002};      // m, offset at which the virtual support saturates
   double table_friction{0.5};        // table-object Coulomb friction (kTable)
   bool polyhedral_contacts{true};    // face contact clipping for boxes and hulls (else GJK only)
+  double solver_residual{0.0};       // Bullet's least-squares residual to stop iterating early
+                                     // (squared impulse, (N s)^2); 0: always solver_iterations
   bool early_exit{true};             // stop once ejected or dropped
   double approach_gap{0.0};          // m, gap Approach leaves (SimulateCandidate)
 

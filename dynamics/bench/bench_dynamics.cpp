@@ -2,7 +2,7 @@
 // (slip speed) over the first N candidates of a scene, with the scene's protocol.
 //
 //   bench_dynamics [--scene scenes/mug.yaml] [--n 20] [--stride 1] [--iterations K]
-//                  [--timestep S] [--gjk] [--verbose]
+//                  [--timestep S] [--gjk] [--residual R] [--verbose]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -21,7 +21,7 @@ namespace {
 void Usage() {
   std::fprintf(stderr,
                "usage: bench_dynamics [--scene FILE] [--n N] [--stride K] [--iterations K]\n"
-               "                      [--timestep S] [--gjk] [--verbose]\n");
+               "                      [--timestep S] [--gjk] [--residual R] [--verbose]\n");
 }
 
 }  // namespace
@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
     else if (a == "--iterations") iterations = std::atoi(next());
     else if (a == "--timestep") timestep = std::atof(next());
     else if (a == "--gjk") options.polyhedral_contacts = false;
+    else if (a == "--residual") options.solver_residual = std::atof(next());
     else if (a == "--verbose") verbose = true;
     else { Usage(); return 2; }
   }

@@ -139,8 +139,11 @@ TEST(DynamicGraspTest, FreeClosingSettlesAtFreePosture) {
   EXPECT_NE(r.verdict, Verdict::kHeld);
   const VecX expected = scene.hand.FreePosture(scene.quasistatic.tendon_force);
   ASSERT_EQ(r.final_q.size(), expected.size());
-  for (int j = 0; j < expected.size(); ++j)
+  for (int j = 0; j < expected.size(); ++j) {
+    std::printf("  %s: %.4f deg (free posture %.4f)\n", scene.hand.joints[j].name.c_str(),
+                Rad2Deg(r.final_q[j]), Rad2Deg(expected[j]));
     EXPECT_NEAR(Rad2Deg(r.final_q[j]), Rad2Deg(expected[j]), 1.0) << scene.hand.joints[j].name;
+  }
 }
 
 TEST(DynamicGraspTest, PinchedCubeHeldWithFrictionDroppedWithout) {
@@ -169,6 +172,39 @@ TEST(DynamicGraspTest, MissedGraspNotHeld) {
   Print("miss", r);
   EXPECT_NE(r.verdict, Verdict::kHeld) << r.message;
   EXPECT_NE(r.verdict, Verdict::kSimError) << r.message;
+}
+
+// One finger pushes the cube sideways with nothing to oppose it: the virtual support gives way
+// at unbalanced_threshold, and holds it in place when its limit is large.
+TEST(DynamicGraspTest, UnbalancedPushMovesObject) {
+  if (Sanitized()) GTEST_SKIP() << "long run; skipped under sanitizers";
+  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  scene.dynamics.hold_time = 0.0;
+  // From above, 10 mm over the top face, shifted so that only finger f1 overlaps the cube.
+  const Pose palm = PalmPose(Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(0.0, -0.065, 0.040));
+  DynamicsOptions options;
+  options.early_exit = false;
+  const DynamicResult weak = SimulateGrasp(scene, palm, options);
+  Print("push 1 N", weak);
+  scene.quasistatic.unbalanced_threshold = 50.0;
+  const DynamicResult strong = SimulateGrasp(scene, palm, options);
+  Print("push 50 N", strong);
+  EXPECT_GT(weak.close_displacement, 0.01);
+  EXPECT_LT(strong.close_displacement, 0.002);
+}
+
+// On a table the cube waits for the fingers under gravity, then is held when the table goes.
+TEST(DynamicGraspTest, TableSupport) {
+  if (Sanitized()) GTEST_SKIP() << "long run; skipped under sanitizers";
+  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  scene.dynamics.support = Support::kTable;
+  scene.object.pose.translation() = Vec3(0.3, -0.2, 0.5);
+  // From above, the palm on the top face.
+  const Pose palm = PalmPose(Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(0.0, 0.0, 0.030));
+  const DynamicResult r = SimulateGrasp(scene, palm);
+  Print("table", r);
+  EXPECT_EQ(r.verdict, Verdict::kHeld) << r.message;
+  EXPECT_LT(r.close_displacement, 0.002);
 }
 
 TEST(DynamicGraspTest, RepeatableRuns) {
