@@ -175,7 +175,7 @@ struct SceneModel {
   struct LinkModel {
     PrincipalFrame frame;       // Bullet link frame in the Hand link frame
     double mass{kMinMass};
-    btCompoundShape* shape{nullptr};  // null: the link does not collide
+    btCollisionShape* shape{nullptr};  // null: the link does not collide
   };
 
   const Scene& scene;
@@ -187,13 +187,23 @@ struct SceneModel {
   std::vector<LinkModel> links;                                  // Hand order
   PrincipalFrame object_frame;                                   // in the object frame
   double object_mass{0.0};
-  btCompoundShape* object_shape{nullptr};
+  btCollisionShape* object_shape{nullptr};
   std::unique_ptr<btStaticPlaneShape> table_shape;
 
   SceneModel(const Scene& s, const DynamicsOptions& o) : scene(s), options(o) {
     BuildObject();
     BuildHand();
     table_shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0);
+  }
+
+  // The compound's only child when it sits at the body frame (a compound costs a level of
+  // midphase per pair), else the compound.
+  static btCollisionShape* Simplify(btCompoundShape* compound) {
+    if (compound->getNumChildShapes() != 1) return compound;
+    const btTransform& t = compound->getChildTransform(0);
+    const Pose p = FromBt(t);
+    if ((p.matrix() - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff() > 1e-12) return compound;
+    return compound->getChildShape(0);
   }
 
   btCompoundShape* NewCompound() {
@@ -209,18 +219,19 @@ struct SceneModel {
     object_mass = mp.mass;
     object_frame = ComputePrincipalFrame(mp.com, mp.inertia);
     const Pose to_body = object_frame.pose.inverse();
-    object_shape = NewCompound();
+    btCompoundShape* compound = NewCompound();
     for (const MeshPart& part : obj.mesh.parts) {
       if (part.vertices.size() < 4) continue;
       std::vector<Vec3> points;
       points.reserve(part.vertices.size());
       for (const Vec3& v : part.vertices) points.push_back(to_body * v);
       auto hull = MakeHull(points, options.margin, options.polyhedral_contacts);
-      object_shape->addChildShape(btTransform::getIdentity(), hull.get());
+      compound->addChildShape(btTransform::getIdentity(), hull.get());
       child_shapes.push_back(std::move(hull));
     }
-    if (object_shape->getNumChildShapes() == 0)
+    if (compound->getNumChildShapes() == 0)
       throw std::invalid_argument("SimulateGrasp: the object mesh has no part with volume");
+    object_shape = Simplify(compound);
   }
 
   std::unique_ptr<btCollisionShape> MakeLeaf(const Shape& shape, Pose* leaf_in_shape) {
@@ -262,7 +273,7 @@ struct SceneModel {
       model.mass = std::max(link.mass, kMinMass);
       model.frame = ComputePrincipalFrame(link.com, link.mass > 0.0 ? link.inertia : Mat3(Mat3::Identity() * 1e-8));
       if (link.shapes.empty()) continue;
-      model.shape = NewCompound();
+      btCompoundShape* compound = NewCompound();
       const Pose to_body = model.frame.pose.inverse();
       for (const Shape& shape : link.shapes) {
         Pose leaf_in_shape;
@@ -274,17 +285,17 @@ struct SceneModel {
             for (const Vec3& v : part.vertices) points.push_back(to_body * (shape.origin * v));
             if (points.size() < 4) continue;
             auto hull = MakeHull(points, options.margin, options.polyhedral_contacts);
-            model.shape->addChildShape(btTransform::getIdentity(), hull.get());
+            compound->addChildShape(btTransform::getIdentity(), hull.get());
             child_shapes.push_back(std::move(hull));
           }
           continue;
         }
         leaf = MakeLeaf(shape, &leaf_in_shape);
         if (!leaf) continue;
-        model.shape->addChildShape(ToBt(to_body * shape.origin * leaf_in_shape), leaf.get());
+        compound->addChildShape(ToBt(to_body * shape.origin * leaf_in_shape), leaf.get());
         child_shapes.push_back(std::move(leaf));
       }
-      if (model.shape->getNumChildShapes() == 0) model.shape = nullptr;
+      if (compound->getNumChildShapes() > 0) model.shape = Simplify(compound);
     }
   }
 
