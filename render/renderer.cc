@@ -345,6 +345,17 @@ struct Renderer::Impl {
     OSMesaPixelStore(OSMESA_Y_UP, 0);  // the buffer's first row is the top row
   }
   static void Release() { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
+  static void QueryGlInfo(GlInfo* info);  // with the context current
+
+  // Makes the context current for a scope (the caller holds OsMesaMutex()) and releases it
+  // on the way out, exceptions included.
+  class Current {
+   public:
+    explicit Current(Impl* impl) { impl->MakeCurrent(); }
+    ~Current() { Release(); }
+    Current(const Current&) = delete;
+    Current& operator=(const Current&) = delete;
+  };
 
   void BuildPasses(const RenderScene& scene) {
     normal_pass.Clear();
@@ -491,23 +502,26 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
   im.context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
   if (!im.context) throw std::runtime_error("Renderer: OSMesaCreateContextExt failed");
   try {
-    im.MakeCurrent();
+    const Impl::Current current(&im);
+    Impl::QueryGlInfo(&im.info);
   } catch (...) {
     OSMesaDestroyContext(im.context);
     im.context = nullptr;
     throw;
   }
+}
+
+void Renderer::Impl::QueryGlInfo(GlInfo* info) {
   auto text = [](GLenum name) {
     const GLubyte* s = glGetString(name);
     return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
   };
-  im.info.vendor = text(GL_VENDOR);
-  im.info.renderer = text(GL_RENDERER);
-  im.info.version = text(GL_VERSION);
+  info->vendor = text(GL_VENDOR);
+  info->renderer = text(GL_RENDERER);
+  info->version = text(GL_VERSION);
   GLfloat range[2] = {1.0f, 1.0f};
   glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
-  im.info.max_line_width = range[1];
-  Impl::Release();
+  info->max_line_width = range[1];
 }
 
 Renderer::~Renderer() {
@@ -541,7 +555,7 @@ Image Renderer::Render(const RenderScene& scene, const Camera& camera) {
   const Mat4 view = ViewMatrix(camera);
   {
     std::lock_guard<std::mutex> lock(OsMesaMutex());
-    im.MakeCurrent();
+    const Impl::Current current(&im);
     while (glGetError() != GL_NO_ERROR) {
     }
     im.SetUpState(camera);
@@ -552,7 +566,6 @@ Image Renderer::Render(const RenderScene& scene, const Camera& camera) {
     }
     glFinish();  // OSMesa copies the picture into im.hires
     const GLenum gl_error = glGetError();
-    Impl::Release();
     if (gl_error != GL_NO_ERROR) {
       throw std::runtime_error("Renderer: OpenGL error " + std::to_string(gl_error));
     }

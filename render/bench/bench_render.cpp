@@ -4,6 +4,7 @@
 //
 //   bench_render [--pictures N] [--supersample S] [--out picture.png]
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -26,49 +27,57 @@ Mesh BoxMesh(const Vec3& size, const Vec3& centre) {
   return mesh;
 }
 
-// A hand like the SDM hand: palm, two rows of two two-link fingers bent around the object.
+// A hand like the SDM hand: palm, two rows of two two-link fingers wrapped around a
+// cylinder lying across the finger rows (proximal links upright, distal links flexed 40 deg).
 RenderScene StandInGrasp(int* triangles) {
   RenderScene scene;
-  const double palm_z = -0.11;  // palm face below the object, approach +z
-  scene.AddMesh(BoxMesh(Vec3(0.11, 0.10, 0.02), Vec3(0, 0, palm_z - 0.01)), Pose::Identity(),
-                kPalmColor);
+  const double radius = 0.032;
+  const Vec3 centre(0.0, 0.0, 0.055);
+  scene.AddMesh(BoxMesh(Vec3(0.11, 0.10, 0.02), Vec3(0, 0, -0.01)), Pose::Identity(), kPalmColor);
   const double finger_y[2][2] = {{0.0381, -0.0127}, {0.0127, -0.0381}};
+  const double distal = Deg2Rad(40.0);
   int finger = 0;
   for (int row = 0; row < 2; ++row) {
-    const double side = row == 0 ? 1.0 : -1.0;  // row at x = +-40 mm, closing toward x = 0
+    const double side = row == 0 ? 1.0 : -1.0;  // rows at x = +-40 mm, closing toward x = 0
     for (int k = 0; k < 2; ++k, ++finger) {
-      const Vec3 root(side * 0.04, finger_y[row][k], palm_z);
-      const double proximal = Deg2Rad(20.0), distal = Deg2Rad(55.0);
-      // Joint flexion turns the link toward the centre line about the y axis.
-      const Pose p1 = Pose(Eigen::Translation3d(root)) *
-                      Eigen::AngleAxisd(-side * proximal, Vec3::UnitY());
+      const Vec3 root(side * 0.04, finger_y[row][k], 0.0);
+      // Flexion turns a link toward the centre line: about -y on the +x row, +y on the other.
+      const Pose p1 = Pose(Eigen::Translation3d(root));
       const Pose p2 = p1 * Eigen::Translation3d(0, 0, 0.07) *
                       Eigen::AngleAxisd(-side * distal, Vec3::UnitY());
       const Color color = FingerColor(finger);
       scene.AddMesh(BoxMesh(Vec3(0.015, 0.017, 0.07), Vec3(0, 0, 0.035)), p1, color);
-      scene.AddMesh(BoxMesh(Vec3(0.015, 0.017, 0.05), Vec3(0, 0, 0.025)), p2, Mix(color, {1, 1, 1, 1}, 0.25));
-      const Vec3 contact = p2 * Vec3(-side * 0.0075, 0, 0.03);
-      const Vec3 normal = Vec3(-side, 0, 0.3).normalized();
-      scene.AddSphere(contact, 0.004, kContactColor);
-      scene.AddArrow(contact - 0.03 * normal, 0.03 * normal, kNormalColor).on_top = true;
-      scene.AddFrictionCone(contact, -normal, 1.0, 0.02, 8);
+      scene.AddMesh(BoxMesh(Vec3(0.015, 0.017, 0.05), Vec3(0, 0, 0.025)), p2,
+                    Mix(color, Color{1, 1, 1, 1}, 0.3));
+      // Contacts: the proximal pad at the cylinder's side, the distal pad above it.
+      const Vec3 outward[2] = {Vec3(side, 0, 0),
+                               Vec3(side * std::cos(distal), 0, std::sin(distal))};
+      for (const Vec3& n_out : outward) {
+        const Vec3 contact = Vec3(0, root.y(), centre.z()) + radius * n_out;
+        const Vec3 normal = -n_out;  // into the object
+        scene.AddSphere(contact, 0.0035, kContactColor).on_top = true;
+        scene.AddArrow(contact, 0.025 * normal, kNormalColor).on_top = true;
+        scene.AddFrictionCone(contact, normal, 1.0, 0.018, 8).on_top = true;
+      }
     }
   }
   Mesh object;
-  object.parts.push_back(MakeCylinderPart(0.045, 0.15, 720, "cylinder"));
-  scene.AddMesh(object, Pose::Identity(), kObjectColor);
+  object.parts.push_back(MakeCylinderPart(radius, 0.12, 720, "cylinder"));
+  const Pose object_pose = Eigen::Translation3d(centre) * Eigen::AngleAxisd(kPi / 2, Vec3::UnitX());
+  scene.AddMesh(object, object_pose, kObjectColor);
   BoundingBox box;
-  box.min = Vec3(-0.045, -0.045, -0.075);
-  box.max = Vec3(0.045, 0.045, 0.075);
-  scene.AddWireBox(box, Pose::Identity());
-  scene.AddArrow(Vec3(0, 0, -0.22), Vec3(0, 0, 0.08), kApproachColor, 0.003);
+  box.min = Vec3(-radius, -radius, -0.06);
+  box.max = Vec3(radius, radius, 0.06);
+  scene.AddWireBox(box, object_pose);
+  scene.AddArrow(Vec3(0, 0, -0.09), Vec3(0, 0, 0.06), kApproachColor, 0.0025);
   TextStyle title;
   title.size_px = 18;
-  scene.AddLabel("stand-in grasp: 4 fingers, cylinder", Vec2(12, 12), title).style.valign =
-      VAlign::kTop;
+  title.valign = VAlign::kTop;
+  scene.AddLabel("stand-in grasp: 4 fingers, 8 contacts, mu = 1.0", Vec2(12, 12), title);
   TextStyle small;
   small.size_px = 13;
-  scene.AddWorldLabel("  object", Vec3(0.045, 0, 0.075), small).background = Color{1, 1, 1, 0.7};
+  small.valign = VAlign::kMiddle;
+  scene.AddWorldLabel("  approach", Vec3(0, 0, -0.06), small).background = Color{1, 1, 1, 0.7};
   *triangles = 0;
   for (const MeshItem& m : scene.meshes) *triangles += m.mesh.NumTriangles();
   return scene;
