@@ -150,7 +150,6 @@ bool DynamicsOptions::IsValid(std::string* error) const {
   if (!(margin > 0.0 && margin < 0.01)) return fail("margin must be in (0, 0.01) m");
   if (!(support_travel > 0.0)) return fail("support_travel must be > 0");
   if (!(table_friction >= 0.0)) return fail("table_friction must be >= 0");
-  if (!(approach_gap >= 0.0)) return fail("approach_gap must be >= 0");
   if (!(solver_residual >= 0.0)) return fail("solver_residual must be >= 0");
   return true;
 }
@@ -750,7 +749,9 @@ DynamicResult GraspSimulator::SimulateCandidate(const Candidate& candidate, Coll
     collision = own.get();
   }
   const auto wall_start = std::chrono::steady_clock::now();
-  const ApproachResult approach = Approach(impl_->scene, candidate, collision, options_.approach_gap);
+  const double gap = options_.approach_gap >= 0.0 ? options_.approach_gap
+                                                  : 0.5 * impl_->scene.quasistatic.contact_tolerance;
+  const ApproachResult approach = Approach(impl_->scene, candidate, collision, gap);
   if (!approach.contact) {
     DynamicResult result;
     result.verdict = DynamicResult::Verdict::kNoContact;

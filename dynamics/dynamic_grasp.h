@@ -55,7 +55,8 @@ struct DynamicsOptions {
   double solver_residual{0.0};       // Bullet's least-squares residual to stop iterating early
                                      // (squared impulse, (N s)^2); 0: always solver_iterations
   bool early_exit{true};             // stop once ejected or dropped
-  double approach_gap{0.0};          // m, gap Approach leaves (SimulateCandidate)
+  double approach_gap{-1.0};         // m, gap Approach leaves (SimulateCandidate); negative:
+                                     // 0.5 * quasistatic.contact_tolerance, the analyzer's gap
 
   bool IsValid(std::string* error) const;
 };

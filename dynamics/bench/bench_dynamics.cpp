@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <ctime>
 #include <vector>
 
 #include "core/candidates.h"
@@ -17,6 +18,13 @@
 #include "dynamics/dynamic_grasp.h"
 
 namespace {
+
+// CPU time of this process (s): steadier than wall time on a shared machine.
+double CpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 
 void Usage() {
   std::fprintf(stderr,
@@ -66,16 +74,19 @@ int main(int argc, char** argv) {
 
   int runs = 0, held = 0, steps = 0;
   int counts[5] = {0, 0, 0, 0, 0};
-  double wall = 0.0, wall_max = 0.0, slip_held = 0.0, slip_held_max = 0.0;
+  double wall = 0.0, cpu = 0.0, wall_max = 0.0, slip_held = 0.0, slip_held_max = 0.0;
   const auto t1 = std::chrono::steady_clock::now();
   int tried = 0;
   for (size_t c = 0; c < candidates.size() && tried < n; c += stride, ++tried) {
+    const double cpu0 = CpuSeconds();
     const DynamicResult r = sim.SimulateCandidate(candidates[c], &collision);
+    const double cpu_run = CpuSeconds() - cpu0;
     ++counts[static_cast<int>(r.verdict)];
     if (r.verdict == DynamicResult::Verdict::kNoContact) continue;
     ++runs;
     steps += r.steps;
     wall += r.wall_seconds;
+    cpu += cpu_run;
     wall_max = std::max(wall_max, r.wall_seconds);
     if (r.verdict == DynamicResult::Verdict::kHeld) {
       ++held;
@@ -83,9 +94,9 @@ int main(int argc, char** argv) {
       slip_held_max = std::max(slip_held_max, r.slip_speed);
     }
     if (verbose)
-      std::printf("  #%-4d %-3s roll %3.0f  %-9s %6.3f s %5d steps  disp %6.2f mm  rot %5.1f deg  slip %8.3f mm/s  links %d  pen %.2f mm\n",
+      std::printf("  #%-4d %-3s roll %3.0f  %-9s %6.3f s (cpu %6.3f s) %5d steps  disp %6.2f mm  rot %5.1f deg  slip %8.3f mm/s  links %d  pen %.2f mm\n",
                   candidates[c].id, candidates[c].face.c_str(), candidates[c].roll_deg, VerdictName(r.verdict),
-                  r.wall_seconds, r.steps, r.displacement * 1e3, r.rotation_deg, r.slip_speed * 1e3,
+                  r.wall_seconds, cpu_run, r.steps, r.displacement * 1e3, r.rotation_deg, r.slip_speed * 1e3,
                   r.links_touching, r.max_penetration * 1e3);
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
@@ -93,8 +104,10 @@ int main(int argc, char** argv) {
   std::printf("candidates tried %d: held %d, dropped %d, ejected %d, sim_error %d, no_contact %d\n", tried,
               counts[0], counts[1], counts[2], counts[3], counts[4]);
   if (runs > 0) {
-    std::printf("simulated %d: %.3f s per candidate (max %.3f), %.0f steps/s, %.1f us/step; total %.2f s (with approach)\n",
+    std::printf("simulated %d: wall %.3f s per candidate (max %.3f), %.0f steps/s, %.1f us/step; total %.2f s (with approach)\n",
                 runs, wall / runs, wall_max, steps / wall, 1e6 * wall / steps, total);
+    std::printf("cpu %.3f s per candidate (with approach), %.0f steps/s, %.1f us/step\n", cpu / runs,
+                steps / cpu, 1e6 * cpu / steps);
     std::printf("held fraction %.1f%%; creep of held grasps over the last 0.5 s: mean %.3f mm/s, max %.3f mm/s\n",
                 100.0 * held / runs, held ? 1e3 * slip_held / held : 0.0, 1e3 * slip_held_max);
   }

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "core/approach.h"
+#include "core/candidates.h"
 #include "core/collision.h"
 #include "core/hand_io.h"
 #include "tests/dynamics/test_hand.h"
@@ -205,6 +206,33 @@ TEST(DynamicGraspTest, TableSupport) {
   Print("table", r);
   EXPECT_EQ(r.verdict, Verdict::kHeld) << r.message;
   EXPECT_LT(r.close_displacement, 0.002);
+}
+
+// SimulateCandidate places the hand with core's Approach, exactly as the analyzer does.
+TEST(DynamicGraspTest, CandidateUsesCoreApproach) {
+  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  scene.dynamics.close_time = 0.2;
+  scene.dynamics.hold_time = 0.1;
+  const std::vector<Candidate> candidates = GenerateCandidates(scene);
+  ASSERT_FALSE(candidates.empty());
+  const Candidate& c = candidates[candidates.size() / 2];
+  CollisionWorld collision(scene);
+  GraspSimulator sim(scene);
+  const DynamicResult via_candidate = sim.SimulateCandidate(c, &collision);
+  const ApproachResult approach =
+      Approach(scene, c, &collision, 0.5 * scene.quasistatic.contact_tolerance);
+  ASSERT_TRUE(approach.contact);
+  const DynamicResult direct = sim.Simulate(approach.palm);
+  EXPECT_EQ(via_candidate.verdict, direct.verdict);
+  EXPECT_EQ((via_candidate.final_object_in_palm.matrix() - direct.final_object_in_palm.matrix()).norm(), 0.0);
+
+  // Pointing away from the object: nothing is touched along the approach.
+  Candidate away = c;
+  away.start.linear().col(2) *= -1.0;
+  away.start.linear().col(1) *= -1.0;
+  const DynamicResult none = sim.SimulateCandidate(away, nullptr);
+  EXPECT_EQ(none.verdict, Verdict::kNoContact) << none.message;
+  EXPECT_EQ(none.steps, 0);
 }
 
 TEST(DynamicGraspTest, RepeatableRuns) {
