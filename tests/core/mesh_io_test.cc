@@ -236,5 +236,29 @@ TEST_F(MeshIoTest, WriteIntoMissingDirectoryFailsCleanly) {
   EXPECT_THROW(WriteObj(mesh, Path("no/such/dir/box.obj")), InputError);
 }
 
+std::string DataPath(const std::string& name) {
+  return std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/meshes/" + name;
+}
+
+// A 20 x 30 x 40 mm box in millimetres: with scale 0.001 it is 24e-6 m^3.
+TEST(MeshIoDataTest, LoadsStlInMillimetresWithScale) {
+  const Mesh mesh = LoadMesh(DataPath("box_20x30x40_mm.stl"), 0.001);
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  EXPECT_TRUE(ComputeBoundingBox(mesh).Size().isApprox(Vec3(0.02, 0.03, 0.04), 1e-7));
+  const MassProperties props = ComputeMassProperties(mesh, 0.1, "box");
+  EXPECT_NEAR(props.volume, 24e-6, 1e-12);
+  EXPECT_TRUE(props.com.isApprox(Vec3(0.01, 0.015, 0.02), 1e-6));
+}
+
+// An OBJ without groups is one part, closed but not convex (the L of three unit cubes).
+TEST(MeshIoDataTest, LoadsUngroupedNonConvexObj) {
+  const Mesh mesh = LoadMesh(DataPath("l_shape_ungrouped.obj"));
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  EXPECT_FALSE(mesh.parts[0].name.empty());
+  EXPECT_TRUE(IsClosed(mesh.parts[0]));
+  EXPECT_FALSE(IsConvex(mesh.parts[0]));
+  EXPECT_NEAR(ComputeMassProperties(mesh, 3.0, "L").volume, 3.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace graspsim
