@@ -6,6 +6,7 @@
 #include <GL/osmesa.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -95,50 +96,74 @@ void OrthonormalPair(const Vec3& axis, Vec3* u, Vec3* v) {
   *v = axis.cross(*u);
 }
 
-// Adds a posed mesh part with flat or crease-limited smooth normals.
-void AddMeshPart(const MeshPart& part, const Pose& pose, const Color& color, Shading shading,
-                 double crease_deg, Pass* pass) {
-  const size_t nv = part.vertices.size();
-  std::vector<Vec3> world(nv);
-  for (size_t i = 0; i < nv; ++i) world[i] = pose * part.vertices[i];
-  const size_t nt = part.triangles.size();
+// Adds a posed mesh with flat or crease-limited smooth normals. Smoothing joins corners at the
+// same position across parts too, so that a mesh made of convex parts (a mug's wall cut into
+// slices) looks as round as one piece; faces where parts touch are far from the crease and
+// stay out of it.
+void AddMesh(const MeshItem& item, Pass* pass) {
+  std::vector<Vec3> world;                // every part's vertices, in the world
+  std::vector<Eigen::Vector3i> triangles;  // into `world`
+  for (const MeshPart& part : item.mesh.parts) {
+    const int base = static_cast<int>(world.size());
+    const int nv = static_cast<int>(part.vertices.size());
+    for (const Vec3& v : part.vertices) world.push_back(item.pose * v);
+    for (const Eigen::Vector3i& tri : part.triangles) {
+      for (int k = 0; k < 3; ++k) {
+        if (tri[k] < 0 || tri[k] >= nv) {
+          throw std::invalid_argument("Render: mesh part '" + part.name +
+                                      "' has a triangle index out of range");
+        }
+      }
+      triangles.push_back(tri + Eigen::Vector3i::Constant(base));
+    }
+  }
+  const size_t nt = triangles.size();
   // Area-weighted face normals (cross products) and their unit directions.
   std::vector<Vec3> area_normal(nt), unit_normal(nt);
   for (size_t t = 0; t < nt; ++t) {
-    const Eigen::Vector3i& tri = part.triangles[t];
-    for (int k = 0; k < 3; ++k) {
-      if (tri[k] < 0 || static_cast<size_t>(tri[k]) >= nv) {
-        throw std::invalid_argument("Render: mesh part '" + part.name +
-                                    "' has a triangle index out of range");
-      }
-    }
+    const Eigen::Vector3i& tri = triangles[t];
     area_normal[t] = (world[tri[1]] - world[tri[0]]).cross(world[tri[2]] - world[tri[0]]);
     const double len = area_normal[t].norm();
     unit_normal[t] = len > 0.0 ? Vec3(area_normal[t] / len) : Vec3::UnitZ();
   }
+  // Corners at the same position (to 1e-6 of the mesh's size) share one welded vertex.
+  std::vector<int> weld(world.size());
   std::vector<std::vector<int>> faces_of_vertex;
-  if (shading == Shading::kSmooth) {
-    faces_of_vertex.resize(nv);
+  if (item.shading == Shading::kSmooth && !world.empty()) {
+    Vec3 lo = world.front(), hi = world.front();
+    for (const Vec3& v : world) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    const double quantum = std::max((hi - lo).norm(), 1e-9) * 1e-6;
+    std::map<std::array<long long, 3>, int> ids;
+    for (size_t i = 0; i < world.size(); ++i) {
+      const std::array<long long, 3> key = {std::llround((world[i].x() - lo.x()) / quantum),
+                                            std::llround((world[i].y() - lo.y()) / quantum),
+                                            std::llround((world[i].z() - lo.z()) / quantum)};
+      weld[i] = ids.emplace(key, static_cast<int>(ids.size())).first->second;
+    }
+    faces_of_vertex.resize(ids.size());
     for (size_t t = 0; t < nt; ++t) {
-      for (int k = 0; k < 3; ++k) faces_of_vertex[part.triangles[t][k]].push_back(static_cast<int>(t));
+      for (int k = 0; k < 3; ++k) faces_of_vertex[weld[triangles[t][k]]].push_back(static_cast<int>(t));
     }
   }
-  const double cos_crease = std::cos(Deg2Rad(crease_deg));
+  const double cos_crease = std::cos(Deg2Rad(item.crease_deg));
   for (size_t t = 0; t < nt; ++t) {
-    const Eigen::Vector3i& tri = part.triangles[t];
+    const Eigen::Vector3i& tri = triangles[t];
     Vec3 p[3], n[3];
     for (int k = 0; k < 3; ++k) {
       p[k] = world[tri[k]];
       n[k] = unit_normal[t];
-      if (shading == Shading::kSmooth) {
+      if (item.shading == Shading::kSmooth) {
         Vec3 sum = Vec3::Zero();
-        for (int f : faces_of_vertex[tri[k]]) {
+        for (int f : faces_of_vertex[weld[tri[k]]]) {
           if (unit_normal[f].dot(unit_normal[t]) >= cos_crease) sum += area_normal[f];
         }
         if (sum.norm() > 0.0) n[k] = sum.normalized();
       }
     }
-    pass->AddTriangle(p, n, color);
+    pass->AddTriangle(p, n, item.color);
   }
 }
 
@@ -360,12 +385,7 @@ struct Renderer::Impl {
   void BuildPasses(const RenderScene& scene) {
     normal_pass.Clear();
     top_pass.Clear();
-    for (const MeshItem& item : scene.meshes) {
-      for (const MeshPart& part : item.mesh.parts) {
-        AddMeshPart(part, item.pose, item.color, item.shading, item.crease_deg,
-                    item.on_top ? &top_pass : &normal_pass);
-      }
-    }
+    for (const MeshItem& item : scene.meshes) AddMesh(item, item.on_top ? &top_pass : &normal_pass);
     for (const Sphere& s : scene.spheres) {
       AddSphere(s, unit_sphere, s.on_top ? &top_pass : &normal_pass);
     }

@@ -231,6 +231,33 @@ TEST(RendererTest, FlatShadingGivesEachVisibleFaceItsOwnShade) {
   EXPECT_EQ(static_cast<int>(shades.size()), 3);
 }
 
+// Smooth shading joins parts: a cylinder cut into two parts (its triangles dealt alternately,
+// each part with its own copy of the vertices) looks like the one-piece cylinder.
+TEST(RendererTest, SmoothShadingIsTheSameAcrossParts) {
+  Headless();
+  const MeshPart whole = MakeCylinderPart(0.4, 1.0, 24, "cylinder");
+  Mesh one, two;
+  one.parts.push_back(whole);
+  two.parts.resize(2);
+  for (int p = 0; p < 2; ++p) two.parts[p].vertices = whole.vertices;
+  for (size_t t = 0; t < whole.triangles.size(); ++t) {
+    two.parts[t % 2].triangles.push_back(whole.triangles[t]);
+  }
+  const Camera cam = KnownCamera();
+  Renderer renderer(SmallOptions());
+  RenderScene a, b;
+  a.AddMesh(one, BoxPose(), kObjectColor);
+  b.AddMesh(two, BoxPose(), kObjectColor);
+  const Image ia = renderer.Render(a, cam), ib = renderer.Render(b, cam);
+  int max_diff = 0;
+  for (size_t i = 0; i < ia.rgba.size(); ++i) {
+    max_diff = std::max(max_diff, std::abs(ia.rgba[i] - ib.rgba[i]));
+  }
+  EXPECT_LE(max_diff, 2);
+  a.meshes[0].shading = Shading::kFlat;
+  EXPECT_GT(CountDifferentPixels(renderer.Render(a, cam), ia), 1000);
+}
+
 TEST(RendererTest, SupersamplingSmoothsEdges) {
   Headless();
   auto colours = [](const Image& im) {
