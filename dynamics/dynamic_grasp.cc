@@ -657,7 +657,6 @@ DynamicResult GraspSimulator::Simulate(const Pose& palm_in_object) {
       hold_start_pose = object_in_palm();
       hold_start_com = com_in_palm();
       hold_start_step = step;
-      result.close_displacement = (hold_start_com - com0).norm();
     }
     const double t = step * dt;
     const double alpha = dp.close_time > 0.0 ? tendon * Clamp(t / dp.close_time, 0.0, 1.0) : tendon;
@@ -688,13 +687,13 @@ DynamicResult GraspSimulator::Simulate(const Pose& palm_in_object) {
     com_track.push_back(c);
     if (closing) {
       const double moved = (c - com0).norm();
-      if (moved > opt.eject_displacement) {
+      if (moved > opt.eject_displacement && result.close_displacement <= opt.eject_displacement) {
         std::ostringstream msg;
         msg << "pushed " << moved * 1e3 << " mm while closing (t = " << (step + 1) * dt << " s)";
-        result.close_displacement = moved;
+        result.message = msg.str();
         if (opt.early_exit) finish(Verdict::kEjected, msg.str());
-        else if (result.message.empty()) result.message = msg.str();
       }
+      result.close_displacement = std::max(result.close_displacement, moved);
     } else if (opt.early_exit && (c - hold_start_com).norm() > opt.drop_displacement) {
       finish(Verdict::kDropped, "fell out of the hand during the hold");
     }
@@ -712,8 +711,6 @@ DynamicResult GraspSimulator::Simulate(const Pose& palm_in_object) {
   result.links_touching = static_cast<int>(result.touching_links.size());
   if (!com_track.empty()) {
     const int last = static_cast<int>(com_track.size()) - 1;
-    const int close_last = std::min(last, close_steps - 1);
-    if (close_last >= 0) result.close_displacement = std::max(result.close_displacement, (com_track[close_last] - com0).norm());
     const int window = std::max(1, static_cast<int>(std::lround(opt.slip_window / dt)));
     const int first = std::max(std::max(0, hold_start_step - 1), last - window);
     if (last > first) result.slip_speed = (com_track[last] - com_track[first]).norm() / ((last - first) * dt);

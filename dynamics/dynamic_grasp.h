@@ -68,7 +68,7 @@ struct DynamicResult {
   double displacement{0.0};      // m, object com relative to the palm over the hold
   double rotation_deg{0.0};      // deg, object relative to the palm over the hold
   double slip_speed{0.0};        // m/s, com speed relative to the palm over the last slip_window
-  double close_displacement{0.0};// m, com motion relative to the palm while closing
+  double close_displacement{0.0};// m, largest com motion relative to the palm while closing
   int links_touching{0};         // hand links touching the object at the end (palm included)
   std::vector<int> touching_links;  // their Hand link indices, ascending
   double max_penetration{0.0};   // m, deepest hand-object contact over the run
@@ -92,7 +92,8 @@ struct DynamicsWorldInfo {
 
 // A workspace for many runs on one scene: the collision shapes (object hulls, link shapes) are
 // built once; every run builds a fresh Bullet world over them, so runs are independent and
-// repeatable. `scene` must outlive the simulator.
+// repeatable. `scene` must outlive the simulator. One simulator per thread: simulators on
+// different threads share nothing but Bullet's global statistics counters.
 class GraspSimulator {
  public:
   explicit GraspSimulator(const Scene& scene, const DynamicsOptions& options = {});

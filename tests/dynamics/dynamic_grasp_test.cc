@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cstdio>
+#include <thread>
 
 #include "core/approach.h"
 #include "core/candidates.h"
@@ -268,6 +269,28 @@ TEST(DynamicGraspTest, RepeatableRuns) {
   EXPECT_LE((a.final_object_in_palm.matrix() - b.final_object_in_palm.matrix()).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LE((a.final_object_in_palm.matrix() - c.final_object_in_palm.matrix()).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LE((a.final_q - b.final_q).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+}  // namespace
+}  // namespace graspsim
+
+namespace graspsim {
+namespace {
+
+// Simulators on different threads are independent: the same grasp gives the same answer.
+TEST(DynamicGraspTest, ThreadsAreIndependent) {
+  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  scene.dynamics.close_time = 0.2;
+  scene.dynamics.hold_time = 0.1;
+  const DynamicResult alone = SimulateGrasp(scene, SidePinchPose());
+  DynamicResult a, b;
+  std::thread ta([&] { a = SimulateGrasp(scene, SidePinchPose()); });
+  std::thread tb([&] { b = SimulateGrasp(scene, SidePinchPose()); });
+  ta.join();
+  tb.join();
+  EXPECT_EQ((a.final_object_in_palm.matrix() - alone.final_object_in_palm.matrix()).norm(), 0.0);
+  EXPECT_EQ((b.final_object_in_palm.matrix() - alone.final_object_in_palm.matrix()).norm(), 0.0);
+  EXPECT_EQ((a.final_q - alone.final_q).norm(), 0.0);
 }
 
 }  // namespace
