@@ -50,7 +50,7 @@ constexpr double kMetresPerMm = 0.001;
 
 struct GeneratedObject {
   std::string name;
-  std::string description;  // one line for the file header
+  std::string description;  // lines for the file header
   Vec3 size_mm;             // bounding box required by DESIGN.md
   double mass_kg{0.0};      // mass given by DESIGN.md (scene files repeat it)
   Mesh mesh;                // in metres once built
@@ -354,15 +354,20 @@ void RoundToNanometres(Mesh* mesh) {
 
 std::vector<GeneratedObject> BuildObjects() {
   std::vector<GeneratedObject> objects = {
-      {"mug", "mug: hollow cup with a handle on +x, origin on the cup's axis at the bottom",
+      {"mug", "mug: hollow cup (24 segments, 6 mm wall, 8 mm bottom), half-ring handle on +x;\n"
+       "origin on the cup's axis at the bottom",
        Vec3(133, 100, 105), 0.200, BuildMug()},
-      {"glass", "glass: hollow tapered tumbler, origin on its axis at the bottom",
+      {"glass", "glass: hollow tumbler tapering from 76 to 104 mm across (28 segments, 4 mm wall,\n"
+       "solid 15 mm base); origin on its axis at the bottom",
        Vec3(104, 104, 184), 0.200, BuildGlass()},
-      {"flask", "flask: hollow conical Erlenmeyer flask with a neck, origin on its axis at the bottom",
+      {"flask", "flask: hollow Erlenmeyer flask, 4 mm wall: bottom, heel and cone (32 segments), 42 mm neck\n"
+       "and 48 mm lip (24 segments); origin on its axis at the bottom",
        Vec3(136, 136, 207), 0.300, BuildFlask()},
-      {"phone", "phone: solid telephone handset standing on its mouthpiece, origin at the bottom centre",
+      {"phone", "phone: solid handset standing on its mouthpiece: chamfered handle at +x, round ear- and\n"
+       "mouthpiece cups facing -x; origin at the bottom centre",
        Vec3(57, 52, 203), 0.500, BuildPhone()},
-      {"plane", "plane: solid toy airplane, nose +y, wings along x, origin at the bottom centre",
+      {"plane", "plane: solid toy airplane on its belly, nose +y, wings along x: 60 mm fuselage (24-gon),\n"
+       "nose, tail cone, wings, tail planes and fin; origin at the bottom centre",
        Vec3(431, 358, 114), 0.750, BuildPlane()},
   };
   for (GeneratedObject& object : objects) {
