@@ -86,7 +86,15 @@ class Closer {
   }
 
  private:
-  bool JointMoving(int j) const { return !state_.blocked[j] && state_.limit[j] == 0; }
+  // A free joint moves with alpha unless its free angle is clamped at a limit it is pushed into.
+  bool JointMoving(int j) const {
+    if (state_.blocked[j]) return false;
+    const Joint& jt = hand_.joints[j];
+    const double raw = jt.rest + jt.moment_arm * state_.alpha / jt.stiffness;
+    if (jt.moment_arm > 0.0) return raw < jt.upper && raw >= jt.lower;
+    if (jt.moment_arm < 0.0) return raw > jt.lower && raw <= jt.upper;
+    return false;
+  }
 
   // Speed bound (m per N of tendon force) of link l's points; 0 when the link does not move.
   double LinkSpeedBound(int l) const {
@@ -114,9 +122,16 @@ class Closer {
     for (int j = 0; j < hand_.NumJoints(); ++j) {
       if (!JointMoving(j)) continue;
       const Joint& jt = hand_.joints[j];
-      if (jt.moment_arm == 0.0) continue;
       const double target = jt.moment_arm > 0.0 ? jt.upper : jt.lower;
       next = std::min(next, (target - jt.rest) * jt.stiffness / jt.moment_arm);
+    }
+    // A joint clamped at the limit it moves away from starts moving when its free angle crosses it.
+    for (int j = 0; j < hand_.NumJoints(); ++j) {
+      const Joint& jt = hand_.joints[j];
+      if (state_.blocked[j] || JointMoving(j) || jt.moment_arm == 0.0) continue;
+      const double target = jt.moment_arm > 0.0 ? jt.lower : jt.upper;
+      const double at = (target - jt.rest) * jt.stiffness / jt.moment_arm;
+      if (at > state_.alpha) next = std::min(next, at);
     }
     return next;
   }
@@ -258,6 +273,10 @@ class Closer {
   }
 
   void Finish() {
+    if (state_.contacts.empty()) {
+      End(QsOutcome::kTooFewContacts, "the hand closed without touching the object");
+      return;
+    }
     QsEvent event;
     if (!SolveQp("final", {}, &event)) return;
     result_->final_unbalanced = event.unbalanced;

@@ -1,34 +1,73 @@
-// simulate: load scenes, plan and analyse grasps, check them in dynamics, write the outputs.
+// simulate: plan grasps for a hand and objects, check them in dynamics, reproduce Table II.
 //
 //   simulate --scene scenes/mug.yaml --check     load, validate and describe a scene
-//   simulate --scene scenes/mug.yaml             the full pipeline (DESIGN.md section 8)
+//   simulate --scene scenes/mug.yaml             candidates -> quasistatic analysis -> top grasps ->
+//                                                dynamic check -> out/mug/{results.json,...}
+//   simulate --all                               the paper's five objects, and out/table2.md
 //
 // Exit codes: 0 success, 2 bad input (flags or scene files), 1 internal failure.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "core/scene.h"
+#include "tools/lib/grasp_pictures.h"
+#include "tools/lib/output_file.h"
+#include "tools/lib/pipeline.h"
+#include "tools/lib/report.h"
+#include "tools/lib/results_io.h"
 #include "tools/lib/scene_check.h"
 
+namespace graspsim {
 namespace {
 
 const std::vector<std::string> kAllScenes = {"scenes/flask.yaml", "scenes/plane.yaml", "scenes/mug.yaml",
                                              "scenes/phone.yaml", "scenes/glass.yaml"};
 
-}  // namespace
+void PrintSummary(const SceneRun& run, std::ostream& out) {
+  std::map<std::string, int> outcomes, verdicts;
+  for (const CandidateRecord& r : run.records) {
+    outcomes[OutcomeName(r.qs.outcome)]++;
+    if (r.has_dynamics) verdicts[VerdictName(r.dyn.verdict)]++;
+  }
+  out << run.name << ": " << run.records.size() << " candidates analysed (" << run.num_generated
+      << " generated), " << run.num_touching << " touch the object; quasistatic " << run.qs_seconds << " s\n";
+  out << "  quasistatic outcomes:";
+  for (const auto& [k, v] : outcomes) out << " " << k << " " << v;
+  out << "\n";
+  if (!verdicts.empty()) {
+    out << "  dynamic verdicts (" << run.num_dyn_checked << " checked, " << run.dyn_seconds << " s):";
+    for (const auto& [k, v] : verdicts) out << " " << k << " " << v;
+    out << "\n";
+  }
+  if (!run.top.empty() && run.num_dyn_checked > 0)
+    out << "  top " << run.top.size() << " stable grasps: " << run.num_top_held << " held\n";
+}
 
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   CLI::App app{"graspsim simulate: quasistatic grasp analysis checked against Bullet dynamics"};
   std::vector<std::string> scene_paths;
-  bool all = false, check = false;
-  app.add_option("--scene", scene_paths, "scene YAML file(s)")->check(CLI::ExistingFile);
-  app.add_flag("--all", all, "the paper's five objects (scenes/*.yaml)");
+  bool all = false, check = false, no_dynamics = false, quiet = false, no_render = false;
+  std::string out_dir = "out", dynamics = "all", dump_qp;
+  int threads = 0, limit = -1;
+  app.add_option("--scene", scene_paths, "scene YAML file(s); default scenes/mug.yaml");
+  app.add_flag("--all", all, "the paper's five objects (scenes/{flask,plane,mug,phone,glass}.yaml)");
   app.add_flag("--check", check, "load and validate the scene(s), print what was read, and exit");
+  app.add_option("--out", out_dir, "output folder (default out/)");
+  app.add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_flag("--no-dynamics", no_dynamics, "quasistatic analysis only");
+  app.add_option("--dynamics", dynamics, "dynamic check of: all (every candidate, for %G-S), top, none")
+      ->check(CLI::IsMember({"all", "top", "none"}));
+  app.add_option("--limit", limit, "analyse only the first N candidates")->check(CLI::NonNegativeNumber);
+  app.add_option("--dump-qp", dump_qp, "write every QP solved as JSON into this folder");
+  app.add_flag("--quiet", quiet, "no progress on stderr");
+  app.add_flag("--no-render", no_render, "no pictures and no report.html");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -37,11 +76,65 @@ int main(int argc, char** argv) {
   }
   if (all) scene_paths.insert(scene_paths.end(), kAllScenes.begin(), kAllScenes.end());
   if (scene_paths.empty()) scene_paths.push_back("scenes/mug.yaml");
+
+  std::vector<Scene> scenes;
   try {
-    for (const std::string& path : scene_paths) {
-      const graspsim::Scene scene = graspsim::LoadScene(path);
-      if (check) graspsim::PrintSceneCheck(scene, std::cout);
+    for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path));
+  } catch (const InputError& e) {
+    std::cerr << "simulate: error: " << e.what() << "\n";
+    return 2;
+  }
+  if (check) {
+    for (const Scene& scene : scenes) PrintSceneCheck(scene, std::cout);
+    return 0;
+  }
+  PipelineOptions options;
+  options.threads = threads;
+  options.limit = limit;
+  options.quiet = quiet;
+  options.dump_qp_dir = dump_qp;
+  options.dynamics = no_dynamics || dynamics == "none" ? PipelineOptions::DynamicsMode::kNone
+                     : dynamics == "top"               ? PipelineOptions::DynamicsMode::kTop
+                                                       : PipelineOptions::DynamicsMode::kAll;
+  const bool dynamics_all = options.dynamics == PipelineOptions::DynamicsMode::kAll;
+  std::vector<SceneRun> runs;
+  runs.reserve(scenes.size());
+  std::vector<ReportScene> reports;
+  for (const Scene& scene : scenes) {
+    const std::string dir = out_dir + "/" + scene.name;
+    RemoveStaleTemporaries(dir);
+    runs.push_back(RunScene(scene, options));
+    const SceneRun& run = runs.back();
+    WriteSceneOutputs(scene, run, options, dir);
+    PrintSummary(run, std::cout);
+    ReportScene report{&scene, &run, {}};
+    if (!no_render) {
+      report.pictures = WriteRunPictures(scene, run, dir);
+      WriteFileAtomic(dir + "/report.html", SceneReportHtml(report, dynamics_all));
+      std::printf("  %d pictures in %.2f s (at most %.2f s each)\n", report.pictures.pictures,
+                  report.pictures.seconds, report.pictures.max_seconds);
     }
+    reports.push_back(report);
+    std::cout << "  wrote " << dir << "/{results.json,candidates.csv,table2.md" << (no_render ? "" : ",report.html,*.png")
+              << "}\n";
+  }
+  std::vector<const SceneRun*> pointers;
+  for (const SceneRun& r : runs) pointers.push_back(&r);
+  const std::string table = Table2Markdown(pointers, dynamics_all);
+  if (runs.size() > 1) {
+    WriteFileAtomic(out_dir + "/table2.md", table);
+    if (!no_render) WriteFileAtomic(out_dir + "/report.html", CombinedReportHtml(reports, dynamics_all));
+  }
+  std::cout << "\n" << table;
+  return 0;
+}
+
+}  // namespace
+}  // namespace graspsim
+
+int main(int argc, char** argv) {
+  try {
+    return graspsim::Main(argc, argv);
   } catch (const graspsim::InputError& e) {
     std::cerr << "simulate: error: " << e.what() << "\n";
     return 2;
@@ -49,5 +142,4 @@ int main(int argc, char** argv) {
     std::cerr << "simulate: internal error: " << e.what() << "\n";
     return 1;
   }
-  return 0;
 }

@@ -30,15 +30,15 @@ void PrintSceneCheck(const Scene& scene, std::ostream& out) {
   if (hand.torque_ratio > 0.0)
     out << Format("  design: torque ratio %.3f, stiffness ratio %.3f\n", hand.torque_ratio,
                   hand.stiffness_ratio);
-  out << Format("  %-14s %-6s %9s %9s %9s %12s %14s %12s\n", "joint", "finger", "lower", "upper",
+  out << Format("  %-14s %-12s %9s %9s %9s %12s %14s %12s\n", "joint", "finger", "lower", "upper",
                 "rest", "moment_arm", "stiffness", "free@alpha");
-  out << Format("  %-14s %-6s %9s %9s %9s %12s %14s %12s\n", "", "", "(deg)", "(deg)", "(deg)", "(mm)",
+  out << Format("  %-14s %-12s %9s %9s %9s %12s %14s %12s\n", "", "", "(deg)", "(deg)", "(deg)", "(mm)",
                 "(N m/rad)", "(deg)");
   const VecX free_q = hand.FreePosture(scene.quasistatic.tendon_force);
   for (int j = 0; j < hand.NumJoints(); ++j) {
     const Joint& jt = hand.joints[j];
-    out << Format("  %-14s %-6s %9.1f %9.1f %9.1f %12.2f %14.4f %12.1f\n", jt.name.c_str(),
-                  hand.fingers[jt.finger].name.substr(0, 6).c_str(), Rad2Deg(jt.lower), Rad2Deg(jt.upper),
+    out << Format("  %-14s %-12s %9.1f %9.1f %9.1f %12.2f %14.4f %12.1f\n", jt.name.c_str(),
+                  hand.fingers[jt.finger].name.c_str(), Rad2Deg(jt.lower), Rad2Deg(jt.upper),
                   Rad2Deg(jt.rest), jt.moment_arm * 1e3, jt.stiffness, Rad2Deg(free_q[j]));
   }
   out << Format("  (free@alpha: the unobstructed posture at the tendon force %.1f N)\n",

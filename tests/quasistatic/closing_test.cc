@@ -1,0 +1,129 @@
+// Algorithm 1 on hands whose answers can be worked out by hand: a one-joint finger closing on a
+// wall stops where geometry says, and GraspIt!'s blocking rule holds for a two-joint finger.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/hand_io.h"
+#include "core/scene.h"
+#include "quasistatic/grasp_analysis.h"
+
+namespace graspsim {
+namespace {
+
+// A palm (kept clear of the objects) and one finger in the xz-plane flexing toward -x:
+// proximal 100 mm and, if `two_joints`, a 50 mm distal; links 10 x 10 mm boxes.
+// Proximal r = 10 mm, k = 0.1 N m/rad (0.1 rad per N); distal r = 6 mm, k = 0.06 (0.1 rad/N).
+std::string FingerUrdf(bool two_joints) {
+  std::string urdf = R"(<robot name="finger">
+    <link name="palm"><collision><origin xyz="0.1 0 -0.03"/><geometry><box size="0.02 0.02 0.02"/></geometry></collision></link>
+    <link name="proximal"><inertial><origin xyz="0 0 0.05"/><mass value="0.02"/><inertia ixx="1e-5" iyy="1e-5" izz="1e-6" ixy="0" ixz="0" iyz="0"/></inertial>
+      <collision><origin xyz="0 0 0.05"/><geometry><box size="0.01 0.01 0.1"/></geometry></collision></link>
+    <joint name="j_proximal" type="revolute"><parent link="palm"/><child link="proximal"/><axis xyz="0 -1 0"/>
+      <limit lower="-0.5" upper="1.5" effort="1" velocity="1"/></joint>)";
+  if (two_joints)
+    urdf += R"(<link name="distal"><inertial><origin xyz="0 0 0.025"/><mass value="0.01"/><inertia ixx="1e-6" iyy="1e-6" izz="1e-7" ixy="0" ixz="0" iyz="0"/></inertial>
+      <collision><origin xyz="0 0 0.025"/><geometry><box size="0.01 0.01 0.05"/></geometry></collision></link>
+    <joint name="j_distal" type="revolute"><parent link="proximal"/><child link="distal"/><origin xyz="0 0 0.1"/><axis xyz="0 -1 0"/>
+      <limit lower="0" upper="1.0" effort="1" velocity="1"/></joint>)";
+  return urdf + "</robot>";
+}
+
+Scene FingerScene(bool two_joints, const Vec3& box_min, const Vec3& box_max, double tendon_force) {
+  Scene scene;
+  scene.name = "finger";
+  scene.hand = ParseUrdf(FingerUrdf(two_joints), "finger.urdf", "palm", ".");
+  for (Joint& jt : scene.hand.joints) {
+    const bool proximal = jt.name == "j_proximal";
+    jt.moment_arm = proximal ? 0.010 : 0.006;
+    jt.stiffness = proximal ? 0.1 : 0.06;
+    jt.rest = 0.0;
+  }
+  scene.hand.max_force = tendon_force;
+  Mesh box;
+  box.parts.push_back(MakeBoxPart(box_max - box_min));
+  Pose shift = Pose::Identity();
+  shift.translation() = 0.5 * (box_min + box_max);
+  TransformMesh(shift, 1.0, &box);
+  scene.object = MakeSceneObject(box, 0.2, "box");
+  scene.quasistatic.tendon_force = tendon_force;
+  scene.quasistatic.unbalanced_threshold = 100.0;  // these tests look at the closing geometry
+  return scene;
+}
+
+TEST(ClosingTest, OneJointFingerStopsWhereTheWallIs) {
+  // Wall x = -0.05. The link's inner tip corner (-0.005, 0, 0.1) in the link frame reaches
+  // x = -0.005 cos t - 0.1 sin t, so contact at 0.005 cos t + 0.1 sin t = 0.05:
+  // t = asin(0.05 / R) - atan2(0.005, 0.1), R = |(0.005, 0.1)|.
+  const Scene scene = FingerScene(false, Vec3(-0.15, -0.05, -0.05), Vec3(-0.05, 0.05, 0.2), 10.0);
+  const double R = std::hypot(0.005, 0.1);
+  const double t_contact = std::asin(0.05 / R) - std::atan2(0.005, 0.1);
+  QsWorkspace ws(scene);
+  const QsResult r = AnalyzeFromPose(scene, Pose::Identity(), &ws);
+  ASSERT_GE(r.events.size(), 2u) << r.message;
+  // Contact tolerance 0.1 mm at a 0.1 m lever: within 1e-3 rad, i.e. 0.01 N of tendon force.
+  EXPECT_NEAR(r.final_q[0], t_contact, 1.5e-3);
+  EXPECT_EQ(r.events[0].stage, "closing");
+  EXPECT_NEAR(r.events[0].alpha, t_contact / 0.1, 1.5e-2);
+  // At the moment of contact the tendon and the spring balance: nothing to push with.
+  EXPECT_LT(r.events[0].unbalanced_force, 1e-4);
+  // Finally alpha = 10 N: joint torque 0.1 - 0.1 t_contact must be carried by the contact,
+  // so the force lies between tau / R (force perpendicular to the lever) and tau / (R cos 45).
+  const double tau = 0.010 * 10.0 - 0.1 * t_contact;
+  EXPECT_EQ(r.events.back().stage, "final");
+  EXPECT_GE(r.final_unbalanced_force, tau / R * (1 - 1e-3));
+  EXPECT_LE(r.final_unbalanced_force, tau / (R * std::cos(kPi / 4)) * (1 + 1e-3));
+  // One link touching: a push, not a grasp.
+  EXPECT_EQ(r.outcome, QsOutcome::kTooFewContacts);
+  ASSERT_EQ(r.contacts.size(), 1u);
+  EXPECT_TRUE(r.contacts[0].normal.isApprox(Vec3(-1, 0, 0), 1e-6));
+}
+
+TEST(ClosingTest, ContactOnTheProximalLinkLeavesTheDistalJointFree) {
+  // A low block whose corner (x, z) = (-0.02, 0.04) meets the proximal inner face
+  // {p : p . (cos t, sin t) = -0.005} at -0.02 cos t + 0.04 sin t = -0.005.
+  const Scene scene = FingerScene(true, Vec3(-0.1, -0.05, -0.05), Vec3(-0.02, 0.05, 0.04), 8.0);
+  const double R = std::hypot(0.02, 0.04);
+  const double t_contact = std::atan2(0.02, 0.04) + std::asin(-0.005 / R);
+  QsWorkspace ws(scene);
+  const QsResult r = AnalyzeFromPose(scene, Pose::Identity(), &ws);
+  ASSERT_FALSE(r.events.empty()) << r.message;
+  // Stopping within the contact tolerance (0.1 mm) at a 44 mm lever: within 2.3e-3 rad.
+  EXPECT_NEAR(r.final_q[0], t_contact, 2.5e-3);
+  ASSERT_EQ(r.events[0].new_links.size(), 1u);
+  EXPECT_EQ(scene.hand.links[r.events[0].new_links[0]].name, "proximal");
+  // The distal joint is not blocked: it ends at its free angle at 8 N, 0.1 rad/N * 8 = 0.8 rad.
+  EXPECT_NEAR(r.final_q[1], 0.8, 1e-9);
+}
+
+TEST(ClosingTest, ContactOnTheDistalLinkBlocksTheWholeFinger) {
+  // A wall at x = -0.08 that only the distal link reaches: both joints freeze at the contact.
+  const Scene scene = FingerScene(true, Vec3(-0.2, -0.05, -0.05), Vec3(-0.08, 0.05, 0.3), 8.0);
+  QsWorkspace ws(scene);
+  const QsResult r = AnalyzeFromPose(scene, Pose::Identity(), &ws);
+  ASSERT_FALSE(r.events.empty()) << r.message;
+  ASSERT_EQ(r.events[0].new_links.size(), 1u);
+  EXPECT_EQ(scene.hand.links[r.events[0].new_links[0]].name, "distal");
+  const double alpha_contact = r.events[0].alpha;
+  EXPECT_LT(alpha_contact, 8.0);
+  // Both joints stayed where they were at the contact (free angles at alpha_contact).
+  EXPECT_NEAR(r.final_q[0], 0.1 * alpha_contact, 1e-9);
+  EXPECT_NEAR(r.final_q[1], std::min(1.0, 0.1 * alpha_contact), 1e-9);
+  // And the tip really is on the wall: x of the distal's inner tip corner = -0.08.
+  const double t1 = r.final_q[0], t2 = r.final_q[0] + r.final_q[1];
+  const double tip_x = -0.1 * std::sin(t1) - 0.05 * std::sin(t2) - 0.005 * std::cos(t2);
+  EXPECT_NEAR(tip_x, -0.08, 1.5e-4) << "alpha " << alpha_contact << " q " << r.final_q.transpose() << " contact "
+                                   << r.contacts[0].point.transpose();
+}
+
+TEST(ClosingTest, NoObjectInReachLeavesTheFingerFree) {
+  const Scene scene = FingerScene(true, Vec3(1.0, 1.0, 1.0), Vec3(1.1, 1.1, 1.1), 8.0);
+  QsWorkspace ws(scene);
+  const QsResult r = AnalyzeFromPose(scene, Pose::Identity(), &ws);
+  EXPECT_NEAR(r.final_q[0], 0.8, 1e-9);
+  EXPECT_NEAR(r.final_q[1], 0.8, 1e-9);
+  EXPECT_EQ(r.outcome, QsOutcome::kTooFewContacts);
+}
+
+}  // namespace
+}  // namespace graspsim

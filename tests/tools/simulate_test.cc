@@ -1,0 +1,161 @@
+// simulate end to end on a small scene: the files exist, parse and agree with each other; the
+// run is repeatable; interrupted or failed runs leave no partial output; bad input exits 2.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+namespace graspsim {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kSimulate = std::string(GRASPSIM_BINARY_DIR) + "/tools/simulate";
+const std::string kBoxScene = std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/scenes/box.yaml";
+
+std::string TempDir() {
+  std::string tmpl = (fs::temp_directory_path() / "graspsim_sim_XXXXXX").string();
+  return mkdtemp(tmpl.data());
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs a shell command; returns its exit code, stdout+stderr in *output.
+int RunSimulate(const std::string& args, std::string* output = nullptr) {
+  const std::string log = fs::temp_directory_path() / ("graspsim_sim_log_" + std::to_string(getpid()));
+  const int status = std::system((kSimulate + " " + args + " > " + log + " 2>&1").c_str());
+  if (output) *output = ReadFile(log);
+  fs::remove(log);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Removes every "timing" member (wall times differ from run to run).
+void StripTimings(json* j) {
+  if (j->is_object()) {
+    j->erase("timing");
+    for (auto& [k, v] : j->items()) StripTimings(&v);
+  } else if (j->is_array()) {
+    for (auto& v : *j) StripTimings(&v);
+  }
+}
+
+TEST(SimulateTest, EndToEndFilesExistParseAndAgree) {
+  const std::string out = TempDir();
+  std::string log;
+  ASSERT_EQ(RunSimulate("--scene " + kBoxScene + " --limit 16 --threads 2 --quiet --out " + out, &log), 0) << log;
+  const std::string dir = out + "/box";
+  for (const char* f : {"results.json", "candidates.csv", "table2.md"}) EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+  const json results = json::parse(ReadFile(dir + "/results.json"));
+  const json& summary = results["summary"];
+  ASSERT_EQ(results["candidates"].size(), 16u);
+  EXPECT_EQ(results["software"]["name"], "graspsim");
+  // Counts agree: #G and #QS in table2.md equal those in results.json.
+  int touching = 0, stable = 0, held = 0;
+  for (const json& c : results["candidates"]) {
+    const std::string outcome = c["quasistatic"]["outcome"];
+    if (outcome != "no_contact") touching++;
+    if (outcome == "stable") stable++;
+    if (!c["dynamics"].is_null() && c["dynamics"]["verdict"] == "held") held++;
+  }
+  EXPECT_EQ(summary["G"].get<int>(), touching);
+  EXPECT_EQ(summary["dynamics_held"].get<int>(), held);
+  EXPECT_GE(summary["stable"].get<int>(), static_cast<int>(summary["QS"].get<int>()));
+  const std::string table = ReadFile(dir + "/table2.md");
+  const std::regex row("\\| box \\| (\\d+) \\| [^|]+ \\| (\\d+) \\|");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(table, m, row)) << table;
+  EXPECT_EQ(std::stoi(m[1]), summary["G"].get<int>());
+  EXPECT_EQ(std::stoi(m[2]), summary["QS"].get<int>());
+  // The CSV has a header and one row per candidate.
+  std::istringstream csv(ReadFile(dir + "/candidates.csv"));
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) lines++;
+  EXPECT_EQ(lines, 17);
+  fs::remove_all(out);
+}
+
+TEST(SimulateTest, SameRunTwiceGivesIdenticalResults) {
+  const std::string out1 = TempDir(), out2 = TempDir();
+  ASSERT_EQ(RunSimulate("--scene " + kBoxScene + " --limit 10 --threads 2 --quiet --out " + out1), 0);
+  ASSERT_EQ(RunSimulate("--scene " + kBoxScene + " --limit 10 --threads 1 --quiet --out " + out2), 0);
+  json a = json::parse(ReadFile(out1 + "/box/results.json"));
+  json b = json::parse(ReadFile(out2 + "/box/results.json"));
+  StripTimings(&a);
+  StripTimings(&b);
+  EXPECT_EQ(a, b);
+  fs::remove_all(out1);
+  fs::remove_all(out2);
+}
+
+TEST(SimulateTest, InterruptedRunLeavesNoPartialOutput) {
+  const std::string out = TempDir();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl(kSimulate.c_str(), "simulate", "--scene", kBoxScene.c_str(), "--quiet", "--out", out.c_str(), nullptr);
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  // Nothing, or only whole files: no temporaries, and results.json parses if present.
+  if (fs::exists(out + "/box"))
+    for (const auto& e : fs::directory_iterator(out + "/box")) {
+      EXPECT_EQ(e.path().filename().string().find(".partial-"), std::string::npos) << e.path();
+      if (e.path().filename() == "results.json") EXPECT_NO_THROW(json::parse(ReadFile(e.path())));
+    }
+  fs::remove_all(out);
+}
+
+TEST(SimulateTest, FailedRunWritesNothing) {
+  const std::string out = TempDir();
+  std::string log;
+  EXPECT_EQ(RunSimulate("--scene /nonexistent.yaml --out " + out, &log), 2);
+  EXPECT_NE(log.find("/nonexistent.yaml"), std::string::npos) << log;
+  EXPECT_TRUE(fs::is_empty(out));
+  fs::remove_all(out);
+}
+
+TEST(SimulateTest, BadFlagsAndBadScenesExit2WithAMessage) {
+  std::string log;
+  EXPECT_EQ(RunSimulate("--no-such-flag", &log), 2);
+  EXPECT_NE(log.find("no-such-flag"), std::string::npos) << log;
+  EXPECT_EQ(RunSimulate("--scene " + kBoxScene + " --dynamics sometimes", &log), 2);
+  EXPECT_NE(log.find("dynamics"), std::string::npos) << log;
+  EXPECT_EQ(RunSimulate("--scene " + kBoxScene + " --limit -3", &log), 2);
+  const std::string dir = TempDir();
+  std::ofstream(dir + "/bad.yaml") << "name: bad\nhand: [oops\n";
+  EXPECT_EQ(RunSimulate("--scene " + dir + "/bad.yaml", &log), 2);
+  EXPECT_NE(log.find(dir + "/bad.yaml"), std::string::npos) << log;
+  EXPECT_NE(log.find("syntax"), std::string::npos) << log;
+  fs::remove_all(dir);
+}
+
+TEST(SimulateTest, CheckDescribesEveryRepositoryScene) {
+  for (const char* name : {"mug", "glass", "flask", "phone", "plane"}) {
+    std::string log;
+    const std::string scene = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/" + name + ".yaml";
+    ASSERT_EQ(RunSimulate("--scene " + scene + " --check", &log), 0) << log;
+    for (const char* what : {"bounding box", "mass", "centre of mass", "rho", "parts", "f1_proximal", "moment_arm",
+                             "stiffness", "files read"})
+      EXPECT_NE(log.find(what), std::string::npos) << name << ": " << what << "\n" << log;
+  }
+}
+
+}  // namespace
+}  // namespace graspsim

@@ -1,0 +1,154 @@
+#include "tools/lib/grasp_pictures.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "render/contact_sheet.h"
+#include "render/png.h"
+
+namespace graspsim {
+namespace {
+
+double Since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A view that looks at the grasp across the closing axis, from slightly above the approach.
+ViewDirection ApproachView(const Pose& palm) {
+  const Vec3 z = palm.linear().col(2), y = palm.linear().col(1);
+  Vec3 eye_dir = (-0.8 * z + 0.9 * y + 0.35 * Vec3::UnitZ()).normalized();
+  ViewDirection v;
+  v.azimuth_deg = Rad2Deg(std::atan2(eye_dir.y(), eye_dir.x()));
+  v.elevation_deg = Rad2Deg(std::asin(std::clamp(eye_dir.z(), -1.0, 1.0)));
+  return v;
+}
+
+std::string Fmt(const char* fmt, double a, double b = 0, double c = 0) {
+  char buf[128];
+  std::snprintf(buf, sizeof(buf), fmt, a, b, c);
+  return buf;
+}
+
+std::string TopLabel(const Scene& scene, const CandidateRecord& r) {
+  std::string s = scene.name + "  #" + std::to_string(r.rank) + "  candidate " + std::to_string(r.candidate.id) +
+                  " (" + r.candidate.face + ", roll " + Fmt("%.0f", r.candidate.roll_deg) + ")\n";
+  s += "quality |o| " + Fmt("%.3f", r.qs.quality) + "   epsilon " + Fmt("%.3f", r.qs.epsilon);
+  s += "\ndynamics: " + std::string(r.has_dynamics ? VerdictName(r.dyn.verdict) : "not run");
+  if (r.has_dynamics) s += Fmt("  (moved %.1f mm, %.1f deg)", r.dyn.displacement * 1e3, r.dyn.rotation_deg);
+  return s;
+}
+
+}  // namespace
+
+RenderScene GraspRenderScene(const Scene& scene, const Pose& palm, const VecX& q,
+                             const std::vector<QsContact>& contacts, const GraspPictureOptions& options) {
+  RenderScene rs;
+  rs.AddMesh(scene.object.mesh, Pose::Identity(), kObjectColor);
+  std::vector<Pose> poses;
+  ForwardKinematics(scene.hand, palm, q, &poses);
+  for (int l = 0; l < scene.hand.NumLinks(); ++l) {
+    const Link& link = scene.hand.links[l];
+    const Color color = link.finger < 0 ? kPalmColor : FingerColor(link.finger);
+    for (const Shape& s : link.shapes) rs.AddMesh(s.ToMesh(), poses[l], color).shading = Shading::kFlat;
+  }
+  const double size = scene.object.bbox.Size().norm();
+  if (options.contacts)
+    for (const QsContact& c : contacts) {
+      rs.AddSphere(c.point, 0.012 * size, kContactColor).on_top = true;
+      rs.AddArrow(c.point - 0.12 * size * c.normal, 0.12 * size * c.normal, kNormalColor, 0.004 * size).on_top = true;
+      if (options.cones) rs.AddFrictionCone(c.point, -c.normal, c.mu, 0.08 * size, scene.contact.friction_edges);
+    }
+  if (options.approach_arrow) {
+    const Vec3 dir = palm.linear().col(2);
+    rs.AddArrow(palm.translation() - 0.35 * size * dir, 0.25 * size * dir, kApproachColor, 0.006 * size);
+  }
+  if (!options.label.empty()) {
+    TextLabel& label = rs.AddLabel(options.label, Vec2(12, 12));
+    label.style.size_px = 15;
+    label.style.valign = VAlign::kTop;
+    label.background = Color{1, 1, 1, 0.8};
+  }
+  return rs;
+}
+
+Image RenderGrasp(Renderer* renderer, const Scene& scene, const Pose& palm, const VecX& q,
+                  const std::vector<QsContact>& contacts, const GraspPictureOptions& options) {
+  const RenderScene rs = GraspRenderScene(scene, palm, q, contacts, options);
+  const ViewDirection view = options.view == "approach" ? ApproachView(palm) : NamedView(options.view);
+  const double aspect = double(renderer->options().width) / renderer->options().height;
+  FramingOptions framing;
+  framing.margin = 0.12;
+  return renderer->Render(rs, FramePoints(SceneBoundPoints(rs), view, aspect, framing));
+}
+
+Image RenderCandidateSet(Renderer* renderer, const Scene& scene, const std::vector<Candidate>& candidates) {
+  RenderScene rs;
+  rs.AddMesh(scene.object.mesh, Pose::Identity(), kObjectColor);
+  rs.AddWireBox(scene.object.bbox, Pose::Identity());
+  const double size = scene.object.bbox.Size().norm();
+  std::set<std::pair<std::string, std::tuple<long, long, long>>> seen;
+  for (const Candidate& c : candidates) {
+    const auto key = std::make_pair(c.face, std::make_tuple(std::lround(c.face_point.x() * 1e4),
+                                                            std::lround(c.face_point.y() * 1e4),
+                                                            std::lround(c.face_point.z() * 1e4)));
+    if (!seen.insert(key).second) continue;
+    const double len = 0.18 * size;
+    rs.AddArrow(c.face_point - (len + 0.02 * size) * c.approach, len * c.approach, kApproachColor, 0.0025 * size);
+  }
+  TextLabel& label = rs.AddLabel(scene.name + ": " + std::to_string(candidates.size()) +
+                                     " candidates (arrows: approach directions on the bounding box)",
+                                 Vec2(12, 12));
+  label.style.size_px = 15;
+  label.style.valign = VAlign::kTop;
+  const double aspect = double(renderer->options().width) / renderer->options().height;
+  return renderer->Render(rs, FramePoints(SceneBoundPoints(rs), NamedView("three_quarter"), aspect));
+}
+
+PictureTimes WriteRunPictures(const Scene& scene, const SceneRun& run, const std::string& dir) {
+  RenderOptions ro;
+  ro.width = scene.render.width;
+  ro.height = scene.render.height;
+  Renderer renderer(ro);
+  PictureTimes times;
+  std::filesystem::create_directories(dir);
+  auto timed = [&](auto&& draw_and_write) {
+    const auto t0 = std::chrono::steady_clock::now();
+    draw_and_write();
+    const double s = Since(t0);
+    times.pictures++;
+    times.seconds += s;
+    times.max_seconds = std::max(times.max_seconds, s);
+  };
+  std::vector<Image> tiles;
+  std::vector<std::string> captions;
+  for (int i : run.top) {
+    const CandidateRecord& r = run.records[i];
+    GraspPictureOptions o;
+    o.view = "approach";
+    o.label = TopLabel(scene, r);
+    char name[32];
+    std::snprintf(name, sizeof(name), "top_%02d.png", r.rank);
+    timed([&] {
+      Image img = RenderGrasp(&renderer, scene, r.qs.palm, r.qs.final_q, r.qs.contacts, o);
+      WritePng(img, dir + "/" + name);
+      tiles.push_back(std::move(img));
+    });
+    captions.push_back("#" + std::to_string(r.rank) + " " +
+                       (r.has_dynamics ? VerdictName(r.dyn.verdict) : std::string("-")));
+  }
+  if (!tiles.empty()) {
+    ContactSheetOptions cs;
+    cs.tile_width = 360;
+    cs.columns = 5;
+    cs.title = scene.name + ": the top " + std::to_string(tiles.size()) + " quasistatic grasps";
+    WritePng(ContactSheet(tiles, captions, cs), dir + "/top_sheet.png");
+  }
+  std::vector<Candidate> candidates;
+  for (const CandidateRecord& r : run.records) candidates.push_back(r.candidate);
+  timed([&] { WritePng(RenderCandidateSet(&renderer, scene, candidates), dir + "/candidates.png"); });
+  return times;
+}
+
+}  // namespace graspsim

@@ -1,0 +1,130 @@
+#include "tools/lib/pipeline.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "tools/lib/progress.h"
+
+namespace graspsim {
+namespace {
+
+double Since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool Touches(const CandidateRecord& r) { return r.qs.outcome != QsOutcome::kNoContact; }
+
+void AnalyzeAll(const Scene& scene, const PipelineOptions& options, std::vector<CandidateRecord>* records) {
+  QsOptions qs_options;
+  qs_options.dump_qp_dir = options.dump_qp_dir;
+  tbb::enumerable_thread_specific<std::unique_ptr<QsWorkspace>> workspaces;
+  Progress progress(scene.name + ": quasistatic", static_cast<int>(records->size()), options.quiet);
+  tbb::parallel_for(size_t{0}, records->size(), [&](size_t i) {
+    std::unique_ptr<QsWorkspace>& ws = workspaces.local();
+    if (!ws) ws = std::make_unique<QsWorkspace>(scene);
+    (*records)[i].qs = AnalyzeCandidate(scene, (*records)[i].candidate, ws.get(), qs_options);
+    progress.Tick();
+  });
+  progress.Done();
+}
+
+void SimulateAll(const Scene& scene, const std::vector<int>& which, const PipelineOptions& options,
+                 std::vector<CandidateRecord>* records) {
+  tbb::enumerable_thread_specific<std::unique_ptr<GraspSimulator>> simulators;
+  Progress progress(scene.name + ": dynamics", static_cast<int>(which.size()), options.quiet);
+  tbb::parallel_for(size_t{0}, which.size(), [&](size_t k) {
+    std::unique_ptr<GraspSimulator>& sim = simulators.local();
+    if (!sim) sim = std::make_unique<GraspSimulator>(scene);
+    CandidateRecord& r = (*records)[which[k]];
+    // The same placement as the quasistatic analysis: the palm pose its approach found.
+    r.dyn = sim->Simulate(r.qs.palm);
+    r.has_dynamics = true;
+    progress.Tick();
+  });
+  progress.Done();
+}
+
+}  // namespace
+
+double ConfusionMatrix::Precision() const {
+  const int p = stable_held + stable_dropped;
+  return p > 0 ? static_cast<double>(stable_held) / p : 0.0;
+}
+
+double ConfusionMatrix::Recall() const {
+  const int p = stable_held + unstable_held;
+  return p > 0 ? static_cast<double>(stable_held) / p : 0.0;
+}
+
+double SceneRun::GSuccess() const { return num_dyn_checked > 0 ? double(num_dyn_held) / num_dyn_checked : 0.0; }
+
+double SceneRun::QsSuccess() const { return top.empty() ? 0.0 : double(num_top_held) / top.size(); }
+
+SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
+  const int threads = options.threads > 0 ? options.threads
+                                          : std::max(1u, std::thread::hardware_concurrency());
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  if (!options.dump_qp_dir.empty()) std::filesystem::create_directories(options.dump_qp_dir);
+  SceneRun run;
+  run.name = scene.name;
+  run.threads = threads;
+  std::vector<Candidate> candidates = GenerateCandidates(scene);
+  run.num_generated = static_cast<int>(candidates.size());
+  if (options.limit >= 0 && options.limit < static_cast<int>(candidates.size())) candidates.resize(options.limit);
+  run.records.resize(candidates.size());
+  for (size_t i = 0; i < candidates.size(); ++i) run.records[i].candidate = candidates[i];
+
+  auto t0 = std::chrono::steady_clock::now();
+  AnalyzeAll(scene, options, &run.records);
+  // Sort by quality (final unbalanced wrench, smaller is better); ties by candidate id.
+  std::vector<int> stable;
+  for (size_t i = 0; i < run.records.size(); ++i) {
+    const CandidateRecord& r = run.records[i];
+    run.qs_cpu_seconds += r.qs.seconds;
+    if (Touches(r)) run.num_touching++;
+    if (r.qs.outcome == QsOutcome::kStable && r.qs.epsilon >= scene.quasistatic.epsilon_min)
+      stable.push_back(static_cast<int>(i));
+  }
+  run.num_stable = static_cast<int>(stable.size());
+  std::stable_sort(stable.begin(), stable.end(), [&](int a, int b) {
+    return run.records[a].qs.quality < run.records[b].qs.quality;
+  });
+  for (int i = 0; i < std::min<int>(scene.planner.top, stable.size()); ++i) {
+    run.top.push_back(stable[i]);
+    run.records[stable[i]].rank = i + 1;
+  }
+  run.qs_seconds = Since(t0);
+
+  std::vector<int> to_simulate;
+  if (options.dynamics == PipelineOptions::DynamicsMode::kAll) {
+    for (size_t i = 0; i < run.records.size(); ++i)
+      if (Touches(run.records[i])) to_simulate.push_back(static_cast<int>(i));
+  } else if (options.dynamics == PipelineOptions::DynamicsMode::kTop) {
+    to_simulate = run.top;
+  }
+  t0 = std::chrono::steady_clock::now();
+  if (!to_simulate.empty()) SimulateAll(scene, to_simulate, options, &run.records);
+  run.dyn_seconds = Since(t0);
+
+  for (const CandidateRecord& r : run.records) {
+    if (!r.has_dynamics) continue;
+    run.dyn_cpu_seconds += r.dyn.wall_seconds;
+    const bool held = r.dyn.verdict == DynamicResult::Verdict::kHeld;
+    const bool stable_qs = r.qs.outcome == QsOutcome::kStable;
+    run.num_dyn_checked++;
+    if (held) run.num_dyn_held++;
+    if (held && r.rank > 0) run.num_top_held++;
+    if (stable_qs) (held ? run.confusion.stable_held : run.confusion.stable_dropped)++;
+    else (held ? run.confusion.unstable_held : run.confusion.unstable_dropped)++;
+  }
+  return run;
+}
+
+}  // namespace graspsim

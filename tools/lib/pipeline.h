@@ -1,0 +1,67 @@
+// The grasp-planning experiment of the paper's section IV-A (DESIGN.md section 8): candidates ->
+// quasistatic analysis of all (parallel) -> sort by quality -> the top stable grasps with
+// epsilon >= epsilon_min -> dynamic check of the top and of every candidate -> Table II.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/candidates.h"
+#include "core/scene.h"
+#include "dynamics/dynamic_grasp.h"
+#include "quasistatic/grasp_analysis.h"
+
+namespace graspsim {
+
+struct PipelineOptions {
+  enum class DynamicsMode { kNone, kTop, kAll };
+  DynamicsMode dynamics{DynamicsMode::kAll};  // kAll: every candidate (for %G-S), as the paper
+  int threads{0};                             // 0: all cores
+  int limit{-1};                              // analyse only the first `limit` candidates (-1: all)
+  std::string dump_qp_dir;                    // every QP as JSON there, when set
+  bool quiet{false};                          // no progress on stderr
+};
+
+struct CandidateRecord {
+  Candidate candidate;
+  QsResult qs;
+  bool has_dynamics{false};
+  DynamicResult dyn;
+  int rank{-1};  // 1-based rank among the top stable grasps, -1 when not in the top
+};
+
+struct ConfusionMatrix {
+  int stable_held{0};      // quasistatic stable, dynamics held (true positive)
+  int stable_dropped{0};   // stable but not held (false positive)
+  int unstable_held{0};    // not stable but held (false negative)
+  int unstable_dropped{0}; // neither (true negative)
+  double Precision() const;
+  double Recall() const;
+  int Total() const { return stable_held + stable_dropped + unstable_held + unstable_dropped; }
+};
+
+struct SceneRun {
+  std::string name;
+  std::vector<CandidateRecord> records;  // every candidate generated (no_contact included)
+  std::vector<int> top;                  // indices into records, best first
+  int num_generated{0};                  // candidates generated on the bounding box
+  int num_touching{0};                   // #G: those whose approach touched the object
+  int num_stable{0};
+  int num_dyn_checked{0};                // #G candidates with a dynamic verdict
+  int num_dyn_held{0};
+  int num_top_held{0};
+  double qs_seconds{0.0};                // wall time of the quasistatic stage (QS-time)
+  double dyn_seconds{0.0};               // wall time of the dynamic stage
+  double qs_cpu_seconds{0.0};            // sum over candidates
+  double dyn_cpu_seconds{0.0};
+  ConfusionMatrix confusion;             // over candidates with both verdicts
+  int threads{1};
+  double GSuccess() const;               // %G-S as a fraction
+  double QsSuccess() const;              // %QS-S as a fraction
+};
+
+// Runs the experiment on one scene. Throws on internal failure; a failed candidate (solver or
+// simulation error) is recorded as such.
+SceneRun RunScene(const Scene& scene, const PipelineOptions& options);
+
+}  // namespace graspsim

@@ -1,0 +1,213 @@
+#include "tools/lib/results_io.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "tools/lib/output_file.h"
+
+namespace graspsim {
+namespace {
+
+using nlohmann::json;
+
+json ToJson(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+json ToJson(const Pose& p) {
+  const Eigen::Quaterniond q(p.linear());
+  return {{"xyz", ToJson(p.translation())}, {"quat_wxyz", json::array({q.w(), q.x(), q.y(), q.z()})}};
+}
+
+json ToJson(const VecX& v) {
+  json a = json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+json QsJson(const Scene& scene, const QsResult& r) {
+  json events = json::array();
+  for (const QsEvent& e : r.events) {
+    json links = json::array();
+    for (int l : e.new_links) links.push_back(scene.hand.links[l].name);
+    events.push_back({{"stage", e.stage}, {"alpha", e.alpha}, {"new_links", links}, {"qp_status", e.qp_status},
+                      {"unbalanced_force", e.unbalanced_force}, {"unbalanced_torque", e.unbalanced_torque},
+                      {"unbalanced", e.unbalanced}, {"contacts", e.num_contacts}});
+  }
+  json contacts = json::array();
+  for (const QsContact& c : r.contacts)
+    contacts.push_back({{"link", c.link_name}, {"point", ToJson(c.point)}, {"normal", ToJson(c.normal)}, {"mu", c.mu}});
+  return {{"outcome", OutcomeName(r.outcome)}, {"message", r.message}, {"palm", ToJson(r.palm)},
+          {"final_q", ToJson(r.final_q)}, {"quality", r.quality}, {"epsilon", r.epsilon},
+          {"max_unbalanced", r.max_unbalanced}, {"final_unbalanced", r.final_unbalanced},
+          {"final_unbalanced_force", r.final_unbalanced_force},
+          {"final_unbalanced_torque", r.final_unbalanced_torque}, {"object_com", ToJson(r.com)},
+          {"rho", r.rho}, {"num_qps", r.num_qps}, {"num_distance_queries", r.num_distance_queries},
+          {"events", events}, {"contacts", contacts},
+          {"timing", {{"seconds", r.seconds}, {"qp_seconds", r.qp_seconds}}}};
+}
+
+json DynJson(const Scene& scene, const DynamicResult& d) {
+  json links = json::array();
+  for (int l : d.touching_links) links.push_back(scene.hand.links[l].name);
+  return {{"verdict", VerdictName(d.verdict)}, {"message", d.message}, {"displacement", d.displacement},
+          {"rotation_deg", d.rotation_deg}, {"slip_speed", d.slip_speed},
+          {"close_displacement", d.close_displacement}, {"links_touching", d.links_touching},
+          {"touching_links", links}, {"max_penetration", d.max_penetration}, {"steps", d.steps},
+          {"final_object_in_palm", ToJson(d.final_object_in_palm)}, {"final_q", ToJson(d.final_q)},
+          {"timing", {{"seconds", d.wall_seconds}}}};
+}
+
+json ConfusionJson(const ConfusionMatrix& c) {
+  return {{"stable_held", c.stable_held}, {"stable_not_held", c.stable_dropped},
+          {"unstable_held", c.unstable_held}, {"unstable_not_held", c.unstable_dropped},
+          {"precision", c.Precision()}, {"recall", c.Recall()}};
+}
+
+std::string Percent(double fraction) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.0f%%", 100.0 * fraction);
+  return buf;
+}
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+PaperRow PaperTable2(const std::string& object) {
+  static const std::map<std::string, PaperRow> rows = {
+      {"flask", {true, 542, 0.13, 8, 1.00, 45.18}}, {"plane", {true, 849, 0.09, 10, 0.90, 75.14}},
+      {"mug", {true, 337, 0.14, 10, 0.90, 29.56}},  {"phone", {true, 177, 0.44, 10, 1.00, 16.17}},
+      {"glass", {true, 220, 0.39, 10, 0.80, 36.9}}};
+  const auto it = rows.find(object);
+  return it == rows.end() ? PaperRow{} : it->second;
+}
+
+std::string ResultsJson(const Scene& scene, const SceneRun& run, const PipelineOptions& options) {
+  json candidates = json::array();
+  for (const CandidateRecord& r : run.records) {
+    json c = {{"id", r.candidate.id}, {"face", r.candidate.face}, {"roll_deg", r.candidate.roll_deg},
+              {"approach", ToJson(r.candidate.approach)}, {"face_point", ToJson(r.candidate.face_point)},
+              {"start", ToJson(r.candidate.start)}, {"rank", r.rank}, {"quasistatic", QsJson(scene, r.qs)}};
+    c["dynamics"] = r.has_dynamics ? DynJson(scene, r.dyn) : json(nullptr);
+    candidates.push_back(c);
+  }
+  json top = json::array();
+  for (int i : run.top) top.push_back(run.records[i].candidate.id);
+  const char* mode = options.dynamics == PipelineOptions::DynamicsMode::kAll ? "all"
+                     : options.dynamics == PipelineOptions::DynamicsMode::kTop ? "top" : "none";
+  json out = {
+      {"software", {{"name", "graspsim"}, {"version", GRASPSIM_VERSION}}},
+      {"scene", {{"name", scene.name}, {"path", scene.path}, {"files", scene.files_read}}},
+      {"parameters",
+       {{"friction", scene.contact.friction}, {"friction_edges", scene.contact.friction_edges},
+        {"tendon_force", scene.quasistatic.tendon_force},
+        {"unbalanced_threshold", scene.quasistatic.unbalanced_threshold},
+        {"epsilon_min", scene.quasistatic.epsilon_min}, {"contact_tolerance", scene.quasistatic.contact_tolerance},
+        {"spacing", scene.planner.spacing}, {"rolls_deg", scene.planner.rolls_deg}, {"faces", scene.planner.faces},
+        {"top", scene.planner.top}, {"timestep", scene.dynamics.timestep}, {"close_time", scene.dynamics.close_time},
+        {"hold_time", scene.dynamics.hold_time},
+        {"support", scene.dynamics.support == Support::kVirtual ? "virtual" : "table"},
+        {"torque_ratio", scene.hand.torque_ratio}, {"stiffness_ratio", scene.hand.stiffness_ratio},
+        {"dynamics", mode}, {"limit", options.limit}}},
+      {"object",
+       {{"mass", scene.object.mass}, {"com", ToJson(scene.object.mass_properties.com)}, {"rho", scene.object.rho},
+        {"bbox_min", ToJson(scene.object.bbox.min)}, {"bbox_max", ToJson(scene.object.bbox.max)}}},
+      {"summary",
+       {{"generated", run.num_generated}, {"analysed", static_cast<int>(run.records.size())},
+        {"G", run.num_touching}, {"stable", run.num_stable}, {"dynamics_checked", run.num_dyn_checked},
+        {"dynamics_held", run.num_dyn_held}, {"G_success", run.GSuccess()},
+        {"QS", static_cast<int>(run.top.size())}, {"QS_held", run.num_top_held}, {"QS_success", run.QsSuccess()},
+        {"confusion", ConfusionJson(run.confusion)}, {"top", top}}},
+      {"timing",
+       {{"qs_seconds", run.qs_seconds}, {"dyn_seconds", run.dyn_seconds}, {"qs_cpu_seconds", run.qs_cpu_seconds},
+        {"dyn_cpu_seconds", run.dyn_cpu_seconds}, {"threads", run.threads}}},
+      {"candidates", candidates}};
+  std::map<std::string, int> counts;
+  for (const CandidateRecord& r : run.records) counts[OutcomeName(r.qs.outcome)]++;
+  out["summary"]["outcomes"] = counts;
+  std::map<std::string, int> verdicts;
+  for (const CandidateRecord& r : run.records)
+    if (r.has_dynamics) verdicts[VerdictName(r.dyn.verdict)]++;
+  out["summary"]["verdicts"] = verdicts;
+  return out.dump(1) + "\n";
+}
+
+std::string CandidatesCsv(const Scene& scene, const SceneRun& run) {
+  std::ostringstream s;
+  s << "id,face,roll_deg,palm_x,palm_y,palm_z,outcome,quality,epsilon,max_unbalanced,final_unbalanced,"
+       "num_contacts,num_qps,rank,dynamic_verdict,displacement,rotation_deg,slip_speed,links_touching,"
+       "qs_seconds,dyn_seconds\n";
+  for (const CandidateRecord& r : run.records) {
+    const Vec3 p = r.qs.palm.translation();
+    s << r.candidate.id << "," << r.candidate.face << "," << r.candidate.roll_deg << "," << p.x() << "," << p.y()
+      << "," << p.z() << "," << OutcomeName(r.qs.outcome) << "," << r.qs.quality << "," << r.qs.epsilon << ","
+      << r.qs.max_unbalanced << "," << r.qs.final_unbalanced << "," << r.qs.contacts.size() << ","
+      << r.qs.num_qps << "," << r.rank << ",";
+    if (r.has_dynamics)
+      s << VerdictName(r.dyn.verdict) << "," << r.dyn.displacement << "," << r.dyn.rotation_deg << ","
+        << r.dyn.slip_speed << "," << r.dyn.links_touching << ",";
+    else
+      s << ",,,,,";
+    s << r.qs.seconds << "," << (r.has_dynamics ? r.dyn.wall_seconds : 0.0) << "\n";
+  }
+  return s.str();
+}
+
+std::string Table2Markdown(const std::vector<const SceneRun*>& runs, bool dynamics_all) {
+  std::ostringstream s;
+  s << "# Table II: quasistatic analysis for grasp planning\n\n"
+    << "Ours beside the paper's (Ciocarlie & Allen, Table II; in parentheses). #G: candidates whose approach "
+       "touched the object; %G-S: share of them held against gravity in the dynamic check; #QS: best "
+       "stable candidates by quasistatic quality; %QS-S: share of those held; QS-time: wall time of the "
+       "quasistatic analysis of all candidates.\n\n"
+    << "| object | #G | %G-S | #QS | %QS-S | QS-time | dynamics time | stable | threads |\n"
+    << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const SceneRun* r : runs) {
+    const PaperRow p = PaperTable2(r->name);
+    auto paper = [&](const std::string& v) { return p.found ? " (" + v + ")" : std::string(); };
+    s << "| " << r->name << " | " << r->num_touching << paper(std::to_string(p.num_g)) << " | "
+      << (dynamics_all ? Percent(r->GSuccess()) : std::string("n/a")) << paper(Percent(p.g_success)) << " | "
+      << r->top.size() << paper(std::to_string(p.num_qs)) << " | "
+      << (r->top.empty() || r->num_dyn_checked == 0 ? std::string("n/a") : Percent(r->QsSuccess()))
+      << paper(Percent(p.qs_success)) << " | " << Fixed(r->qs_seconds, 2) << " s" << paper(Fixed(p.qs_seconds, 2) + " s")
+      << " | " << Fixed(r->dyn_seconds, 1) << " s | " << r->num_stable << " | " << r->threads << " |\n";
+  }
+  s << "\nThe paper: dynamic analysis of all candidates took about 20 minutes per object; 17% of all "
+       "candidates were held; quasistatic analysis took 100-200 ms per stable grasp.\n";
+  s << "\n## Quasistatic verdict against the dynamic one (all candidates with both)\n\n"
+    << "| object | stable & held | stable & not held | unstable & held | unstable & not held | precision | recall |\n"
+    << "|---|---|---|---|---|---|---|\n";
+  ConfusionMatrix total;
+  for (const SceneRun* r : runs) {
+    const ConfusionMatrix& c = r->confusion;
+    total.stable_held += c.stable_held;
+    total.stable_dropped += c.stable_dropped;
+    total.unstable_held += c.unstable_held;
+    total.unstable_dropped += c.unstable_dropped;
+    s << "| " << r->name << " | " << c.stable_held << " | " << c.stable_dropped << " | " << c.unstable_held
+      << " | " << c.unstable_dropped << " | " << Fixed(c.Precision(), 2) << " | " << Fixed(c.Recall(), 2) << " |\n";
+  }
+  if (runs.size() > 1)
+    s << "| all | " << total.stable_held << " | " << total.stable_dropped << " | " << total.unstable_held << " | "
+      << total.unstable_dropped << " | " << Fixed(total.Precision(), 2) << " | " << Fixed(total.Recall(), 2) << " |\n";
+  s << "\nStable: quasistatic outcome `stable` (no slip, no push-away, final QP feasible, epsilon >= "
+       "epsilon_min). Held: the Bullet check's verdict `held`.\n";
+  return s.str();
+}
+
+void WriteSceneOutputs(const Scene& scene, const SceneRun& run, const PipelineOptions& options,
+                       const std::string& dir) {
+  const bool all = options.dynamics == PipelineOptions::DynamicsMode::kAll;
+  WriteFileAtomic(dir + "/results.json", ResultsJson(scene, run, options));
+  WriteFileAtomic(dir + "/candidates.csv", CandidatesCsv(scene, run));
+  WriteFileAtomic(dir + "/table2.md", Table2Markdown({&run}, all));
+}
+
+}  // namespace graspsim
