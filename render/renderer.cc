@@ -10,7 +10,6 @@
 #include <cmath>
 #include <map>
 #include <mutex>
-#include <numeric>
 #include <stdexcept>
 #include <vector>
 
