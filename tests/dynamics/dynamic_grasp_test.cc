@@ -127,11 +127,7 @@ TEST(DynamicGraspTest, WorldMatchesCoreModel) {
 // With nothing to touch, every joint settles at clamp(theta0 + r alpha / k): the posture
 // Hand::FreePosture(alpha) predicts. The joint axes are vertical, so gravity gives no torque.
 TEST(DynamicGraspTest, FreeClosingSettlesAtFreePosture) {
-  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
-  if (Sanitized()) {
-    scene.dynamics.close_time = 0.3;
-    scene.dynamics.hold_time = 0.3;
-  }
+  const Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   const Pose far = PalmPose(Vec3::UnitX(), Vec3::UnitY(), Vec3(-1.0, 0.0, 0.0));
   DynamicsOptions options;
   options.early_exit = false;
@@ -149,7 +145,6 @@ TEST(DynamicGraspTest, FreeClosingSettlesAtFreePosture) {
 }
 
 TEST(DynamicGraspTest, PinchedCubeHeldWithFrictionDroppedWithout) {
-  if (Sanitized()) GTEST_SKIP() << "long run; skipped under sanitizers";
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   const DynamicResult grip = SimulateGrasp(scene, SidePinchPose());
   Print("mu 1.0", grip);
@@ -166,7 +161,7 @@ TEST(DynamicGraspTest, PinchedCubeHeldWithFrictionDroppedWithout) {
 // Bullet's creep of a friction-held object is a solver-convergence effect: it shrinks as the
 // solver iterates more (here from ~1 mm/s at 10 iterations to ~0.01 mm/s at 100).
 TEST(DynamicGraspTest, CreepShrinksWithSolverIterations) {
-  if (Sanitized()) GTEST_SKIP() << "long run; skipped under sanitizers";
+  if (Sanitized()) GTEST_SKIP() << "the longest run (100 iterations); skipped under sanitizers";
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   scene.dynamics.solver_iterations = 10;
   const DynamicResult few = SimulateGrasp(scene, SidePinchPose());
@@ -182,7 +177,6 @@ TEST(DynamicGraspTest, CreepShrinksWithSolverIterations) {
 
 // The fingers pass beside the cube: the palm alone cannot hold it.
 TEST(DynamicGraspTest, MissedGraspNotHeld) {
-  if (Sanitized()) GTEST_SKIP() << "long run; skipped under sanitizers";
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   // From above, the palm on the top face, shifted 77 mm along the fingers' width: the
   // fingers close beside the cube and only a 3 mm strip of the palm touches it.
@@ -196,7 +190,6 @@ TEST(DynamicGraspTest, MissedGraspNotHeld) {
 // One finger pushes the cube sideways with nothing to oppose it: the virtual support gives way
 // at unbalanced_threshold, and holds it in place when its limit is large.
 TEST(DynamicGraspTest, UnbalancedPushMovesObject) {
-  if (Sanitized()) GTEST_SKIP() << "long run; skipped under sanitizers";
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   scene.dynamics.hold_time = 0.0;
   // From above, 10 mm over the top face, shifted so that only finger f1 overlaps the cube.
@@ -214,7 +207,6 @@ TEST(DynamicGraspTest, UnbalancedPushMovesObject) {
 
 // On a table the cube waits for the fingers under gravity, then is held when the table goes.
 TEST(DynamicGraspTest, TableSupport) {
-  if (Sanitized()) GTEST_SKIP() << "long run; skipped under sanitizers";
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   scene.dynamics.support = Support::kTable;
   scene.object.pose.translation() = Vec3(0.3, -0.2, 0.5);
