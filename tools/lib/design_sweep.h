@@ -1,0 +1,68 @@
+// The hand-design sweep of the paper's Fig. 2 (section IV-B, DESIGN.md section 8): for every
+// (torque ratio, stiffness ratio) cell, the quasistatic analysis of a fixed set of candidates per
+// object, counting the grasps stable throughout with epsilon >= epsilon_min.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/candidates.h"
+#include "core/scene.h"
+
+namespace graspsim {
+
+// An inclusive range "start:stop:step" (e.g. 0.2:1.0:0.2).
+struct RatioRange {
+  double start{0.2};
+  double stop{1.0};
+  double step{0.2};
+  std::vector<double> Values() const;
+  std::string ToString() const;
+};
+// Parses "start:stop:step"; throws std::invalid_argument with a message when malformed.
+RatioRange ParseRatioRange(const std::string& text);
+
+// The first `count` candidates of an evenly spaced choice over the scene's candidate set (all
+// of them when there are fewer): index floor(i * N / count). Deterministic; the same every cell.
+std::vector<Candidate> SweepCandidates(const Scene& scene, int count);
+
+struct SweepCell {
+  std::string object;
+  double torque_ratio{0.0};
+  double stiffness_ratio{0.0};
+  int stable{0};       // candidates stable throughout, epsilon >= epsilon_min
+  int candidates{0};
+  double seconds{0.0};
+};
+
+struct SweepOptions {
+  RatioRange torque{0.2, 1.0, 0.2};
+  RatioRange stiffness{0.1, 1.0, 0.1};
+  int candidates{400};
+  int threads{0};        // 0: all cores
+  bool fresh{false};     // ignore saved cells
+  bool quiet{false};
+  std::string out_dir{"out/sweep"};
+};
+
+// Runs the cells not yet in `out_dir`'s saved state (same arguments), saving after each one.
+// `on_cell` is called for every cell finished in this run. Returns all cells, object-major,
+// torque then stiffness.
+std::vector<SweepCell> RunSweep(const std::vector<Scene>& scenes, const SweepOptions& options,
+                                const std::function<void(const SweepCell&)>& on_cell = nullptr);
+
+// The scene with the design ratios applied to its hand (DESIGN.md section 3).
+Scene WithDesignRatios(const Scene& scene, double torque_ratio, double stiffness_ratio);
+
+struct SweepSummary {
+  double best_torque_ratio{0.0};
+  double best_stiffness_ratio{0.0};
+  double best_average{0.0};  // the average of the per-object normalized counts at the best cell
+};
+
+// Writes sweep.csv, sweep.json, heatmap_<object>.png, heatmap_average.png and best.txt.
+SweepSummary WriteSweepOutputs(const std::vector<SweepCell>& cells, const SweepOptions& options,
+                               double wall_seconds);
+
+}  // namespace graspsim

@@ -1,0 +1,83 @@
+// sweep: the hand-design study of the paper's Fig. 2. For every torque ratio x stiffness ratio
+// cell, the quasistatic analysis of a fixed set of candidates per object; heatmaps per object
+// (normalized by its maximum) and of their average; the best design.
+//
+//   sweep --all                                   the five objects, 0.2:1.0:0.2 x 0.1:1.0:0.1
+//   sweep --scene my.yaml --torque 0.2:1:0.1 --stiffness 0.1:1:0.05 --candidates 200
+//
+// Finished cells are saved in out/sweep/sweep_state.json: a rerun with the same arguments resumes
+// (--fresh starts over). Exit codes: 0 success, 2 bad input, 1 internal failure.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "core/error.h"
+#include "core/scene.h"
+#include "tools/lib/design_sweep.h"
+
+namespace graspsim {
+namespace {
+
+const std::vector<std::string> kAllScenes = {"scenes/flask.yaml", "scenes/plane.yaml", "scenes/mug.yaml",
+                                             "scenes/phone.yaml", "scenes/glass.yaml"};
+
+int Main(int argc, char** argv) {
+  CLI::App app{"graspsim sweep: stable grasps over hand design ratios (the paper's Fig. 2)"};
+  std::vector<std::string> scene_paths;
+  bool all = false;
+  std::string torque = "0.2:1.0:0.2", stiffness = "0.1:1.0:0.1";
+  SweepOptions options;
+  app.add_option("--scene", scene_paths, "scene YAML file(s)");
+  app.add_flag("--all", all, "the paper's five objects");
+  app.add_option("--torque", torque, "torque ratios start:stop:step (default 0.2:1.0:0.2)");
+  app.add_option("--stiffness", stiffness, "stiffness ratios start:stop:step (default 0.1:1.0:0.1)");
+  app.add_option("--candidates", options.candidates, "candidates per object (default 400)")->check(CLI::PositiveNumber);
+  app.add_option("--out", options.out_dir, "output folder (default out/sweep)");
+  app.add_option("--threads", options.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_flag("--fresh", options.fresh, "ignore the cells saved by an earlier run");
+  app.add_flag("--quiet", options.quiet, "no progress on stderr");
+  try {
+    app.parse(argc, argv);
+    options.torque = ParseRatioRange(torque);
+    options.stiffness = ParseRatioRange(stiffness);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "sweep: error: " << e.what() << "\n";
+    return 2;
+  }
+  if (all) scene_paths.insert(scene_paths.end(), kAllScenes.begin(), kAllScenes.end());
+  if (scene_paths.empty()) {
+    std::cerr << "sweep: error: give --scene FILE (one or more) or --all\n";
+    return 2;
+  }
+  std::vector<Scene> scenes;
+  for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path));
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<SweepCell> cells = RunSweep(scenes, options);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const SweepSummary s = WriteSweepOutputs(cells, options, wall);
+  std::printf("sweep: %zu cells over %zu object(s), %.1f s\n", cells.size(), scenes.size(), wall);
+  std::printf("best design (average of normalized counts %.2f): torque ratio %.2f, stiffness ratio %.2f "
+              "(the paper: 0.6, 0.3)\n",
+              s.best_average, s.best_torque_ratio, s.best_stiffness_ratio);
+  std::printf("wrote %s/{sweep.csv,sweep.json,best.txt,heatmap_*.png}\n", options.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace
+}  // namespace graspsim
+
+int main(int argc, char** argv) {
+  try {
+    return graspsim::Main(argc, argv);
+  } catch (const graspsim::InputError& e) {
+    std::cerr << "sweep: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "sweep: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}
