@@ -4,3 +4,4 @@ set_target_properties(quasistatic PROPERTIES LINKER_LANGUAGE CXX)
 target_link_libraries(quasistatic
   PUBLIC core
   PRIVATE PkgConfig::IPOPT Qhull::qhullcpp Qhull::qhull_r nlohmann_json::nlohmann_json)
+add_subdirectory(bench)
