@@ -553,6 +553,29 @@ struct VirtualSupport {
   }
 };
 
+// The support at the object's start pose: force clamp unbalanced_threshold, torque clamp
+// threshold * rho, the clamp reached at support_travel (and support_travel of arc at rho). The
+// stiffness is capped so that the explicit spring-damper stays well inside its stability limit
+// (omega dt <= 0.5 on every axis); every principal axis is critically damped.
+VirtualSupport MakeVirtualSupport(const SceneModel& model, const btRigidBody& body, double dt) {
+  const Scene& scene = model.scene;
+  VirtualSupport support;
+  const btTransform t = body.getCenterOfMassTransform();
+  support.start_com = FromBt(t.getOrigin());
+  support.start_rotation = FromBt(t).linear();
+  support.max_force = scene.quasistatic.unbalanced_threshold;
+  support.max_torque = scene.quasistatic.unbalanced_threshold * scene.object.rho;
+  const double cap = 0.25 / (dt * dt);
+  const Vec3& moments = model.object_frame.moments;
+  const double travel = model.options.support_travel;
+  support.k_lin = std::min(support.max_force / travel, cap * model.object_mass);
+  support.c_lin = 2.0 * std::sqrt(support.k_lin * model.object_mass);
+  const double rho = std::max(scene.object.rho, 1e-3);
+  support.k_rot = std::min(support.max_torque / (travel / rho), cap * moments.minCoeff());
+  support.sqrt_moments = moments.cwiseSqrt();
+  return support;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -606,24 +629,8 @@ DynamicResult GraspSimulator::Simulate(const Pose& palm_in_object) {
   const Pose palm_inv = bw.palm_world().inverse();
 
   VirtualSupport support;
-  if (!table) {
-    const btTransform t = body.getCenterOfMassTransform();
-    support.start_com = FromBt(t.getOrigin());
-    support.start_rotation = FromBt(t).linear();
-    support.max_force = scene.quasistatic.unbalanced_threshold;
-    support.max_torque = scene.quasistatic.unbalanced_threshold * scene.object.rho;
-    // Stiffness from the travel at which the clamp is reached, capped so that the explicit
-    // spring-damper stays well inside its stability limit (omega dt <= 0.5 on every axis).
-    const double cap = 0.25 / (dt * dt);
-    const Vec3& moments = impl_->object_frame.moments;
-    support.k_lin = std::min(support.max_force / opt.support_travel, cap * impl_->object_mass);
-    support.c_lin = 2.0 * std::sqrt(support.k_lin * impl_->object_mass);
-    const double rho = std::max(scene.object.rho, 1e-3);
-    support.k_rot = std::min(support.max_torque / (opt.support_travel / rho), cap * moments.minCoeff());
-    support.sqrt_moments = impl_->object_frame.moments.cwiseSqrt();
-  } else {
-    bw.SetGravity(opt.gravity);
-  }
+  if (table) bw.SetGravity(opt.gravity);
+  else support = MakeVirtualSupport(*impl_, body, dt);
 
   const int close_steps = std::max(0, static_cast<int>(std::lround(dp.close_time / dt)));
   const int hold_steps = std::max(0, static_cast<int>(std::lround(dp.hold_time / dt)));
