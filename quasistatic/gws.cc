@@ -7,7 +7,7 @@
 #include <libqhullcpp/QhullFacetList.h>
 #include <libqhullcpp/QhullHyperplane.h>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <limits>
 #include <sstream>
@@ -31,12 +31,14 @@ Mat6X EdgeWrenches(const std::vector<GwsContact>& contacts, const Vec3& com, dou
   return w;
 }
 
-// Dimension of the span of the wrenches (6 needed for the origin to be interior).
-int WrenchRank(const Mat6X& w) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(w * w.transpose());
-  const Vec6 s = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+// Dimension of the affine hull of the wrenches: their hull is flat, and no point is strictly
+// inside it, unless this is 6. (Contacts that all push along one normal give 5: f.n = 1 for all.)
+int AffineDimension(const Mat6X& w) {
+  const Mat6X centred = w.colwise() - w.rowwise().mean();
+  const Eigen::JacobiSVD<Mat6X> svd(centred);  // singular values to ~1e-16 of the largest
+  const VecX s = svd.singularValues();
   int rank = 0;
-  for (int i = 0; i < 6; ++i) rank += s(i) > kRankTolerance * s.maxCoeff();
+  for (Eigen::Index i = 0; i < s.size(); ++i) rank += s(i) > kRankTolerance * s(0);
   return rank;
 }
 
@@ -70,24 +72,29 @@ GwsResult ComputeGwsEpsilon(const std::vector<GwsContact>& contacts, const Vec3&
   }
   const Mat6X w = EdgeWrenches(contacts, com, rho, friction_edges);
   r.num_wrenches = static_cast<int>(w.cols());
-  const int rank = WrenchRank(w);
+  const int rank = AffineDimension(w);
   if (rank < 6) {
-    r.message = "the wrenches span " + std::to_string(rank) + " of 6 dimensions";
+    r.message = "the wrenches span " + std::to_string(rank) + " of 6 dimensions (a flat hull)";
     return r;
   }
   double nearest = 0.0, tolerance = 0.0;
+  // QJ: joggled input (~1e-11 relative), so every facet is a simplex and no merging is needed:
+  // robust to the coplanar generators of symmetric grasps and 2-3x faster in 6-d than merging;
+  // deterministic (fixed seed). Should it fail, qhull's default exact merging (Qx) is tried.
   try {
-    nearest = NearestFacet(w, "Qt", &r.num_facets, &tolerance);  // merged coplanar facets, triangulated
-  } catch (const std::exception& first) {
+    nearest = NearestFacet(w, "QJ", &r.num_facets, &tolerance);
+  } catch (const std::exception&) {
     try {
-      nearest = NearestFacet(w, "QJ", &r.num_facets, &tolerance);  // joggled input: simplicial facets
+      nearest = NearestFacet(w, "Qx", &r.num_facets, &tolerance);
     } catch (const std::exception& e) {
       r.num_facets = 0;
       r.message = std::string("qhull failed: ") + e.what();
       return r;
     }
   }
-  r.origin_inside = nearest > std::max(tolerance, 1e-12);
+  // Strictly inside: beyond qhull's distance round-off and the joggle (~1e-11 of the wrenches' size).
+  const double size = w.colwise().norm().maxCoeff();
+  r.origin_inside = nearest > std::max(tolerance, 1e-10 * size);
   r.epsilon = r.origin_inside ? nearest : 0.0;
   if (!r.origin_inside) r.message = "the origin is not strictly inside the wrench hull";
   return r;

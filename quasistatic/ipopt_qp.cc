@@ -197,9 +197,10 @@ IpoptOutcome Classify(Ipopt::ApplicationReturnStatus status, std::string* name) 
     case Ipopt::Restoration_Failed: *name = "Restoration_Failed"; return IpoptOutcome::kNotConverged;
     case Ipopt::Error_In_Step_Computation: *name = "Error_In_Step_Computation"; return IpoptOutcome::kNotConverged;
     case Ipopt::Maximum_CpuTime_Exceeded: *name = "Maximum_CpuTime_Exceeded"; return IpoptOutcome::kNotConverged;
+    // More equality rows than unknowns: the plain form cannot be posed, the slack forms can.
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: *name = "Not_Enough_Degrees_Of_Freedom"; return IpoptOutcome::kNotConverged;
     // Rejected problem or options, or an internal failure.
     case Ipopt::User_Requested_Stop: *name = "User_Requested_Stop"; return IpoptOutcome::kFailed;
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: *name = "Not_Enough_Degrees_Of_Freedom"; return IpoptOutcome::kFailed;
     case Ipopt::Invalid_Problem_Definition: *name = "Invalid_Problem_Definition"; return IpoptOutcome::kFailed;
     case Ipopt::Invalid_Option: *name = "Invalid_Option"; return IpoptOutcome::kFailed;
     case Ipopt::Invalid_Number_Detected: *name = "Invalid_Number_Detected"; return IpoptOutcome::kFailed;

@@ -13,6 +13,7 @@
 
 #include "quasistatic/contact_qp.h"
 #include "quasistatic/friction.h"
+#include "quasistatic/gws.h"
 
 namespace graspsim {
 namespace {
@@ -134,6 +135,27 @@ double TwoThreadMsPerQp(const std::vector<QpProblem>& problems, const QpOptions&
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / (2.0 * problems.size());
 }
 
+// GWS epsilon of random contact sets on the sphere (the analyzer computes one per final grasp).
+void TimeGws(int count, std::mt19937* rng) {
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  for (int contacts = 3; contacts <= 8; ++contacts) {
+    std::vector<double> ms;
+    int inside = 0;
+    for (int i = 0; i < count; ++i) {
+      std::vector<GwsContact> set;
+      for (int c = 0; c < contacts; ++c) {
+        const Vec3 p = kRadius * Vec3(uni(*rng), uni(*rng), uni(*rng)).normalized();
+        set.push_back({p, -p.normalized(), 1.0});
+      }
+      const double c0 = ThreadCpuMs();
+      inside += ComputeGwsEpsilon(set, Vec3::Zero(), kRadius, kEdges).origin_inside;
+      ms.push_back(ThreadCpuMs() - c0);
+    }
+    std::printf("gws epsilon         %d contacts x %d edges: cpu median %6.2f p90 %6.2f ms | origin inside %d of %d\n",
+                contacts, kEdges, Percentile(ms, 0.5), Percentile(ms, 0.9), inside, count);
+  }
+}
+
 }  // namespace
 }  // namespace graspsim
 
@@ -164,5 +186,7 @@ int main(int argc, char** argv) {
   for (const Config& c : configs) Print(c.label, "all", Time(all, c.options));
   std::printf("\ntwo threads (one solver each), wall ms per QP:\n");
   for (const Config& c : configs) std::printf("%-22s %.3f ms\n", c.label, TwoThreadMsPerQp(all, c.options));
+  std::printf("\n");
+  TimeGws(count, &rng);
   return 0;
 }
