@@ -124,25 +124,31 @@ void CollisionWorld::SetHandState(const Pose& palm_in_object, const VecX& q) {
   ForwardKinematics(*hand_, palm_in_object, q, &link_poses_);
 }
 
-double CollisionWorld::LinkDistance(int link, ContactPoint* closest, double max_distance) const {
-  double best = std::numeric_limits<double>::infinity();
+void CollisionWorld::VisitPairs(int link, const std::function<double()>& bound,
+                                const std::function<void(const ContactPoint&)>& visit) const {
   for (int s : impl_->shapes_of_link[link]) {
     const Impl::LinkShape& ls = impl_->shapes[s];
     const btTransform tf = ToBt(link_poses_[link] * ls.origin);
     btVector3 smin, smax;
     ls.shape->getAabb(tf, smin, smax);
     for (size_t p = 0; p < impl_->parts.size(); ++p) {
-      const double bound = AabbGap(smin, smax, impl_->parts[p].aabb_min, impl_->parts[p].aabb_max);
-      if (bound > std::min(best, max_distance)) continue;
+      if (AabbGap(smin, smax, impl_->parts[p].aabb_min, impl_->parts[p].aabb_max) > bound()) continue;
       ContactPoint cp;
       ++num_queries_;
-      if (!impl_->Closest(ls, tf, static_cast<int>(p), &cp)) continue;
-      if (cp.distance < best) {
-        best = cp.distance;
-        if (closest) *closest = cp;
-      }
+      if (impl_->Closest(ls, tf, static_cast<int>(p), &cp)) visit(cp);
     }
   }
+}
+
+double CollisionWorld::LinkDistance(int link, ContactPoint* closest, double max_distance) const {
+  double best = std::numeric_limits<double>::infinity();
+  VisitPairs(link, [&] { return std::min(best, max_distance); },
+             [&](const ContactPoint& cp) {
+               if (cp.distance < best) {
+                 best = cp.distance;
+                 if (closest) *closest = cp;
+               }
+             });
   return best;
 }
 
@@ -160,18 +166,10 @@ double CollisionWorld::HandDistance(int* closest_link) const {
 
 std::vector<ContactPoint> CollisionWorld::LinkContacts(int link, double tolerance) const {
   std::vector<ContactPoint> out;
-  for (int s : impl_->shapes_of_link[link]) {
-    const Impl::LinkShape& ls = impl_->shapes[s];
-    const btTransform tf = ToBt(link_poses_[link] * ls.origin);
-    btVector3 smin, smax;
-    ls.shape->getAabb(tf, smin, smax);
-    for (size_t p = 0; p < impl_->parts.size(); ++p) {
-      if (AabbGap(smin, smax, impl_->parts[p].aabb_min, impl_->parts[p].aabb_max) > tolerance) continue;
-      ContactPoint cp;
-      ++num_queries_;
-      if (impl_->Closest(ls, tf, static_cast<int>(p), &cp) && cp.distance <= tolerance) out.push_back(cp);
-    }
-  }
+  VisitPairs(link, [&] { return tolerance; },
+             [&](const ContactPoint& cp) {
+               if (cp.distance <= tolerance) out.push_back(cp);
+             });
   return out;
 }
 

@@ -3,6 +3,7 @@
 // shapes, it does not rebuild anything.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -42,6 +43,10 @@ class CollisionWorld {
   int NumQueries() const { return num_queries_; }
 
  private:
+  // Closest pairs of every (link shape, object part) whose bounding boxes are within bound().
+  void VisitPairs(int link, const std::function<double()>& bound,
+                  const std::function<void(const ContactPoint&)>& visit) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::vector<Pose> link_poses_;

@@ -11,6 +11,7 @@
 
 #include "core/candidates.h"
 #include "core/error.h"
+#include "tools/lib/cli.h"
 #include "core/scene.h"
 #include "quasistatic/grasp_analysis.h"
 #include "render/camera.h"
@@ -76,13 +77,5 @@ int Main(int argc, char** argv) {
 }  // namespace graspsim
 
 int main(int argc, char** argv) {
-  try {
-    return graspsim::Main(argc, argv);
-  } catch (const graspsim::InputError& e) {
-    std::cerr << "render: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "render: internal error: " << e.what() << "\n";
-    return 1;
-  }
+  return graspsim::RunTool("render", [&] { return graspsim::Main(argc, argv); });
 }

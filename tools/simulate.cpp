@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "tools/lib/cli.h"
 #include "core/scene.h"
 #include "tools/lib/grasp_pictures.h"
 #include "tools/lib/output_file.h"
@@ -26,9 +27,6 @@
 
 namespace graspsim {
 namespace {
-
-const std::vector<std::string> kAllScenes = {"scenes/flask.yaml", "scenes/plane.yaml", "scenes/mug.yaml",
-                                             "scenes/phone.yaml", "scenes/glass.yaml"};
 
 void PrintSummary(const SceneRun& run, std::ostream& out) {
   std::map<std::string, int> outcomes, verdicts;
@@ -74,16 +72,11 @@ int Main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  if (all) scene_paths.insert(scene_paths.end(), kAllScenes.begin(), kAllScenes.end());
+  if (all) scene_paths.insert(scene_paths.end(), PaperScenes().begin(), PaperScenes().end());
   if (scene_paths.empty()) scene_paths.push_back("scenes/mug.yaml");
 
-  std::vector<Scene> scenes;
-  try {
-    for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path));
-  } catch (const InputError& e) {
-    std::cerr << "simulate: error: " << e.what() << "\n";
-    return 2;
-  }
+  std::vector<Scene> scenes;  // all loaded before any work starts: bad input writes nothing
+  for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path));
   if (check) {
     for (const Scene& scene : scenes) PrintSceneCheck(scene, std::cout);
     return 0;
@@ -133,13 +126,5 @@ int Main(int argc, char** argv) {
 }  // namespace graspsim
 
 int main(int argc, char** argv) {
-  try {
-    return graspsim::Main(argc, argv);
-  } catch (const graspsim::InputError& e) {
-    std::cerr << "simulate: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "simulate: internal error: " << e.what() << "\n";
-    return 1;
-  }
+  return graspsim::RunTool("simulate", [&] { return graspsim::Main(argc, argv); });
 }

@@ -14,14 +14,12 @@
 #include <iostream>
 
 #include "core/error.h"
+#include "tools/lib/cli.h"
 #include "core/scene.h"
 #include "tools/lib/design_sweep.h"
 
 namespace graspsim {
 namespace {
-
-const std::vector<std::string> kAllScenes = {"scenes/flask.yaml", "scenes/plane.yaml", "scenes/mug.yaml",
-                                             "scenes/phone.yaml", "scenes/glass.yaml"};
 
 int Main(int argc, char** argv) {
   CLI::App app{"graspsim sweep: stable grasps over hand design ratios (the paper's Fig. 2)"};
@@ -48,7 +46,7 @@ int Main(int argc, char** argv) {
     std::cerr << "sweep: error: " << e.what() << "\n";
     return 2;
   }
-  if (all) scene_paths.insert(scene_paths.end(), kAllScenes.begin(), kAllScenes.end());
+  if (all) scene_paths.insert(scene_paths.end(), PaperScenes().begin(), PaperScenes().end());
   if (scene_paths.empty()) {
     std::cerr << "sweep: error: give --scene FILE (one or more) or --all\n";
     return 2;
@@ -71,13 +69,5 @@ int Main(int argc, char** argv) {
 }  // namespace graspsim
 
 int main(int argc, char** argv) {
-  try {
-    return graspsim::Main(argc, argv);
-  } catch (const graspsim::InputError& e) {
-    std::cerr << "sweep: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "sweep: internal error: " << e.what() << "\n";
-    return 1;
-  }
+  return graspsim::RunTool("sweep", [&] { return graspsim::Main(argc, argv); });
 }

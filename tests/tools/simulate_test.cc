@@ -14,26 +14,17 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/tools/test_util.h"
+
 namespace graspsim {
 namespace {
 
 namespace fs = std::filesystem;
+using test::ReadFile;
 using nlohmann::json;
 
 const std::string kSimulate = std::string(GRASPSIM_BINARY_DIR) + "/tools/simulate";
 const std::string kBoxScene = std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/scenes/box.yaml";
-
-std::string TempDir() {
-  std::string tmpl = (fs::temp_directory_path() / "graspsim_sim_XXXXXX").string();
-  return mkdtemp(tmpl.data());
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Runs a shell command; returns its exit code, stdout+stderr in *output.
 int RunSimulate(const std::string& args, std::string* output = nullptr) {
@@ -55,7 +46,7 @@ void StripTimings(json* j) {
 }
 
 TEST(SimulateTest, EndToEndFilesExistParseAndAgree) {
-  const std::string out = TempDir();
+  const std::string out = test::MakeTempDir("graspsim_sim");
   std::string log;
   ASSERT_EQ(RunSimulate("--scene " + kBoxScene + " --limit 16 --threads 2 --quiet --out " + out, &log), 0) << log;
   const std::string dir = out + "/box";
@@ -90,7 +81,7 @@ TEST(SimulateTest, EndToEndFilesExistParseAndAgree) {
 }
 
 TEST(SimulateTest, SameRunTwiceGivesIdenticalResults) {
-  const std::string out1 = TempDir(), out2 = TempDir();
+  const std::string out1 = test::MakeTempDir("graspsim_sim"), out2 = test::MakeTempDir("graspsim_sim");
   ASSERT_EQ(RunSimulate("--scene " + kBoxScene + " --limit 10 --threads 2 --quiet --out " + out1), 0);
   ASSERT_EQ(RunSimulate("--scene " + kBoxScene + " --limit 10 --threads 1 --quiet --out " + out2), 0);
   json a = json::parse(ReadFile(out1 + "/box/results.json"));
@@ -103,7 +94,7 @@ TEST(SimulateTest, SameRunTwiceGivesIdenticalResults) {
 }
 
 TEST(SimulateTest, InterruptedRunLeavesNoPartialOutput) {
-  const std::string out = TempDir();
+  const std::string out = test::MakeTempDir("graspsim_sim");
   const pid_t pid = fork();
   if (pid == 0) {
     execl(kSimulate.c_str(), "simulate", "--scene", kBoxScene.c_str(), "--quiet", "--out", out.c_str(), nullptr);
@@ -123,7 +114,7 @@ TEST(SimulateTest, InterruptedRunLeavesNoPartialOutput) {
 }
 
 TEST(SimulateTest, FailedRunWritesNothing) {
-  const std::string out = TempDir();
+  const std::string out = test::MakeTempDir("graspsim_sim");
   std::string log;
   EXPECT_EQ(RunSimulate("--scene /nonexistent.yaml --out " + out, &log), 2);
   EXPECT_NE(log.find("/nonexistent.yaml"), std::string::npos) << log;
@@ -138,7 +129,7 @@ TEST(SimulateTest, BadFlagsAndBadScenesExit2WithAMessage) {
   EXPECT_EQ(RunSimulate("--scene " + kBoxScene + " --dynamics sometimes", &log), 2);
   EXPECT_NE(log.find("dynamics"), std::string::npos) << log;
   EXPECT_EQ(RunSimulate("--scene " + kBoxScene + " --limit -3", &log), 2);
-  const std::string dir = TempDir();
+  const std::string dir = test::MakeTempDir("graspsim_sim");
   std::ofstream(dir + "/bad.yaml") << "name: bad\nhand: [oops\n";
   EXPECT_EQ(RunSimulate("--scene " + dir + "/bad.yaml", &log), 2);
   EXPECT_NE(log.find(dir + "/bad.yaml"), std::string::npos) << log;

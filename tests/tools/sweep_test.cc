@@ -10,24 +10,14 @@
 #include <stdexcept>
 
 #include "core/scene.h"
+#include "tests/tools/test_util.h"
 #include "tools/lib/design_sweep.h"
 
 namespace graspsim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string TempDir() {
-  std::string tmpl = (fs::temp_directory_path() / "graspsim_sweep_XXXXXX").string();
-  return mkdtemp(tmpl.data());
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::ReadFile;
 
 SweepOptions SmallSweep(const std::string& dir) {
   SweepOptions o;
@@ -77,7 +67,7 @@ TEST(SweepTest, CandidatesAreAFixedEvenlySpacedChoice) {
 }
 
 TEST(SweepTest, SmallSweepEndToEndFilesExistAndAgree) {
-  const std::string dir = TempDir();
+  const std::string dir = test::MakeTempDir("graspsim_sweep");
   const SweepOptions o = SmallSweep(dir);
   const std::vector<SweepCell> cells = RunSweep({BoxScene()}, o);
   ASSERT_EQ(cells.size(), 4u);
@@ -105,7 +95,7 @@ TEST(SweepTest, SmallSweepEndToEndFilesExistAndAgree) {
 }
 
 TEST(SweepTest, StoppedAndResumedEqualsStraightThrough) {
-  const std::string straight_dir = TempDir(), resumed_dir = TempDir();
+  const std::string straight_dir = test::MakeTempDir("graspsim_sweep"), resumed_dir = test::MakeTempDir("graspsim_sweep");
   const std::vector<SweepCell> straight = RunSweep({BoxScene()}, SmallSweep(straight_dir));
   // Stop after two cells (as an interrupted run would), then run again with the same arguments.
   int finished = 0;

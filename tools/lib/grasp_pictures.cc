@@ -15,10 +15,11 @@ double Since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// A view that looks at the grasp across the closing axis, from slightly above the approach.
+// A view along the finger rows (the hand's y): the closing seen in profile, a little from the
+// palm's side and from above.
 ViewDirection ApproachView(const Pose& palm) {
   const Vec3 z = palm.linear().col(2), y = palm.linear().col(1);
-  Vec3 eye_dir = (-0.8 * z + 0.9 * y + 0.35 * Vec3::UnitZ()).normalized();
+  Vec3 eye_dir = (y - 0.3 * z + 0.35 * Vec3::UnitZ()).normalized();
   ViewDirection v;
   v.azimuth_deg = Rad2Deg(std::atan2(eye_dir.y(), eye_dir.x()));
   v.elevation_deg = Rad2Deg(std::asin(std::clamp(eye_dir.z(), -1.0, 1.0)));

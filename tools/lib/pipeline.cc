@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -83,7 +84,7 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
 
   auto t0 = std::chrono::steady_clock::now();
   AnalyzeAll(scene, options, &run.records);
-  // Sort by quality (final unbalanced wrench, smaller is better); ties by candidate id.
+  // Sort by quality (final unbalanced wrench, smaller is better).
   std::vector<int> stable;
   for (size_t i = 0; i < run.records.size(); ++i) {
     const CandidateRecord& r = run.records[i];
@@ -93,8 +94,15 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
       stable.push_back(static_cast<int>(i));
   }
   run.num_stable = static_cast<int>(stable.size());
+  // Ties in quality (|o| = 0 is common once the palm touches) go to the larger epsilon, then
+  // to the smaller maximum unbalanced force of the closing, then to the candidate id.
   std::stable_sort(stable.begin(), stable.end(), [&](int a, int b) {
-    return run.records[a].qs.quality < run.records[b].qs.quality;
+    const QsResult& qa = run.records[a].qs;
+    const QsResult& qb = run.records[b].qs;
+    const double tie = 1e-9;
+    if (std::abs(qa.quality - qb.quality) > tie) return qa.quality < qb.quality;
+    if (std::abs(qa.epsilon - qb.epsilon) > tie) return qa.epsilon > qb.epsilon;
+    return qa.max_unbalanced < qb.max_unbalanced;
   });
   for (int i = 0; i < std::min<int>(scene.planner.top, stable.size()); ++i) {
     run.top.push_back(stable[i]);

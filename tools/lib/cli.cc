@@ -1,0 +1,28 @@
+#include "tools/lib/cli.h"
+
+#include <exception>
+#include <iostream>
+
+#include "core/error.h"
+
+namespace graspsim {
+
+const std::vector<std::string>& PaperScenes() {
+  static const std::vector<std::string> scenes = {"scenes/flask.yaml", "scenes/plane.yaml", "scenes/mug.yaml",
+                                                  "scenes/phone.yaml", "scenes/glass.yaml"};
+  return scenes;
+}
+
+int RunTool(const std::string& tool, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    std::cerr << tool << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << tool << ": internal error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace graspsim

@@ -1,0 +1,17 @@
+// What the command-line tools share: the paper's five scenes and the exit-code convention.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace graspsim {
+
+// scenes/{flask,plane,mug,phone,glass}.yaml, in the order of the paper's Table II.
+const std::vector<std::string>& PaperScenes();
+
+// Runs `body`, mapping exceptions to exit codes: InputError -> 2 (bad input), any other -> 1,
+// each printed on stderr as "<tool>: error: ..." or "<tool>: internal error: ...".
+int RunTool(const std::string& tool, const std::function<int()>& body);
+
+}  // namespace graspsim
