@@ -14,27 +14,31 @@
 // QpOptions::force_scale_floor), so that row violations become relative figures. Feasibility is
 // decided by two certificates, never by Ipopt's own "infeasible" status:
 //   1. the QP as posed, stopped after first_step_iterations or when Ipopt enters its restoration
-//      phase (which infeasible QPs do after ~5 iterations). A converged beta that meets every row
-//      with a relative L1 violation <= feasibility_tol proves feasibility: kOptimal. (Feasible QPs
+//      phase (infeasible QPs do after ~5 iterations). A converged beta that meets the rows with a
+//      relative L1 violation <= feasibility_tol proves feasibility: kOptimal. (Feasible QPs
 //      converge here in ~8-15 iterations.)
 //   2. otherwise phase 1: minimize the total relative violation 1^T s over beta >= 0 (an LP with
 //      slacks s >= 0 on both sides of every equality row and on every inequality row; always
 //      feasible and bounded). Minimum above feasibility_tol -> kInfeasible (the fingers slip); the
 //      phase-1 beta is returned as the least-violating forces.
 //   3. else the problem is feasible but step 1 did not converge (seen on QPs whose optimum needs
-//      hundreds of newtons): the QP with every row relaxed to +-feasibility_tol (feasible by step
-//      2) and, failing that, an elastic QP (the rows with slack, objective o^T o +
-//      elastic_weight 1^T s, an exact penalty) give the kOptimal answer.
+//      hundreds of newtons, or with more rows than unknowns): the QP with every row relaxed to
+//      +-feasibility_tol (feasible by step 2) and, failing that, an elastic QP (the rows with
+//      slack, objective o^T o + elastic_weight 1^T s, an exact penalty) give the kOptimal answer.
 // So a problem is "feasible" when some beta >= 0 meets the rows to within feasibility_tol in the
 // relative L1 sense (sum_i |A_i beta - b_i| / (|A_i| F)). A kOptimal beta meets the rows to within
-// that tolerance in the same sense, or (after step 3's relaxed QP) each row to within 1.1 times it. Every Ipopt return status is mapped (ipopt_qp.cc): a run that does not converge is
-// never read as a verdict but passes to the next step; kError when the last one fails.
+// that tolerance in the same sense, or (after step 3's relaxed QP) each row to within 1.1 times
+// it. Every Ipopt return status is mapped (ipopt_qp.cc): a run that does not converge is never
+// read as a verdict but passes to the next step; kError when the last one fails.
+// Accuracy: an interior point leaves forces that vanish at the optimum at ~sqrt(optimality_tol) F,
+// so |o| is accurate to ~1e-5 F (F is a few newtons here).
 //
-// Linear algebra. Debian's Ipopt 3.11.9 ships MUMPS, which keeps global state and is not safe with
-// solvers running in parallel threads. The default back end is instead a dense symmetric
-// indefinite LDL^T (Bunch-Kaufman pivoting, Eigen) registered with Ipopt's MA27 loader; it holds
-// no global state, so solvers in different threads run concurrently. The MUMPS back end stays
-// selectable and is serialized by a process-wide mutex.
+// Linear algebra. Debian's Ipopt 3.11.9 ships MUMPS, whose sequential build keeps global state:
+// two solvers factoring at once in different threads crash (in MUMPS's load module). The default
+// back end is instead a dense symmetric indefinite LDL^T (threshold 1x1 pivots, then
+// Bunch-Kaufman; ipopt_ma27.h) registered with Ipopt's MA27 loader; it holds no global state, so
+// solvers in different threads run concurrently, and it is ~5x faster than MUMPS on these QPs.
+// The MUMPS back end stays selectable and is serialized by a process-wide mutex.
 #pragma once
 
 #include <memory>
@@ -61,7 +65,7 @@ const char* QpStatusName(QpStatus status);
 struct QpOptions {
   enum class LinearSolver { kDenseLdl, kMumps };
   double feasibility_tol{1e-6};     // largest relative L1 row violation still called feasible (-)
-  double optimality_tol{1e-9};      // Ipopt's tol on the normalized problem (-)
+  double optimality_tol{1e-10};     // Ipopt's tol on the normalized problem (-)
   double elastic_weight{1e3};       // penalty per unit of relative slack in step 3 (-)
   double force_scale_floor{1e-3};   // smallest force scale F used to normalize forces (N)
   int first_step_iterations{30};    // Ipopt iterations of step 1 before phase 1 takes over

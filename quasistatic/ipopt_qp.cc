@@ -270,7 +270,12 @@ IpoptQpEngine::IpoptQpEngine(const QpOptions& options) : impl_(std::make_unique<
   impl_->serialize = options.linear_solver == QpOptions::LinearSolver::kMumps;
 }
 
-IpoptQpEngine::~IpoptQpEngine() = default;
+// Releasing the application may release a MUMPS instance (a MUMPS call): under the mutex too.
+IpoptQpEngine::~IpoptQpEngine() {
+  std::unique_lock<std::mutex> lock(MumpsMutex(), std::defer_lock);
+  if (impl_->serialize) lock.lock();
+  impl_->app = nullptr;
+}
 
 IpoptRun IpoptQpEngine::Run(const ScaledQp& qp, const QpFormSettings& settings) {
   Ipopt::SmartPtr<QpTnlp> tnlp = new QpTnlp(qp, settings);

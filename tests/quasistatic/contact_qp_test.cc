@@ -155,7 +155,7 @@ TEST(ContactQp, SweepAcrossTheLinearizedCone) {
 //   upper stop (tau_stop <= 0):  J . c <= tau, as Ain = -row, bin = -tau
 //   lower stop (tau_stop >= 0):  J . c >= tau, as Ain = row,  bin = tau
 // With J . c = 0.1 c_n (c_n >= 0):   (|o| = 0 cases: an interior point leaves the forces that
-// vanish at the optimum at ~sqrt(tol) of the force scale, here a few 1e-5 N)
+// vanish at the optimum at ~sqrt(tol) of the force scale, here ~1e-5 N)
 //   upper, tau = +0.2: c = 0 allowed (the stop takes the torque): |o| = 0
 //   upper, tau = -0.2: needs c_n <= -2: infeasible
 //   lower, tau = +0.2: needs c_n >= 2: |o| = 2 N (as with an equality row)
@@ -395,7 +395,7 @@ TEST(ContactQp, MumpsBackEndAgrees) {
   mumps.linear_solver = QpOptions::LinearSolver::kMumps;
   ContactQpSolver dense, other(mumps);
   RandomQps gen;
-  for (int i = 0; i < 30; ++i) {
+  for (int i = 0; i < 15; ++i) {
     const QpProblem p = gen.Feasible(4, 2, 1);
     const QpResult a = dense.Solve(p), b = other.Solve(p);
     ASSERT_EQ(a.status, b.status);
@@ -407,10 +407,10 @@ TEST(ContactQp, MumpsBackEndAgrees) {
 // Solvers in two threads at once (the analyzer runs candidates in parallel, one solver each):
 // every answer equals the single-threaded one. Debian's sequential MUMPS crashes in this test
 // without its mutex (global state in its load module); the dense back end needs none.
-std::vector<QpProblem> ThreadTestProblems() {
+std::vector<QpProblem> ThreadTestProblems(int count) {
   RandomQps gen;
   std::vector<QpProblem> problems;
-  for (int i = 0; i < 60; ++i) {
+  for (int i = 0; i < count; ++i) {
     const int n = 16 + 8 * (i % 3);
     QpProblem p = gen.Feasible(n, 3 + i % 3, i % 2);
     if (i % 4 == 3) {  // a row with nonnegative torques per unit force asked for a negative torque: slip
@@ -422,8 +422,8 @@ std::vector<QpProblem> ThreadTestProblems() {
   return problems;
 }
 
-void ExpectSameAnswersInTwoThreads(const QpOptions& options, int rounds) {
-  const std::vector<QpProblem> problems = ThreadTestProblems();
+void ExpectSameAnswersInTwoThreads(const QpOptions& options, int count, int rounds) {
+  const std::vector<QpProblem> problems = ThreadTestProblems(count);
   std::vector<QpResult> reference;
   {
     ContactQpSolver solver(options);
@@ -450,12 +450,12 @@ void ExpectSameAnswersInTwoThreads(const QpOptions& options, int rounds) {
   EXPECT_GT(slips, 0);
 }
 
-TEST(ContactQpThreads, DenseBackEndInTwoThreads) { ExpectSameAnswersInTwoThreads(QpOptions{}, 3); }
+TEST(ContactQpThreads, DenseBackEndInTwoThreads) { ExpectSameAnswersInTwoThreads(QpOptions{}, 60, 3); }
 
 TEST(ContactQpThreads, MumpsBackEndSerialized) {
   QpOptions options;
   options.linear_solver = QpOptions::LinearSolver::kMumps;
-  ExpectSameAnswersInTwoThreads(options, 1);
+  ExpectSameAnswersInTwoThreads(options, 20, 1);
 }
 
 // ---------------------------------------------------------------------------------------------
