@@ -1,0 +1,76 @@
+// bench_quasistatic: time per candidate and per QP of the quasistatic analysis (approach +
+// Algorithm 1 + GWS epsilon) over a scene's candidates, on one thread. Prints figures only.
+//
+//   bench_quasistatic [--scene scenes/mug.yaml] [--repeat 1]
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <numeric>
+#include <vector>
+
+#include "core/candidates.h"
+#include "core/scene.h"
+#include "quasistatic/grasp_analysis.h"
+#include "tools/lib/cli.h"
+
+namespace graspsim {
+namespace {
+
+double Percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))];
+}
+
+int Main(int argc, char** argv) {
+  CLI::App app{"bench_quasistatic: quasistatic analysis time per candidate and per QP, one thread"};
+  std::string scene_path = "scenes/mug.yaml";
+  int repeat = 1;
+  app.add_option("--scene", scene_path, "scene YAML file");
+  app.add_option("--repeat", repeat, "passes over the candidates")->check(CLI::PositiveNumber);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  const Scene scene = LoadScene(scene_path);
+  const std::vector<Candidate> candidates = GenerateCandidates(scene);
+  QsWorkspace ws(scene);
+  std::vector<double> per_candidate, per_qp, qps, stable_times;
+  std::map<std::string, int> outcomes;
+  double total = 0.0, qp_total = 0.0;
+  for (int pass = 0; pass < repeat; ++pass)
+    for (const Candidate& c : candidates) {
+      const QsResult r = AnalyzeCandidate(scene, c, &ws);
+      per_candidate.push_back(r.seconds);
+      qps.push_back(r.num_qps);
+      total += r.seconds;
+      qp_total += r.qp_seconds;
+      if (r.num_qps > 0) per_qp.push_back(r.qp_seconds / r.num_qps);
+      if (r.outcome == QsOutcome::kStable) stable_times.push_back(r.seconds);
+      if (pass == 0) outcomes[OutcomeName(r.outcome)]++;
+    }
+  std::printf("scene %s: %zu candidates x %d pass(es), one thread\n", scene.name.c_str(), candidates.size(), repeat);
+  std::printf("per candidate: median %.2f ms, p90 %.2f ms, mean %.2f ms, max %.2f ms\n",
+              1e3 * Percentile(per_candidate, 0.5), 1e3 * Percentile(per_candidate, 0.9),
+              1e3 * total / per_candidate.size(), 1e3 * Percentile(per_candidate, 1.0));
+  std::printf("per stable candidate: median %.2f ms (%zu stable; the paper: 100-200 ms)\n",
+              1e3 * Percentile(stable_times, 0.5), stable_times.size());
+  std::printf("per QP (candidate means): median %.2f ms, p90 %.2f ms; QPs per candidate: mean %.2f, max %.0f\n",
+              1e3 * Percentile(per_qp, 0.5), 1e3 * Percentile(per_qp, 0.9),
+              std::accumulate(qps.begin(), qps.end(), 0.0) / qps.size(), Percentile(qps, 1.0));
+  std::printf("time in QPs: %.0f%% of %.2f s\n", 100.0 * qp_total / total, total);
+  std::printf("outcomes:");
+  for (const auto& [k, v] : outcomes) std::printf(" %s %d", k.c_str(), v);
+  std::printf("\n");
+  return 0;
+}
+
+}  // namespace
+}  // namespace graspsim
+
+int main(int argc, char** argv) {
+  return graspsim::RunTool("bench_quasistatic", [&] { return graspsim::Main(argc, argv); });
+}
