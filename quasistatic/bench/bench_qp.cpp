@@ -1,6 +1,7 @@
 // Times the contact-force QP on realistic problems: a 4-finger x 2-joint tendon hand (SDM-like
 // moment arms and springs) holding a sphere with 3..8 contacts of 8 friction edges each.
-// Prints figures only. Usage: bench_qp [problems_per_size (default 200)]
+// Prints figures only. Usage: bench_qp [problems_per_size (default 200)] [configuration: only that one]
+// With BENCH_DUMP=<dir>, the QPs that end in an error are written there as JSON.
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -81,7 +82,7 @@ QpProblem RandomGrasp(int contacts, bool feasible, std::mt19937* rng) {
 struct Figures {
   std::vector<double> ms, cpu_ms;
   std::vector<int> iterations;
-  int optimal = 0, infeasible = 0, error = 0;
+  int optimal = 0, infeasible = 0, error = 0, fallbacks = 0;
   std::string first_error;
 };
 
@@ -98,6 +99,7 @@ double ThreadCpuMs() {
 }
 
 Figures Time(const std::vector<QpProblem>& problems, const QpOptions& options) {
+  static const char* dump_dir = std::getenv("BENCH_DUMP");
   ContactQpSolver solver(options);
   Figures f;
   for (const QpProblem& p : problems) {
@@ -109,7 +111,10 @@ Figures Time(const std::vector<QpProblem>& problems, const QpOptions& options) {
     f.iterations.push_back(r.iterations);
     (r.status == QpStatus::kOptimal ? f.optimal : r.status == QpStatus::kInfeasible ? f.infeasible : f.error)++;
     if (r.status == QpStatus::kError && f.error == 1) f.first_error = r.message;
-    if (std::getenv("BENCH_DUMP") && r.status == QpStatus::kError) WriteQpJson(std::string(std::getenv("BENCH_DUMP")) + "/err" + std::to_string(f.error) + ".json", 0, 0, "closing", 0.0, p, r);
+    f.fallbacks += r.status == QpStatus::kOptimal && r.steps > 1;
+    if (dump_dir && r.status == QpStatus::kError) {
+      WriteQpJson(std::string(dump_dir) + "/qp_error_" + std::to_string(f.error) + ".json", 0, 0, "closing", 0.0, p, r);
+    }
   }
   return f;
 }
@@ -118,11 +123,11 @@ void Print(const char* label, const std::string& set, const Figures& f) {
   std::vector<double> it(f.iterations.begin(), f.iterations.end());
   double total = 0.0;
   for (double t : f.cpu_ms) total += t;
-  std::printf("%-19s %-16s wall median %6.2f p90 %6.2f ms | cpu median %6.2f p90 %6.2f mean %6.2f ms | iterations median %2.0f p90 %2.0f"
-              " | optimal %3d infeasible %3d error %d\n",
+  std::printf("%-18s %-14s wall median %6.2f p90 %6.2f ms | cpu median %6.2f p90 %6.2f mean %6.2f ms | iterations median %2.0f p90 %2.0f"
+              " | optimal %3d (%d after step 1) infeasible %3d error %d\n",
               label, set.c_str(), Percentile(f.ms, 0.5), Percentile(f.ms, 0.9), Percentile(f.cpu_ms, 0.5),
               Percentile(f.cpu_ms, 0.9), total / f.cpu_ms.size(), Percentile(it, 0.5), Percentile(it, 0.9), f.optimal,
-              f.infeasible, f.error);
+              f.fallbacks, f.infeasible, f.error);
   if (!f.first_error.empty()) std::printf("    first error: %s\n", f.first_error.c_str());
 }
 
@@ -151,7 +156,7 @@ void TimeGws(int count, std::mt19937* rng) {
       inside += ComputeGwsEpsilon(set, Vec3::Zero(), kRadius, kEdges).origin_inside;
       ms.push_back(ThreadCpuMs() - c0);
     }
-    std::printf("gws epsilon         %d contacts x %d edges: cpu median %6.2f p90 %6.2f ms | origin inside %d of %d\n",
+    std::printf("gws epsilon  %d contacts x %d edges: cpu median %6.2f p90 %6.2f ms | origin inside %d of %d\n",
                 contacts, kEdges, Percentile(ms, 0.5), Percentile(ms, 0.9), inside, count);
   }
 }
