@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <mutex>
 
@@ -229,6 +228,7 @@ void BackSubstitute(const LdlArrays& a, double* y) {
 // A: [the nz values Ipopt writes, the n x n matrix / factor, D (2n)].
 constexpr ipfint kMagic = 0x4c444c54;  // "LDLT"
 constexpr int kHeader = 3;
+constexpr int kMaxOrder = 2000;  // dense storage: 32 MB at this order; contact QPs are ~100
 
 long RealsNeeded(long n, long nz) { return nz + n * n + 2 * n; }
 long IntsNeeded(long n) { return kHeader + 4 * n + 1 + n * (n - 1) / 2; }
@@ -269,6 +269,10 @@ void DenseMa27ad(ipfint* n, ipfint* nz, const ipfint* irn, const ipfint* icn, ip
                  ipfint* ikeep, ipfint* iw1, ipfint* nsteps, ipfint* iflag, ipfint* icntl, double* cntl,
                  ipfint* info, double* ops) {
   std::fill(info, info + 20, 0);
+  if (*n < 1 || *n > kMaxOrder) {
+    info[0] = -1;  // MA27's "N out of range": Ipopt stops with an error
+    return;
+  }
   for (int k = 0; k < *nz; ++k) {
     if (irn[k] < 1 || irn[k] > *n || icn[k] < 1 || icn[k] > *n) info[0] = 1;  // index out of range
   }

@@ -3,11 +3,13 @@
 // (option linear_solver ma27) factors its KKT systems here instead of in MUMPS.
 //
 // The factorization works on a full n x n column-major matrix in the original index order and
-// records the pivot sequence. Pass 1 takes 1x1 pivots in order of increasing column count when the
-// pivot passes a threshold test |a_pp| >= u max_i |a_ip| (this eliminates the diagonal primal block
-// of an interior-point KKT matrix at the cost of its sparsity); pass 2 factors what is left with
-// Bunch-Kaufman partial pivoting (1x1 and 2x2 pivots). It reports the inertia (count of negative
-// eigenvalues) that Ipopt needs. No global state: safe in concurrent threads.
+// records the pivot sequence and the row pattern of L. Pass 1 takes 1x1 pivots in order of
+// increasing column count when the pivot passes a threshold test |a_pp| >= u max_i |a_ip|: on an
+// interior-point KKT matrix this eliminates the diagonal primal block first, so that only the
+// small block of the constraints fills in. Pass 2 factors what is left with Bunch-Kaufman partial
+// pivoting (1x1 and 2x2 pivots). It reports the inertia (count of negative
+// eigenvalues) that Ipopt needs. No global state: safe in concurrent threads. Dense storage
+// limits it to small systems (order <= 2000; the contact QPs' are ~50-150).
 #pragma once
 
 namespace graspsim::internal {
