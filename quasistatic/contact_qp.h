@@ -38,7 +38,8 @@
 // back end is instead a dense symmetric indefinite LDL^T (threshold 1x1 pivots, then
 // Bunch-Kaufman; ipopt_ma27.h) registered with Ipopt's MA27 loader; it holds no global state, so
 // solvers in different threads run concurrently, and it is ~5x faster than MUMPS on these QPs.
-// The MUMPS back end stays selectable and is serialized by a process-wide mutex.
+// The MUMPS back end stays selectable and is serialized by a process-wide mutex. (The dense back
+// end takes the place of an HSL MA27 that Ipopt could otherwise load in this process.)
 #pragma once
 
 #include <memory>
@@ -70,7 +71,8 @@ struct QpOptions {
   double force_scale_floor{1e-3};   // smallest force scale F used to normalize forces (N)
   int first_step_iterations{30};    // Ipopt iterations of step 1 before phase 1 takes over
   int max_iterations{300};          // Ipopt iterations of each later step
-  bool mehrotra{false};             // Ipopt's Mehrotra predictor-corrector (LP/QP mode)
+  bool mehrotra{false};             // Ipopt's Mehrotra mode: ~1 iteration fewer on feasible QPs,
+                                    // but infeasible ones then run to first_step_iterations
   LinearSolver linear_solver{LinearSolver::kDenseLdl};  // kMumps runs one solve at a time
   // True when every field is usable; otherwise false with the reason in *error.
   bool IsValid(std::string* error) const;

@@ -27,7 +27,7 @@ struct GwsResult {
 
 // Epsilon of the contacts about the object's centre of mass; rho scales torques (m). Degenerate
 // input (wrenches spanning fewer than 6 dimensions, qhull failures) gives 0 and a message.
-GwsResult ComputeGwsEpsilon(const std::vector<GwsContact>& contacts, const Vec3& com, double rho,
-                            int friction_edges);
+[[nodiscard]] GwsResult ComputeGwsEpsilon(const std::vector<GwsContact>& contacts, const Vec3& com,
+                                          double rho, int friction_edges);
 
 }  // namespace graspsim
