@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 #include "core/error.h"
 #include "core/hand_io.h"
@@ -105,6 +106,11 @@ SceneObject MakeSceneObject(Mesh mesh, double mass, const std::string& source) {
   obj.mass_properties = ComputeMassProperties(mesh, mass, source);
   obj.bbox = ComputeBoundingBox(mesh);
   obj.rho = MaxVertexDistance(mesh, obj.mass_properties.com);
+  // Collision queries and the dynamic check use each part's convex hull.
+  for (const MeshPart& part : mesh.parts)
+    if (part.triangles.size() <= 4000 && !IsConvex(part, 1e-6 * (1.0 + obj.rho)))
+      std::cerr << source << ": warning: part '" << part.name
+                << "' is not convex; collisions and dynamics use its convex hull\n";
   if (!(obj.rho > 0.0)) throw InputError(source, "degenerate mesh (all vertices at one point)");
   obj.mesh = std::move(mesh);
   return obj;
