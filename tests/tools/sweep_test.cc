@@ -64,6 +64,10 @@ TEST(SweepTest, CandidatesAreAFixedEvenlySpacedChoice) {
   for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].id, b[i].id);
   EXPECT_EQ(a[0].id, 0);
   EXPECT_GT(a[11].id, 90);  // spread over the whole set of 108
+  // More than the scene's grid holds: taken from a finer grid, still distinct and deterministic.
+  const std::vector<Candidate> many = SweepCandidates(BoxScene(), 150);
+  ASSERT_EQ(many.size(), 150u);
+  for (size_t i = 1; i < many.size(); ++i) EXPECT_GT(many[i].id, many[i - 1].id);
 }
 
 TEST(SweepTest, SmallSweepEndToEndFilesExistAndAgree) {

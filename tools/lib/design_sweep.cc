@@ -129,7 +129,13 @@ RatioRange ParseRatioRange(const std::string& text) {
 }
 
 std::vector<Candidate> SweepCandidates(const Scene& scene, int count) {
-  const std::vector<Candidate> all = GenerateCandidates(scene);
+  std::vector<Candidate> all = GenerateCandidates(scene);
+  // Too few on the scene's grid: refine the grid (spacing x 0.8 each time) until there are enough.
+  Scene finer = scene;
+  for (int i = 0; i < 12 && static_cast<int>(all.size()) < count; ++i) {
+    finer.planner.spacing *= 0.8;
+    all = GenerateCandidates(finer);
+  }
   if (static_cast<int>(all.size()) <= count) return all;
   std::vector<Candidate> out;
   for (int i = 0; i < count; ++i) out.push_back(all[static_cast<size_t>(i) * all.size() / count]);

@@ -23,8 +23,9 @@ struct RatioRange {
 // Parses "start:stop:step"; throws std::invalid_argument with a message when malformed.
 RatioRange ParseRatioRange(const std::string& text);
 
-// The first `count` candidates of an evenly spaced choice over the scene's candidate set (all
-// of them when there are fewer): index floor(i * N / count). Deterministic; the same every cell.
+// `count` candidates chosen evenly over the scene's candidate set (index floor(i * N / count));
+// when the scene's grid has fewer than `count`, over a finer grid (spacing x 0.8, repeated) that
+// has enough. Deterministic; the same for every cell.
 std::vector<Candidate> SweepCandidates(const Scene& scene, int count);
 
 struct SweepCell {
