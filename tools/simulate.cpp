@@ -63,6 +63,8 @@ int Main(int argc, char** argv) {
   app.add_option("--dynamics", dynamics, "dynamic check of: all (every candidate, for %G-S), top, none")
       ->check(CLI::IsMember({"all", "top", "none"}));
   app.add_option("--limit", limit, "analyse only the first N candidates")->check(CLI::NonNegativeNumber);
+  int only = -1;
+  app.add_option("--candidate", only, "analyse and simulate only this candidate id")->check(CLI::NonNegativeNumber);
   app.add_option("--dump-qp", dump_qp, "write every QP solved as JSON into this folder");
   app.add_flag("--quiet", quiet, "no progress on stderr");
   app.add_flag("--no-render", no_render, "no pictures and no report.html");
@@ -84,6 +86,7 @@ int Main(int argc, char** argv) {
   PipelineOptions options;
   options.threads = threads;
   options.limit = limit;
+  options.only_candidate = only;
   options.quiet = quiet;
   options.dump_qp_dir = dump_qp;
   options.dynamics = no_dynamics || dynamics == "none" ? PipelineOptions::DynamicsMode::kNone

@@ -11,6 +11,7 @@
 #include <memory>
 #include <thread>
 
+#include "core/error.h"
 #include "tools/lib/progress.h"
 
 namespace graspsim {
@@ -79,6 +80,12 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
   std::vector<Candidate> candidates = GenerateCandidates(scene);
   run.num_generated = static_cast<int>(candidates.size());
   if (options.limit >= 0 && options.limit < static_cast<int>(candidates.size())) candidates.resize(options.limit);
+  if (options.only_candidate >= 0) {
+    if (options.only_candidate >= static_cast<int>(candidates.size()))
+      throw InputError(scene.path, "no candidate " + std::to_string(options.only_candidate) + " (the scene has " +
+                                       std::to_string(candidates.size()) + ")");
+    candidates = {candidates[options.only_candidate]};
+  }
   run.records.resize(candidates.size());
   for (size_t i = 0; i < candidates.size(); ++i) run.records[i].candidate = candidates[i];
 

@@ -18,6 +18,7 @@ struct PipelineOptions {
   DynamicsMode dynamics{DynamicsMode::kAll};  // kAll: every candidate (for %G-S), as the paper
   int threads{0};                             // 0: all cores
   int limit{-1};                              // analyse only the first `limit` candidates (-1: all)
+  int only_candidate{-1};                     // analyse only this candidate id (-1: all)
   std::string dump_qp_dir;                    // every QP as JSON there, when set
   bool quiet{false};                          // no progress on stderr
 };
