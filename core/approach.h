@@ -14,8 +14,11 @@ struct ApproachResult {
   int first_link{-1};             // the link that touched first
 };
 
-// `gap` (m) is left between the first link and the object (the contact tolerance).
+// `gap` (m) is left between the first link and the object.
 ApproachResult Approach(const Scene& scene, const Candidate& candidate, CollisionWorld* world,
                         double gap = 0.0);
+
+// The gap every analysis leaves: half the contact tolerance, so the first link is in contact.
+inline double ApproachGap(const Scene& scene) { return 0.5 * scene.quasistatic.contact_tolerance; }
 
 }  // namespace graspsim

@@ -754,7 +754,7 @@ DynamicResult GraspSimulator::SimulateCandidate(const Candidate& candidate, Coll
   }
   const auto wall_start = std::chrono::steady_clock::now();
   const double gap = options_.approach_gap >= 0.0 ? options_.approach_gap
-                                                  : 0.5 * impl_->scene.quasistatic.contact_tolerance;
+                                                  : ApproachGap(impl_->scene);
   const ApproachResult approach = Approach(impl_->scene, candidate, collision, gap);
   if (!approach.contact) {
     DynamicResult result;

@@ -56,7 +56,7 @@ struct DynamicsOptions {
                                      // (squared impulse, (N s)^2); 0: always solver_iterations
   bool early_exit{true};             // stop once ejected or dropped
   double approach_gap{-1.0};         // m, gap Approach leaves (SimulateCandidate); negative:
-                                     // 0.5 * quasistatic.contact_tolerance, the analyzer's gap
+                                     // core's ApproachGap(scene), the analyzer's gap
 
   bool IsValid(std::string* error) const;
 };

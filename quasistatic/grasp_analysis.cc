@@ -354,7 +354,7 @@ QsResult AnalyzeCandidate(const Scene& scene, const Candidate& candidate, QsWork
                           const QsOptions& options) {
   const Clock::time_point t0 = Clock::now();
   const ApproachResult approach =
-      Approach(scene, candidate, workspace->world(), 0.5 * scene.quasistatic.contact_tolerance);
+      Approach(scene, candidate, workspace->world(), ApproachGap(scene));
   if (!approach.contact) {
     QsResult result;
     result.outcome = QsOutcome::kNoContact;

@@ -175,7 +175,7 @@ std::vector<SweepCell> RunSweep(const std::vector<Scene>& scenes, const SweepOpt
           if (!placed) {
             CollisionWorld world(scene);
             for (size_t i = 0; i < candidates.size(); ++i) {
-              const ApproachResult a = Approach(scene, candidates[i], &world, 0.5 * scene.quasistatic.contact_tolerance);
+              const ApproachResult a = Approach(scene, candidates[i], &world, ApproachGap(scene));
               touching[i] = a.contact;
               palms[i] = a.palm;
             }
