@@ -8,6 +8,17 @@
 namespace graspsim {
 namespace {
 
+// A text style of the given size, colour and alignment (rotated when `vertical`).
+TextStyle Style(double size_px, const Color& color, HAlign h, VAlign v, bool vertical = false) {
+  TextStyle s;
+  s.size_px = size_px;
+  s.color = color;
+  s.halign = h;
+  s.valign = v;
+  s.vertical = vertical;
+  return s;
+}
+
 std::string FormatValue(double v, int decimals) {
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), "%.*f", std::clamp(decimals, 0, 10), v);
@@ -168,28 +179,15 @@ Image RenderHeatmap(const HeatmapSpec& spec, HeatmapLayout* layout_out) {
     font.Draw(spec.y_labels[r], plot.x - gap, cell.y + 0.5 * cell.height, s, &image);
   }
   if (!spec.title.empty()) {
-    TextStyle s;
-    s.size_px = title_fs;
-    s.color = ink;
-    s.halign = HAlign::kCenter;
-    s.valign = VAlign::kTop;
+    const TextStyle s = Style(title_fs, ink, HAlign::kCenter, VAlign::kTop);
     font.Draw(spec.title, plot.x + 0.5 * plot.width, pad, s, &image);
   }
   if (!spec.x_title.empty()) {
-    TextStyle s;
-    s.size_px = axis_fs;
-    s.color = ink;
-    s.halign = HAlign::kCenter;
-    s.valign = VAlign::kBottom;
+    const TextStyle s = Style(axis_fs, ink, HAlign::kCenter, VAlign::kBottom);
     font.Draw(spec.x_title, plot.x + 0.5 * plot.width, spec.height - pad, s, &image);
   }
   if (!spec.y_title.empty()) {
-    TextStyle s;
-    s.size_px = axis_fs;
-    s.color = ink;
-    s.halign = HAlign::kCenter;
-    s.valign = VAlign::kTop;
-    s.vertical = true;
+    const TextStyle s = Style(axis_fs, ink, HAlign::kCenter, VAlign::kTop, true);
     font.Draw(spec.y_title, pad, plot.y + 0.5 * plot.height, s, &image);
   }
 
@@ -209,12 +207,7 @@ Image RenderHeatmap(const HeatmapSpec& spec, HeatmapLayout* layout_out) {
     font.Draw(bar_labels[k], bar.x + bar.width + gap, y + 0.5, s, &image);
   }
   if (!spec.scale_title.empty()) {
-    TextStyle s;
-    s.size_px = axis_fs;
-    s.color = ink;
-    s.halign = HAlign::kCenter;
-    s.valign = VAlign::kTop;
-    s.vertical = true;
+    const TextStyle s = Style(axis_fs, ink, HAlign::kCenter, VAlign::kTop, true);
     font.Draw(spec.scale_title, bar.x + bar.width + gap + bar_label_w + gap,
               bar.y + 0.5 * bar.height, s, &image);
   }
