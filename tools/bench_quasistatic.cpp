@@ -30,11 +30,7 @@ int Main(int argc, char** argv) {
   int repeat = 1;
   app.add_option("--scene", scene_path, "scene YAML file");
   app.add_option("--repeat", repeat, "passes over the candidates")->check(CLI::PositiveNumber);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   const Scene scene = LoadScene(scene_path);
   const std::vector<Candidate> candidates = GenerateCandidates(scene);
   QsWorkspace ws(scene);

@@ -38,11 +38,7 @@ int Main(int argc, char** argv) {
   app.add_option("--width", width, "image width (default: the scene's render.width)")->check(CLI::Range(16, 8192));
   app.add_option("--height", height, "image height (default: the scene's render.height)")->check(CLI::Range(16, 8192));
   app.add_option("-o,--output", output, "PNG file to write")->required();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   const Scene scene = LoadScene(scene_path);
   const std::vector<Candidate> candidates = GenerateCandidates(scene);
   if (candidate_id >= static_cast<int>(candidates.size())) {

@@ -68,12 +68,7 @@ int Main(int argc, char** argv) {
   app.add_option("--dump-qp", dump_qp, "write every QP solved as JSON into this folder");
   app.add_flag("--quiet", quiet, "no progress on stderr");
   app.add_flag("--no-render", no_render, "no pictures and no report.html");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
+  if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   if (all) scene_paths.insert(scene_paths.end(), PaperScenes().begin(), PaperScenes().end());
   if (scene_paths.empty()) scene_paths.push_back("scenes/mug.yaml");
 

@@ -36,12 +36,10 @@ int Main(int argc, char** argv) {
   app.add_option("--threads", options.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   app.add_flag("--fresh", options.fresh, "ignore the cells saved by an earlier run");
   app.add_flag("--quiet", options.quiet, "no progress on stderr");
+  if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   try {
-    app.parse(argc, argv);
     options.torque = ParseRatioRange(torque);
     options.stiffness = ParseRatioRange(stiffness);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
   } catch (const std::invalid_argument& e) {
     std::cerr << "sweep: error: " << e.what() << "\n";
     return 2;

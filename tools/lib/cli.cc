@@ -13,6 +13,15 @@ const std::vector<std::string>& PaperScenes() {
   return scenes;
 }
 
+std::optional<int> ParseCommandLine(CLI::App* app, int argc, char** argv) {
+  try {
+    app->parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app->exit(e) == 0 ? 0 : 2;
+  }
+  return std::nullopt;
+}
+
 int RunTool(const std::string& tool, const std::function<int()>& body) {
   try {
     return body();
