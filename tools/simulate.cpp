@@ -19,7 +19,7 @@
 #include "tools/lib/cli.h"
 #include "core/scene.h"
 #include "tools/lib/grasp_pictures.h"
-#include "tools/lib/output_file.h"
+#include "core/atomic_file.h"
 #include "tools/lib/pipeline.h"
 #include "tools/lib/report.h"
 #include "tools/lib/results_io.h"

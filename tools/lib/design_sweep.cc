@@ -20,7 +20,7 @@
 #include "quasistatic/grasp_analysis.h"
 #include "render/heatmap.h"
 #include "render/png.h"
-#include "tools/lib/output_file.h"
+#include "core/atomic_file.h"
 #include "tools/lib/progress.h"
 
 namespace graspsim {

@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "tools/lib/output_file.h"
+#include "core/atomic_file.h"
 
 namespace graspsim {
 namespace {

@@ -1,7 +1,8 @@
-#include "tools/lib/output_file.h"
+#include "core/atomic_file.h"
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@ namespace graspsim {
 namespace {
 namespace fs = std::filesystem;
 const char kTempMarker[] = ".partial-";
+std::atomic<unsigned> temp_counter{0};
 }  // namespace
 
 void WriteFileAtomic(const std::string& path, const std::string& content) {
@@ -19,7 +21,8 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
   std::error_code ec;
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
   const fs::path temp = target.parent_path() /
-                        ("." + target.filename().string() + kTempMarker + std::to_string(getpid()));
+                        ("." + target.filename().string() + kTempMarker + std::to_string(getpid()) + "-" +
+                         std::to_string(temp_counter++));
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     out.write(content.data(), static_cast<std::streamsize>(content.size()));

@@ -1,4 +1,6 @@
 // Output files written whole or not at all: a temporary file beside the target, then rename.
+// Every file graspsim writes goes through WriteFileAtomic, so RemoveStaleTemporaries knows the
+// one temporary-name pattern there is.
 #pragma once
 
 #include <string>
