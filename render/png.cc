@@ -1,22 +1,34 @@
 #include "render/png.h"
 
 #include <png.h>
-#include <unistd.h>
 
-#include <atomic>
-#include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
+#include "core/atomic_file.h"
+
 namespace graspsim {
 namespace {
 
-// A temporary name in the same directory as `path`, so that rename() stays on one file system.
-std::string TemporaryPath(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+// The PNG file of `image` (8-bit RGBA), in memory. Throws std::runtime_error naming `path`.
+std::string EncodePng(const Image& image, const std::string& path) {
+  png_image png;
+  std::memset(&png, 0, sizeof(png));
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_RGBA;
+  png_alloc_size_t size = PNG_IMAGE_PNG_SIZE_MAX(png);  // enough whatever the compression
+  std::string bytes(size, '\0');
+  if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, image.rgba.data(),
+                                 image.width * 4, nullptr)) {
+    const std::string message = png.message;
+    png_image_free(&png);
+    throw std::runtime_error(path + ": cannot write PNG: " + message);
+  }
+  bytes.resize(size);
+  return bytes;
 }
 
 }  // namespace
@@ -28,26 +40,7 @@ void WritePng(const Image& image, const std::string& path) {
                              std::to_string(image.width) + "x" + std::to_string(image.height) +
                              ", " + std::to_string(image.rgba.size()) + " bytes)");
   }
-  png_image png;
-  std::memset(&png, 0, sizeof(png));
-  png.version = PNG_IMAGE_VERSION;
-  png.width = static_cast<png_uint_32>(image.width);
-  png.height = static_cast<png_uint_32>(image.height);
-  png.format = PNG_FORMAT_RGBA;
-  const std::string tmp = TemporaryPath(path);
-  const int ok = png_image_write_to_file(&png, tmp.c_str(), 0, image.rgba.data(),
-                                         image.width * 4, nullptr);
-  if (!ok) {
-    const std::string message = png.message;
-    png_image_free(&png);
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot write PNG: " + message);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot write PNG: rename failed: " + reason);
-  }
+  WriteFileAtomic(path, EncodePng(image, path));
 }
 
 Image ReadPng(const std::string& path) {

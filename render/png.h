@@ -7,9 +7,9 @@
 
 namespace graspsim {
 
-// Writes `image` as an 8-bit RGBA PNG, whole or not at all: the bytes go to a temporary file
-// beside `path`, which is then renamed over it. Throws std::runtime_error naming the path on
-// failure (directory missing, not writable, empty image...).
+// Writes `image` as an 8-bit RGBA PNG, whole or not at all: encoded in memory, then written by
+// WriteFileAtomic (core/atomic_file.h), which creates the parent directories. Throws
+// std::runtime_error naming the path on failure (not writable, empty image...).
 void WritePng(const Image& image, const std::string& path);
 
 // Reads a PNG of any colour type, converted to 8-bit RGBA.

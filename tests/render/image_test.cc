@@ -124,17 +124,28 @@ TEST(PngTest, WrittenAndReadBackHasTheSamePixels) {
   fs::remove_all(dir);
 }
 
+TEST(PngTest, MissingDirectoriesAreCreated) {
+  const fs::path dir = TempDir("pngdirs");
+  const std::string path = (dir / "a" / "b" / "picture.png").string();
+  const Image im = RandomImage(6, 5, 9);
+  WritePng(im, path);
+  EXPECT_EQ(ReadPng(path).rgba, im.rgba);
+  fs::remove_all(dir);
+}
+
 TEST(PngTest, FailuresNameThePath) {
-  const std::string missing_dir = "/nonexistent_graspsim_dir/picture.png";
+  // A regular file where a directory should be: unwritable even for root.
+  const fs::path dir = TempDir("notpng");
+  std::ofstream(dir / "file") << "a file, not a directory";
+  const std::string under_file = (dir / "file" / "picture.png").string();
   try {
-    WritePng(Image(4, 4, Color{1, 0, 0, 1}), missing_dir);
+    WritePng(Image(4, 4, Color{1, 0, 0, 1}), under_file);
     FAIL() << "expected an exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(missing_dir), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(under_file), std::string::npos) << e.what();
   }
   EXPECT_THROW(WritePng(Image(), "/tmp/empty.png"), std::runtime_error);
 
-  const fs::path dir = TempDir("notpng");
   const std::string text = (dir / "text.png").string();
   std::ofstream(text) << "not a png";
   try {
