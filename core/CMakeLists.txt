@@ -1,4 +1,4 @@
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc ${CMAKE_CURRENT_SOURCE_DIR}/internal/*.cc)
 add_library(core ${CORE_SOURCES})
 target_include_directories(core PUBLIC ${GRASPSIM_SOURCE_DIR})
 target_link_libraries(core

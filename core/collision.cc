@@ -1,38 +1,24 @@
-// The Bullet collision adapter: GJK/EPA closest points between convex link shapes and the
-// object's convex parts. No collision world is built; shapes are posed per query.
+// Collision queries: GJK/EPA closest points between the posed convex link shapes and the
+// object's convex parts, the proximity role of the scene's geometry. No collision world is
+// built; shapes are posed per query.
 #include "core/collision.h"
 
-#include <BulletCollision/CollisionShapes/btBoxShape.h>
-#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
-#include <BulletCollision/CollisionShapes/btCylinderShape.h>
-#include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+
+#include "core/internal/bullet_geometry.h"
 
 namespace graspsim {
 namespace {
 
-btVector3 ToBt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
-Vec3 FromBt(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
-
-btTransform ToBt(const Pose& p) {
-  const Mat3 r = p.linear();
-  btMatrix3x3 basis(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2));
-  return btTransform(basis, ToBt(p.translation()));
-}
-
-std::unique_ptr<btConvexHullShape> HullShape(const std::vector<Vec3>& vertices) {
-  auto hull = std::make_unique<btConvexHullShape>();
-  for (const Vec3& v : vertices) hull->addPoint(ToBt(v), false);
-  hull->recalcLocalAabb();
-  hull->setMargin(0.0);
-  return hull;
-}
+using internal::FromBt;
+using internal::ToBt;
 
 // Lower bound of the distance between two axis-aligned boxes (0 when they overlap).
 double AabbGap(const btVector3& amin, const btVector3& amax, const btVector3& bmin, const btVector3& bmax) {
@@ -44,79 +30,36 @@ double AabbGap(const btVector3& amin, const btVector3& amax, const btVector3& bm
   return std::sqrt(sq);
 }
 
+// Closest pair between one posed link shape and one object part; false if GJK found nothing.
+bool Closest(const internal::ProximityShape& ls, const btTransform& shape_tf,
+             const internal::ProximityPart& part, int part_index, ContactPoint* out) {
+  btGjkEpaPenetrationDepthSolver epa;
+  btVoronoiSimplexSolver simplex;
+  btGjkPairDetector gjk(ls.shape.get(), part.shape.get(), &simplex, &epa);
+  btDiscreteCollisionDetectorInterface::ClosestPointInput input;
+  input.m_transformA = shape_tf;
+  input.m_transformB.setIdentity();
+  btPointCollector result;
+  gjk.getClosestPoints(input, result, nullptr);
+  if (!result.m_hasResult) return false;
+  const Vec3 normal_on_object = FromBt(result.m_normalOnBInWorld);  // object -> link
+  out->link = ls.link;
+  out->part = part_index;
+  out->distance = result.m_distance;
+  out->point = FromBt(result.m_pointInWorld);
+  out->link_point = out->point + normal_on_object * result.m_distance;
+  out->normal = -normal_on_object.normalized();
+  return true;
+}
+
 }  // namespace
 
-struct CollisionWorld::Impl {
-  struct LinkShape {
-    int link;
-    Pose origin;  // shape frame in the link frame
-    std::unique_ptr<btConvexShape> shape;
-  };
-  struct Part {
-    std::unique_ptr<btConvexHullShape> shape;
-    btVector3 aabb_min, aabb_max;  // object frame
-  };
-  std::vector<LinkShape> shapes;
-  std::vector<std::vector<int>> shapes_of_link;
-  std::vector<Part> parts;
-  btGjkEpaPenetrationDepthSolver epa;
-
-  // Closest pair between one link shape (posed) and one part; false if GJK found nothing.
-  bool Closest(const LinkShape& ls, const btTransform& shape_tf, int part, ContactPoint* out) {
-    btVoronoiSimplexSolver simplex;
-    btGjkPairDetector gjk(ls.shape.get(), parts[part].shape.get(), &simplex, &epa);
-    btDiscreteCollisionDetectorInterface::ClosestPointInput input;
-    input.m_transformA = shape_tf;
-    input.m_transformB.setIdentity();
-    btPointCollector result;
-    gjk.getClosestPoints(input, result, nullptr);
-    if (!result.m_hasResult) return false;
-    const Vec3 normal_on_object = FromBt(result.m_normalOnBInWorld);  // object -> link
-    out->link = ls.link;
-    out->part = part;
-    out->distance = result.m_distance;
-    out->point = FromBt(result.m_pointInWorld);
-    out->link_point = out->point + normal_on_object * result.m_distance;
-    out->normal = -normal_on_object.normalized();
-    return true;
-  }
-};
-
-CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl>()), hand_(&scene.hand) {
-  impl_->shapes_of_link.resize(scene.hand.links.size());
-  for (int l = 0; l < scene.hand.NumLinks(); ++l) {
-    for (const Shape& s : scene.hand.links[l].shapes) {
-      std::unique_ptr<btConvexShape> shape;
-      switch (s.type) {
-        case Shape::Type::kBox: shape = std::make_unique<btBoxShape>(ToBt(0.5 * s.box_size)); break;
-        case Shape::Type::kCylinder:
-          shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, 0.5 * s.length));
-          break;
-        case Shape::Type::kSphere: shape = std::make_unique<btSphereShape>(s.radius); break;
-        case Shape::Type::kMesh: {
-          // A link mesh is used through its convex hull, one hull per part.
-          for (const MeshPart& part : s.mesh.parts) {
-            impl_->shapes_of_link[l].push_back(static_cast<int>(impl_->shapes.size()));
-            impl_->shapes.push_back({l, s.origin, HullShape(part.vertices)});
-          }
-          continue;
-        }
-      }
-      if (s.type != Shape::Type::kSphere) shape->setMargin(0.0);
-      impl_->shapes_of_link[l].push_back(static_cast<int>(impl_->shapes.size()));
-      impl_->shapes.push_back({l, s.origin, std::move(shape)});
-    }
-  }
-  for (const MeshPart& part : scene.object.mesh.parts) {
-    Impl::Part p;
-    p.shape = HullShape(part.vertices);
-    btTransform id;
-    id.setIdentity();
-    p.shape->getAabb(id, p.aabb_min, p.aabb_max);
-    impl_->parts.push_back(std::move(p));
-  }
+CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const SceneGeometry> geometry)
+    : geometry_(std::move(geometry)), hand_(&scene.hand) {
   SetHandState(Pose::Identity(), scene.hand.RestPosture());
 }
+
+CollisionWorld::CollisionWorld(const Scene& scene) : CollisionWorld(scene, BuildSceneGeometry(scene)) {}
 
 CollisionWorld::~CollisionWorld() = default;
 
@@ -126,16 +69,17 @@ void CollisionWorld::SetHandState(const Pose& palm_in_object, const VecX& q) {
 
 void CollisionWorld::VisitPairs(int link, const std::function<double()>& bound,
                                 const std::function<void(const ContactPoint&)>& visit) const {
-  for (int s : impl_->shapes_of_link[link]) {
-    const Impl::LinkShape& ls = impl_->shapes[s];
+  const std::vector<internal::ProximityPart>& parts = geometry_->parts();
+  for (int s : geometry_->shapes_of_link(link)) {
+    const internal::ProximityShape& ls = geometry_->link_shapes()[s];
     const btTransform tf = ToBt(link_poses_[link] * ls.origin);
     btVector3 smin, smax;
     ls.shape->getAabb(tf, smin, smax);
-    for (size_t p = 0; p < impl_->parts.size(); ++p) {
-      if (AabbGap(smin, smax, impl_->parts[p].aabb_min, impl_->parts[p].aabb_max) > bound()) continue;
+    for (size_t p = 0; p < parts.size(); ++p) {
+      if (AabbGap(smin, smax, parts[p].aabb_min, parts[p].aabb_max) > bound()) continue;
       ContactPoint cp;
       ++num_queries_;
-      if (impl_->Closest(ls, tf, static_cast<int>(p), &cp)) visit(cp);
+      if (Closest(ls, tf, parts[p], static_cast<int>(p), &cp)) visit(cp);
     }
   }
 }

@@ -1,12 +1,14 @@
-// Collision queries between hand links and the object (Bullet's collision library, used only
-// inside collision.cc). Built once per scene; a query with new joint angles moves the link
-// shapes, it does not rebuild anything.
+// Collision queries between hand links and the object over the scene's shared geometry
+// (core/geometry.h, proximity role; Bullet's GJK/EPA inside collision.cc). A query with new
+// joint angles moves the link shapes, it does not rebuild anything. One CollisionWorld per
+// thread; every one of a scene shares one SceneGeometry.
 #pragma once
 
 #include <functional>
 #include <memory>
 #include <vector>
 
+#include "core/geometry.h"
 #include "core/scene.h"
 
 namespace graspsim {
@@ -23,6 +25,9 @@ struct ContactPoint {
 
 class CollisionWorld {
  public:
+  // Queries over `geometry` (built for `scene`; both must outlive the world).
+  CollisionWorld(const Scene& scene, std::shared_ptr<const SceneGeometry> geometry);
+  // Builds the scene's geometry for this world alone.
   explicit CollisionWorld(const Scene& scene);
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld&) = delete;
@@ -47,8 +52,7 @@ class CollisionWorld {
   void VisitPairs(int link, const std::function<double()>& bound,
                   const std::function<void(const ContactPoint&)>& visit) const;
 
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::shared_ptr<const SceneGeometry> geometry_;
   std::vector<Pose> link_poses_;
   const Hand* hand_;
   mutable int num_queries_{0};

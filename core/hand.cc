@@ -1,5 +1,7 @@
 #include "core/hand.h"
 
+#include "core/actuation.h"
+
 #include <algorithm>
 
 namespace graspsim {
@@ -34,28 +36,14 @@ VecX Hand::Clamp(const VecX& q) const {
   return out;
 }
 
-VecX Hand::RestPosture() const {
-  VecX q(NumJoints());
-  for (int j = 0; j < NumJoints(); ++j) q[j] = joints[j].rest;
-  return Clamp(q);
-}
+VecX Hand::RestPosture() const { return graspsim::RestPosture(*this, HandActuation(*this, 0.0)); }
 
 VecX Hand::FreePosture(double alpha) const {
-  VecX q(NumJoints());
-  for (int j = 0; j < NumJoints(); ++j) {
-    const Joint& jt = joints[j];
-    q[j] = jt.stiffness > 0.0 ? jt.rest + jt.moment_arm * alpha / jt.stiffness : jt.rest;
-  }
-  return Clamp(q);
+  return graspsim::FreePosture(*this, HandActuation(*this, 0.0), alpha);
 }
 
 VecX Hand::ActuationTorque(double alpha, const VecX& q) const {
-  VecX tau(NumJoints());
-  for (int j = 0; j < NumJoints(); ++j) {
-    const Joint& jt = joints[j];
-    tau[j] = jt.moment_arm * alpha - jt.stiffness * (q[j] - jt.rest);
-  }
-  return tau;
+  return graspsim::ActuationTorque(HandActuation(*this, 0.0), alpha, q);
 }
 
 std::vector<int> Hand::JointsToRoot(int link) const {
@@ -70,16 +58,12 @@ std::vector<int> Hand::JointsToRoot(int link) const {
 }
 
 void Hand::ApplyDesignRatios(double new_torque_ratio, double new_stiffness_ratio) {
-  torque_ratio = new_torque_ratio;
-  stiffness_ratio = new_stiffness_ratio;
-  for (const Finger& finger : fingers) {
-    if (finger.joints.empty()) continue;
-    const Joint& root = joints[finger.joints.front()];
-    for (size_t i = 1; i < finger.joints.size(); ++i) {
-      Joint& jt = joints[finger.joints[i]];
-      jt.moment_arm = torque_ratio * root.moment_arm;
-      jt.stiffness = stiffness_ratio * root.stiffness;
-    }
+  const Actuation a = WithDesignRatios(*this, HandActuation(*this, 0.0), new_torque_ratio, new_stiffness_ratio);
+  torque_ratio = a.torque_ratio;
+  stiffness_ratio = a.stiffness_ratio;
+  for (int j = 0; j < NumJoints(); ++j) {
+    joints[j].moment_arm = a.moment_arm[j];
+    joints[j].stiffness = a.stiffness[j];
   }
 }
 

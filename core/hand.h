@@ -77,18 +77,16 @@ struct Hand {
   int LinkIndex(const std::string& name) const;   // -1 if absent
   int JointIndex(const std::string& name) const;  // -1 if absent
 
-  VecX RestPosture() const;                      // theta0, clamped to limits
   VecX Clamp(const VecX& q) const;               // each joint clamped to its limits
-  // Free closing posture at tendon force alpha: clamp(theta0 + r alpha / k).
-  VecX FreePosture(double alpha) const;
-  // Joint torques from tendon and springs: r alpha - k (q - theta0).
-  VecX ActuationTorque(double alpha, const VecX& q) const;
+  // The hand file's actuation (core/actuation.h has the forms that take an Actuation value):
+  VecX RestPosture() const;                      // theta0, clamped to limits
+  VecX FreePosture(double alpha) const;          // clamp(theta0 + r alpha / k)
+  VecX ActuationTorque(double alpha, const VecX& q) const;  // r alpha - k (q - theta0)
   // Joints from the finger's root to `link` inclusive of the link's own joint (GraspIt!'s
   // blocking rule: a contact on the link blocks these).
   std::vector<int> JointsToRoot(int link) const;
 
-  // Sets, for every finger, r_j = torque_ratio * r_root and k_j = stiffness_ratio * k_root for
-  // every joint after the finger's first (DESIGN.md section 3's design ratios).
+  // Sets the hand file's design ratios (core/actuation.h's WithDesignRatios).
   void ApplyDesignRatios(double torque_ratio, double stiffness_ratio);
 };
 

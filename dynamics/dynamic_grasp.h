@@ -23,62 +23,24 @@
 // to the palm; kHeld when at the end it moved less than held_displacement and held_rotation_deg
 // relative to the palm since the hold began and touches held_min_links hand links or more;
 // kDropped otherwise; kSimError on a non-finite state or a penetration deeper than
-// max_penetration. Bullet stays inside dynamic_grasp.cc.
+// max_penetration (dynamics/hold_verdict.h decides it from the recorded run). Bullet stays
+// inside dynamics/bullet_world.cc and core's geometry adapter.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/actuation.h"
 #include "core/candidates.h"
 #include "core/collision.h"
+#include "core/geometry.h"
+#include "core/placement.h"
 #include "core/scene.h"
 #include "core/types.h"
+#include "dynamics/dynamics_options.h"
 
 namespace graspsim {
-
-// What the scene does not say: verdict thresholds and modelling details (SI units).
-struct DynamicsOptions {
-  double gravity{9.81};              // m/s^2, along world -z (hold; closing too on a table)
-  double held_displacement{0.02};    // m, com motion relative to the palm over the hold
-  double held_rotation_deg{20.0};    // deg, rotation relative to the palm over the hold
-  int held_min_links{2};             // hand links (palm included) touching at the end
-  double eject_displacement{0.05};   // m, com motion relative to the palm while closing
-  double drop_displacement{0.05};    // m, the hold stops early once the object moved this far
-  double max_penetration{0.01};      // m, deeper hand-object penetration is a kSimError
-  double slip_window{0.5};           // s, slip speed measured over the last slip_window
-  double contact_distance{0.001};    // m, a link touches the object at a contact this close
-  double margin{0.0005};             // m, Bullet collision margin of every shape
-  double support_travel{0.002};      // m, offset at which the virtual support saturates
-  double table_friction{0.5};        // table-object Coulomb friction (kTable)
-  bool polyhedral_contacts{true};    // face contact clipping for boxes and hulls (else GJK only)
-  double solver_residual{0.0};       // Bullet's least-squares residual to stop iterating early
-                                     // (squared impulse, (N s)^2); 0: always solver_iterations
-  bool early_exit{true};             // stop once ejected or dropped
-  double approach_gap{-1.0};         // m, gap Approach leaves (SimulateCandidate); negative:
-                                     // core's ApproachGap(scene), the analyzer's gap
-
-  bool IsValid(std::string* error) const;
-};
-
-struct DynamicResult {
-  enum class Verdict { kHeld, kDropped, kEjected, kSimError, kNoContact };
-  Verdict verdict{Verdict::kSimError};
-  std::string message;
-  double displacement{0.0};      // m, object com relative to the palm over the hold
-  double rotation_deg{0.0};      // deg, object relative to the palm over the hold
-  double slip_speed{0.0};        // m/s, com speed relative to the palm over the last slip_window
-  double close_displacement{0.0};// m, largest com motion relative to the palm while closing
-  int links_touching{0};         // hand links touching the object at the end (palm included)
-  std::vector<int> touching_links;  // their Hand link indices, ascending
-  double max_penetration{0.0};   // m, deepest hand-object contact over the run
-  int steps{0};                  // time steps taken
-  double wall_seconds{0.0};      // world construction and stepping
-  Pose final_object_in_palm{Pose::Identity()};  // object frame in the palm frame, at the end
-  VecX final_q;                  // joint angles at the end (rad)
-};
-
-const char* VerdictName(DynamicResult::Verdict verdict);  // "held", "dropped", ...
 
 // What a built world holds, read back from Bullet (for tests and diagnostics).
 struct DynamicsWorldInfo {
@@ -90,21 +52,28 @@ struct DynamicsWorldInfo {
   VecX q;                                       // Bullet's joint angles (Hand order)
 };
 
-// A workspace for many runs on one scene: the collision shapes (object hulls, link shapes) are
-// built once; every run builds a fresh Bullet world over them, so runs are independent and
-// repeatable. `scene` must outlive the simulator. One simulator per thread: simulators on
-// different threads share nothing but Bullet's global statistics counters.
+// A workspace for many runs on one scene: the shapes are the scene's shared geometry (dynamics
+// role); every run builds a fresh Bullet world over them, so runs are independent and
+// repeatable. `scene` and the geometry must outlive the simulator. One simulator per thread:
+// simulators on different threads share the read-only geometry and Bullet's global statistics
+// counters, nothing else.
 class GraspSimulator {
  public:
+  GraspSimulator(const Scene& scene, std::shared_ptr<const SceneGeometry> geometry,
+                 const DynamicsOptions& options = {});
+  // Builds the scene's geometry for this simulator alone.
   explicit GraspSimulator(const Scene& scene, const DynamicsOptions& options = {});
   ~GraspSimulator();
   GraspSimulator(const GraspSimulator&) = delete;
   GraspSimulator& operator=(const GraspSimulator&) = delete;
 
-  // Runs the protocol with the palm at `palm_in_object` (object frame), the hand at rest.
+  // Runs the protocol from a placement (palm pose and starting joint angles) with `actuation`.
+  DynamicResult Simulate(const Placement& placement, const Actuation& actuation);
+  // The same from the palm pose `palm_in_object` (object frame), the hand at rest, with the
+  // scene's own actuation.
   DynamicResult Simulate(const Pose& palm_in_object);
-  // Places the hand with core's Approach (kNoContact if nothing is touched), then Simulate.
-  // `collision` may be null (one is built for the call).
+  // Places the hand with core's Place (kNoContact if nothing is touched), then Simulate.
+  // `collision` may be null (one is built over the simulator's geometry for the call).
   DynamicResult SimulateCandidate(const Candidate& candidate, CollisionWorld* collision);
   // Builds the world with the palm at `palm_in_object` and the joints at `q`, and reads it back.
   DynamicsWorldInfo Inspect(const Pose& palm_in_object, const VecX& q);
@@ -112,12 +81,14 @@ class GraspSimulator {
   const DynamicsOptions& options() const { return options_; }
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  const Scene& scene_;
+  std::shared_ptr<const SceneGeometry> geometry_;
   DynamicsOptions options_;
+  struct Engine;                    // Bullet state reused by every world (collision configuration)
+  std::unique_ptr<Engine> engine_;
 };
 
-// One-shot forms of the above (each builds the shapes anew).
+// One-shot forms of the above (each builds the scene's geometry anew).
 DynamicResult SimulateGrasp(const Scene& scene, const Pose& palm_in_object,
                             const DynamicsOptions& options = {});
 DynamicResult SimulateCandidate(const Scene& scene, const Candidate& candidate,

@@ -51,30 +51,30 @@ std::vector<std::vector<double>> ReachBounds(const Hand& hand) {
 }
 
 // The free angle of joint j at tendon force alpha, and which limit (if any) clamps it.
-double FreeAngle(const Joint& jt, double alpha, int* limit) {
-  const double raw = jt.rest + jt.moment_arm * alpha / jt.stiffness;
+double FreeAngle(const Joint& jt, const Actuation& act, int j, double alpha, int* limit) {
+  const double raw = act.rest[j] + act.moment_arm[j] * alpha / act.stiffness[j];
   *limit = raw >= jt.upper ? 1 : (raw <= jt.lower ? -1 : 0);
   return std::clamp(raw, jt.lower, jt.upper);
 }
 
 class Closer {
  public:
-  Closer(const Scene& scene, const Pose& palm, QsWorkspace* ws, const QsOptions& options, int candidate_id,
-         QsResult* result)
-      : scene_(scene), hand_(scene.hand), palm_(palm), ws_(ws), options_(options),
-        candidate_id_(candidate_id), result_(result), reach_(ReachBounds(hand_)) {
+  Closer(const Scene& scene, const Placement& placement, const Actuation& actuation, QsWorkspace* ws,
+         const QsOptions& options, int candidate_id, QsResult* result)
+      : scene_(scene), hand_(scene.hand), act_(actuation), palm_(placement.palm), ws_(ws), options_(options),
+        candidate_id_(candidate_id), result_(result), reach_(ws->reach()) {
     const double tol = scene.quasistatic.contact_tolerance;
     tol_ = tol;
-    state_.q = hand_.RestPosture();
+    state_.q = placement.q;
     state_.blocked.assign(hand_.NumJoints(), false);
     state_.limit.assign(hand_.NumJoints(), 0);
     state_.link_touching.assign(hand_.NumLinks(), false);
-    for (int j = 0; j < hand_.NumJoints(); ++j) FreeAngle(hand_.joints[j], 0.0, &state_.limit[j]);
+    for (int j = 0; j < hand_.NumJoints(); ++j) FreeAngle(hand_.joints[j], act_, j, 0.0, &state_.limit[j]);
   }
 
   // Runs Algorithm 1; fills the result's outcome and figures.
   void Run() {
-    const double alpha_max = scene_.quasistatic.tendon_force;
+    const double alpha_max = act_.tendon_force;
     ws_->world()->SetHandState(palm_, state_.q);
     if (!HandleNewContacts()) return;
     while (state_.alpha < alpha_max && AnyLinkMoving()) {
@@ -90,9 +90,10 @@ class Closer {
   bool JointMoving(int j) const {
     if (state_.blocked[j]) return false;
     const Joint& jt = hand_.joints[j];
-    const double raw = jt.rest + jt.moment_arm * state_.alpha / jt.stiffness;
-    if (jt.moment_arm > 0.0) return raw < jt.upper && raw >= jt.lower;
-    if (jt.moment_arm < 0.0) return raw > jt.lower && raw <= jt.upper;
+    const double r = act_.moment_arm[j];
+    const double raw = act_.rest[j] + r * state_.alpha / act_.stiffness[j];
+    if (r > 0.0) return raw < jt.upper && raw >= jt.lower;
+    if (r < 0.0) return raw > jt.lower && raw <= jt.upper;
     return false;
   }
 
@@ -100,7 +101,7 @@ class Closer {
   double LinkSpeedBound(int l) const {
     double v = 0.0;
     for (int j : hand_.JointsToRoot(l))
-      if (JointMoving(j)) v += std::abs(hand_.joints[j].moment_arm / hand_.joints[j].stiffness) * reach_[l][j];
+      if (JointMoving(j)) v += std::abs(act_.moment_arm[j] / act_.stiffness[j]) * reach_[l][j];
     return v;
   }
 
@@ -112,7 +113,7 @@ class Closer {
 
   void SetFreeJoints(double alpha) {
     for (int j = 0; j < hand_.NumJoints(); ++j)
-      if (!state_.blocked[j]) state_.q[j] = FreeAngle(hand_.joints[j], alpha, &state_.limit[j]);
+      if (!state_.blocked[j]) state_.q[j] = FreeAngle(hand_.joints[j], act_, j, alpha, &state_.limit[j]);
     ws_->world()->SetHandState(palm_, state_.q);
   }
 
@@ -122,15 +123,17 @@ class Closer {
     for (int j = 0; j < hand_.NumJoints(); ++j) {
       if (!JointMoving(j)) continue;
       const Joint& jt = hand_.joints[j];
-      const double target = jt.moment_arm > 0.0 ? jt.upper : jt.lower;
-      next = std::min(next, (target - jt.rest) * jt.stiffness / jt.moment_arm);
+      const double r = act_.moment_arm[j];
+      const double target = r > 0.0 ? jt.upper : jt.lower;
+      next = std::min(next, (target - act_.rest[j]) * act_.stiffness[j] / r);
     }
     // A joint clamped at the limit it moves away from starts moving when its free angle crosses it.
     for (int j = 0; j < hand_.NumJoints(); ++j) {
       const Joint& jt = hand_.joints[j];
-      if (state_.blocked[j] || JointMoving(j) || jt.moment_arm == 0.0) continue;
-      const double target = jt.moment_arm > 0.0 ? jt.lower : jt.upper;
-      const double at = (target - jt.rest) * jt.stiffness / jt.moment_arm;
+      const double r = act_.moment_arm[j];
+      if (state_.blocked[j] || JointMoving(j) || r == 0.0) continue;
+      const double target = r > 0.0 ? jt.lower : jt.upper;
+      const double at = (target - act_.rest[j]) * act_.stiffness[j] / r;
       if (at > state_.alpha) next = std::min(next, at);
     }
     return next;
@@ -174,7 +177,7 @@ class Closer {
     }
     if (new_links.empty()) return true;
     QsEvent event;
-    if (!SolveQp("closing", new_links, &event)) return false;
+    if (!SolveQp(QsStage::kClosing, new_links, &event)) return false;
     if (event.unbalanced_force > scene_.quasistatic.unbalanced_threshold) {
       End(QsOutcome::kPushed, "unbalanced force " + std::to_string(event.unbalanced_force) +
                                   " N above the threshold at alpha " + std::to_string(state_.alpha) + " N");
@@ -208,7 +211,7 @@ class Closer {
         torque_rows.col(col) = jac.transpose() * edges.col(e);
       }
     }
-    const VecX tau = hand_.ActuationTorque(state_.alpha, state_.q);           // A alpha - K (q - q0)
+    const VecX tau = ActuationTorque(act_, state_.alpha, state_.q);           // A alpha - K (q - q0)
     qp.Aeq.resize(eq_rows.size(), n);
     qp.beq.resize(eq_rows.size());
     for (size_t r = 0; r < eq_rows.size(); ++r) {                              // eq. (1)
@@ -228,7 +231,7 @@ class Closer {
   }
 
   // Solves the QP of the current contacts; false when the analysis ends (infeasible, error).
-  bool SolveQp(const std::string& stage, const std::vector<int>& new_links, QsEvent* event) {
+  bool SolveQp(QsStage stage, const std::vector<int>& new_links, QsEvent* event) {
     const QpProblem qp = BuildQp();
     const Clock::time_point t0 = Clock::now();
     const QpResult qr = ws_->solver()->Solve(qp);
@@ -238,8 +241,7 @@ class Closer {
     event->alpha = state_.alpha;
     event->new_links = new_links;
     event->num_contacts = static_cast<int>(state_.contacts.size());
-    event->qp_status = qr.status == QpStatus::kOptimal ? "optimal"
-                       : qr.status == QpStatus::kInfeasible ? "infeasible" : "error";
+    event->qp_status = qr.status;
     if (qr.status == QpStatus::kOptimal) {
       event->unbalanced_force = qr.wrench.head<3>().norm();
       event->unbalanced_torque = qr.wrench.tail<3>().norm() * scene_.object.rho;
@@ -247,9 +249,9 @@ class Closer {
     }
     if (!options_.dump_qp_dir.empty()) {
       const std::string name = "qp_c" + std::to_string(candidate_id_) + "_e" +
-                               std::to_string(result_->events.size()) + "_" + stage + ".json";
+                               std::to_string(result_->events.size()) + "_" + StageName(stage) + ".json";
       WriteQpJson((std::filesystem::path(options_.dump_qp_dir) / name).string(), candidate_id_,
-                  static_cast<int>(result_->events.size()), stage, state_.alpha, qp, qr);
+                  static_cast<int>(result_->events.size()), StageName(stage), state_.alpha, qp, qr);
     }
     result_->events.push_back(*event);
     if (qr.status == QpStatus::kError) {
@@ -257,7 +259,7 @@ class Closer {
       return false;
     }
     if (qr.status == QpStatus::kInfeasible) {
-      End(stage == "final" ? QsOutcome::kFinalSlip : QsOutcome::kSlip,
+      End(stage == QsStage::kFinal ? QsOutcome::kFinalSlip : QsOutcome::kSlip,
           "no contact forces balance the joints at alpha " + std::to_string(state_.alpha) +
               " N (finger slip): " + qr.message);
       return false;
@@ -278,7 +280,7 @@ class Closer {
       return;
     }
     QsEvent event;
-    if (!SolveQp("final", {}, &event)) return;
+    if (!SolveQp(QsStage::kFinal, {}, &event)) return;
     result_->final_unbalanced = event.unbalanced;
     result_->final_unbalanced_force = event.unbalanced_force;
     result_->final_unbalanced_torque = event.unbalanced_torque;
@@ -302,12 +304,13 @@ class Closer {
 
   const Scene& scene_;
   const Hand& hand_;
+  const Actuation& act_;
   Pose palm_;
   QsWorkspace* ws_;
   const QsOptions& options_;
   int candidate_id_;
   QsResult* result_;
-  std::vector<std::vector<double>> reach_;
+  const std::vector<std::vector<double>>& reach_;
   double tol_{1e-4};
   ClosingState state_;
 };
@@ -328,22 +331,35 @@ const char* OutcomeName(QsOutcome outcome) {
   return "?";
 }
 
-bool IsStableOutcome(QsOutcome outcome) { return outcome == QsOutcome::kStable; }
+const char* StageName(QsStage stage) { return stage == QsStage::kFinal ? "final" : "closing"; }
 
-QsWorkspace::QsWorkspace(const Scene& scene)
-    : world_(std::make_unique<CollisionWorld>(scene)), solver_(std::make_unique<ContactQpSolver>()) {}
+bool IsStable(const QsResult& result) { return result.outcome == QsOutcome::kStable; }
+
+QsWorkspace::QsWorkspace(const Scene& scene, std::shared_ptr<const SceneGeometry> geometry)
+    : world_(std::make_unique<CollisionWorld>(scene, std::move(geometry))),
+      solver_(std::make_unique<ContactQpSolver>()),
+      reach_(ReachBounds(scene.hand)) {}
+
+QsWorkspace::QsWorkspace(const Scene& scene) : QsWorkspace(scene, BuildSceneGeometry(scene)) {}
 
 QsWorkspace::~QsWorkspace() = default;
 
-QsResult AnalyzeFromPose(const Scene& scene, const Pose& palm_in_object, QsWorkspace* workspace,
-                         const QsOptions& options, int candidate_id) {
+QsResult Analyze(const Scene& scene, const Placement& placement, const Actuation& actuation,
+                 QsWorkspace* workspace, const QsOptions& options, int candidate_id) {
   const Clock::time_point t0 = Clock::now();
-  const int queries0 = workspace->world()->NumQueries();
   QsResult result;
-  result.palm = palm_in_object;
+  result.palm = placement.palm;
   result.com = scene.object.mass_properties.com;
   result.rho = scene.object.rho;
-  Closer closer(scene, palm_in_object, workspace, options, candidate_id, &result);
+  if (!placement.contact) {
+    result.outcome = QsOutcome::kNoContact;
+    result.message = "the hand never touched the object along the approach";
+    result.final_q = placement.q;
+    result.seconds = SecondsSince(t0);
+    return result;
+  }
+  const int queries0 = workspace->world()->NumQueries();
+  Closer closer(scene, placement, actuation, workspace, options, candidate_id, &result);
   closer.Run();
   result.num_distance_queries = workspace->world()->NumQueries() - queries0;
   result.seconds = SecondsSince(t0);
@@ -353,20 +369,8 @@ QsResult AnalyzeFromPose(const Scene& scene, const Pose& palm_in_object, QsWorks
 QsResult AnalyzeCandidate(const Scene& scene, const Candidate& candidate, QsWorkspace* workspace,
                           const QsOptions& options) {
   const Clock::time_point t0 = Clock::now();
-  const ApproachResult approach =
-      Approach(scene, candidate, workspace->world(), ApproachGap(scene));
-  if (!approach.contact) {
-    QsResult result;
-    result.outcome = QsOutcome::kNoContact;
-    result.message = "the hand never touched the object along the approach";
-    result.palm = candidate.start;
-    result.final_q = scene.hand.RestPosture();
-    result.com = scene.object.mass_properties.com;
-    result.rho = scene.object.rho;
-    result.seconds = SecondsSince(t0);
-    return result;
-  }
-  QsResult result = AnalyzeFromPose(scene, approach.palm, workspace, options, candidate.id);
+  const Placement placement = Place(scene, candidate, workspace->world());
+  QsResult result = Analyze(scene, placement, SceneActuation(scene), workspace, options, candidate.id);
   result.seconds = SecondsSince(t0);
   return result;
 }

@@ -1,7 +1,7 @@
 // Algorithm 1 of the paper (section III-C): close the underactuated hand on the object event by
 // event, solve the contact-force QP (section III-B) at every new contact, and label the grasp.
 //
-// The hand is placed by core's Approach (rest posture advanced to first contact). Then the
+// The hand is placed by core's Place (rest posture advanced to first contact). Then the
 // tendon force alpha rises from 0; a free joint follows clamp(theta0 + r alpha / k). The next
 // event is the smallest alpha at which a moving link touches the object (conservative
 // advancement on distance queries, to within QuasistaticParams::contact_tolerance) or a free
@@ -16,10 +16,13 @@
 #include <string>
 #include <vector>
 
-#include "core/approach.h"
+#include "core/actuation.h"
 #include "core/candidates.h"
 #include "core/collision.h"
+#include "core/geometry.h"
+#include "core/placement.h"
 #include "core/scene.h"
+#include "quasistatic/contact_qp.h"
 
 namespace graspsim {
 
@@ -36,7 +39,10 @@ enum class QsOutcome {
   kSolverError,     // the QP solver failed (not a verdict on the grasp)
 };
 const char* OutcomeName(QsOutcome outcome);
-bool IsStableOutcome(QsOutcome outcome);
+
+// Where a QP was solved: at a new contact while closing, or once at alpha = tendon_force.
+enum class QsStage { kClosing, kFinal };
+const char* StageName(QsStage stage);  // "closing" or "final"
 
 struct QsContact {
   int link{-1};
@@ -48,10 +54,10 @@ struct QsContact {
 
 // One QP solved during the analysis.
 struct QsEvent {
-  std::string stage;            // "closing" or "final"
+  QsStage stage{QsStage::kClosing};
   double alpha{0.0};            // tendon force (N)
-  std::vector<int> new_links;   // links that touched at this event (empty for "final")
-  std::string qp_status;        // "optimal", "infeasible", "error"
+  std::vector<int> new_links;   // links that touched at this event (empty for kFinal)
+  QpStatus qp_status{QpStatus::kError};
   double unbalanced_force{0.0}; // |o_f| (N)
   double unbalanced_torque{0.0};// |o_t| (N m)
   double unbalanced{0.0};       // |o| with torque over rho (the QP's objective, sqrt)
@@ -61,7 +67,7 @@ struct QsEvent {
 struct QsResult {
   QsOutcome outcome{QsOutcome::kSolverError};
   std::string message;
-  Pose palm{Pose::Identity()};  // palm frame in the object frame after the approach
+  Pose palm{Pose::Identity()};  // palm frame in the object frame after the placement
   VecX final_q;                 // joint angles at the end of the closing (rad)
   std::vector<QsEvent> events;
   std::vector<QsContact> contacts;  // final contacts, object frame
@@ -84,25 +90,38 @@ struct QsOptions {
   int max_advance_steps{400};// conservative-advancement iterations per event before giving up
 };
 
-// Reusable per-thread state: the collision world and the QP solver.
+// The one definition of a stable grasp: outcome kStable (no slip, no push-away, final QP
+// feasible, two links or more, epsilon >= epsilon_min). Ranking, the confusion matrix and the
+// design sweep all use it.
+bool IsStable(const QsResult& result);
+
+// Reusable per-thread state for one scene: the collision queries (over the scene's shared
+// geometry), the QP solver and the per-hand caches. It serves every candidate and every
+// actuation (sweep cell) of the scene; `scene` and `geometry` must outlive it.
 class QsWorkspace {
  public:
-  explicit QsWorkspace(const Scene& scene);
+  QsWorkspace(const Scene& scene, std::shared_ptr<const SceneGeometry> geometry);
+  explicit QsWorkspace(const Scene& scene);  // builds the scene's geometry for itself
   ~QsWorkspace();
   CollisionWorld* world() { return world_.get(); }
   ContactQpSolver* solver() { return solver_.get(); }
+  // Posture-independent bound (m) on the distance of link l's points from joint j's origin,
+  // for every joint j between the palm and l: reach()[l][j].
+  const std::vector<std::vector<double>>& reach() const { return reach_; }
 
  private:
   std::unique_ptr<CollisionWorld> world_;
   std::unique_ptr<ContactQpSolver> solver_;
+  std::vector<std::vector<double>> reach_;
 };
 
-// Runs the approach and Algorithm 1 for one candidate.
+// Algorithm 1 from a placement, with the given actuation (r, k, theta0, tendon force); a
+// placement without contact gives kNoContact.
+QsResult Analyze(const Scene& scene, const Placement& placement, const Actuation& actuation,
+                 QsWorkspace* workspace, const QsOptions& options = {}, int candidate_id = 0);
+
+// Place(scene, candidate) then Analyze with the scene's own actuation.
 QsResult AnalyzeCandidate(const Scene& scene, const Candidate& candidate, QsWorkspace* workspace,
                           const QsOptions& options = {});
-
-// Algorithm 1 from a given palm pose (no approach): what the unit tests call.
-QsResult AnalyzeFromPose(const Scene& scene, const Pose& palm_in_object, QsWorkspace* workspace,
-                         const QsOptions& options = {}, int candidate_id = 0);
 
 }  // namespace graspsim

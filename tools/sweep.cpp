@@ -17,6 +17,7 @@
 #include "tools/lib/cli.h"
 #include "core/scene.h"
 #include "tools/lib/design_sweep.h"
+#include "tools/lib/sweep_outputs.h"
 
 namespace graspsim {
 namespace {

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   double timestep = -1.0;
   bool verbose = false;
   DynamicsOptions options;
+  GeometryOptions geometry_options;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> const char* {
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
     else if (a == "--stride") stride = std::max(1, std::atoi(next()));
     else if (a == "--iterations") iterations = std::atoi(next());
     else if (a == "--timestep") timestep = std::atof(next());
-    else if (a == "--gjk") options.polyhedral_contacts = false;
+    else if (a == "--gjk") geometry_options.polyhedral_contacts = false;
     else if (a == "--residual") options.solver_residual = std::atof(next());
     else if (a == "--verbose") verbose = true;
     else { Usage(); return 2; }
@@ -65,11 +66,12 @@ int main(int argc, char** argv) {
   std::printf("scene %s: %zu candidates; protocol %.2f s close + %.2f s hold at %.4f s, %d iterations, %s contacts\n",
               scene.name.c_str(), candidates.size(), scene.dynamics.close_time, scene.dynamics.hold_time,
               scene.dynamics.timestep, scene.dynamics.solver_iterations,
-              options.polyhedral_contacts ? "polyhedral" : "GJK");
+              geometry_options.polyhedral_contacts ? "polyhedral" : "GJK");
 
   const auto t0 = std::chrono::steady_clock::now();
-  GraspSimulator sim(scene, options);
-  CollisionWorld collision(scene);
+  const auto geometry = BuildSceneGeometry(scene, geometry_options);
+  GraspSimulator sim(scene, geometry, options);
+  CollisionWorld collision(scene, geometry);
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   int runs = 0, held = 0, steps = 0;

@@ -1,4 +1,4 @@
-// Tests of the Bullet dynamic cross-check (DESIGN.md section 7).
+// Tests of the Bullet dynamic cross-check (docs/design.md section 7).
 #include "dynamics/dynamic_grasp.h"
 
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <thread>
 
-#include "core/approach.h"
+#include "core/placement.h"
 #include "core/candidates.h"
 #include "core/collision.h"
 #include "core/hand_io.h"
@@ -50,11 +50,20 @@ TEST(DynamicGraspTest, OptionsValidate) {
   DynamicsOptions options;
   std::string error;
   EXPECT_TRUE(options.IsValid(&error)) << error;
-  options.margin = 0.0;
+  options.held_displacement = 0.0;
   EXPECT_FALSE(options.IsValid(&error));
-  EXPECT_NE(error.find("margin"), std::string::npos);
+  EXPECT_NE(error.find("held_displacement"), std::string::npos);
   const Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   EXPECT_THROW(GraspSimulator(scene, options), std::invalid_argument);
+  GeometryOptions geometry;
+  EXPECT_TRUE(geometry.IsValid(&error)) << error;
+  geometry.dynamics_margin = 0.0;
+  EXPECT_FALSE(geometry.IsValid(&error));
+  EXPECT_NE(error.find("margin"), std::string::npos);
+  EXPECT_THROW(BuildSceneGeometry(scene, geometry), std::invalid_argument);
+  // A simulator takes only a geometry built for its own scene.
+  const Scene other = scene;
+  EXPECT_THROW(GraspSimulator(scene, BuildSceneGeometry(other)), std::invalid_argument);
 }
 
 // The in-code hand has the numbers of the hand file the scenes use.
@@ -218,8 +227,8 @@ TEST(DynamicGraspTest, TableSupport) {
   EXPECT_LT(r.close_displacement, 0.002);
 }
 
-// SimulateCandidate places the hand with core's Approach, exactly as the analyzer does.
-TEST(DynamicGraspTest, CandidateUsesCoreApproach) {
+// SimulateCandidate places the hand with core's Place, exactly as the analyzer does.
+TEST(DynamicGraspTest, CandidateUsesCorePlacement) {
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   scene.dynamics.close_time = 0.2;
   scene.dynamics.hold_time = 0.1;
@@ -229,10 +238,9 @@ TEST(DynamicGraspTest, CandidateUsesCoreApproach) {
   CollisionWorld collision(scene);
   GraspSimulator sim(scene);
   const DynamicResult via_candidate = sim.SimulateCandidate(c, &collision);
-  const ApproachResult approach =
-      Approach(scene, c, &collision, 0.5 * scene.quasistatic.contact_tolerance);
-  ASSERT_TRUE(approach.contact);
-  const DynamicResult direct = sim.Simulate(approach.palm);
+  const Placement placement = Place(scene, c, &collision);
+  ASSERT_TRUE(placement.contact);
+  const DynamicResult direct = sim.Simulate(placement, SceneActuation(scene));
   EXPECT_EQ(via_candidate.verdict, direct.verdict);
   EXPECT_EQ((via_candidate.final_object_in_palm.matrix() - direct.final_object_in_palm.matrix()).norm(), 0.0);
 

@@ -59,18 +59,18 @@ TEST(ClosingTest, OneJointFingerStopsWhereTheWallIs) {
   const double R = std::hypot(0.005, 0.1);
   const double t_contact = std::asin(0.05 / R) - std::atan2(0.005, 0.1);
   QsWorkspace ws(scene);
-  const QsResult r = AnalyzeFromPose(scene, Pose::Identity(), &ws);
+  const QsResult r = Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
   ASSERT_GE(r.events.size(), 2u) << r.message;
   // Contact tolerance 0.1 mm at a 0.1 m lever: within 1e-3 rad, i.e. 0.01 N of tendon force.
   EXPECT_NEAR(r.final_q[0], t_contact, 1.5e-3);
-  EXPECT_EQ(r.events[0].stage, "closing");
+  EXPECT_EQ(r.events[0].stage, QsStage::kClosing);
   EXPECT_NEAR(r.events[0].alpha, t_contact / 0.1, 1.5e-2);
   // At the moment of contact the tendon and the spring balance: nothing to push with.
   EXPECT_LT(r.events[0].unbalanced_force, 1e-4);
   // Finally alpha = 10 N: joint torque 0.1 - 0.1 t_contact must be carried by the contact,
   // so the force lies between tau / R (force perpendicular to the lever) and tau / (R cos 45).
   const double tau = 0.010 * 10.0 - 0.1 * t_contact;
-  EXPECT_EQ(r.events.back().stage, "final");
+  EXPECT_EQ(r.events.back().stage, QsStage::kFinal);
   EXPECT_GE(r.final_unbalanced_force, tau / R * (1 - 1e-3));
   EXPECT_LE(r.final_unbalanced_force, tau / (R * std::cos(kPi / 4)) * (1 + 1e-3));
   // One link touching: a push, not a grasp.
@@ -86,7 +86,7 @@ TEST(ClosingTest, ContactOnTheProximalLinkLeavesTheDistalJointFree) {
   const double R = std::hypot(0.02, 0.04);
   const double t_contact = std::atan2(0.02, 0.04) + std::asin(-0.005 / R);
   QsWorkspace ws(scene);
-  const QsResult r = AnalyzeFromPose(scene, Pose::Identity(), &ws);
+  const QsResult r = Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
   ASSERT_FALSE(r.events.empty()) << r.message;
   // Stopping within the contact tolerance (0.1 mm) at a 44 mm lever: within 2.3e-3 rad.
   EXPECT_NEAR(r.final_q[0], t_contact, 2.5e-3);
@@ -100,7 +100,7 @@ TEST(ClosingTest, ContactOnTheDistalLinkBlocksTheWholeFinger) {
   // A wall at x = -0.08 that only the distal link reaches: both joints freeze at the contact.
   const Scene scene = FingerScene(true, Vec3(-0.2, -0.05, -0.05), Vec3(-0.08, 0.05, 0.3), 8.0);
   QsWorkspace ws(scene);
-  const QsResult r = AnalyzeFromPose(scene, Pose::Identity(), &ws);
+  const QsResult r = Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
   ASSERT_FALSE(r.events.empty()) << r.message;
   ASSERT_EQ(r.events[0].new_links.size(), 1u);
   EXPECT_EQ(scene.hand.links[r.events[0].new_links[0]].name, "distal");
@@ -119,7 +119,7 @@ TEST(ClosingTest, ContactOnTheDistalLinkBlocksTheWholeFinger) {
 TEST(ClosingTest, NoObjectInReachLeavesTheFingerFree) {
   const Scene scene = FingerScene(true, Vec3(1.0, 1.0, 1.0), Vec3(1.1, 1.1, 1.1), 8.0);
   QsWorkspace ws(scene);
-  const QsResult r = AnalyzeFromPose(scene, Pose::Identity(), &ws);
+  const QsResult r = Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
   EXPECT_NEAR(r.final_q[0], 0.8, 1e-9);
   EXPECT_NEAR(r.final_q[1], 0.8, 1e-9);
   EXPECT_EQ(r.outcome, QsOutcome::kTooFewContacts);

@@ -11,7 +11,9 @@
 
 #include "core/scene.h"
 #include "tests/tools/test_util.h"
+#include "core/actuation.h"
 #include "tools/lib/design_sweep.h"
+#include "tools/lib/sweep_outputs.h"
 
 namespace graspsim {
 namespace {
@@ -44,17 +46,20 @@ TEST(SweepTest, RangesParseAndRejectNonsense) {
 }
 
 TEST(SweepTest, DesignRatiosSetTheDistalJointsExactly) {
-  const Scene s = WithDesignRatios(BoxScene(), 0.8, 0.3);
-  for (const Finger& f : s.hand.fingers) {
-    const Joint& p = s.hand.joints[f.joints[0]];
-    const Joint& d = s.hand.joints[f.joints[1]];
-    EXPECT_DOUBLE_EQ(p.moment_arm, 0.010);
-    EXPECT_DOUBLE_EQ(p.stiffness, 0.25);
-    EXPECT_DOUBLE_EQ(d.moment_arm, 0.8 * 0.010);
-    EXPECT_DOUBLE_EQ(d.stiffness, 0.3 * 0.25);
+  const Scene scene = BoxScene();
+  const Actuation a = WithDesignRatios(scene.hand, SceneActuation(scene), 0.8, 0.3);
+  for (const Finger& f : scene.hand.fingers) {
+    const int p = f.joints[0], d = f.joints[1];
+    EXPECT_DOUBLE_EQ(a.moment_arm[p], 0.010);
+    EXPECT_DOUBLE_EQ(a.stiffness[p], 0.25);
+    EXPECT_DOUBLE_EQ(a.moment_arm[d], 0.8 * 0.010);
+    EXPECT_DOUBLE_EQ(a.stiffness[d], 0.3 * 0.25);
+    EXPECT_DOUBLE_EQ(a.rest[d], scene.hand.joints[d].rest);
   }
-  EXPECT_DOUBLE_EQ(s.hand.torque_ratio, 0.8);
-  EXPECT_DOUBLE_EQ(s.hand.stiffness_ratio, 0.3);
+  EXPECT_DOUBLE_EQ(a.torque_ratio, 0.8);
+  EXPECT_DOUBLE_EQ(a.stiffness_ratio, 0.3);
+  // The scene itself is not changed.
+  EXPECT_DOUBLE_EQ(SceneActuation(scene).moment_arm[scene.hand.fingers[0].joints[1]], 0.006);
 }
 
 TEST(SweepTest, CandidatesAreAFixedEvenlySpacedChoice) {

@@ -1,6 +1,8 @@
-// The hand-design sweep of the paper's Fig. 2 (section IV-B, DESIGN.md section 8): for every
+// The hand-design sweep of the paper's Fig. 2 (section IV-B, docs/design.md section 8): for every
 // (torque ratio, stiffness ratio) cell, the quasistatic analysis of a fixed set of candidates per
-// object, counting the grasps stable throughout with epsilon >= epsilon_min.
+// object, counting the stable grasps (IsStable). The placements are made once per object; a cell
+// changes only the actuation value, and one workspace per thread serves every cell of an object.
+// The resume state is in sweep_state.h, the written outputs in sweep_outputs.h.
 #pragma once
 
 #include <functional>
@@ -20,6 +22,9 @@ struct RatioRange {
   std::vector<double> Values() const;
   std::string ToString() const;
 };
+// A ratio as printed in keys, file names and tables: two decimals.
+std::string FormatRatio(double value);
+
 // Parses "start:stop:step"; throws std::invalid_argument with a message when malformed.
 RatioRange ParseRatioRange(const std::string& text);
 
@@ -53,17 +58,5 @@ struct SweepOptions {
 std::vector<SweepCell> RunSweep(const std::vector<Scene>& scenes, const SweepOptions& options,
                                 const std::function<void(const SweepCell&)>& on_cell = nullptr);
 
-// The scene with the design ratios applied to its hand (DESIGN.md section 3).
-Scene WithDesignRatios(const Scene& scene, double torque_ratio, double stiffness_ratio);
-
-struct SweepSummary {
-  double best_torque_ratio{0.0};
-  double best_stiffness_ratio{0.0};
-  double best_average{0.0};  // the average of the per-object normalized counts at the best cell
-};
-
-// Writes sweep.csv, sweep.json, heatmap_<object>.png, heatmap_average.png and best.txt.
-SweepSummary WriteSweepOutputs(const std::vector<SweepCell>& cells, const SweepOptions& options,
-                               double wall_seconds);
 
 }  // namespace graspsim

@@ -21,32 +21,38 @@ double Since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-bool Touches(const CandidateRecord& r) { return r.qs.outcome != QsOutcome::kNoContact; }
+bool Touches(const CandidateRecord& r) { return r.placement.contact; }
 
-void AnalyzeAll(const Scene& scene, const PipelineOptions& options, std::vector<CandidateRecord>* records) {
+void AnalyzeAll(const Scene& scene, const std::shared_ptr<const SceneGeometry>& geometry,
+                const Actuation& actuation, const PipelineOptions& options,
+                std::vector<CandidateRecord>* records) {
   QsOptions qs_options;
   qs_options.dump_qp_dir = options.dump_qp_dir;
   tbb::enumerable_thread_specific<std::unique_ptr<QsWorkspace>> workspaces;
   Progress progress(scene.name + ": quasistatic", static_cast<int>(records->size()), options.quiet);
   tbb::parallel_for(size_t{0}, records->size(), [&](size_t i) {
     std::unique_ptr<QsWorkspace>& ws = workspaces.local();
-    if (!ws) ws = std::make_unique<QsWorkspace>(scene);
-    (*records)[i].qs = AnalyzeCandidate(scene, (*records)[i].candidate, ws.get(), qs_options);
+    if (!ws) ws = std::make_unique<QsWorkspace>(scene, geometry);
+    CandidateRecord& r = (*records)[i];
+    const auto t0 = std::chrono::steady_clock::now();
+    r.placement = Place(scene, r.candidate, ws->world());
+    r.qs = Analyze(scene, r.placement, actuation, ws.get(), qs_options, r.candidate.id);
+    r.qs.seconds = Since(t0);
     progress.Tick();
   });
   progress.Done();
 }
 
-void SimulateAll(const Scene& scene, const std::vector<int>& which, const PipelineOptions& options,
+void SimulateAll(const Scene& scene, const std::shared_ptr<const SceneGeometry>& geometry,
+                 const Actuation& actuation, const std::vector<int>& which, const PipelineOptions& options,
                  std::vector<CandidateRecord>* records) {
   tbb::enumerable_thread_specific<std::unique_ptr<GraspSimulator>> simulators;
   Progress progress(scene.name + ": dynamics", static_cast<int>(which.size()), options.quiet);
   tbb::parallel_for(size_t{0}, which.size(), [&](size_t k) {
     std::unique_ptr<GraspSimulator>& sim = simulators.local();
-    if (!sim) sim = std::make_unique<GraspSimulator>(scene);
+    if (!sim) sim = std::make_unique<GraspSimulator>(scene, geometry);
     CandidateRecord& r = (*records)[which[k]];
-    // The same placement as the quasistatic analysis: the palm pose its approach found.
-    r.dyn = sim->Simulate(r.qs.palm);
+    r.dyn = sim->Simulate(r.placement, actuation);
     r.has_dynamics = true;
     progress.Tick();
   });
@@ -89,16 +95,18 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
   run.records.resize(candidates.size());
   for (size_t i = 0; i < candidates.size(); ++i) run.records[i].candidate = candidates[i];
 
+  // Built once and shared by every thread of both stages.
+  const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene);
+  const Actuation actuation = SceneActuation(scene);
   auto t0 = std::chrono::steady_clock::now();
-  AnalyzeAll(scene, options, &run.records);
+  AnalyzeAll(scene, geometry, actuation, options, &run.records);
   // Sort by quality (final unbalanced wrench, smaller is better).
   std::vector<int> stable;
   for (size_t i = 0; i < run.records.size(); ++i) {
     const CandidateRecord& r = run.records[i];
     run.qs_cpu_seconds += r.qs.seconds;
     if (Touches(r)) run.num_touching++;
-    if (r.qs.outcome == QsOutcome::kStable && r.qs.epsilon >= scene.quasistatic.epsilon_min)
-      stable.push_back(static_cast<int>(i));
+    if (IsStable(r.qs)) stable.push_back(static_cast<int>(i));
   }
   run.num_stable = static_cast<int>(stable.size());
   // Ties in quality (|o| = 0 is common once the palm touches) go to the larger epsilon, then
@@ -125,14 +133,14 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
     to_simulate = run.top;
   }
   t0 = std::chrono::steady_clock::now();
-  if (!to_simulate.empty()) SimulateAll(scene, to_simulate, options, &run.records);
+  if (!to_simulate.empty()) SimulateAll(scene, geometry, actuation, to_simulate, options, &run.records);
   run.dyn_seconds = Since(t0);
 
   for (const CandidateRecord& r : run.records) {
     if (!r.has_dynamics) continue;
     run.dyn_cpu_seconds += r.dyn.wall_seconds;
     const bool held = r.dyn.verdict == DynamicResult::Verdict::kHeld;
-    const bool stable_qs = r.qs.outcome == QsOutcome::kStable;
+    const bool stable_qs = IsStable(r.qs);
     run.num_dyn_checked++;
     if (held) run.num_dyn_held++;
     if (held && r.rank > 0) run.num_top_held++;

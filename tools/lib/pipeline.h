@@ -1,5 +1,5 @@
-// The grasp-planning experiment of the paper's section IV-A (DESIGN.md section 8): candidates ->
-// quasistatic analysis of all (parallel) -> sort by quality -> the top stable grasps with
+// The grasp-planning experiment of the paper's section IV-A (docs/design.md section 8): candidates
+// -> placement and quasistatic analysis of all (parallel) -> sort by quality -> the top stable grasps with
 // epsilon >= epsilon_min -> dynamic check of the top and of every candidate -> Table II.
 #pragma once
 
@@ -25,6 +25,7 @@ struct PipelineOptions {
 
 struct CandidateRecord {
   Candidate candidate;
+  Placement placement;  // the one placement both analyses start from
   QsResult qs;
   bool has_dynamics{false};
   DynamicResult dyn;

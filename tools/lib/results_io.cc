@@ -32,7 +32,7 @@ json QsJson(const Scene& scene, const QsResult& r) {
   for (const QsEvent& e : r.events) {
     json links = json::array();
     for (int l : e.new_links) links.push_back(scene.hand.links[l].name);
-    events.push_back({{"stage", e.stage}, {"alpha", e.alpha}, {"new_links", links}, {"qp_status", e.qp_status},
+    events.push_back({{"stage", StageName(e.stage)}, {"alpha", e.alpha}, {"new_links", links}, {"qp_status", QpStatusName(e.qp_status)},
                       {"unbalanced_force", e.unbalanced_force}, {"unbalanced_torque", e.unbalanced_torque},
                       {"unbalanced", e.unbalanced}, {"contacts", e.num_contacts}});
   }

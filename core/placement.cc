@@ -1,19 +1,21 @@
-// The approach: conservative advancement of the rest-posture hand along its +z.
-#include "core/approach.h"
+// The placement: conservative advancement of the rest-posture hand along its +z.
+#include "core/placement.h"
 
 #include <cmath>
 
 namespace graspsim {
 
-ApproachResult Approach(const Scene& scene, const Candidate& candidate, CollisionWorld* world,
-                        double gap) {
+Placement Place(const Scene& scene, const Candidate& candidate, CollisionWorld* world) {
+  const double gap = PlacementGap(scene);
   const VecX rest = scene.hand.RestPosture();
   const Vec3 dir = candidate.start.linear().col(2);
   // Far enough to cross the whole box from the start point.
   const double reach = (scene.object.bbox.Size().norm()) +
                        (candidate.face_point - candidate.start.translation()).norm();
   const double tolerance = 0.25 * scene.quasistatic.contact_tolerance;
-  ApproachResult result;
+  Placement result;
+  result.palm = candidate.start;
+  result.q = rest;
   double travel = 0.0;
   for (int iter = 0; iter < 200 && travel <= reach; ++iter) {
     Pose palm = candidate.start;
@@ -34,6 +36,14 @@ ApproachResult Approach(const Scene& scene, const Candidate& candidate, Collisio
     travel += d - gap;
   }
   return result;
+}
+
+Placement PlacementAt(const Scene& scene, const Pose& palm_in_object) {
+  Placement p;
+  p.contact = true;
+  p.palm = palm_in_object;
+  p.q = scene.hand.RestPosture();
+  return p;
 }
 
 }  // namespace graspsim

@@ -1,0 +1,100 @@
+// Core's Bullet adapter (internal: not a public header; used by core and dynamics only). Owns
+// the Bullet shapes of one scene in both roles of core/geometry.h, built once, read-only after.
+#pragma once
+
+#include <BulletCollision/CollisionShapes/btCollisionShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btConvexShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+#include <LinearMath/btTransform.h>
+
+#include <memory>
+#include <vector>
+
+#include "core/geometry.h"
+#include "core/scene.h"
+#include "core/types.h"
+
+namespace graspsim {
+namespace internal {
+
+btVector3 ToBt(const Vec3& v);
+Vec3 FromBt(const btVector3& v);
+btTransform ToBt(const Pose& p);
+Pose FromBt(const btTransform& t);
+btQuaternion ToBtQuaternion(const Mat3& r);
+
+// A body frame at the com with principal axes, and the principal moments.
+struct PrincipalFrame {
+  Pose pose{Pose::Identity()};  // in the frame the com and inertia were given in
+  Vec3 moments{Vec3::Ones()};   // kg m^2
+};
+
+constexpr double kMinInertia = 1e-10;  // kg m^2, floor for principal moments
+
+// Diagonalizes `inertia` (about `com`); keeps the given axes when it is already diagonal and
+// makes the axes right-handed; moments floored at kMinInertia.
+PrincipalFrame ComputePrincipalFrame(const Vec3& com, const Mat3& inertia);
+
+// Proximity role: one convex shape of a link (margin 0), posed per query.
+struct ProximityShape {
+  int link{-1};
+  Pose origin{Pose::Identity()};  // shape frame in the link frame
+  std::unique_ptr<btConvexShape> shape;
+};
+
+// Proximity role: one convex object part (its hull, margin 0), object frame.
+struct ProximityPart {
+  std::unique_ptr<btConvexHullShape> shape;
+  btVector3 aabb_min, aabb_max;  // object frame
+};
+
+// Dynamics role: a rigid body's collision shape in its principal body frame.
+struct DynamicsBody {
+  PrincipalFrame frame;               // body frame in the link (or object) frame
+  btCollisionShape* shape{nullptr};   // null: the body does not collide
+};
+
+}  // namespace internal
+
+class SceneGeometry {
+ public:
+  SceneGeometry(const Scene& scene, const GeometryOptions& options);
+  SceneGeometry(const SceneGeometry&) = delete;
+  SceneGeometry& operator=(const SceneGeometry&) = delete;
+
+  const Scene& scene() const { return scene_; }
+  const GeometryOptions& options() const { return options_; }
+
+  // Proximity role.
+  const std::vector<internal::ProximityShape>& link_shapes() const { return link_shapes_; }
+  const std::vector<int>& shapes_of_link(int link) const { return shapes_of_link_[link]; }
+  const std::vector<internal::ProximityPart>& parts() const { return parts_; }
+
+  // Dynamics role.
+  const internal::DynamicsBody& link_body(int link) const { return link_bodies_[link]; }
+  const internal::DynamicsBody& object_body() const { return object_body_; }
+  const btStaticPlaneShape* table_shape() const { return table_shape_.get(); }
+
+ private:
+  void BuildProximity();
+  void BuildDynamicsObject();
+  void BuildDynamicsHand();
+  btCompoundShape* NewCompound();
+  std::unique_ptr<btCollisionShape> MakeDynamicsLeaf(const Shape& shape);
+  std::unique_ptr<btConvexHullShape> MakeDynamicsHull(const std::vector<Vec3>& points) const;
+
+  const Scene& scene_;
+  GeometryOptions options_;
+  std::vector<internal::ProximityShape> link_shapes_;
+  std::vector<std::vector<int>> shapes_of_link_;
+  std::vector<internal::ProximityPart> parts_;
+  std::vector<std::unique_ptr<btCollisionShape>> dynamics_leaves_;
+  std::vector<std::unique_ptr<btCompoundShape>> dynamics_compounds_;
+  std::vector<internal::DynamicsBody> link_bodies_;  // Hand order
+  internal::DynamicsBody object_body_;
+  std::unique_ptr<btStaticPlaneShape> table_shape_;
+};
+
+}  // namespace graspsim

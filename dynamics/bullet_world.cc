@@ -1,0 +1,210 @@
+#include "dynamics/bullet_world.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace graspsim::internal {
+namespace {
+
+// Collision filter groups.
+constexpr int kHandGroup = 1 << 6;
+constexpr int kObjectGroup = 1 << 7;
+constexpr int kTableGroup = 1 << 8;
+// btCollisionObject::getUserIndex2() tags.
+constexpr int kHandTag = 1;
+constexpr int kObjectTag = 2;
+constexpr int kTableTag = 3;
+
+// The mass Bullet gets for link l (kg).
+double LinkMass(const Hand& hand, int l) { return std::max(hand.links[l].mass, kMinMass); }
+
+}  // namespace
+
+BulletWorld::BulletWorld(const SceneGeometry& geometry, const DynamicsOptions& options,
+                         btDefaultCollisionConfiguration* config, const Pose& palm_in_object,
+                         const VecX& q, bool with_table)
+    : geometry_(geometry),
+      scene_(geometry.scene()),
+      options_(options),
+      dispatcher_(config),
+      world_(&dispatcher_, &broadphase_, &solver_, config) {
+  world_.setGravity(btVector3(0, 0, 0));
+  btContactSolverInfo& info = world_.getSolverInfo();
+  info.m_numIterations = std::max(1, scene_.dynamics.solver_iterations);
+  info.m_timeStep = scene_.dynamics.timestep;
+  info.m_leastSquaresResidualThreshold = options.solver_residual;
+  palm_world_ = scene_.object.pose * palm_in_object;
+  BuildHand(q);
+  BuildObject();
+  if (with_table) BuildTable();
+}
+
+BulletWorld::~BulletWorld() {
+  if (table_) world_.removeCollisionObject(table_.get());
+  if (object_) world_.removeRigidBody(object_.get());
+  for (auto& limit : limits_) world_.removeMultiBodyConstraint(limit.get());
+  for (auto& col : colliders_) world_.removeCollisionObject(col.get());
+  if (hand_) world_.removeMultiBody(hand_.get());
+}
+
+void BulletWorld::RemoveTable() {
+  if (!table_) return;
+  world_.removeCollisionObject(table_.get());
+  table_.reset();
+}
+
+Pose BulletWorld::ObjectWorld() const {
+  return FromBt(object_->getCenterOfMassTransform()) * geometry_.object_body().frame.pose.inverse();
+}
+
+std::vector<Pose> BulletWorld::LinkPosesWorld() const {
+  const Hand& hand = scene_.hand;
+  std::vector<Pose> poses(hand.links.size());
+  poses[0] = palm_world_;
+  for (int j = 0; j < hand.NumJoints(); ++j) {
+    const int c = hand.joints[j].child_link;
+    poses[c] = FromBt(hand_->getLink(j).m_cachedWorldTransform) * geometry_.link_body(c).frame.pose.inverse();
+  }
+  return poses;
+}
+
+double BulletWorld::ScanContacts(double touch_distance, std::vector<char>* touching) {
+  touching->assign(scene_.hand.links.size(), 0);
+  double deepest = 0.0;
+  const int n = dispatcher_.getNumManifolds();
+  for (int i = 0; i < n; ++i) {
+    const btPersistentManifold* m = dispatcher_.getManifoldByIndexInternal(i);
+    const btCollisionObject* a = m->getBody0();
+    const btCollisionObject* b = m->getBody1();
+    const btCollisionObject* other = nullptr;
+    if (a->getUserIndex2() == kObjectTag) other = b;
+    else if (b->getUserIndex2() == kObjectTag) other = a;
+    if (!other || other->getUserIndex2() != kHandTag) continue;
+    const int link = other->getUserIndex();
+    for (int p = 0; p < m->getNumContacts(); ++p) {
+      const double d = m->getContactPoint(p).getDistance();
+      if (d <= touch_distance) (*touching)[link] = 1;
+      deepest = std::max(deepest, -d);
+    }
+  }
+  return deepest;
+}
+
+void BulletWorld::SetupCollider(btMultiBodyLinkCollider* col, btCollisionShape* shape, int hand_link) {
+  col->setCollisionShape(shape);
+  col->setFriction(scene_.contact.friction);
+  col->setRestitution(0.0);
+  col->setRollingFriction(0.0);
+  col->setSpinningFriction(0.0);
+  col->setUserIndex(hand_link);
+  col->setUserIndex2(kHandTag);
+  col->setActivationState(DISABLE_DEACTIVATION);
+}
+
+void BulletWorld::BuildHand(const VecX& q) {
+  const Hand& hand = scene_.hand;
+  const int n = hand.NumJoints();
+  const DynamicsBody& palm = geometry_.link_body(0);
+  hand_ = std::make_unique<btMultiBody>(n, LinkMass(hand, 0), ToBt(palm.frame.moments),
+                                        /*fixedBase=*/true, /*canSleep=*/false);
+  hand_->setBaseWorldTransform(ToBt(palm_world_ * palm.frame.pose));
+  for (int j = 0; j < n; ++j) {
+    const Joint& jt = hand.joints[j];
+    const DynamicsBody& parent = geometry_.link_body(jt.parent_link);
+    const DynamicsBody& child = geometry_.link_body(jt.child_link);
+    const int parent_index = hand.links[jt.parent_link].parent_joint;  // -1 for the palm
+    const Mat3& rp = parent.frame.pose.linear();
+    const Mat3& rc = child.frame.pose.linear();
+    // Child body orientation in the parent body frame at q = 0; Bullet wants its inverse.
+    const Mat3 child_in_parent = rp.transpose() * jt.origin.linear() * rc;
+    const Vec3 pivot_from_parent_com = rp.transpose() * (jt.origin.translation() - parent.frame.pose.translation());
+    const Vec3 child_com_from_pivot = rc.transpose() * child.frame.pose.translation();
+    const Vec3 axis = rc.transpose() * jt.axis.normalized();
+    hand_->setupRevolute(j, LinkMass(hand, jt.child_link), ToBt(child.frame.moments), parent_index,
+                         ToBtQuaternion(child_in_parent.transpose()), ToBt(axis),
+                         ToBt(pivot_from_parent_com), ToBt(child_com_from_pivot),
+                         /*disableParentCollision=*/true);
+  }
+  hand_->finalizeMultiDof();
+  hand_->setHasSelfCollision(false);
+  hand_->setLinearDamping(0.0);
+  hand_->setAngularDamping(0.0);
+  hand_->setUseGyroTerm(true);
+  for (int j = 0; j < n; ++j) {
+    hand_->setJointPos(j, q[j]);
+    hand_->setJointVel(j, 0.0);
+  }
+  world_.addMultiBody(hand_.get());
+
+  if (palm.shape) {
+    colliders_.push_back(std::make_unique<btMultiBodyLinkCollider>(hand_.get(), -1));
+    btMultiBodyLinkCollider* col = colliders_.back().get();
+    SetupCollider(col, palm.shape, 0);
+    col->setWorldTransform(ToBt(palm_world_ * palm.frame.pose));
+    col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    world_.addCollisionObject(col, kHandGroup, kObjectGroup);
+    hand_->setBaseCollider(col);
+  }
+  for (int j = 0; j < n; ++j) {
+    const int c = hand.joints[j].child_link;
+    const DynamicsBody& link = geometry_.link_body(c);
+    if (!link.shape) continue;
+    colliders_.push_back(std::make_unique<btMultiBodyLinkCollider>(hand_.get(), j));
+    btMultiBodyLinkCollider* col = colliders_.back().get();
+    SetupCollider(col, link.shape, c);
+    world_.addCollisionObject(col, kHandGroup, kObjectGroup);
+    hand_->getLink(j).m_collider = col;
+  }
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  hand_->forwardKinematics(scratch_q, scratch_m);
+  hand_->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+
+  for (int j = 0; j < n; ++j) {
+    const Joint& jt = hand.joints[j];
+    if (!(jt.upper > jt.lower)) continue;
+    limits_.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(hand_.get(), j, jt.lower, jt.upper));
+    world_.addMultiBodyConstraint(limits_.back().get());
+  }
+}
+
+void BulletWorld::BuildObject() {
+  const DynamicsBody& body = geometry_.object_body();
+  const Pose body_world = scene_.object.pose * body.frame.pose;
+  btRigidBody::btRigidBodyConstructionInfo ci(scene_.object.mass_properties.mass, nullptr, body.shape,
+                                              ToBt(body.frame.moments));
+  ci.m_startWorldTransform = ToBt(body_world);
+  ci.m_friction = 1.0;  // the pair's friction is the link's (product rule)
+  ci.m_restitution = 0.0;
+  ci.m_rollingFriction = 0.0;
+  ci.m_spinningFriction = 0.0;
+  ci.m_linearDamping = 0.0;
+  ci.m_angularDamping = 0.0;
+  ci.m_linearSleepingThreshold = 0.0;
+  ci.m_angularSleepingThreshold = 0.0;
+  object_ = std::make_unique<btRigidBody>(ci);
+  object_->setActivationState(DISABLE_DEACTIVATION);
+  object_->setUserIndex(-1);
+  object_->setUserIndex2(kObjectTag);
+  world_.addRigidBody(object_.get(), kObjectGroup, kHandGroup | kTableGroup);
+}
+
+void BulletWorld::BuildTable() {
+  // Plane at the object's lowest point, lowered by the hull margin (which the plane contact
+  // counts) so that the object rests on it without a start-up push.
+  double z0 = std::numeric_limits<double>::infinity();
+  for (const MeshPart& part : scene_.object.mesh.parts)
+    for (const Vec3& v : part.vertices) z0 = std::min(z0, (scene_.object.pose * v).z());
+  table_ = std::make_unique<btCollisionObject>();
+  // btCollisionObject takes a non-const shape; the plane shape is never changed by a world.
+  table_->setCollisionShape(const_cast<btStaticPlaneShape*>(geometry_.table_shape()));
+  table_->setWorldTransform(
+      btTransform(btQuaternion::getIdentity(), btVector3(0, 0, z0 - geometry_.options().dynamics_margin)));
+  table_->setFriction(options_.table_friction);
+  table_->setRestitution(0.0);
+  table_->setUserIndex2(kTableTag);
+  world_.addCollisionObject(table_.get(), kTableGroup, kObjectGroup);
+}
+
+
+}  // namespace graspsim::internal

@@ -1,0 +1,83 @@
+// One Bullet world of the dynamic check (internal to dynamics: Bullet types): the hand as a
+// fixed-base btMultiBody, the object as a rigid body, optionally a table, all over the scene's
+// shared geometry (dynamics role). Built fresh for every run, so runs are independent.
+//
+// Modelling notes:
+// - Bullet is built in double precision (BT_USE_DOUBLE_PRECISION from pkg-config bullet-float64).
+// - Bodies sit at their principal frames (core's geometry adapter); massless links get kMinMass.
+// - Friction: Bullet combines two bodies' friction by product (btManifoldResult), so the hand's
+//   colliders carry scene.contact.friction and the object 1.0: the pair's friction is mu. The
+//   table carries DynamicsOptions::table_friction.
+// - Hand self-collision is off; the palm collides with the object; the table touches the object only.
+// - Bullet's own velocity damping is zero; joint damping is applied as a joint torque.
+#pragma once
+
+#include <btBulletDynamicsCommon.h>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <memory>
+#include <vector>
+
+#include "core/internal/bullet_geometry.h"
+#include "dynamics/dynamics_options.h"
+
+#ifndef BT_USE_DOUBLE_PRECISION
+#error "graspsim's dynamics needs Bullet in double precision (pkg-config bullet-float64)"
+#endif
+
+namespace graspsim::internal {
+
+constexpr double kMinMass = 1e-4;  // kg, floor for massless links (Featherstone needs mass)
+
+class BulletWorld {
+ public:
+  // The hand with its palm at `palm_in_object` and joints at `q`, the object at its scene pose.
+  BulletWorld(const SceneGeometry& geometry, const DynamicsOptions& options,
+              btDefaultCollisionConfiguration* config, const Pose& palm_in_object, const VecX& q,
+              bool with_table);
+  ~BulletWorld();
+  BulletWorld(const BulletWorld&) = delete;
+  BulletWorld& operator=(const BulletWorld&) = delete;
+
+  btMultiBodyDynamicsWorld& world() { return world_; }
+  btMultiBody& hand() { return *hand_; }
+  btRigidBody& object() { return *object_; }
+  const Pose& palm_world() const { return palm_world_; }
+
+  void SetGravity(double g) { world_.setGravity(btVector3(0, 0, -g)); }
+  void RemoveTable();
+  // Object frame in the world.
+  Pose ObjectWorld() const;
+  // Hand link frames in the world (Hand order).
+  std::vector<Pose> LinkPosesWorld() const;
+  // Scans the hand-object contact manifolds: returns the deepest penetration (m) and marks the
+  // hand links with a contact closer than `touch_distance`.
+  double ScanContacts(double touch_distance, std::vector<char>* touching);
+
+ private:
+  void SetupCollider(btMultiBodyLinkCollider* col, btCollisionShape* shape, int hand_link);
+  void BuildHand(const VecX& q);
+  void BuildObject();
+  void BuildTable();
+
+  const SceneGeometry& geometry_;
+  const Scene& scene_;
+  const DynamicsOptions& options_;
+  btCollisionDispatcher dispatcher_;
+  btDbvtBroadphase broadphase_;
+  btMultiBodyConstraintSolver solver_;
+  btMultiBodyDynamicsWorld world_;
+  Pose palm_world_{Pose::Identity()};
+  std::unique_ptr<btMultiBody> hand_;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
+  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits_;
+  std::unique_ptr<btRigidBody> object_;
+  std::unique_ptr<btCollisionObject> table_;
+};
+
+}  // namespace graspsim::internal

@@ -1,0 +1,52 @@
+// The dynamic check's options and result (docs/design.md section 7): what the scene does not
+// say (verdict thresholds, modelling details), and what a run gives. The shapes' collision
+// margin and contact clipping belong to the scene's geometry (core/geometry.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+
+namespace graspsim {
+
+// What the scene does not say: verdict thresholds and modelling details (SI units).
+struct DynamicsOptions {
+  double gravity{9.81};              // m/s^2, along world -z (hold; closing too on a table)
+  double held_displacement{0.02};    // m, com motion relative to the palm over the hold
+  double held_rotation_deg{20.0};    // deg, rotation relative to the palm over the hold
+  int held_min_links{2};             // hand links (palm included) touching at the end
+  double eject_displacement{0.05};   // m, com motion relative to the palm while closing
+  double drop_displacement{0.05};    // m, the hold stops early once the object moved this far
+  double max_penetration{0.01};      // m, deeper hand-object penetration is a kSimError
+  double slip_window{0.5};           // s, slip speed measured over the last slip_window
+  double contact_distance{0.001};    // m, a link touches the object at a contact this close
+  double support_travel{0.002};      // m, offset at which the virtual support saturates
+  double table_friction{0.5};        // table-object Coulomb friction (kTable)
+  double solver_residual{0.0};       // Bullet's least-squares residual to stop iterating early
+                                     // (squared impulse, (N s)^2); 0: always solver_iterations
+  bool early_exit{true};             // stop once ejected or dropped
+
+  bool IsValid(std::string* error) const;
+};
+
+struct DynamicResult {
+  enum class Verdict { kHeld, kDropped, kEjected, kSimError, kNoContact };
+  Verdict verdict{Verdict::kSimError};
+  std::string message;
+  double displacement{0.0};      // m, object com relative to the palm over the hold
+  double rotation_deg{0.0};      // deg, object relative to the palm over the hold
+  double slip_speed{0.0};        // m/s, com speed relative to the palm over the last slip_window
+  double close_displacement{0.0};// m, largest com motion relative to the palm while closing
+  int links_touching{0};         // hand links touching the object at the end (palm included)
+  std::vector<int> touching_links;  // their Hand link indices, ascending
+  double max_penetration{0.0};   // m, deepest hand-object contact over the run
+  int steps{0};                  // time steps taken
+  double wall_seconds{0.0};      // world construction and stepping
+  Pose final_object_in_palm{Pose::Identity()};  // object frame in the palm frame, at the end
+  VecX final_q;                  // joint angles at the end (rad)
+};
+
+const char* VerdictName(DynamicResult::Verdict verdict);  // "held", "dropped", ...
+
+}  // namespace graspsim

@@ -1,0 +1,41 @@
+// The verdict of the dynamic check as a pure function of the recorded run (docs/design.md
+// section 7): no physics engine involved, so every rule can be tested on a hand-made trajectory.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "dynamics/dynamics_options.h"
+
+namespace graspsim {
+
+// What a run of the protocol records: the object's com in the palm frame after every step.
+struct HoldTrajectory {
+  double dt{0.001};                 // s, time step
+  int close_steps{0};               // steps of the closing phase; the hold follows
+  int steps{0};                     // steps taken (a step that failed counts, with no sample)
+  Vec3 com0{Vec3::Zero()};          // com in the palm frame before the first step (m)
+  std::vector<Vec3> com;            // com in the palm frame after each step (m)
+  Vec3 hold_start_com{Vec3::Zero()};          // com when the hold began (com0 if it never did)
+  Pose hold_start_pose{Pose::Identity()};     // object in the palm frame when the hold began
+  int hold_start_step{0};                     // the step at which the hold began (0 if never)
+  double max_penetration{0.0};      // m, deepest hand-object contact over the run
+  std::string sim_error;            // non-empty: the engine failed (non-finite state, deep penetration)
+  Pose final_object_in_palm{Pose::Identity()};
+  VecX final_q;                     // joint angles at the end (rad)
+  std::vector<int> touching_links;  // hand links touching at the end, ascending
+};
+
+// True when the last sample ends the run early: pushed beyond eject_displacement while closing,
+// or moved beyond drop_displacement since the hold began.
+bool HoldShouldStop(const HoldTrajectory& trajectory, const DynamicsOptions& options);
+
+// The verdict and figures of a run (every DynamicResult field but wall_seconds): kSimError when
+// the engine failed or a joint angle is not finite; kEjected when the com moved more than
+// eject_displacement relative to the palm while closing; kHeld when over the hold it moved less
+// than held_displacement and held_rotation_deg and touches held_min_links links or more;
+// kDropped otherwise.
+DynamicResult JudgeHold(const HoldTrajectory& trajectory, const DynamicsOptions& options);
+
+}  // namespace graspsim
