@@ -36,8 +36,9 @@
 // Linear algebra. Debian's Ipopt 3.11.9 ships MUMPS, whose sequential build keeps global state:
 // two solvers factoring at once in different threads crash (in MUMPS's load module). The default
 // back end is instead a dense symmetric indefinite LDL^T (threshold 1x1 pivots, then
-// Bunch-Kaufman; ipopt_ma27.h) registered with Ipopt's MA27 loader; it holds no global state, so
-// solvers in different threads run concurrently, and it is ~5x faster than MUMPS on these QPs.
+// Bunch-Kaufman; dense_ldlt.h) registered with Ipopt's MA27 loader (ipopt_ma27.h); it holds no
+// global state, so solvers in different threads run concurrently, and it is ~5x faster than MUMPS
+// on these QPs.
 // The MUMPS back end stays selectable and is serialized by a process-wide mutex. (The dense back
 // end takes the place of an HSL MA27 that Ipopt could otherwise load in this process.)
 #pragma once

@@ -14,8 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "quasistatic/dense_ldlt.h"
 #include "quasistatic/friction.h"
-#include "quasistatic/ipopt_ma27.h"
 
 namespace graspsim {
 namespace {
