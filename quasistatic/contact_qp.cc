@@ -4,12 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_file.h"
 #include "quasistatic/ipopt_qp.h"
 
 namespace graspsim {
@@ -257,13 +257,7 @@ void WriteQpJson(const std::string& path, int candidate, int event, const std::s
   j["status"] = QpStatusName(result.status);
   j["beta"] = Values(result.beta);
   j["objective"] = result.objective;
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream out(temp);
-    out << j.dump(1) << '\n';
-    if (!out) throw std::runtime_error("cannot write " + temp);
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + temp + " to " + path);
+  WriteFileAtomic(path, j.dump(1) + '\n');
 }
 
 }  // namespace graspsim

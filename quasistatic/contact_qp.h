@@ -116,9 +116,10 @@ class ContactQpSolver {
   std::unique_ptr<Impl> impl_;
 };
 
-// Writes one QP and its answer as JSON (written to a temporary file, then renamed over `path`):
-// {"candidate", "event", "stage", "alpha", "n", "G", "Aeq", "beq", "Ain", "bin", "status", "beta",
-// "objective"}; matrices as arrays of rows. Throws std::runtime_error when the file cannot be written.
+// Writes one QP and its answer as JSON to `path` with WriteFileAtomic (core/atomic_file.h; the
+// parent directories are created): {"candidate", "event", "stage", "alpha", "n", "G", "Aeq",
+// "beq", "Ain", "bin", "status", "beta", "objective"}; matrices as arrays of rows. Throws
+// std::runtime_error naming the path when the file cannot be written.
 void WriteQpJson(const std::string& path, int candidate, int event, const std::string& stage,
                  double alpha, const QpProblem& problem, const QpResult& result);
 

@@ -6,7 +6,9 @@
 
 #include <Eigen/QR>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -484,7 +486,28 @@ TEST(WriteQpJson, WritesEveryField) {
   ASSERT_EQ(j["beta"].size(), static_cast<size_t>(kEdges));
   EXPECT_EQ(j["beta"][4], r.beta(4));
   EXPECT_DOUBLE_EQ(j["objective"].get<double>(), r.objective);
-  EXPECT_THROW(WriteQpJson(testing::TempDir() + "/no/such/dir/x.json", 0, 0, "closing", 0, p, r), std::runtime_error);
+  std::ifstream again(path);
+  const std::string text((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, j.dump(1) + "\n");  // one-space indent, a final newline
+}
+
+TEST(WriteQpJson, CreatesTheDirectoryAndNamesThePathOnFailure) {
+  ContactQpSolver solver;
+  const QpProblem p = StopProblem(false, 0.2);
+  const QpResult r = solver.Solve(p);
+  const std::string dir = testing::TempDir() + "/qp_dump_dirs";
+  std::filesystem::remove_all(dir);
+  const std::string nested = dir + "/a/b/x.json";
+  WriteQpJson(nested, 0, 0, "closing", 0, p, r);
+  EXPECT_TRUE(std::filesystem::is_regular_file(nested));
+  const std::string under_a_file = nested + "/y.json";  // parent is a regular file
+  try {
+    WriteQpJson(under_a_file, 0, 0, "closing", 0, p, r);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(under_a_file), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 // ---------------------------------------------------------------------------------------------
