@@ -13,17 +13,12 @@
 #include <vector>
 
 #include "core/hand.h"
+#include "core/urdf_io.h"  // LoadUrdf, ParseUrdf: the URDF part of a hand
 
 namespace graspsim {
 
 // Throws InputError naming the file (and the YAML line or URDF element).
 // Every file read is appended to `files_read` when not null.
 Hand LoadHand(const std::string& yaml_path, std::vector<std::string>* files_read = nullptr);
-
-// Kinematics, geometry and inertias only (no actuation): from a URDF file or string.
-Hand LoadUrdf(const std::string& urdf_path, const std::string& palm_link,
-              std::vector<std::string>* files_read = nullptr);
-Hand ParseUrdf(const std::string& urdf_xml, const std::string& source, const std::string& palm_link,
-               const std::string& mesh_base_dir, std::vector<std::string>* files_read = nullptr);
 
 }  // namespace graspsim

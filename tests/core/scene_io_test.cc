@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/hand_io.h"
 #include "core/scene.h"
+#include "core/urdf_io.h"
 #include "tests/core/test_util.h"
 
 namespace graspsim {
