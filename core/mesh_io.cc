@@ -8,12 +8,13 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <system_error>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace graspsim {
@@ -166,22 +167,10 @@ void WriteParts(const Mesh& mesh, std::ostream* out) {
 }  // namespace
 
 void WriteObj(const Mesh& mesh, const std::string& path, const std::string& header_comment) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(path, "cannot write mesh file (cannot create " + tmp + ")");
-    WriteComment(header_comment, &out);
-    WriteParts(mesh, &out);
-    out.close();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(path, "cannot write mesh file (write to " + tmp + " failed)");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path, "cannot write mesh file (rename from " + tmp + " failed)");
-  }
+  std::ostringstream text;
+  WriteComment(header_comment, &text);
+  WriteParts(mesh, &text);
+  WriteFileAtomic(path, text.str());
 }
 
 }  // namespace graspsim

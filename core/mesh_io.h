@@ -12,7 +12,8 @@ namespace graspsim {
 // or has no triangles.
 Mesh LoadMesh(const std::string& path, double scale = 1.0);
 
-// Writes `mesh` as OBJ, one `g` group per part; whole or not at all (temp file, then rename).
+// Writes `mesh` as OBJ, one `g` group per part, through WriteFileAtomic: whole or not at all,
+// parent directories created. Throws std::runtime_error naming `path` when the write fails.
 void WriteObj(const Mesh& mesh, const std::string& path, const std::string& header_comment = "");
 
 }  // namespace graspsim

@@ -5,6 +5,7 @@
 //
 // DIR defaults to scenes/objects of the first directory, from the working directory upwards,
 // that has one. Output is deterministic; the committed files are this tool's output.
+// Exit codes: 0 success, 2 bad input (flags), 1 internal failure (e.g. a file that cannot be written).
 //
 // Conventions of every object: metres, z up, the object frame is the mesh frame. The origin is on
 // the bottom face: on the axis of revolution for the mug, glass and flask (so the mug's handle
@@ -34,13 +35,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <exception>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "core/mesh.h"
 #include "core/mesh_io.h"
+#include "tools/lib/cli.h"
 
 namespace graspsim {
 namespace {
@@ -460,10 +461,5 @@ int Run(int argc, char** argv) {
 }  // namespace graspsim
 
 int main(int argc, char** argv) {
-  try {
-    return graspsim::Run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "make_objects: %s\n", e.what());
-    return 2;
-  }
+  return graspsim::RunTool("make_objects", [&] { return graspsim::Run(argc, argv); });
 }

@@ -9,6 +9,8 @@
 #include <array>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -121,7 +123,7 @@ TEST_F(MeshIoTest, ObjRoundTripKeepsGroupsAndVertices) {
   mesh.parts.push_back(handle);
   const std::string path = Path("two.obj");
   WriteObj(mesh, path, "two parts\nsecond line");
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);  // no temporary left
 
   const Mesh loaded = LoadMesh(path);
   ASSERT_EQ(loaded.parts.size(), 2u);
@@ -230,10 +232,53 @@ TEST_F(MeshIoTest, GarbageFilesAreErrors) {
   ExpectInputErrorNaming(Write("garbage.xyz123", "neither is this\n"));
 }
 
-TEST_F(MeshIoTest, WriteIntoMissingDirectoryFailsCleanly) {
+TEST_F(MeshIoTest, WriteCreatesMissingDirectories) {
   Mesh mesh;
   mesh.parts.push_back(MakeBoxPart(Vec3(1, 1, 1)));
-  EXPECT_THROW(WriteObj(mesh, Path("no/such/dir/box.obj")), InputError);
+  const std::string path = Path("no/such/dir/box.obj");
+  WriteObj(mesh, path);
+  EXPECT_EQ(LoadMesh(path).parts.size(), 1u);
+}
+
+// A failed write is the program's failure, not bad input: std::runtime_error naming the path,
+// and nothing left behind.
+TEST_F(MeshIoTest, WriteFailureIsRuntimeErrorNamingPath) {
+  Mesh mesh;
+  mesh.parts.push_back(MakeBoxPart(Vec3(1, 1, 1)));
+  const std::string blocker = Path("a_file");
+  std::ofstream(blocker) << "not a directory\n";
+  const std::string path = blocker + "/box.obj";
+  try {
+    WriteObj(mesh, path);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    FAIL() << "InputError: " << e.what();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
+}
+
+// The exact text: header comment lines, then per part `g`, `v` (shortest round-trip digits)
+// and `f` lines with 1-based indices global to the file.
+TEST_F(MeshIoTest, ObjTextIsExact) {
+  Mesh mesh;
+  MeshPart a;
+  a.name = "first part";
+  a.vertices = {Vec3(0, 0, 0), Vec3(0.1, 0, 0), Vec3(0, 1.0 / 3.0, -2.5)};
+  a.triangles = {Eigen::Vector3i(0, 1, 2)};
+  MeshPart b;
+  b.vertices = {Vec3(1, 1, 1), Vec3(2, 1, 1), Vec3(1, 2, 1)};
+  b.triangles = {Eigen::Vector3i(0, 2, 1)};
+  mesh.parts = {a, b};
+  const std::string path = Path("exact.obj");
+  WriteObj(mesh, path, "line one\nline two");
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text,
+            "# line one\n# line two\n"
+            "g first_part\nv 0 0 0\nv 0.1 0 0\nv 0 0.3333333333333333 -2.5\nf 1 2 3\n"
+            "g part1\nv 1 1 1\nv 2 1 1\nv 1 2 1\nf 4 6 5\n");
 }
 
 std::string DataPath(const std::string& name) {
