@@ -2,6 +2,8 @@
 file(GLOB TOOLS_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cc)
 if(TOOLS_LIB_SOURCES)
   add_library(tools_lib ${TOOLS_LIB_SOURCES})
+  # The source tree's scenes/ is one place the CLIs look for the shipped scenes.
+  target_compile_definitions(tools_lib PRIVATE GRASPSIM_SOURCE_DIR="${GRASPSIM_SOURCE_DIR}")
   target_link_libraries(tools_lib PUBLIC core quasistatic dynamics render
     TBB::tbb nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
 else()
@@ -22,3 +24,8 @@ foreach(tool simulate render make_objects sweep bench_quasistatic)
     target_link_libraries(${target} PRIVATE tools_lib)
   endif()
 endforeach()
+
+# `cmake --install`: the CLIs in bin/, the shipped scenes in share/graspsim/scenes (where the CLIs
+# look for them relative to their own folder; see FindScenesDir in tools/lib/cli.h).
+install(TARGETS simulate sweep render_cli make_objects RUNTIME DESTINATION bin)
+install(DIRECTORY ${GRASPSIM_SOURCE_DIR}/scenes/ DESTINATION share/graspsim/scenes)

@@ -3,6 +3,7 @@
 //   render --scene scenes/mug.yaml --candidate 12 [--posture rest|final] [--view three_quarter]
 //          [--cones] [--width 800 --height 600] -o grasp.png
 //
+// Without --scene, the shipped mug (found as by simulate: --scenes-dir DIR, $GRASPSIM_SCENES, ...).
 // `rest`: the hand placed by the approach, fingers at rest; `final`: after the quasistatic
 // closing (Algorithm 1), with its contacts. Exit codes: 0 success, 2 bad input, 1 internal failure.
 #include <CLI/CLI.hpp>
@@ -26,7 +27,9 @@ int Main(int argc, char** argv) {
   std::string scene_path, posture = "final", view = "approach", output;
   int candidate_id = 0, width = 0, height = 0;
   bool cones = false;
-  app.add_option("--scene", scene_path, "scene YAML file")->required();
+  std::string scenes_dir;
+  app.add_option("--scene", scene_path, "scene YAML file (default: the shipped mug.yaml)");
+  AddScenesDirOption(&app, &scenes_dir);
   app.add_option("--candidate", candidate_id, "candidate id (as in results.json)")->required()
       ->check(CLI::NonNegativeNumber);
   app.add_option("--posture", posture, "rest (after the approach) or final (after the closing)")
@@ -39,6 +42,8 @@ int Main(int argc, char** argv) {
   app.add_option("--height", height, "image height (default: the scene's render.height)")->check(CLI::Range(16, 8192));
   app.add_option("-o,--output", output, "PNG file to write")->required();
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
+  if (scene_path.empty() || !scenes_dir.empty()) scenes_dir = FindScenesDir(scenes_dir);
+  if (scene_path.empty()) scene_path = ShippedScene(scenes_dir, "mug");
   const Scene scene = LoadScene(scene_path);
   const std::vector<Candidate> candidates = GenerateCandidates(scene);
   if (candidate_id >= static_cast<int>(candidates.size())) {

@@ -5,6 +5,9 @@
 //                                                dynamic check -> out/mug/{results.json,...}
 //   simulate --all                               the paper's five objects, and out/table2.md
 //
+// The shipped scenes (--all, and the default mug) are found from any working directory:
+// --scenes-dir DIR, $GRASPSIM_SCENES, the installed share/graspsim/scenes, the source tree's scenes/.
+//
 // Exit codes: 0 success, 2 bad input (flags or scene files), 1 internal failure.
 #include <CLI/CLI.hpp>
 
@@ -54,8 +57,10 @@ int Main(int argc, char** argv) {
   bool all = false, check = false, no_dynamics = false, quiet = false, no_render = false;
   std::string out_dir = "out", dynamics = "all", dump_qp;
   int threads = 0, limit = -1;
-  app.add_option("--scene", scene_paths, "scene YAML file(s); default scenes/mug.yaml");
-  app.add_flag("--all", all, "the paper's five objects (scenes/{flask,plane,mug,phone,glass}.yaml)");
+  std::string scenes_dir;
+  app.add_option("--scene", scene_paths, "scene YAML file(s); default the shipped mug.yaml");
+  app.add_flag("--all", all, "the paper's five objects (the shipped {flask,plane,mug,phone,glass}.yaml)");
+  AddScenesDirOption(&app, &scenes_dir);
   app.add_flag("--check", check, "load and validate the scene(s), print what was read, and exit");
   app.add_option("--out", out_dir, "output folder (default out/)");
   app.add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
@@ -69,8 +74,12 @@ int Main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress on stderr");
   app.add_flag("--no-render", no_render, "no pictures and no report.html");
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
-  if (all) scene_paths.insert(scene_paths.end(), PaperScenes().begin(), PaperScenes().end());
-  if (scene_paths.empty()) scene_paths.push_back("scenes/mug.yaml");
+  if (all || scene_paths.empty() || !scenes_dir.empty()) scenes_dir = FindScenesDir(scenes_dir);
+  if (all) {
+    const std::vector<std::string> paper = PaperScenes(scenes_dir);
+    scene_paths.insert(scene_paths.end(), paper.begin(), paper.end());
+  }
+  if (scene_paths.empty()) scene_paths.push_back(ShippedScene(scenes_dir, "mug"));
 
   std::vector<Scene> scenes;  // all loaded before any work starts: bad input writes nothing
   for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path));

@@ -29,6 +29,8 @@ int Main(int argc, char** argv) {
   SweepOptions options;
   app.add_option("--scene", scene_paths, "scene YAML file(s)");
   app.add_flag("--all", all, "the paper's five objects");
+  std::string scenes_dir;
+  AddScenesDirOption(&app, &scenes_dir);
   app.add_option("--torque", torque, "torque ratios start:stop:step (default 0.2:1.0:0.2)");
   app.add_option("--stiffness", stiffness, "stiffness ratios start:stop:step (default 0.1:1.0:0.1)");
   app.add_option("--candidates", options.candidates, "candidates per object (default 400)")->check(CLI::PositiveNumber);
@@ -44,7 +46,11 @@ int Main(int argc, char** argv) {
     std::cerr << "sweep: error: " << e.what() << "\n";
     return 2;
   }
-  if (all) scene_paths.insert(scene_paths.end(), PaperScenes().begin(), PaperScenes().end());
+  if (all || !scenes_dir.empty()) scenes_dir = FindScenesDir(scenes_dir);
+  if (all) {
+    const std::vector<std::string> paper = PaperScenes(scenes_dir);
+    scene_paths.insert(scene_paths.end(), paper.begin(), paper.end());
+  }
   if (scene_paths.empty()) {
     std::cerr << "sweep: error: give --scene FILE (one or more) or --all\n";
     return 2;
