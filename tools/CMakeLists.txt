@@ -13,7 +13,7 @@ else()
 endif()
 
 # Executable targets are <name>_cli where <name> is also a library (render); the files keep <name>.
-foreach(tool simulate render make_objects sweep bench_quasistatic)
+foreach(tool simulate render make_objects sweep bench_quasistatic compare_results)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}.cpp)
     set(target ${tool})
     if(TARGET ${tool})
@@ -27,5 +27,5 @@ endforeach()
 
 # `cmake --install`: the CLIs in bin/, the shipped scenes in share/graspsim/scenes (where the CLIs
 # look for them relative to their own folder; see FindScenesDir in tools/lib/cli.h).
-install(TARGETS simulate sweep render_cli make_objects RUNTIME DESTINATION bin)
+install(TARGETS simulate sweep render_cli make_objects compare_results RUNTIME DESTINATION bin)
 install(DIRECTORY ${GRASPSIM_SOURCE_DIR}/scenes/ DESTINATION share/graspsim/scenes)

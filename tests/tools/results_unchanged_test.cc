@@ -1,0 +1,64 @@
+// Results that a change meant to leave alone stay the same (docs/design.md section 15): the
+// first 60 candidates of the mug, analysed and simulated, against the results.json the tree
+// gave before its architecture was reshaped (tests/data/golden/). When a model change is meant
+// to change results, regenerate the file with the command in tests/data/golden/README.md.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "tests/tools/test_util.h"
+#include "tools/lib/results_compare.h"
+
+namespace graspsim {
+namespace {
+
+namespace fs = std::filesystem;
+using test::MakeTempDir;
+using test::ReadFile;
+
+const std::string kBin = GRASPSIM_BINARY_DIR;
+const std::string kGolden = std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/golden/mug_first60_results.json";
+
+TEST(ResultsCompareTest, IgnoresTimingsAndVersionAndFindsRealDifferences) {
+  const std::string a = R"({"software": {"version": "1"}, "timing": {"s": 1},
+      "parameters": {"mu": 1.0}, "candidates": [{"v": "held", "x": 0.5, "timing": {"seconds": 3}}]})";
+  const std::string same = R"({"software": {"version": "2"}, "timing": {"s": 9},
+      "parameters": {"mu": 1.0, "extra": 3}, "candidates": [{"v": "held", "x": 0.5, "timing": {"seconds": 1}}]})";
+  EXPECT_TRUE(CompareResults(a, same).empty());
+  const std::string verdict = R"({"parameters": {"mu": 1.0}, "candidates": [{"v": "dropped", "x": 0.5}]})";
+  const std::vector<std::string> d = CompareResults(a, verdict);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0], "/candidates/0/v: \"held\" != \"dropped\"");
+  const std::string number = R"({"parameters": {"mu": 1.0}, "candidates": [{"v": "held", "x": 0.5000001}]})";
+  EXPECT_EQ(CompareResults(a, number).size(), 1u);
+  EXPECT_TRUE(CompareResults(a, number, 1e-6).empty());
+  const std::string extra = R"({"parameters": {"mu": 1.0}, "candidates": [{"v": "held", "x": 0.5, "y": 1}]})";
+  EXPECT_EQ(CompareResults(a, extra).size(), 1u);  // only the parameters may gain keys
+  const std::string fewer = R"({"parameters": {"mu": 1.0}, "candidates": []})";
+  EXPECT_EQ(CompareResults(a, fewer).size(), 1u);
+  EXPECT_THROW(CompareResults(a, "{not json"), std::invalid_argument);
+}
+
+TEST(ResultsUnchangedTest, MugFirst60AsBefore) {
+  // Sanitized builds use another optimisation level; bit-identity is a property of the release build.
+  if (std::getenv("GRASPSIM_SANITIZED")) GTEST_SKIP() << "compared in the release build only";
+  const std::string out = MakeTempDir("graspsim_golden");
+  const std::string cmd = "cd " + std::string(GRASPSIM_SOURCE_DIR) + " && " + kBin +
+                          "/tools/simulate --scene scenes/mug.yaml --limit 60 --threads 2 --quiet --no-render --out " +
+                          out + " > " + out + "/log.txt 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(out + "/log.txt");
+  const std::vector<std::string> diffs = CompareResults(ReadFile(kGolden), ReadFile(out + "/mug/results.json"));
+  std::string all;
+  for (const std::string& d : diffs) all += d + "\n";
+  EXPECT_TRUE(diffs.empty()) << all;
+  // The command-line form agrees.
+  const std::string tool = kBin + "/tools/compare_results " + kGolden + " " + out + "/mug/results.json > " + out +
+                           "/cmp.txt 2>&1";
+  EXPECT_EQ(std::system(tool.c_str()), 0) << ReadFile(out + "/cmp.txt");
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace graspsim
