@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <iostream>
 
 #include "core/error.h"
 #include "core/hand_io.h"
@@ -21,7 +20,7 @@ std::string Resolve(const fs::path& dir, const std::string& relative) {
   return (p.is_absolute() ? p : dir / p).lexically_normal().string();
 }
 
-void ReadObject(const YamlReader& r, const fs::path& dir, Scene* scene) {
+void ReadObject(const YamlReader& r, const fs::path& dir, const WarningSink& warn, Scene* scene) {
   r.AllowOnly({"mesh", "mass", "scale", "pose"});
   const std::string mesh_path = Resolve(dir, r.String("mesh"));
   const double mass = r.Number("mass");
@@ -29,7 +28,11 @@ void ReadObject(const YamlReader& r, const fs::path& dir, Scene* scene) {
   const double scale = r.Positive("scale", 1.0);
   Mesh mesh = LoadMesh(mesh_path, scale);
   scene->files_read.push_back(mesh_path);
-  scene->object = MakeSceneObject(std::move(mesh), mass, mesh_path);
+  const WarningSink keep = [&](const std::string& message) {
+    scene->warnings.push_back(message);
+    if (warn) warn(message);
+  };
+  scene->object = MakeSceneObject(std::move(mesh), mass, mesh_path, keep);
   scene->object.mesh_path = mesh_path;
   scene->object.scale = scale;
   if (r.Has("pose")) {
@@ -95,7 +98,7 @@ void ReadRender(const YamlReader& r, RenderParams* p) {
 
 }  // namespace
 
-SceneObject MakeSceneObject(Mesh mesh, double mass, const std::string& source) {
+SceneObject MakeSceneObject(Mesh mesh, double mass, const std::string& source, const WarningSink& warn) {
   if (mesh.Empty()) throw InputError(source, "mesh has no triangles");
   for (const MeshPart& part : mesh.parts)
     for (const Vec3& v : part.vertices)
@@ -108,15 +111,14 @@ SceneObject MakeSceneObject(Mesh mesh, double mass, const std::string& source) {
   obj.rho = MaxVertexDistance(mesh, obj.mass_properties.com);
   // Collision queries and the dynamic check use each part's convex hull.
   for (const MeshPart& part : mesh.parts)
-    if (part.triangles.size() <= 4000 && !IsConvex(part, 1e-6 * (1.0 + obj.rho)))
-      std::cerr << source << ": warning: part '" << part.name
-                << "' is not convex; collisions and dynamics use its convex hull\n";
+    if (part.triangles.size() <= 4000 && !IsConvex(part, 1e-6 * (1.0 + obj.rho)) && warn)
+      warn(source + ": part '" + part.name + "' is not convex; collisions and dynamics use its convex hull");
   if (!(obj.rho > 0.0)) throw InputError(source, "degenerate mesh (all vertices at one point)");
   obj.mesh = std::move(mesh);
   return obj;
 }
 
-Scene LoadScene(const std::string& path) {
+Scene LoadScene(const std::string& path, const WarningSink& warn) {
   const YAML::Node root = LoadYamlFile(path);
   Scene scene;
   scene.path = path;
@@ -128,7 +130,7 @@ Scene LoadScene(const std::string& path) {
   if (scene.name.empty() || scene.name.find('/') != std::string::npos)
     r.Fail("name", "must be a non-empty name without '/'");
   scene.hand = LoadHand(Resolve(dir, r.String("hand")), &scene.files_read);
-  ReadObject(r.Child("object"), dir, &scene);
+  ReadObject(r.Child("object"), dir, warn, &scene);
   if (r.Has("contact")) ReadContact(r.Child("contact"), &scene.contact);
   if (r.Has("quasistatic")) ReadQuasistatic(r.Child("quasistatic"), &scene.quasistatic);
   if (r.Has("planner")) ReadPlanner(r.Child("planner"), &scene.planner);

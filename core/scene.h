@@ -8,6 +8,7 @@
 #include "core/hand.h"
 #include "core/mesh.h"
 #include "core/types.h"
+#include "core/warnings.h"
 
 namespace graspsim {
 
@@ -69,13 +70,13 @@ struct Scene {
   PlannerParams planner;
   DynamicsParams dynamics;
   RenderParams render;
+  std::vector<std::string> warnings;  // every warning given while loading, in order
 };
 
-// Loads and validates a scene YAML file and everything it names (hand YAML, URDF, meshes).
-// Throws InputError naming the file, the line and what is wrong.
-Scene LoadScene(const std::string& path);
+// Loads a scene YAML and all it names; bad input throws InputError (file, line), warnings go to `warn` and `warnings`.
+Scene LoadScene(const std::string& path, const WarningSink& warn = {});
 
-// Builds the object of a scene from a mesh already in memory (tests, generated objects).
-SceneObject MakeSceneObject(Mesh mesh, double mass, const std::string& source);
+// Builds a scene object from a mesh in memory (tests, generated objects); warns once per non-convex part.
+SceneObject MakeSceneObject(Mesh mesh, double mass, const std::string& source, const WarningSink& warn = {});
 
 }  // namespace graspsim

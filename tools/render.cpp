@@ -39,7 +39,7 @@ int Main(int argc, char** argv) {
   app.add_option("--height", height, "image height (default: the scene's render.height)")->check(CLI::Range(16, 8192));
   app.add_option("-o,--output", output, "PNG file to write")->required();
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
-  const Scene scene = LoadScene(scene_path);
+  const Scene scene = LoadScene(scene_path, StderrWarnings("render"));
   const std::vector<Candidate> candidates = GenerateCandidates(scene);
   if (candidate_id >= static_cast<int>(candidates.size())) {
     std::cerr << "render: error: " << scene_path << " has " << candidates.size() << " candidates (0.."

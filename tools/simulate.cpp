@@ -73,7 +73,7 @@ int Main(int argc, char** argv) {
   if (scene_paths.empty()) scene_paths.push_back("scenes/mug.yaml");
 
   std::vector<Scene> scenes;  // all loaded before any work starts: bad input writes nothing
-  for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path));
+  for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path, StderrWarnings("simulate")));
   if (check) {
     for (const Scene& scene : scenes) PrintSceneCheck(scene, std::cout);
     return 0;

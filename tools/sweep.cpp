@@ -50,7 +50,7 @@ int Main(int argc, char** argv) {
     return 2;
   }
   std::vector<Scene> scenes;
-  for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path));
+  for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path, StderrWarnings("sweep")));
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<SweepCell> cells = RunSweep(scenes, options);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

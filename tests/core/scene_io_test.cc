@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/hand_io.h"
+#include "core/mesh_io.h"
 #include "core/scene.h"
 #include "tests/core/test_util.h"
 
@@ -225,6 +226,76 @@ TEST(SceneIoTest, TendonForceAboveTheHandsMaximum) {
   TempDir dir;
   const std::string path = dir.Write("s.yaml", SceneText(MugLine(), "quasistatic: {tendon_force: 80}\n"));
   ExpectSceneError(path, path, "max_force");
+}
+
+// An OBJ of three closed parts: two L-shaped prisms (not convex) and a cube (convex), 0.1 m units.
+std::string ThreePartObj() {
+  std::string text;
+  int base = 0;
+  auto add = [&](const std::string& name, const std::vector<Vec3>& v, const std::vector<Eigen::Vector3i>& f) {
+    text += "g " + name + "\n";
+    for (const Vec3& p : v) text += "v " + std::to_string(p.x()) + " " + std::to_string(p.y()) + " " +
+                                    std::to_string(p.z()) + "\n";
+    for (const Eigen::Vector3i& t : f)
+      text += "f " + std::to_string(base + t[0]) + " " + std::to_string(base + t[1]) + " " +
+              std::to_string(base + t[2]) + "\n";
+    base += static_cast<int>(v.size());
+  };
+  const std::vector<Eigen::Vector3i> l_faces = {
+      {1, 3, 2}, {7, 8, 9},  {1, 4, 3},  {7, 9, 10},  {1, 5, 4},  {7, 10, 11}, {1, 6, 5},  {7, 11, 12},
+      {1, 2, 8}, {1, 8, 7},  {2, 3, 9},  {2, 9, 8},   {3, 4, 10}, {3, 10, 9},  {4, 5, 11}, {4, 11, 10},
+      {5, 6, 12}, {5, 12, 11}, {6, 1, 7}, {6, 7, 12}};
+  auto l_shape = [](double x0) {
+    std::vector<Vec3> v;
+    for (double z : {0.0, 0.1})
+      for (const auto& [x, y] : std::vector<std::pair<double, double>>{
+               {0, 0}, {0.2, 0}, {0.2, 0.1}, {0.1, 0.1}, {0.1, 0.2}, {0, 0.2}})
+        v.emplace_back(x0 + x, y, z);
+    return v;
+  };
+  add("l_a", l_shape(0.0), l_faces);
+  add("l_b", l_shape(0.3), l_faces);
+  std::vector<Vec3> cube;
+  for (double z : {0.0, 0.1})
+    for (const auto& [x, y] : std::vector<std::pair<double, double>>{{0, 0}, {0.1, 0}, {0.1, 0.1}, {0, 0.1}})
+      cube.emplace_back(-0.3 + x, y, z);
+  add("cube", cube, {{1, 3, 2}, {1, 4, 3}, {5, 6, 7}, {5, 7, 8}, {1, 2, 6}, {1, 6, 5},
+                     {2, 3, 7}, {2, 7, 6}, {3, 4, 8}, {3, 8, 7}, {4, 1, 5}, {4, 5, 8}});
+  return text;
+}
+
+TEST(SceneIoTest, EachNonConvexPartWarnsOnceThroughTheSinkAndIsKept) {
+  TempDir dir;
+  const std::string mesh = dir.Write("parts.obj", ThreePartObj());
+  const std::string path = dir.Write("s.yaml", SceneText("object: {mesh: parts.obj, mass: 0.3}"));
+  std::vector<std::string> given;
+  const Scene scene = LoadScene(path, [&](const std::string& w) { given.push_back(w); });
+  ASSERT_EQ(scene.object.mesh.parts.size(), 3u);
+  const std::vector<std::string> expected = {
+      mesh + ": part 'l_a' is not convex; collisions and dynamics use its convex hull",
+      mesh + ": part 'l_b' is not convex; collisions and dynamics use its convex hull"};
+  EXPECT_EQ(given, expected);
+  EXPECT_EQ(scene.warnings, expected);
+  // Without a sink the warnings are kept all the same.
+  EXPECT_EQ(LoadScene(path).warnings, expected);
+}
+
+TEST(SceneIoTest, ConvexPartsGiveNoWarning) {
+  TempDir dir;
+  int calls = 0;
+  const Scene scene = LoadScene(dir.Write("s.yaml", SceneText(MugLine())), [&](const std::string&) { ++calls; });
+  EXPECT_EQ(calls, 0);
+  EXPECT_TRUE(scene.warnings.empty());
+}
+
+TEST(SceneIoTest, MakeSceneObjectWarnsThroughTheSink) {
+  TempDir dir;
+  const std::string mesh_path = dir.Write("parts.obj", ThreePartObj());
+  std::vector<std::string> given;
+  MakeSceneObject(LoadMesh(mesh_path, 1.0), 0.3, "generated", [&](const std::string& w) { given.push_back(w); });
+  ASSERT_EQ(given.size(), 2u);
+  EXPECT_EQ(given[0], "generated: part 'l_a' is not convex; collisions and dynamics use its convex hull");
+  EXPECT_NO_THROW(MakeSceneObject(LoadMesh(mesh_path, 1.0), 0.3, "generated"));  // no sink: dropped
 }
 
 }  // namespace

@@ -34,4 +34,8 @@ int RunTool(const std::string& tool, const std::function<int()>& body) {
   }
 }
 
+std::function<void(const std::string&)> StderrWarnings(const std::string& tool) {
+  return [tool](const std::string& message) { std::cerr << tool << ": warning: " << message << "\n"; };
+}
+
 }  // namespace graspsim

@@ -21,4 +21,7 @@ std::optional<int> ParseCommandLine(CLI::App* app, int argc, char** argv);
 // each printed on stderr as "<tool>: error: ..." or "<tool>: internal error: ...".
 int RunTool(const std::string& tool, const std::function<int()>& body);
 
+// A WarningSink (core/warnings.h) printing each warning on stderr as "<tool>: warning: <message>".
+std::function<void(const std::string&)> StderrWarnings(const std::string& tool);
+
 }  // namespace graspsim
