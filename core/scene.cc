@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 #include "core/error.h"
 #include "core/hand_io.h"
 #include "core/mesh_io.h"
+#include "core/scene_params.h"
 #include "core/yaml_reader.h"
 
 namespace graspsim {
@@ -44,56 +46,63 @@ void ReadObject(const YamlReader& r, const fs::path& dir, const WarningSink& war
   }
 }
 
-void ReadContact(const YamlReader& r, ContactParams* c) {
-  r.AllowOnly({"friction", "friction_edges"});
-  c->friction = r.Positive("friction", c->friction);
-  c->friction_edges = r.Integer("friction_edges", c->friction_edges);
-  if (c->friction_edges < 3) r.Fail("friction_edges", "must be at least 3");
+// "'a', 'b' or 'c'".
+std::string ChoiceList(const std::vector<std::string>& choices) {
+  std::string out;
+  for (size_t i = 0; i < choices.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + ("'" + choices[i] + "'");
+  return out;
 }
 
-void ReadQuasistatic(const YamlReader& r, QuasistaticParams* q) {
-  r.AllowOnly({"tendon_force", "unbalanced_threshold", "epsilon_min", "contact_tolerance"});
-  q->tendon_force = r.Positive("tendon_force", q->tendon_force);
-  q->unbalanced_threshold = r.Positive("unbalanced_threshold", q->unbalanced_threshold);
-  q->epsilon_min = r.NonNegative("epsilon_min", q->epsilon_min);
-  q->contact_tolerance = r.Positive("contact_tolerance", q->contact_tolerance);
+// Reads one described parameter from its section's map, the current value as the default.
+ParamValue ReadParam(const YamlReader& r, const SceneParam& p, const ParamValue& current) {
+  const ParamCheck& c = p.check;
+  switch (c.kind) {
+    case ParamCheck::Kind::kPositive:
+      return r.Positive(p.key, std::get<double>(current));
+    case ParamCheck::Kind::kNonNegative:
+      return r.NonNegative(p.key, std::get<double>(current));
+    case ParamCheck::Kind::kIntegerAtLeast: {
+      const int v = r.Integer(p.key, std::get<int>(current));
+      if (v < c.min) r.Fail(p.key, "must be at least " + std::to_string(c.min));
+      return v;
+    }
+    case ParamCheck::Kind::kIntegerWithin: {
+      const int v = r.Integer(p.key, std::get<int>(current));
+      if (v < c.min || v > c.max)
+        r.Fail(p.key, c.subject + " must be within " + std::to_string(c.min) + ".." + std::to_string(c.max) +
+                          (p.unit.empty() ? "" : " " + p.unit));
+      return v;
+    }
+    case ParamCheck::Kind::kOneOf: {
+      const std::string v = r.String(p.key, std::get<std::string>(current));
+      if (std::find(c.choices.begin(), c.choices.end(), v) == c.choices.end())
+        r.Fail(p.key, "must be " + ChoiceList(c.choices) + ", got '" + v + "'");
+      return v;
+    }
+    case ParamCheck::Kind::kNumberList: {
+      std::vector<double> v = r.Numbers(p.key, std::get<std::vector<double>>(current));
+      if (v.empty()) r.Fail(p.key, "must not be empty");
+      return v;
+    }
+    case ParamCheck::Kind::kFaceList: {
+      std::vector<std::string> v = r.Strings(p.key, std::get<std::vector<std::string>>(current));
+      std::string names;
+      for (const std::string& f : c.choices) names += (names.empty() ? "" : ", ") + f;
+      for (const std::string& f : v)
+        if (std::find(c.choices.begin(), c.choices.end(), f) == c.choices.end())
+          r.Fail(p.key, "unknown face '" + f + "' (use " + names + ")");
+      return v;
+    }
+  }
+  r.Fail(p.key, "unsupported parameter kind");
 }
 
-void ReadPlanner(const YamlReader& r, PlannerParams* p) {
-  r.AllowOnly({"spacing", "rolls_deg", "faces", "top", "standoff"});
-  p->spacing = r.Positive("spacing", p->spacing);
-  p->rolls_deg = r.Numbers("rolls_deg", p->rolls_deg);
-  if (p->rolls_deg.empty()) r.Fail("rolls_deg", "must not be empty");
-  p->faces = r.Strings("faces", p->faces);
-  static const std::vector<std::string> kFaces = {"+x", "-x", "+y", "-y", "+z", "-z"};
-  for (const std::string& f : p->faces)
-    if (std::find(kFaces.begin(), kFaces.end(), f) == kFaces.end())
-      r.Fail("faces", "unknown face '" + f + "' (use +x, -x, +y, -y, +z, -z)");
-  p->top = r.Integer("top", p->top);
-  if (p->top < 1) r.Fail("top", "must be at least 1");
-  p->standoff = r.Positive("standoff", p->standoff);
-}
-
-void ReadDynamics(const YamlReader& r, DynamicsParams* d) {
-  r.AllowOnly({"timestep", "close_time", "hold_time", "support", "solver_iterations", "joint_damping"});
-  d->timestep = r.Positive("timestep", d->timestep);
-  d->close_time = r.Positive("close_time", d->close_time);
-  d->hold_time = r.Positive("hold_time", d->hold_time);
-  const std::string support = r.String("support", "virtual");
-  if (support == "virtual") d->support = Support::kVirtual;
-  else if (support == "table") d->support = Support::kTable;
-  else r.Fail("support", "must be 'virtual' or 'table', got '" + support + "'");
-  d->solver_iterations = r.Integer("solver_iterations", d->solver_iterations);
-  if (d->solver_iterations < 1) r.Fail("solver_iterations", "must be at least 1");
-  d->joint_damping = r.NonNegative("joint_damping", d->joint_damping);
-}
-
-void ReadRender(const YamlReader& r, RenderParams* p) {
-  r.AllowOnly({"width", "height"});
-  p->width = r.Integer("width", p->width);
-  p->height = r.Integer("height", p->height);
-  if (p->width < 16 || p->height < 16 || p->width > 8192 || p->height > 8192)
-    r.Fail("width", "image size must be within 16..8192 pixels");
+void ReadSection(const YamlReader& r, const ParamSection& section, Scene* scene) {
+  std::set<std::string> keys;
+  for (const SceneParam& p : section.params) keys.insert(p.key);
+  r.AllowOnly(keys);
+  for (const SceneParam& p : section.params) p.set(scene, ReadParam(r, p, p.get(*scene)));
 }
 
 }  // namespace
@@ -124,18 +133,17 @@ Scene LoadScene(const std::string& path, const WarningSink& warn) {
   scene.path = path;
   scene.files_read.push_back(path);
   const YamlReader r(root, path, "");
-  r.AllowOnly({"name", "hand", "object", "contact", "quasistatic", "planner", "dynamics", "render"});
+  std::set<std::string> keys = {"name", "hand", "object"};
+  for (const ParamSection& section : SceneParamSections()) keys.insert(section.name);
+  r.AllowOnly(keys);
   const fs::path dir = fs::path(path).parent_path();
   scene.name = r.String("name");
   if (scene.name.empty() || scene.name.find('/') != std::string::npos)
     r.Fail("name", "must be a non-empty name without '/'");
   scene.hand = LoadHand(Resolve(dir, r.String("hand")), &scene.files_read);
   ReadObject(r.Child("object"), dir, warn, &scene);
-  if (r.Has("contact")) ReadContact(r.Child("contact"), &scene.contact);
-  if (r.Has("quasistatic")) ReadQuasistatic(r.Child("quasistatic"), &scene.quasistatic);
-  if (r.Has("planner")) ReadPlanner(r.Child("planner"), &scene.planner);
-  if (r.Has("dynamics")) ReadDynamics(r.Child("dynamics"), &scene.dynamics);
-  if (r.Has("render")) ReadRender(r.Child("render"), &scene.render);
+  for (const ParamSection& section : SceneParamSections())
+    if (r.Has(section.name)) ReadSection(r.Child(section.name), section, &scene);
   if (scene.quasistatic.tendon_force > scene.hand.max_force + 1e-9)
     r.Fail("quasistatic", "tendon_force exceeds the hand's max_force (" +
                               std::to_string(scene.hand.max_force) + " N)");

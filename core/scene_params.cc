@@ -1,0 +1,134 @@
+#include "core/scene_params.h"
+
+#include <cstdio>
+#include <type_traits>
+#include <utility>
+
+#include "core/scene.h"
+
+namespace graspsim {
+namespace {
+
+using Kind = ParamCheck::Kind;
+
+ParamCheck Check(Kind kind, int min = 0, int max = 0, std::vector<std::string> choices = {},
+                 std::string subject = "") {
+  ParamCheck c;
+  c.kind = kind;
+  c.min = min;
+  c.max = max;
+  c.choices = std::move(choices);
+  c.subject = std::move(subject);
+  return c;
+}
+
+ParamCheck Positive() { return Check(Kind::kPositive); }
+ParamCheck NonNegative() { return Check(Kind::kNonNegative); }
+ParamCheck IntegerAtLeast(int min) { return Check(Kind::kIntegerAtLeast, min); }
+ParamCheck IntegerWithin(int min, int max, std::string subject) {
+  return Check(Kind::kIntegerWithin, min, max, {}, std::move(subject));
+}
+ParamCheck OneOf(std::vector<std::string> choices) { return Check(Kind::kOneOf, 0, 0, std::move(choices)); }
+ParamCheck NumberList() { return Check(Kind::kNumberList); }
+ParamCheck FaceList() { return Check(Kind::kFaceList, 0, 0, {"+x", "-x", "+y", "-y", "+z", "-z"}); }
+
+template <auto kSection, auto kField>
+ParamValue GetField(const Scene& scene) {
+  return (scene.*kSection).*kField;
+}
+
+template <auto kSection, auto kField>
+void SetField(Scene* scene, const ParamValue& value) {
+  auto& field = (scene->*kSection).*kField;
+  field = std::get<std::decay_t<decltype(field)>>(value);
+}
+
+// A parameter stored as is in field kField of section kSection of a Scene.
+template <auto kSection, auto kField>
+SceneParam Field(std::string key, std::string unit, std::string meaning, ParamCheck check) {
+  return {std::move(key), std::move(unit), std::move(meaning), std::move(check), &GetField<kSection, kField>,
+          &SetField<kSection, kField>};
+}
+
+ParamValue GetSupport(const Scene& scene) {
+  return std::string(scene.dynamics.support == Support::kVirtual ? "virtual" : "table");
+}
+
+void SetSupport(Scene* scene, const ParamValue& value) {
+  scene->dynamics.support = std::get<std::string>(value) == "table" ? Support::kTable : Support::kVirtual;
+}
+
+std::vector<ParamSection> MakeSections() {
+  using S = Scene;
+  using C = ContactParams;
+  using Q = QuasistaticParams;
+  using P = PlannerParams;
+  using D = DynamicsParams;
+  using R = RenderParams;
+  return {
+      {"contact",
+       {Field<&S::contact, &C::friction>("friction", "", "Coulomb friction coefficient mu between hand pads and object",
+                                         Positive()),
+        Field<&S::contact, &C::friction_edges>("friction_edges", "", "edges of the linearized friction cone",
+                                               IntegerAtLeast(3))}},
+      {"quasistatic",
+       {Field<&S::quasistatic, &Q::tendon_force>("tendon_force", "N", "final actuator (tendon) force alpha",
+                                                 Positive()),
+        Field<&S::quasistatic, &Q::unbalanced_threshold>(
+            "unbalanced_threshold", "N", "|o_f| above which a closing contact pushes the object", Positive()),
+        Field<&S::quasistatic, &Q::epsilon_min>("epsilon_min", "", "GWS epsilon below which a final grasp is pruned",
+                                                NonNegative()),
+        Field<&S::quasistatic, &Q::contact_tolerance>("contact_tolerance", "m",
+                                                      "distance at which a link touches the object", Positive())}},
+      {"planner",
+       {Field<&S::planner, &P::spacing>("spacing", "m", "grid spacing over a bounding-box face", Positive()),
+        Field<&S::planner, &P::rolls_deg>("rolls_deg", "deg", "hand rolls about the approach direction",
+                                          NumberList()),
+        Field<&S::planner, &P::faces>("faces", "", "bounding-box faces to approach", FaceList()),
+        Field<&S::planner, &P::top>("top", "", "number of best grasps kept", IntegerAtLeast(1)),
+        Field<&S::planner, &P::standoff>("standoff", "m", "start distance outside the bounding box", Positive())}},
+      {"dynamics",
+       {Field<&S::dynamics, &D::timestep>("timestep", "s", "dynamics time step", Positive()),
+        Field<&S::dynamics, &D::close_time>("close_time", "s", "tendon ramp from 0 to tendon_force", Positive()),
+        Field<&S::dynamics, &D::hold_time>("hold_time", "s", "hold with gravity on and the support off", Positive()),
+        {"support", "", "what holds the object while the hand closes", OneOf({"virtual", "table"}), &GetSupport,
+         &SetSupport},
+        Field<&S::dynamics, &D::solver_iterations>("solver_iterations", "", "constraint solver iterations per step",
+                                                   IntegerAtLeast(1)),
+        Field<&S::dynamics, &D::joint_damping>("joint_damping", "N m s/rad", "damping of every hand joint",
+                                               NonNegative())}},
+      {"render",
+       {Field<&S::render, &R::width>("width", "pixels", "image width", IntegerWithin(16, 8192, "image size")),
+        Field<&S::render, &R::height>("height", "pixels", "image height", IntegerWithin(16, 8192, "image size"))}},
+  };
+}
+
+std::string Number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", v);
+  return buf;
+}
+
+std::string Text(double v) { return Number(v); }
+std::string Text(int v) { return std::to_string(v); }
+std::string Text(const std::string& v) { return v; }
+
+template <typename T>
+std::string Text(const std::vector<T>& v) {
+  std::string out = "[";
+  for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + Text(v[i]);
+  return out + "]";
+}
+
+}  // namespace
+
+const std::vector<ParamSection>& SceneParamSections() {
+  static const std::vector<ParamSection> sections = MakeSections();
+  return sections;
+}
+
+std::string ParamValueText(const ParamValue& value) {
+  return std::visit([](const auto& v) { return Text(v); }, value);
+}
+
+}  // namespace graspsim
