@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/scene_params.h"
 
 namespace graspsim {
 namespace {
@@ -60,6 +61,19 @@ json DynJson(const Scene& scene, const DynamicResult& d) {
           {"timing", {{"seconds", d.wall_seconds}}}};
 }
 
+json ToJson(const ParamValue& v) {
+  return std::visit([](const auto& x) { return json(x); }, v);
+}
+
+// Every described scene parameter, flat by key, and the hand's design ratios and the run's options.
+json ParametersJson(const Scene& scene, const PipelineOptions& options, const char* mode) {
+  json out = {{"torque_ratio", scene.hand.torque_ratio}, {"stiffness_ratio", scene.hand.stiffness_ratio},
+              {"dynamics", mode}, {"limit", options.limit}};
+  for (const ParamSection& section : SceneParamSections())
+    for (const SceneParam& p : section.params) out[p.key] = ToJson(p.get(scene));
+  return out;
+}
+
 json ConfusionJson(const ConfusionMatrix& c) {
   return {{"stable_held", c.stable_held}, {"stable_not_held", c.stable_dropped},
           {"unstable_held", c.unstable_held}, {"unstable_not_held", c.unstable_dropped},
@@ -105,17 +119,7 @@ std::string ResultsJson(const Scene& scene, const SceneRun& run, const PipelineO
   json out = {
       {"software", {{"name", "graspsim"}, {"version", GRASPSIM_VERSION}}},
       {"scene", {{"name", scene.name}, {"path", scene.path}, {"files", scene.files_read}}},
-      {"parameters",
-       {{"friction", scene.contact.friction}, {"friction_edges", scene.contact.friction_edges},
-        {"tendon_force", scene.quasistatic.tendon_force},
-        {"unbalanced_threshold", scene.quasistatic.unbalanced_threshold},
-        {"epsilon_min", scene.quasistatic.epsilon_min}, {"contact_tolerance", scene.quasistatic.contact_tolerance},
-        {"spacing", scene.planner.spacing}, {"rolls_deg", scene.planner.rolls_deg}, {"faces", scene.planner.faces},
-        {"top", scene.planner.top}, {"timestep", scene.dynamics.timestep}, {"close_time", scene.dynamics.close_time},
-        {"hold_time", scene.dynamics.hold_time},
-        {"support", scene.dynamics.support == Support::kVirtual ? "virtual" : "table"},
-        {"torque_ratio", scene.hand.torque_ratio}, {"stiffness_ratio", scene.hand.stiffness_ratio},
-        {"dynamics", mode}, {"limit", options.limit}}},
+      {"parameters", ParametersJson(scene, options, mode)},
       {"object",
        {{"mass", scene.object.mass}, {"com", ToJson(scene.object.mass_properties.com)}, {"rho", scene.object.rho},
         {"bbox_min", ToJson(scene.object.bbox.min)}, {"bbox_max", ToJson(scene.object.bbox.max)}}},
