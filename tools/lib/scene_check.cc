@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <string>
 
+#include "core/scene_params.h"
+
 namespace graspsim {
 namespace {
 
@@ -56,14 +58,17 @@ void PrintSceneCheck(const Scene& scene, std::ostream& out) {
   const Mat3& I = obj.mass_properties.inertia;
   out << Format("  inertia about com (kg m^2): xx %.3e yy %.3e zz %.3e xy %.3e xz %.3e yz %.3e\n", I(0, 0),
                 I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
-  out << Format("contact: friction %.2f, %d cone edges\n", scene.contact.friction,
-                scene.contact.friction_edges);
-  out << Format("quasistatic: tendon force %.1f N, unbalanced threshold %.2f N, epsilon_min %.3f\n",
-                scene.quasistatic.tendon_force, scene.quasistatic.unbalanced_threshold,
-                scene.quasistatic.epsilon_min);
-  out << Format("dynamics: step %.4f s, close %.2f s, hold %.2f s, support %s\n", scene.dynamics.timestep,
-                scene.dynamics.close_time, scene.dynamics.hold_time,
-                scene.dynamics.support == Support::kVirtual ? "virtual" : "table");
+  for (const ParamSection& section : SceneParamSections()) {
+    out << section.name << ":\n";
+    for (const SceneParam& p : section.params) {
+      const std::string value = ParamValueText(p.get(scene)) + (p.unit.empty() ? "" : " " + p.unit);
+      out << Format("  %-22s %-28s %s\n", p.key.c_str(), value.c_str(), p.meaning.c_str());
+    }
+  }
+  if (!scene.warnings.empty()) {
+    out << "warnings:\n";
+    for (const std::string& w : scene.warnings) out << "  " << w << "\n";
+  }
 }
 
 }  // namespace graspsim

@@ -7,8 +7,7 @@
 
 namespace graspsim {
 
-// Prints the files read, the hand's joints (limits, moment arms, stiffnesses, rest angles),
-// the design ratios and the object's bounding box, mass, centre of mass, rho and parts.
+// Prints the files read, hand joints, design ratios, object, run parameters with units, and warnings.
 void PrintSceneCheck(const Scene& scene, std::ostream& out);
 
 }  // namespace graspsim
