@@ -1,0 +1,186 @@
+// The described scene parameters: the tables cover every key the reader accepts, each value reads
+// into its field and round-trips through ParamValue, the reader's errors per kind of check, and
+// `simulate --check` prints each parameter with its unit.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/scene.h"
+#include "core/scene_params.h"
+#include "tests/core/test_util.h"
+#include "tools/lib/scene_check.cc"  // the --check printer; it needs core only
+
+namespace graspsim {
+namespace {
+
+using test::SourcePath;
+using test::TempDir;
+
+// Every key of every parameter section, each set to a value other than its default.
+const char* kAllKeys = R"(contact: {friction: 0.7, friction_edges: 6}
+quasistatic: {tendon_force: 30, unbalanced_threshold: 0.5, epsilon_min: 0.02, contact_tolerance: 0.0002}
+planner: {spacing: 0.03, rolls_deg: [0, 45, 90], faces: [+x, -z], top: 3, standoff: 0.03}
+dynamics: {timestep: 0.002, close_time: 0.8, hold_time: 1.0, support: table, solver_iterations: 20, joint_damping: 0.004}
+render: {width: 320, height: 240}
+)";
+
+std::string SceneText(const std::string& extra) {
+  return "name: test\nhand: " + SourcePath("scenes/hands/sdm.yaml") + "\nobject: {mesh: " +
+         SourcePath("tests/data/scenes/box.obj") + ", mass: 0.2}\n" + extra;
+}
+
+const SceneParam& Described(const std::string& key) {
+  for (const ParamSection& section : SceneParamSections())
+    for (const SceneParam& p : section.params)
+      if (p.key == key) return p;
+  throw std::runtime_error("not described: " + key);
+}
+
+// Expects loading a scene with `extra` appended to fail with a message matching `pattern`.
+void ExpectError(const std::string& extra, const std::string& pattern) {
+  TempDir dir;
+  const std::string path = dir.Write("s.yaml", SceneText(extra));
+  try {
+    LoadScene(path);
+    FAIL() << "no error for " << extra;
+  } catch (const InputError& e) {
+    EXPECT_TRUE(std::regex_search(std::string(e.what()), std::regex(pattern))) << e.what() << " !~ " << pattern;
+  }
+}
+
+TEST(SceneParamsTest, TheTablesDescribeExactlyTheKeysOfEverySection) {
+  const std::map<std::string, std::set<std::string>> expected = {
+      {"contact", {"friction", "friction_edges"}},
+      {"quasistatic", {"tendon_force", "unbalanced_threshold", "epsilon_min", "contact_tolerance"}},
+      {"planner", {"spacing", "rolls_deg", "faces", "top", "standoff"}},
+      {"dynamics", {"timestep", "close_time", "hold_time", "support", "solver_iterations", "joint_damping"}},
+      {"render", {"width", "height"}}};
+  std::map<std::string, std::set<std::string>> described;
+  std::set<std::string> all;
+  for (const ParamSection& section : SceneParamSections())
+    for (const SceneParam& p : section.params) {
+      described[section.name].insert(p.key);
+      EXPECT_TRUE(all.insert(p.key).second) << "key described twice: " << p.key;
+      EXPECT_FALSE(p.meaning.empty()) << p.key;
+      EXPECT_NE(p.get, nullptr) << p.key;
+      EXPECT_NE(p.set, nullptr) << p.key;
+    }
+  EXPECT_EQ(described, expected);
+  // results.json's "parameters" is flat: no described key may shadow the other entries there.
+  for (const char* other : {"torque_ratio", "stiffness_ratio", "dynamics", "limit"}) EXPECT_FALSE(all.count(other));
+}
+
+TEST(SceneParamsTest, UnitsOfTheDimensionedParameters) {
+  const std::map<std::string, std::string> units = {
+      {"friction", ""},           {"tendon_force", "N"},        {"unbalanced_threshold", "N"},
+      {"contact_tolerance", "m"}, {"spacing", "m"},             {"rolls_deg", "deg"},
+      {"standoff", "m"},          {"timestep", "s"},            {"close_time", "s"},
+      {"hold_time", "s"},         {"joint_damping", "N m s/rad"}, {"width", "pixels"}};
+  for (const ParamSection& section : SceneParamSections())
+    for (const SceneParam& p : section.params)
+      if (units.count(p.key)) {
+        EXPECT_EQ(p.unit, units.at(p.key)) << p.key;
+      }
+}
+
+TEST(SceneParamsTest, EveryKeyReadsIntoItsFieldAndRoundTrips) {
+  TempDir dir;
+  const Scene scene = LoadScene(dir.Write("s.yaml", SceneText(kAllKeys)));
+  EXPECT_DOUBLE_EQ(scene.contact.friction, 0.7);
+  EXPECT_EQ(scene.contact.friction_edges, 6);
+  EXPECT_DOUBLE_EQ(scene.quasistatic.tendon_force, 30.0);
+  EXPECT_DOUBLE_EQ(scene.quasistatic.unbalanced_threshold, 0.5);
+  EXPECT_DOUBLE_EQ(scene.quasistatic.epsilon_min, 0.02);
+  EXPECT_DOUBLE_EQ(scene.quasistatic.contact_tolerance, 0.0002);
+  EXPECT_DOUBLE_EQ(scene.planner.spacing, 0.03);
+  EXPECT_EQ(scene.planner.rolls_deg, (std::vector<double>{0.0, 45.0, 90.0}));
+  EXPECT_EQ(scene.planner.faces, (std::vector<std::string>{"+x", "-z"}));
+  EXPECT_EQ(scene.planner.top, 3);
+  EXPECT_DOUBLE_EQ(scene.planner.standoff, 0.03);
+  EXPECT_DOUBLE_EQ(scene.dynamics.timestep, 0.002);
+  EXPECT_DOUBLE_EQ(scene.dynamics.close_time, 0.8);
+  EXPECT_DOUBLE_EQ(scene.dynamics.hold_time, 1.0);
+  EXPECT_EQ(scene.dynamics.support, Support::kTable);
+  EXPECT_EQ(scene.dynamics.solver_iterations, 20);
+  EXPECT_DOUBLE_EQ(scene.dynamics.joint_damping, 0.004);
+  EXPECT_EQ(scene.render.width, 320);
+  EXPECT_EQ(scene.render.height, 240);
+
+  const Scene defaults;
+  for (const ParamSection& section : SceneParamSections())
+    for (const SceneParam& p : section.params) {
+      const ParamValue read = p.get(scene);
+      EXPECT_NE(read, p.get(defaults)) << section.name << "." << p.key << " kept its default";
+      Scene copy;
+      p.set(&copy, read);
+      EXPECT_EQ(p.get(copy), read) << p.key;
+      // results.json's types: integers stay integers, the support is its name.
+      const bool integer = p.check.kind == ParamCheck::Kind::kIntegerAtLeast ||
+                           p.check.kind == ParamCheck::Kind::kIntegerWithin;
+      EXPECT_EQ(std::holds_alternative<int>(read), integer) << p.key;
+    }
+  EXPECT_EQ(std::get<std::string>(Described("support").get(scene)), "table");
+}
+
+TEST(SceneParamsTest, AnUndescribedKeyIsRejectedWithTheDescribedOnesListed) {
+  ExpectError("planner: {spacing: 0.02, stand_off: 0.1}\n",
+              "unknown key 'stand_off' in 'planner' \\(allowed: faces, rolls_deg, spacing, standoff, top\\)");
+  ExpectError("physics: {gravity: 9.81}\n", "unknown key 'physics'");
+}
+
+TEST(SceneParamsTest, ErrorsOfEveryKindOfCheck) {
+  ExpectError("contact: {friction: 0}\n", "'contact.friction': must be positive, got 0");
+  ExpectError("quasistatic: {epsilon_min: -0.1}\n", "'quasistatic.epsilon_min': must not be negative");
+  ExpectError("contact: {friction_edges: 2}\n", "'contact.friction_edges': must be at least 3$");
+  ExpectError("contact: {friction_edges: 3.5}\n", "'contact.friction_edges': must be an integer");
+  ExpectError("planner: {top: 0}\n", "'planner.top': must be at least 1$");
+  ExpectError("dynamics: {solver_iterations: 0}\n", "'dynamics.solver_iterations': must be at least 1$");
+  ExpectError("render: {width: 8}\n", "'render.width': image size must be within 16..8192 pixels$");
+  ExpectError("render: {height: 9000}\n", "image size must be within 16..8192 pixels$");
+  ExpectError("dynamics: {support: floor}\n", "'dynamics.support': must be 'virtual' or 'table', got 'floor'$");
+  ExpectError("planner: {rolls_deg: []}\n", "'planner.rolls_deg': must not be empty$");
+  ExpectError("planner: {faces: [+x, +w]}\n", "'planner.faces': unknown face '\\+w' \\(use \\+x, -x, \\+y, -y, \\+z, -z\\)$");
+  ExpectError("planner: {faces: +x}\n", "'planner.faces': must be a list of strings");
+}
+
+TEST(SceneParamsTest, ParamValueText) {
+  EXPECT_EQ(ParamValueText(0.015), "0.015");
+  EXPECT_EQ(ParamValueText(8), "8");
+  EXPECT_EQ(ParamValueText(std::string("virtual")), "virtual");
+  EXPECT_EQ(ParamValueText(std::vector<double>{0.0, 90.0}), "[0, 90]");
+  EXPECT_EQ(ParamValueText(std::vector<std::string>{"+x", "-z"}), "[+x, -z]");
+}
+
+TEST(SceneParamsTest, TheCheckPrinterPrintsEveryParameterWithItsUnit) {
+  TempDir dir;
+  const Scene scene = LoadScene(dir.Write("s.yaml", SceneText(kAllKeys)));
+  std::ostringstream out;
+  PrintSceneCheck(scene, out);
+  const std::string text = out.str();
+  for (const ParamSection& section : SceneParamSections()) {
+    EXPECT_NE(text.find("\n" + section.name + ":\n"), std::string::npos) << section.name << "\n" << text;
+    for (const SceneParam& p : section.params) {
+      const std::string value = ParamValueText(p.get(scene)) + (p.unit.empty() ? "" : " " + p.unit);
+      const std::regex line("\n  " + p.key + " +" + std::regex_replace(value, std::regex(R"([\[\]+.])"), R"(\$&)") +
+                            " +" + std::regex_replace(p.meaning, std::regex(R"([|()+.\[\]])"), R"(\$&)") + "\n");
+      EXPECT_TRUE(std::regex_search(text, line)) << p.key << " (" << value << ")\n" << text;
+    }
+  }
+  EXPECT_EQ(text.find("warnings:"), std::string::npos) << text;
+}
+
+TEST(SceneParamsTest, TheCheckPrinterListsTheWarnings) {
+  TempDir dir;
+  Scene scene = LoadScene(dir.Write("s.yaml", SceneText("")));
+  scene.warnings = {"a.obj: part 'x' is not convex; collisions and dynamics use its convex hull"};
+  std::ostringstream out;
+  PrintSceneCheck(scene, out);
+  EXPECT_NE(out.str().find("\nwarnings:\n  a.obj: part 'x' is not convex"), std::string::npos) << out.str();
+}
+
+}  // namespace
+}  // namespace graspsim
