@@ -44,7 +44,7 @@ int Main(int argc, char** argv) {
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   if (scene_path.empty() || !scenes_dir.empty()) scenes_dir = FindScenesDir(scenes_dir);
   if (scene_path.empty()) scene_path = ShippedScene(scenes_dir, "mug");
-  const Scene scene = LoadScene(scene_path);
+  const Scene scene = LoadScene(scene_path, StderrWarnings("render"));
   const std::vector<Candidate> candidates = GenerateCandidates(scene);
   if (candidate_id >= static_cast<int>(candidates.size())) {
     std::cerr << "render: error: " << scene_path << " has " << candidates.size() << " candidates (0.."
