@@ -31,7 +31,7 @@ int Main(int argc, char** argv) {
   app.add_option("--scene", scene_path, "scene YAML file");
   app.add_option("--repeat", repeat, "passes over the candidates")->check(CLI::PositiveNumber);
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
-  const Scene scene = LoadScene(scene_path);
+  const Scene scene = LoadScene(scene_path, StderrWarnings("bench_quasistatic"));
   const std::vector<Candidate> candidates = GenerateCandidates(scene);
   QsWorkspace ws(scene);
   std::vector<double> per_candidate, per_qp, qps, stable_times;

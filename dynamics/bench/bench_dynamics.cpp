@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     else { Usage(); return 2; }
   }
 
-  Scene scene = LoadScene(scene_path);
+  Scene scene = LoadScene(scene_path, [](const std::string& w) { std::fprintf(stderr, "bench_dynamics: warning: %s\n", w.c_str()); });
   if (iterations > 0) scene.dynamics.solver_iterations = iterations;
   if (timestep > 0.0) scene.dynamics.timestep = timestep;
   const std::vector<Candidate> candidates = GenerateCandidates(scene);

@@ -12,26 +12,15 @@
 #include "core/scene.h"
 #include "core/scene_params.h"
 #include "tests/core/test_util.h"
-#include "tools/lib/scene_check.cc"  // the --check printer; it needs core only
+#include "tests/core/scene_text.h"
 
 namespace graspsim {
 namespace {
 
+using test::kAllKeys;
+using test::SceneText;
 using test::SourcePath;
 using test::TempDir;
-
-// Every key of every parameter section, each set to a value other than its default.
-const char* kAllKeys = R"(contact: {friction: 0.7, friction_edges: 6}
-quasistatic: {tendon_force: 30, unbalanced_threshold: 0.5, epsilon_min: 0.02, contact_tolerance: 0.0002}
-planner: {spacing: 0.03, rolls_deg: [0, 45, 90], faces: [+x, -z], top: 3, standoff: 0.03}
-dynamics: {timestep: 0.002, close_time: 0.8, hold_time: 1.0, support: table, solver_iterations: 20, joint_damping: 0.004}
-render: {width: 320, height: 240}
-)";
-
-std::string SceneText(const std::string& extra) {
-  return "name: test\nhand: " + SourcePath("scenes/hands/sdm.yaml") + "\nobject: {mesh: " +
-         SourcePath("tests/data/scenes/box.obj") + ", mass: 0.2}\n" + extra;
-}
 
 const SceneParam& Described(const std::string& key) {
   for (const ParamSection& section : SceneParamSections())
@@ -153,33 +142,6 @@ TEST(SceneParamsTest, ParamValueText) {
   EXPECT_EQ(ParamValueText(std::string("virtual")), "virtual");
   EXPECT_EQ(ParamValueText(std::vector<double>{0.0, 90.0}), "[0, 90]");
   EXPECT_EQ(ParamValueText(std::vector<std::string>{"+x", "-z"}), "[+x, -z]");
-}
-
-TEST(SceneParamsTest, TheCheckPrinterPrintsEveryParameterWithItsUnit) {
-  TempDir dir;
-  const Scene scene = LoadScene(dir.Write("s.yaml", SceneText(kAllKeys)));
-  std::ostringstream out;
-  PrintSceneCheck(scene, out);
-  const std::string text = out.str();
-  for (const ParamSection& section : SceneParamSections()) {
-    EXPECT_NE(text.find("\n" + section.name + ":\n"), std::string::npos) << section.name << "\n" << text;
-    for (const SceneParam& p : section.params) {
-      const std::string value = ParamValueText(p.get(scene)) + (p.unit.empty() ? "" : " " + p.unit);
-      const std::regex line("\n  " + p.key + " +" + std::regex_replace(value, std::regex(R"([\[\]+.])"), R"(\$&)") +
-                            " +" + std::regex_replace(p.meaning, std::regex(R"([|()+.\[\]])"), R"(\$&)") + "\n");
-      EXPECT_TRUE(std::regex_search(text, line)) << p.key << " (" << value << ")\n" << text;
-    }
-  }
-  EXPECT_EQ(text.find("warnings:"), std::string::npos) << text;
-}
-
-TEST(SceneParamsTest, TheCheckPrinterListsTheWarnings) {
-  TempDir dir;
-  Scene scene = LoadScene(dir.Write("s.yaml", SceneText("")));
-  scene.warnings = {"a.obj: part 'x' is not convex; collisions and dynamics use its convex hull"};
-  std::ostringstream out;
-  PrintSceneCheck(scene, out);
-  EXPECT_NE(out.str().find("\nwarnings:\n  a.obj: part 'x' is not convex"), std::string::npos) << out.str();
 }
 
 }  // namespace
