@@ -1,4 +1,4 @@
-// Bounding-box grasp candidates (DESIGN.md section 6).
+// Bounding-box grasp candidates (docs/design.md section 6).
 #include "core/candidates.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Grasp candidates over the object's bounding box (DESIGN.md section 6, paper Fig. 1).
+// Grasp candidates over the object's bounding box (docs/design.md section 6, paper Fig. 1).
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // The hand: a kinematic tree of rigid links joined by revolute joints, rooted at the palm,
-// with the tendon/spring actuation of DESIGN.md section 3.
+// with the tendon/spring actuation of docs/design.md section 3.
 //
 // Frames: the palm link's frame is the hand frame (origin on the palm face, +z the approach
 // direction, +x the closing axis of the finger rows). Joint angle 0 = link along the hand's +z;
@@ -48,7 +48,7 @@ struct Joint {
   double lower{0.0};               // rad
   double upper{0.0};               // rad
   int finger{-1};
-  // Actuation (DESIGN.md section 3): tau = r alpha - k (theta - theta0).
+  // Actuation (docs/design.md section 3): tau = r alpha - k (theta - theta0).
   double moment_arm{0.0};          // r (m)
   double stiffness{0.0};           // k (N m / rad)
   double rest{0.0};                // theta0 (rad)

@@ -1,4 +1,4 @@
-// Loading a hand: a hand YAML names the URDF and adds actuation (DESIGN.md section 4).
+// Loading a hand: a hand YAML names the URDF and adds actuation (docs/design.md section 4).
 //
 //   urdf: sdm.urdf              # relative to the YAML file
 //   palm: palm                  # the root link (hand frame)

@@ -1,4 +1,4 @@
-// Scene loading and validation (DESIGN.md section 4).
+// Scene loading and validation (docs/design.md section 4).
 #include "core/scene.h"
 
 #include <algorithm>

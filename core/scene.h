@@ -1,5 +1,5 @@
 // The immutable, validated scene: a hand, an object and the run parameters
-// (DESIGN.md section 4). Every field maps to one YAML key; defaults are the documented ones.
+// (docs/design.md section 4). Every field maps to one YAML key; defaults are the documented ones.
 // The run parameters' keys, units, meanings and checks are described in core/scene_params.h.
 #pragma once
 

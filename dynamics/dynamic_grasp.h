@@ -1,4 +1,4 @@
-// The dynamic cross-check (DESIGN.md section 7; paper section IV-A, "held against gravity"):
+// The dynamic cross-check (docs/design.md section 7; paper section IV-A, "held against gravity"):
 // the scene's hand and object in a Bullet time-stepping world, the hand closed by the same
 // tendon and springs as the quasistatic model, then the support taken away and gravity turned on.
 //

@@ -2,15 +2,10 @@
 
 #include <cmath>
 
+#include "render/tessellation.h"
+
 namespace graspsim {
 namespace {
-
-// Unit vectors orthogonal to `axis` (unit) and to each other.
-void OrthonormalPair(const Vec3& axis, Vec3* u, Vec3* v) {
-  const Vec3 helper = std::abs(axis.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-  *u = axis.cross(helper).normalized();
-  *v = axis.cross(*u);
-}
 
 void AddCircle(const Vec3& centre, const Vec3& axis, double radius, std::vector<Vec3>* points) {
   Vec3 u, v;

@@ -20,13 +20,6 @@ void ToBytes(const Color& c, uint8_t out[4]) {
 // True if the colour's alpha does not round to 255.
 bool IsTranslucent(const Color& c) { return c.a < 254.5 / 255.0; }
 
-// Unit vectors orthogonal to `axis` (unit) and to each other.
-void OrthonormalPair(const Vec3& axis, Vec3* u, Vec3* v) {
-  const Vec3 helper = std::abs(axis.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-  *u = axis.cross(helper).normalized();
-  *v = axis.cross(*u);
-}
-
 // Side of a cone (or of a cylinder when r0 == r1) from `base` along `axis` (unit) for `length`,
 // radius r0 at the base and r1 at the far end, smooth or with one normal per facet.
 void AddConeSide(const Vec3& base, const Vec3& axis, double length, double r0, double r1,
@@ -74,6 +67,13 @@ void AddDisc(const Vec3& centre, const Vec3& normal, double radius, int segments
 }
 
 }  // namespace
+
+void OrthonormalPair(const Vec3& axis, Vec3* u, Vec3* v) {
+  const Vec3 helper = std::abs(axis.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  *u = axis.cross(helper).normalized();
+  *v = axis.cross(*u);
+}
+
 
 void Pass::Clear() {
   opaque.clear();

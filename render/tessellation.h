@@ -43,6 +43,8 @@ struct Pass {
   void AddLine(const Vec3& a, const Vec3& b, const Color& color, double width_px);
 };
 
+// Unit vectors orthogonal to `axis` (unit) and to each other.
+void OrthonormalPair(const Vec3& axis, Vec3* u, Vec3* v);
 // Adds a posed mesh with flat or crease-limited smooth normals (smoothing joins parts).
 void AddMesh(const MeshItem& item, Pass* pass);
 // A unit sphere as triangles (three points each) whose vertex normals are their positions.

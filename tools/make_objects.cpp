@@ -13,7 +13,7 @@
 // and the airplane. Parts touch along shared faces but never overlap, so an object's mass
 // properties are the sum of its parts' (uniform density from the mass in the scene file).
 //
-// Modelling choices (all sizes in mm, from DESIGN.md section 4):
+// Modelling choices (all sizes in mm, from docs/design.md section 4):
 // - mug, 133 x 100 x 105, 200 g: hollow ceramic cup, 24 segments around, 6 mm wall, 8 mm bottom;
 //   a half-ring handle on +x (8 segments, 10 mm x 12 mm section, 23 mm inner radius) whose ends
 //   sit flat on the body's +x face (the 24-gon is turned half a step so a face is centred on +x).
@@ -52,8 +52,8 @@ constexpr double kMetresPerMm = 0.001;
 struct GeneratedObject {
   std::string name;
   std::string description;  // lines for the file header
-  Vec3 size_mm;             // bounding box required by DESIGN.md
-  double mass_kg{0.0};      // mass given by DESIGN.md (scene files repeat it)
+  Vec3 size_mm;             // bounding box of docs/design.md section 4
+  double mass_kg{0.0};      // mass of docs/design.md section 4 (scene files repeat it)
   Mesh mesh;                // in metres once built
 };
 

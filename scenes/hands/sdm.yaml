@@ -1,4 +1,4 @@
-# SDM-like hand: actuation the URDF cannot say (DESIGN.md sections 3-4).
+# SDM-like hand: actuation the URDF cannot say (docs/design.md sections 3-4).
 # One tendon force alpha drives all eight joints (a differential: a stopped finger does not
 # stop the others): tau_j = moment_arm_j * alpha - stiffness_j * (theta_j - rest_j).
 # Limits (in sdm.urdf): proximal [-40, 100] deg, distal [0, 110] deg.

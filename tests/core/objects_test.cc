@@ -1,5 +1,5 @@
 // The five committed test objects (scenes/objects/*.obj, written by tools/make_objects): they
-// load, have DESIGN.md's bounding boxes, closed convex parts that touch but do not overlap, and
+// load, have the bounding boxes of docs/design.md section 4, closed convex parts that touch but do not overlap, and
 // well-defined mass properties.
 #include <gtest/gtest.h>
 
@@ -25,7 +25,7 @@ namespace {
 
 struct ObjectSpec {
   const char* name;
-  Vec3 size_mm;  // DESIGN.md section 4
+  Vec3 size_mm;  // docs/design.md section 4
   double mass;   // kg
 };
 

@@ -1,5 +1,5 @@
 // Test models for the dynamics suite: an SDM-like hand built in code (the numbers of
-// scenes/hands/sdm.urdf + sdm.yaml, DESIGN.md section 4) and box objects.
+// scenes/hands/sdm.urdf + sdm.yaml, docs/design.md section 4) and box objects.
 #pragma once
 
 #include <cstdlib>

@@ -1,4 +1,4 @@
-// The outputs of `simulate` (DESIGN.md section 8): results.json, candidates.csv and table2.md
+// The outputs of `simulate` (docs/design.md section 8): results.json, candidates.csv and table2.md
 // per scene, and the combined out/table2.md. Every file is written whole or not at all.
 #pragma once
 
@@ -10,7 +10,7 @@
 
 namespace graspsim {
 
-// The paper's Table II row for an object (DESIGN.md section 9); found = false if not one of five.
+// The paper's Table II row for an object (docs/design.md section 9); found = false if not one of five.
 struct PaperRow {
   bool found{false};
   int num_g{0};
