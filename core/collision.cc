@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "core/internal/bullet_geometry.h"
+#include "core/internal/surface_proximity.h"
 
 namespace graspsim {
 namespace {
@@ -70,11 +71,24 @@ void CollisionWorld::SetHandState(const Pose& palm_in_object, const VecX& q) {
 void CollisionWorld::VisitPairs(int link, const std::function<double()>& bound,
                                 const std::function<void(const ContactPoint&)>& visit) const {
   const std::vector<internal::ProximityPart>& parts = geometry_->parts();
+  const internal::SurfaceProximity* surface = geometry_->surface();
   for (int s : geometry_->shapes_of_link(link)) {
     const internal::ProximityShape& ls = geometry_->link_shapes()[s];
-    const btTransform tf = ToBt(link_poses_[link] * ls.origin);
+    const Pose shape_pose = link_poses_[link] * ls.origin;
+    const btTransform tf = ToBt(shape_pose);
     btVector3 smin, smax;
     ls.shape->getAabb(tf, smin, smax);
+    if (surface) {
+      const BoundingBox& b = surface->bounds();
+      if (AabbGap(smin, smax, ToBt(b.min), ToBt(b.max)) > bound()) continue;
+      ContactPoint cp;
+      ++num_queries_;
+      if (surface->Closest(s, shape_pose, &cp)) {
+        cp.link = link;
+        visit(cp);
+      }
+      continue;
+    }
     for (size_t p = 0; p < parts.size(); ++p) {
       if (AabbGap(smin, smax, parts[p].aabb_min, parts[p].aabb_max) > bound()) continue;
       ContactPoint cp;

@@ -58,6 +58,8 @@ struct SceneObject {
   MassProperties mass_properties;
   BoundingBox bbox;             // object frame
   double rho{0.0};              // largest com-to-vertex distance (m)
+  bool convex_parts{true};      // true: a union of closed convex parts; false: one surface
+  MeshPart surface;             // the object as one triangle surface (object frame), when not convex_parts
 };
 
 struct Scene {

@@ -19,6 +19,7 @@ PACKAGES=(
   libosmesa6-dev         # OSMesa: off-screen OpenGL rendering
   libyaml-cpp-dev        # yaml-cpp: scene and hand files
   libqhull-dev           # qhull: 6D convex hull for the GWS epsilon
+  libfcl-dev             # FCL: exact distances between link shapes and a triangle-surface object (BVH)
   libcli11-dev           # CLI11: command lines
   libtbb-dev             # oneTBB: parallel candidate analysis
   nlohmann-json3-dev     # nlohmann-json: results.json, QP dumps

@@ -8,6 +8,8 @@
 // so that face contacts are clipped into full manifolds.
 #include "core/internal/bullet_geometry.h"
 
+#include "core/internal/surface_proximity.h"
+
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
@@ -118,6 +120,8 @@ SceneGeometry::SceneGeometry(const Scene& scene, const GeometryOptions& options)
   table_shape_ = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0);
 }
 
+SceneGeometry::~SceneGeometry() = default;
+
 void SceneGeometry::BuildProximity() {
   const Hand& hand = scene_.hand;
   shapes_of_link_.resize(hand.links.size());
@@ -134,6 +138,25 @@ void SceneGeometry::BuildProximity() {
       shapes_of_link_[l].push_back(static_cast<int>(link_shapes_.size()));
       link_shapes_.push_back({l, s.origin, ProximityPrimitive(s)});
     }
+  }
+  if (!scene_.object.convex_parts) {
+    // One surface: every link shape against the surface's BVH.
+    std::vector<const Shape*> shapes;
+    std::vector<int> mesh_parts;
+    for (int l = 0; l < hand.NumLinks(); ++l)
+      for (const Shape& s : hand.links[l].shapes) {
+        if (s.type != Shape::Type::kMesh) {
+          shapes.push_back(&s);
+          mesh_parts.push_back(-1);
+          continue;
+        }
+        for (size_t k = 0; k < s.mesh.parts.size(); ++k) {
+          shapes.push_back(&s);
+          mesh_parts.push_back(static_cast<int>(k));
+        }
+      }
+    surface_ = std::make_unique<SurfaceProximity>(scene_.object.surface, shapes, mesh_parts);
+    return;
   }
   for (const MeshPart& part : scene_.object.mesh.parts) {
     ProximityPart p;

@@ -50,6 +50,8 @@ struct ProximityPart {
   btVector3 aabb_min, aabb_max;  // object frame
 };
 
+class SurfaceProximity;  // core/internal/surface_proximity.h
+
 // Dynamics role: a rigid body's collision shape in its principal body frame.
 struct DynamicsBody {
   PrincipalFrame frame;               // body frame in the link (or object) frame
@@ -61,6 +63,7 @@ struct DynamicsBody {
 class SceneGeometry {
  public:
   SceneGeometry(const Scene& scene, const GeometryOptions& options);
+  ~SceneGeometry();
   SceneGeometry(const SceneGeometry&) = delete;
   SceneGeometry& operator=(const SceneGeometry&) = delete;
 
@@ -71,6 +74,9 @@ class SceneGeometry {
   const std::vector<internal::ProximityShape>& link_shapes() const { return link_shapes_; }
   const std::vector<int>& shapes_of_link(int link) const { return shapes_of_link_[link]; }
   const std::vector<internal::ProximityPart>& parts() const { return parts_; }
+  // The object as one surface (exact distances through a BVH); null for convex-part objects,
+  // whose parts() are queried instead.
+  const internal::SurfaceProximity* surface() const { return surface_.get(); }
 
   // Dynamics role.
   const internal::DynamicsBody& link_body(int link) const { return link_bodies_[link]; }
@@ -90,6 +96,7 @@ class SceneGeometry {
   std::vector<internal::ProximityShape> link_shapes_;
   std::vector<std::vector<int>> shapes_of_link_;
   std::vector<internal::ProximityPart> parts_;
+  std::unique_ptr<internal::SurfaceProximity> surface_;
   std::vector<std::unique_ptr<btCollisionShape>> dynamics_leaves_;
   std::vector<std::unique_ptr<btCompoundShape>> dynamics_compounds_;
   std::vector<internal::DynamicsBody> link_bodies_;  // Hand order

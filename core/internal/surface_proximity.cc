@@ -1,0 +1,133 @@
+// Exact link-surface distances through FCL (see surface_proximity.h).
+//
+// FCL 0.7's mesh-shape distance uses GJK (libccd) per bounding-volume leaf; with its default
+// tolerance (1e-6) the distance can be tens of micrometres off, so the request asks for 1e-9.
+// Mesh-shape distance has no signed form: when a link overlaps the surface, a collision query
+// gives a contact point and normal, and its depth (a per-triangle estimate) is used as the
+// negative distance.
+#include "core/internal/surface_proximity.h"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <stdexcept>
+
+namespace graspsim::internal {
+namespace {
+
+using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
+
+// A distance below which the two nearest points do not give a direction (m).
+constexpr double kDirectionless = 1e-7;
+
+Geometry ConvexHullGeometry(const std::vector<Vec3>& points) {
+  const MeshPart hull = ConvexHullPart(points, "link hull");
+  auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(hull.vertices.begin(), hull.vertices.end());
+  auto faces = std::make_shared<std::vector<int>>();
+  for (const Eigen::Vector3i& t : hull.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+  return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(hull.triangles.size()), faces,
+                                        /*throw_if_invalid=*/false);
+}
+
+Geometry LinkGeometry(const Shape& s, int mesh_part) {
+  switch (s.type) {
+    case Shape::Type::kBox: return std::make_shared<fcl::Boxd>(s.box_size);
+    case Shape::Type::kCylinder: return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
+    case Shape::Type::kSphere: return std::make_shared<fcl::Sphered>(s.radius);
+    case Shape::Type::kMesh: return ConvexHullGeometry(s.mesh.parts.at(mesh_part).vertices);
+  }
+  throw std::logic_error("unknown shape type");
+}
+
+}  // namespace
+
+struct SurfaceProximity::Model {
+  std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> mesh;
+  std::vector<Vec3> inward_normals;  // per triangle, into the object
+  std::vector<Geometry> links;
+};
+
+SurfaceProximity::SurfaceProximity(const MeshPart& surface, const std::vector<const Shape*>& link_shapes,
+                                   const std::vector<int>& mesh_part_of_shape)
+    : model_(std::make_unique<Model>()) {
+  model_->mesh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Vector3d> vertices(surface.vertices.begin(), surface.vertices.end());
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(surface.triangles.size());
+  for (const Eigen::Vector3i& t : surface.triangles) {
+    triangles.emplace_back(t[0], t[1], t[2]);
+    const Vec3 n = (surface.vertices[t[1]] - surface.vertices[t[0]])
+                       .cross(surface.vertices[t[2]] - surface.vertices[t[0]]);
+    model_->inward_normals.push_back(n.norm() > 0.0 ? Vec3(-n.normalized()) : Vec3::UnitZ());
+  }
+  model_->mesh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
+  model_->mesh->addSubModel(vertices, triangles);
+  model_->mesh->endModel();
+  model_->mesh->computeLocalAABB();
+  bounds_ = ComputeBoundingBox(surface);
+  for (size_t i = 0; i < link_shapes.size(); ++i)
+    model_->links.push_back(LinkGeometry(*link_shapes[i], mesh_part_of_shape[i]));
+}
+
+SurfaceProximity::~SurfaceProximity() = default;
+
+bool SurfaceProximity::Closest(int shape, const Pose& shape_pose, ContactPoint* out) const {
+  const fcl::CollisionObjectd link(model_->links[shape], fcl::Transform3d(shape_pose.matrix()));
+  const fcl::CollisionObjectd object(model_->mesh, fcl::Transform3d::Identity());
+  fcl::DistanceRequestd request(/*enable_nearest_points=*/true);
+  request.distance_tolerance = 1e-9;
+  fcl::DistanceResultd result;
+  // The mesh first: FCL 0.7 reports the nearest points of a shape-mesh query in the order of
+  // its internal mesh-shape call, so this order gives nearest_points[0] on the mesh.
+  fcl::distance(&object, &link, request, result);
+  out->part = 0;
+  if (result.min_distance > 0.0) {
+    out->distance = result.min_distance;
+    out->point = result.nearest_points[0];
+    out->link_point = result.nearest_points[1];
+    const Vec3 d = out->point - out->link_point;
+    const int triangle = static_cast<int>(result.b1);
+    out->normal = d.norm() > kDirectionless || triangle < 0 ||
+                          triangle >= static_cast<int>(model_->inward_normals.size())
+                      ? Vec3(d.normalized())
+                      : model_->inward_normals[triangle];
+    return out->normal.allFinite();
+  }
+  // Overlapping: the deepest of the per-triangle contacts.
+  fcl::CollisionRequestd creq(/*num_max_contacts=*/64, /*enable_contact=*/true);
+  fcl::CollisionResultd cres;
+  fcl::collide(&object, &link, creq, cres);
+  if (!cres.isCollision()) {
+    // Touching at the tolerance of the distance query.
+    out->distance = 0.0;
+    out->point = result.nearest_points[0];
+    out->link_point = result.nearest_points[1];
+    const int triangle = static_cast<int>(result.b1);
+    if (triangle < 0 || triangle >= static_cast<int>(model_->inward_normals.size())) return false;
+    out->normal = model_->inward_normals[triangle];
+    return true;
+  }
+  size_t deepest = 0;
+  for (size_t i = 1; i < cres.numContacts(); ++i)
+    if (cres.getContact(i).penetration_depth > cres.getContact(deepest).penetration_depth) deepest = i;
+  const fcl::Contactd& c = cres.getContact(deepest);
+  out->distance = -std::max(c.penetration_depth, 0.0);
+  out->point = c.pos;
+  out->link_point = c.pos;
+  // The triangle's inward normal; FCL's own contact normal (from the object to the link,
+  // reversed) if the triangle is not known.
+  const int triangle = static_cast<int>(c.b1);
+  out->normal = triangle >= 0 && triangle < static_cast<int>(model_->inward_normals.size())
+                    ? model_->inward_normals[triangle]
+                    : Vec3(-c.normal.normalized());
+  return out->normal.allFinite();
+}
+
+}  // namespace graspsim::internal

@@ -1,0 +1,42 @@
+// Core's FCL adapter (internal: used by core/collision.cc only): exact distances between the
+// hand's convex link shapes and an object given as one triangle surface, through a bounding
+// volume hierarchy (FCL's BVHModel with OBBRSS volumes). Built once per scene with the rest of
+// the geometry (core/geometry.h), read-only after; FCL allows concurrent queries on one model.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/collision.h"
+#include "core/mesh.h"
+#include "core/scene.h"
+
+namespace graspsim::internal {
+
+class SurfaceProximity {
+ public:
+  // The surface (object frame, oriented outward) and the hand's link shapes, one FCL shape per
+  // entry of `shape_links` / `shape_origins` built from the hand (the order of the proximity
+  // role's link shapes).
+  SurfaceProximity(const MeshPart& surface, const std::vector<const Shape*>& link_shapes,
+                   const std::vector<int>& mesh_part_of_shape);
+  ~SurfaceProximity();
+  SurfaceProximity(const SurfaceProximity&) = delete;
+  SurfaceProximity& operator=(const SurfaceProximity&) = delete;
+
+  // The closest pair between link shape `shape` posed at `shape_pose` (shape frame in the object
+  // frame) and the surface: point on the surface, point on the link, normal from the hand into
+  // the object, signed distance (< 0 when they overlap; its depth is then only an estimate).
+  // False when the query gave nothing.
+  bool Closest(int shape, const Pose& shape_pose, ContactPoint* out) const;
+
+  // The surface's bounding box (object frame).
+  const BoundingBox& bounds() const { return bounds_; }
+
+ private:
+  struct Model;
+  std::unique_ptr<Model> model_;
+  BoundingBox bounds_;
+};
+
+}  // namespace graspsim::internal
