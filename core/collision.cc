@@ -21,6 +21,9 @@ namespace {
 using internal::FromBt;
 using internal::ToBt;
 
+// Contacts of one patch closer than this to each other are one contact (m).
+constexpr double kPatchSpacing = 0.002;
+
 // Lower bound of the distance between two axis-aligned boxes (0 when they overlap).
 double AabbGap(const btVector3& amin, const btVector3& amax, const btVector3& bmin, const btVector3& bmax) {
   double sq = 0.0;
@@ -124,6 +127,26 @@ double CollisionWorld::HandDistance(int* closest_link) const {
 
 std::vector<ContactPoint> CollisionWorld::LinkContacts(int link, double tolerance) const {
   std::vector<ContactPoint> out;
+  if (const internal::SurfaceProximity* surface = geometry_->surface()) {
+    // One surface: the closest pair of each touching link shape, and the patch around it.
+    for (int s : geometry_->shapes_of_link(link)) {
+      const internal::ProximityShape& ls = geometry_->link_shapes()[s];
+      const Pose shape_pose = link_poses_[link] * ls.origin;
+      ContactPoint cp;
+      ++num_queries_;
+      if (!surface->Closest(s, shape_pose, &cp) || cp.distance > tolerance) continue;
+      cp.link = link;
+      const size_t first = out.size();
+      out.push_back(cp);
+      std::vector<ContactPoint> patch(out.begin() + first, out.end());
+      surface->AddPatchPoints(s, shape_pose, tolerance, kPatchSpacing, &patch);
+      for (size_t i = 1; i < patch.size(); ++i) {
+        patch[i].link = link;
+        out.push_back(patch[i]);
+      }
+    }
+    return out;
+  }
   VisitPairs(link, [&] { return tolerance; },
              [&](const ContactPoint& cp) {
                if (cp.distance <= tolerance) out.push_back(cp);

@@ -42,7 +42,9 @@ class CollisionWorld {
   double LinkDistance(int link, ContactPoint* closest = nullptr, double max_distance = 1.0) const;
   // Min of LinkDistance over all links (the palm included).
   double HandDistance(int* closest_link = nullptr) const;
-  // Contact points of `link` with the object: one per object part within `tolerance` (m).
+  // Contact points of `link` with the object within `tolerance` (m): for convex-part objects one
+  // per (link shape, object part) pair; for a surface object the closest point of each link
+  // shape and the patch around it (the shape's corners within the tolerance, 2 mm apart at least).
   std::vector<ContactPoint> LinkContacts(int link, double tolerance) const;
 
   int NumQueries() const { return num_queries_; }

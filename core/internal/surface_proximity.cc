@@ -36,6 +36,27 @@ Geometry ConvexHullGeometry(const std::vector<Vec3>& points) {
                                         /*throw_if_invalid=*/false);
 }
 
+// The points of a link shape that lie flat on a flat face when the face touches: box corners,
+// 8 points on each cylinder rim, the vertices of a mesh part's hull (shape frame).
+std::vector<Vec3> Corners(const Shape& s, int mesh_part) {
+  std::vector<Vec3> out;
+  switch (s.type) {
+    case Shape::Type::kBox:
+      for (int i = 0; i < 8; ++i)
+        out.emplace_back((i & 1 ? 0.5 : -0.5) * s.box_size.x(), (i & 2 ? 0.5 : -0.5) * s.box_size.y(),
+                         (i & 4 ? 0.5 : -0.5) * s.box_size.z());
+      break;
+    case Shape::Type::kCylinder:
+      for (int k = 0; k < 8; ++k)
+        for (double z : {-0.5 * s.length, 0.5 * s.length})
+          out.emplace_back(s.radius * std::cos(k * kPi / 4), s.radius * std::sin(k * kPi / 4), z);
+      break;
+    case Shape::Type::kSphere: break;
+    case Shape::Type::kMesh: out = ConvexHullPart(s.mesh.parts.at(mesh_part).vertices, "link hull").vertices; break;
+  }
+  return out;
+}
+
 Geometry LinkGeometry(const Shape& s, int mesh_part) {
   switch (s.type) {
     case Shape::Type::kBox: return std::make_shared<fcl::Boxd>(s.box_size);
@@ -52,6 +73,8 @@ struct SurfaceProximity::Model {
   std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> mesh;
   std::vector<Vec3> inward_normals;  // per triangle, into the object
   std::vector<Geometry> links;
+  std::vector<std::vector<Vec3>> corners;  // per link shape, shape frame
+  std::shared_ptr<fcl::Sphered> point;     // a probe for point-surface distances
 };
 
 SurfaceProximity::SurfaceProximity(const MeshPart& surface, const std::vector<const Shape*>& link_shapes,
@@ -72,8 +95,11 @@ SurfaceProximity::SurfaceProximity(const MeshPart& surface, const std::vector<co
   model_->mesh->endModel();
   model_->mesh->computeLocalAABB();
   bounds_ = ComputeBoundingBox(surface);
-  for (size_t i = 0; i < link_shapes.size(); ++i)
+  for (size_t i = 0; i < link_shapes.size(); ++i) {
     model_->links.push_back(LinkGeometry(*link_shapes[i], mesh_part_of_shape[i]));
+    model_->corners.push_back(Corners(*link_shapes[i], mesh_part_of_shape[i]));
+  }
+  model_->point = std::make_shared<fcl::Sphered>(1e-12);
 }
 
 SurfaceProximity::~SurfaceProximity() = default;
@@ -128,6 +154,37 @@ bool SurfaceProximity::Closest(int shape, const Pose& shape_pose, ContactPoint* 
                     ? model_->inward_normals[triangle]
                     : Vec3(-c.normal.normalized());
   return out->normal.allFinite();
+}
+
+void SurfaceProximity::AddPatchPoints(int shape, const Pose& shape_pose, double tolerance, double spacing,
+                                      std::vector<ContactPoint>* contacts) const {
+  const fcl::CollisionObjectd object(model_->mesh, fcl::Transform3d::Identity());
+  for (const Vec3& corner : model_->corners[shape]) {
+    const Vec3 c = shape_pose * corner;
+    fcl::Transform3d at = fcl::Transform3d::Identity();
+    at.translation() = c;
+    const fcl::CollisionObjectd probe(model_->point, at);
+    fcl::DistanceRequestd request(/*enable_nearest_points=*/true);
+    request.distance_tolerance = 1e-9;
+    fcl::DistanceResultd result;
+    fcl::distance(&object, &probe, request, result);
+    if (!(result.min_distance > 0.0) || result.min_distance > tolerance) continue;
+    const Vec3 p = result.nearest_points[0];
+    bool near = false;
+    for (size_t i = 0; i < contacts->size(); ++i)
+      near = near || ((*contacts)[i].point - p).norm() < spacing;
+    if (near) continue;
+    const int triangle = static_cast<int>(result.b1);
+    if (triangle < 0 || triangle >= static_cast<int>(model_->inward_normals.size())) continue;
+    ContactPoint cp;
+    cp.part = 0;
+    cp.point = p;
+    cp.link_point = c;
+    cp.distance = result.min_distance;
+    const Vec3 d = p - c;
+    cp.normal = d.norm() > kDirectionless ? Vec3(d.normalized()) : model_->inward_normals[triangle];
+    contacts->push_back(cp);
+  }
 }
 
 }  // namespace graspsim::internal

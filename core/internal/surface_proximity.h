@@ -30,6 +30,13 @@ class SurfaceProximity {
   // False when the query gave nothing.
   bool Closest(int shape, const Pose& shape_pose, ContactPoint* out) const;
 
+  // The patch around a contact: the corners of link shape `shape` (box corners, points on a
+  // cylinder's rims, a hull's vertices) within `tolerance` (m) of the surface, each as a contact
+  // with the surface's closest point and normal, skipping points within `spacing` (m) of a
+  // contact already in `contacts`; appended to `contacts`.
+  void AddPatchPoints(int shape, const Pose& shape_pose, double tolerance, double spacing,
+                      std::vector<ContactPoint>* contacts) const;
+
   // The surface's bounding box (object frame).
   const BoundingBox& bounds() const { return bounds_; }
 

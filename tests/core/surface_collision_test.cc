@@ -126,12 +126,15 @@ TEST(SurfaceCollisionTest, InsideTheCavityTheInnerWallIsSeen) {
   EXPECT_NEAR(cp.point.dot(u), 0.035 * std::cos(kPi / kSegments), 1e-7);
   // Strictly inside the object's convex hull, where a hull-based query would see penetration.
   EXPECT_LT(std::hypot(cp.point.x(), cp.point.y()), 0.04 - 0.004);
-  // Within 0.1 mm: a contact on the inner wall.
+  // Within 0.1 mm: contacts on the inner wall, the face's patch.
   world.SetHandState(FacingTheInnerWall(0.00005, 0.005, &u), VecX());
   const std::vector<ContactPoint> contacts = world.LinkContacts(0, 1e-4);
-  ASSERT_EQ(contacts.size(), 1u);
-  EXPECT_NEAR(contacts[0].distance, 0.00005, 1e-8);
-  EXPECT_GT(contacts[0].normal.dot(u), 1.0 - 1e-9);
+  ASSERT_GE(contacts.size(), 1u);
+  for (const ContactPoint& c : contacts) {
+    EXPECT_NEAR(c.distance, 0.00005, 1e-8);
+    EXPECT_GT(c.normal.dot(u), 1.0 - 1e-9);
+    EXPECT_NEAR(c.point.dot(u), 0.035 * std::cos(kPi / kSegments), 1e-7);
+  }
 }
 
 TEST(SurfaceCollisionTest, OverlapGivesANegativeDistanceAndTheWallNormal) {
@@ -142,6 +145,34 @@ TEST(SurfaceCollisionTest, OverlapGivesANegativeDistanceAndTheWallNormal) {
   ContactPoint cp;
   EXPECT_LT(world.LinkDistance(0, &cp), 0.0);
   EXPECT_GT(cp.normal.dot(u), 1.0 - 1e-9) << cp.normal.transpose();
+}
+
+TEST(SurfaceCollisionTest, AFaceOnAFaceIsAPatch) {
+  // A 20 x 20 x 10 mm box lying flat on the cup's bottom inside the cavity (z = 8 mm), 0.05 mm
+  // above it: its four lower corners are contacts, 20 mm apart, all with the normal -z.
+  const Scene scene = CupScene(Vec3(0.02, 0.02, 0.01));
+  CollisionWorld world(scene);
+  world.SetHandState(At(Vec3(0.0, 0.0, 0.008 + 0.00005 + 0.005)), VecX());
+  const std::vector<ContactPoint> contacts = world.LinkContacts(0, 1e-4);
+  ASSERT_EQ(contacts.size(), 5u);  // the closest point, then the four corners
+  int corners = 0;
+  for (const ContactPoint& c : contacts) {
+    EXPECT_TRUE(c.normal.isApprox(Vec3(0, 0, -1), 1e-6)) << c.normal.transpose();
+    EXPECT_NEAR(c.point.z(), 0.008, 1e-7);
+    EXPECT_NEAR(c.distance, 0.00005, 1e-8);
+    corners += std::abs(std::abs(c.point.x()) - 0.01) < 1e-7 && std::abs(std::abs(c.point.y()) - 0.01) < 1e-7;
+  }
+  EXPECT_EQ(corners, 4);
+  // Tilted by 1 degree about +y: the +x edge goes down; the -x corners are 0.35 mm higher,
+  // beyond the tolerance.
+  Pose tilted = At(Vec3(0.0, 0.0, 0.0));
+  tilted.linear() = Eigen::AngleAxisd(Deg2Rad(1.0), Vec3::UnitY()).toRotationMatrix();
+  const double lowest = 0.005 * std::cos(Deg2Rad(1.0)) + 0.01 * std::sin(Deg2Rad(1.0));
+  tilted.translation() = Vec3(0, 0, 0.008 + 0.00005 + lowest);
+  world.SetHandState(tilted, VecX());
+  const std::vector<ContactPoint> edge = world.LinkContacts(0, 1e-4);
+  ASSERT_GE(edge.size(), 2u);
+  for (const ContactPoint& c : edge) EXPECT_GT(c.point.x(), 0.0);
 }
 
 TEST(SurfaceCollisionTest, HandDistanceAndPruningAgree) {
