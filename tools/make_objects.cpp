@@ -1,5 +1,7 @@
 // make_objects: writes the paper's five test objects (mug, glass, flask, phone, toy airplane) as
-// OBJ files of closed convex parts, one `g` group each, into scenes/objects/.
+// OBJ files of closed convex parts, one `g` group each, and three non-convex objects as single
+// surfaces (cup_surface, mug_surface, bottle_surface: one group each, one welded closed triangle
+// surface, normals outward), into scenes/objects/.
 //
 //   make_objects [--out DIR]
 //
@@ -12,6 +14,8 @@
 // makes its box asymmetric in x), at the centre of the bounding box's bottom face for the phone
 // and the airplane. Parts touch along shared faces but never overlap, so an object's mass
 // properties are the sum of its parts' (uniform density from the mass in the scene file).
+// A single-surface object shares each vertex between its triangles, every edge lies in exactly
+// two triangles running along it in opposite directions, and V - E + F = 2 - 2 genus.
 //
 // Modelling choices (all sizes in mm, from docs/design.md section 4):
 // - mug, 133 x 100 x 105, 200 g: hollow ceramic cup, 24 segments around, 6 mm wall, 8 mm bottom;
@@ -32,11 +36,27 @@
 // The vessels are hollow because a hand grasps their outer surface and their mass lies in the
 // walls; walls are a little thicker than real glass so that thin convex pieces stay robust in
 // collision and dynamics. The phone and the airplane are solid.
+//
+// Single surfaces, revolved about z in 48 segments (vertices every 7.5 deg, one on +x), rims a
+// half circle joining the outer and inner walls, origin on the axis at the bottom:
+// - cup_surface, 80 x 80 x 100, 200 g: thick-walled cup with a cavity, outer radius 40, 5 mm wall,
+//   8 mm bottom, 2.5 mm rim radius; 1634 vertices, 3264 triangles, genus 0.
+// - mug_surface, 133 x 100 x 105, 200 g: the mug above as one surface: outer radius 50, 6 mm wall,
+//   8 mm bottom, 3 mm rim radius, and a handle tube on +x of square section 10 x 13.05 mm (8
+//   vertices around) along a C: out from the wall at z = 30 to x = 53, a half circle of radius 25
+//   about (x, z) = (53, 55), back into the wall at z = 80, reaching x = 83. Each end ring is the
+//   boundary of a hole of 2 x 2 outer-wall quads; 1864 vertices, 3728 triangles, genus 1.
+// - bottle_surface, 70 x 70 x 215, 300 g: bottle with a 26 mm neck and an 18 mm mouth open into
+//   its cavity: 4 mm wall (measured across), 6 mm bottom, body to z = 150, conical shoulder to
+//   z = 185, neck to z = 213, 2 mm rim radius; 2066 vertices, 4128 triangles, genus 0.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/mesh.h"
@@ -55,6 +75,7 @@ struct GeneratedObject {
   Vec3 size_mm;             // bounding box of docs/design.md section 4
   double mass_kg{0.0};      // mass of docs/design.md section 4 (scene files repeat it)
   Mesh mesh;                // in metres once built
+  int genus{-1};            // -1: closed convex parts; >= 0: one welded closed surface of this genus
 };
 
 // cos and sin that return exact zeros at quarter turns, so extreme vertices land exactly.
@@ -340,6 +361,213 @@ Mesh BuildPlane() {
   return mesh;
 }
 
+// ---- single-surface objects ----
+//
+// Each is one welded triangle surface (one group): vertices are shared by index, every edge lies
+// in exactly two triangles that run along it in opposite directions, normals point outward.
+
+// A meridian of a surface of revolution: points (r, z), from a point on the axis to a point on
+// the axis, with the solid on the left when walked in order (r to the right, z up): outward
+// along the bottom, up the outside, over the rim, down the inside, inward over the inner bottom.
+using Profile = std::vector<Eigen::Vector2d>;
+
+// Appends `segments` equal steps from the profile's last point to `to` (which ends exactly there).
+void LineTo(const Eigen::Vector2d& to, int segments, Profile* profile) {
+  const Eigen::Vector2d from = profile->back();
+  for (int s = 1; s < segments; ++s) profile->push_back(from + (to - from) * s / segments);
+  profile->push_back(to);
+}
+
+// Appends an arc about `centre` from the angle `from` (the profile's last point) to `to`.
+void ArcTo(const Eigen::Vector2d& centre, double radius, double from, double to, int segments,
+           Profile* profile) {
+  for (int s = 1; s <= segments; ++s) {
+    const double a = from + (to - from) * s / segments;
+    profile->push_back(centre + radius * Eigen::Vector2d(Cos(a), Sin(a)));
+  }
+}
+
+// Index of the profile point equal to `point` (built with LineTo, so compared exactly).
+int ProfileIndex(const Profile& profile, const Eigen::Vector2d& point) {
+  for (size_t i = 0; i < profile.size(); ++i) {
+    if (profile[i] == point) return static_cast<int>(i);
+  }
+  throw std::logic_error("profile point (" + std::to_string(point.x()) + ", " +
+                         std::to_string(point.y()) + ") missing");
+}
+
+void AddQuad(int a, int b, int c, int d, MeshPart* part) {  // a b c d counter-clockwise outside
+  part->triangles.emplace_back(a, b, c);
+  part->triangles.emplace_back(a, c, d);
+}
+
+// Revolves `profile` about z in n segments (vertex k at angle 2 pi k / n, k = 0 on +x) into
+// `part`; a profile point on the axis is one vertex. Returns ring[i][k], the vertex of profile
+// point i at angle k. The quads listed in `skip` as (profile step i -> i + 1, angle step
+// k -> k + 1) are left out (holes for a handle); vertices they alone used stay unreferenced.
+std::vector<std::vector<int>> Revolve(const Profile& profile, int n,
+                                      const std::vector<std::pair<int, int>>& skip, MeshPart* part) {
+  std::vector<std::vector<int>> ring(profile.size());
+  for (size_t i = 0; i < profile.size(); ++i) {
+    const Eigen::Vector2d& p = profile[i];
+    if (p.x() == 0.0) {
+      part->vertices.emplace_back(0.0, 0.0, p.y());
+      ring[i].assign(n, static_cast<int>(part->vertices.size()) - 1);
+      continue;
+    }
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector2d uv = PolygonVertex(p.x(), k, n, 0.0);
+      part->vertices.emplace_back(uv.x(), uv.y(), p.y());
+      ring[i].push_back(static_cast<int>(part->vertices.size()) - 1);
+    }
+  }
+  for (size_t i = 0; i + 1 < profile.size(); ++i) {
+    for (int k = 0; k < n; ++k) {
+      if (std::find(skip.begin(), skip.end(), std::pair<int, int>(static_cast<int>(i), k)) != skip.end()) {
+        continue;
+      }
+      const int a = ring[i][k], b = ring[i][(k + 1) % n];
+      const int c = ring[i + 1][(k + 1) % n], d = ring[i + 1][k];
+      if (a == b) {
+        part->triangles.emplace_back(a, c, d);  // fan around the pole at point i
+      } else if (c == d) {
+        part->triangles.emplace_back(a, b, c);  // fan around the pole at point i + 1
+      } else {
+        AddQuad(a, b, c, d, part);
+      }
+    }
+  }
+  return ring;
+}
+
+// Removes vertices no triangle uses, keeping the order of the others.
+void DropUnusedVertices(MeshPart* part) {
+  std::vector<int> index(part->vertices.size(), -1);
+  for (const Eigen::Vector3i& t : part->triangles) {
+    for (int k = 0; k < 3; ++k) index[t[k]] = 0;
+  }
+  std::vector<Vec3> kept;
+  for (size_t v = 0; v < part->vertices.size(); ++v) {
+    if (index[v] < 0) continue;
+    index[v] = static_cast<int>(kept.size());
+    kept.push_back(part->vertices[v]);
+  }
+  for (Eigen::Vector3i& t : part->triangles) {
+    for (int k = 0; k < 3; ++k) t[k] = index[t[k]];
+  }
+  part->vertices = std::move(kept);
+}
+
+Mesh SurfaceMesh(const std::string& name, MeshPart part) {
+  part.name = name;
+  DropUnusedVertices(&part);
+  Mesh mesh;
+  mesh.parts.push_back(std::move(part));
+  return mesh;
+}
+
+constexpr int kSurfaceSegments = 48;  // around the axis: 7.5 deg steps, vertices at quarter turns
+
+// Cup: outer radius 40, height 100, 5 mm wall, 8 mm bottom, rim a half circle of radius 2.5
+// joining the walls (its top at z = 100). Profile: 3 + 12 + 6 + 11 + 3 = 35 steps.
+Mesh BuildCupSurface() {
+  Profile p = {{0.0, 0.0}};
+  LineTo({40.0, 0.0}, 3, &p);                      // outer bottom
+  LineTo({40.0, 97.5}, 12, &p);                    // outer wall
+  ArcTo({37.5, 97.5}, 2.5, 0.0, kPi, 6, &p);       // rim
+  LineTo({35.0, 8.0}, 11, &p);                     // inner wall
+  LineTo({0.0, 8.0}, 3, &p);                       // inner bottom
+  MeshPart part;
+  Revolve(p, kSurfaceSegments, {}, &part);
+  return SurfaceMesh("cup_surface", std::move(part));
+}
+
+// Mug: the body of `mug` revolved (outer radius 50, height 105, 6 mm wall, 8 mm bottom, rim a
+// half circle of radius 3), and a handle tube on +x of square section, 10 mm in the handle's
+// plane (xz) by 2 * 50 sin(7.5 deg) = 13.05 mm in y, 8 vertices around (corners and side
+// midpoints). Its centre line runs from the wall at z = 30 straight out to x = 53, around a
+// half circle of radius 25 about (x, z) = (53, 55) in 16 steps, and straight back into the wall
+// at z = 80; the outer face reaches x = 53 + 25 + 5 = 83. Each end ring is the boundary of a
+// hole of 2 x 2 wall quads (angles -7.5..7.5 deg, z 25..35 and 75..85): one genus-1 surface.
+Mesh BuildMugSurface() {
+  const int n = kSurfaceSegments;
+  const double radius = 50.0;
+  Profile p = {{0.0, 0.0}};
+  LineTo({radius, 0.0}, 3, &p);  // outer bottom
+  // Outer wall, with rows at the handle's holes: z 25, 30, 35 and 75, 80, 85.
+  LineTo({radius, 25.0}, 3, &p);
+  LineTo({radius, 30.0}, 1, &p);
+  LineTo({radius, 35.0}, 1, &p);
+  LineTo({radius, 75.0}, 5, &p);
+  LineTo({radius, 80.0}, 1, &p);
+  LineTo({radius, 85.0}, 1, &p);
+  LineTo({radius, 102.0}, 2, &p);
+  ArcTo({47.0, 102.0}, 3.0, 0.0, kPi, 6, &p);  // rim
+  LineTo({44.0, 8.0}, 11, &p);                 // inner wall
+  LineTo({0.0, 8.0}, 3, &p);                   // inner bottom
+  auto row = [&](double z) { return ProfileIndex(p, {radius, z}); };
+  std::vector<std::pair<int, int>> holes;
+  for (double z : {25.0, 30.0, 75.0, 80.0}) {
+    for (int k : {n - 1, 0}) holes.emplace_back(row(z), k);
+  }
+  MeshPart part;
+  const std::vector<std::vector<int>> ring = Revolve(p, n, holes, &part);
+
+  // The tube's section, counter-clockwise seen against the direction of travel: (a, b) in units
+  // of the half sizes, a along the outward radius of the handle's half circle, b along y.
+  const int section[8][2] = {{1, -1}, {1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}};
+  const double half_a = 5.0;
+  const double half_b = radius * Sin(PolygonAngle(1, n, 0.0));  // y of the wall's vertex k = 1
+  const double stub_x = 53.0, centre_z = 55.0, bend = 25.0;
+  const int steps = 16;
+  std::vector<std::vector<int>> tube;
+  // The lower end ring on the wall: the radius of the half circle points down there (z = 30 - a).
+  const int lower[3] = {row(35.0), row(30.0), row(25.0)}, upper[3] = {row(75.0), row(80.0), row(85.0)};
+  auto wall_ring = [&](const int* rows) {
+    std::vector<int> r;
+    for (const auto& s : section) r.push_back(ring[rows[s[0] + 1]][(n + s[1]) % n]);
+    return r;
+  };
+  tube.push_back(wall_ring(lower));
+  for (int j = 0; j <= steps; ++j) {
+    const double phi = kPi * (static_cast<double>(j) / steps - 0.5);
+    std::vector<int> r;
+    for (const auto& s : section) {
+      const double reach = bend + s[0] * half_a;
+      part.vertices.emplace_back(stub_x + reach * Cos(phi), s[1] * half_b, centre_z + reach * Sin(phi));
+      r.push_back(static_cast<int>(part.vertices.size()) - 1);
+    }
+    tube.push_back(r);
+  }
+  tube.push_back(wall_ring(upper));  // the radius points up there (z = 80 + a)
+  for (size_t l = 0; l + 1 < tube.size(); ++l) {
+    for (int s = 0; s < 8; ++s) {
+      AddQuad(tube[l][s], tube[l][(s + 1) % 8], tube[l + 1][(s + 1) % 8], tube[l + 1][s], &part);
+    }
+  }
+  return SurfaceMesh("mug_surface", std::move(part));
+}
+
+// Bottle: 70 mm across, 215 mm tall, 4 mm wall (measured across, also on the shoulder), 6 mm
+// bottom: body to z = 150, a conical shoulder to a 26 mm neck at z = 185, the neck to z = 213
+// and a rim of radius 2 (top at z = 215) around an 18 mm mouth open into the cavity.
+// Profile: 3 + 10 + 4 + 3 + 4 + 3 + 4 + 10 + 3 = 44 steps.
+Mesh BuildBottleSurface() {
+  Profile p = {{0.0, 0.0}};
+  LineTo({35.0, 0.0}, 3, &p);                  // outer bottom
+  LineTo({35.0, 150.0}, 10, &p);               // outer body
+  LineTo({13.0, 185.0}, 4, &p);                // outer shoulder
+  LineTo({13.0, 213.0}, 3, &p);                // outer neck
+  ArcTo({11.0, 213.0}, 2.0, 0.0, kPi, 4, &p);  // rim
+  LineTo({9.0, 185.0}, 3, &p);                 // inner neck
+  LineTo({31.0, 150.0}, 4, &p);                // inner shoulder
+  LineTo({31.0, 6.0}, 10, &p);                 // inner body
+  LineTo({0.0, 6.0}, 3, &p);                   // inner bottom
+  MeshPart part;
+  Revolve(p, kSurfaceSegments, {}, &part);
+  return SurfaceMesh("bottle_surface", std::move(part));
+}
+
 // ---- generation, checks and output ----
 
 // Rounds coordinates to 1 nm, which keeps the files short (0.052, not 0.052000000000000005).
@@ -370,6 +598,21 @@ std::vector<GeneratedObject> BuildObjects() {
       {"plane", "plane: solid toy airplane on its belly, nose +y, wings along x: 60 mm fuselage (24-gon),\n"
        "nose, tail cone, wings, tail planes and fin; origin at the bottom centre",
        Vec3(431, 358, 114), 0.750, BuildPlane()},
+      {"cup_surface", "cup_surface: thick-walled cup with a cavity, revolved in 48 segments: outer radius 40 mm,\n"
+       "height 100 mm, 5 mm wall, 8 mm bottom, rim a half circle of radius 2.5 mm;\n"
+       "origin on its axis at the bottom",
+       Vec3(80, 80, 100), 0.200, BuildCupSurface(), 0},
+      {"mug_surface", "mug_surface: the mug as one surface: body revolved in 48 segments (outer radius 50 mm,\n"
+       "height 105 mm, 6 mm wall, 8 mm bottom, rim a half circle of radius 3 mm) and a handle tube on +x\n"
+       "(square section 10 x 13.05 mm, centre line from the wall at z = 30 mm out to x = 53 mm, a half\n"
+       "circle of radius 25 mm about (x, z) = (53, 55) mm, back into the wall at z = 80 mm) whose ends\n"
+       "are stitched into two holes in the outer wall; origin on the body's axis at the bottom",
+       Vec3(133, 100, 105), 0.200, BuildMugSurface(), 1},
+      {"bottle_surface", "bottle_surface: bottle revolved in 48 segments: 70 mm across, 4 mm wall, 6 mm bottom,\n"
+       "body to z = 150 mm, conical shoulder to a 26 mm neck at z = 185 mm, neck to z = 213 mm,\n"
+       "rim a half circle of radius 2 mm around an 18 mm mouth open into the cavity;\n"
+       "origin on its axis at the bottom",
+       Vec3(70, 70, 215), 0.300, BuildBottleSurface(), 0},
   };
   for (GeneratedObject& object : objects) {
     TransformMesh(Pose::Identity(), kMetresPerMm, &object.mesh);
@@ -378,8 +621,32 @@ std::vector<GeneratedObject> BuildObjects() {
   return objects;
 }
 
+// V - E + F of a closed part (each edge in two triangles: E = 3 F / 2).
+int EulerCharacteristic(const MeshPart& part) {
+  return static_cast<int>(part.vertices.size()) - 3 * static_cast<int>(part.triangles.size()) / 2 +
+         static_cast<int>(part.triangles.size());
+}
+
+// A surface object: one closed, consistently oriented part of the given genus with positive
+// volume (normals outward), the box as required (0.1 mm). Returns the first problem, or "".
+std::string CheckSurface(const GeneratedObject& object) {
+  if (object.mesh.parts.size() != 1) return "not one part";
+  const MeshPart& part = object.mesh.parts[0];
+  if (!IsClosed(part)) return "surface is not closed and consistently oriented";
+  if (EulerCharacteristic(part) != 2 - 2 * object.genus) return "Euler characteristic is not 2 - 2 genus";
+  double volume;
+  Vec3 first;
+  Mat3 second;
+  PartMoments(part, &volume, &first, &second);
+  if (!(volume > 0.0)) return "normals do not point outward";
+  const Vec3 size_mm = ComputeBoundingBox(object.mesh).Size() / kMetresPerMm;
+  if ((size_mm - object.size_mm).cwiseAbs().maxCoeff() > 0.1) return "bounding box off by > 0.1 mm";
+  return "";
+}
+
 // Every part closed and convex, the box as required (2 mm): returns the first problem, or "".
 std::string CheckObject(const GeneratedObject& object) {
+  if (object.genus >= 0) return CheckSurface(object);
   for (const MeshPart& part : object.mesh.parts) {
     if (!IsClosed(part)) return "part " + part.name + " is not closed";
     if (!IsConvex(part)) return "part " + part.name + " is not convex";
@@ -396,6 +663,16 @@ std::string Header(const GeneratedObject& object) {
   std::snprintf(dims, sizeof(dims),
                 "bounding box %.1f x %.1f x %.1f mm: x [%.1f, %.1f], y [%.1f, %.1f], z [%.1f, %.1f]",
                 size.x(), size.y(), size.z(), lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z());
+  if (object.genus >= 0) {
+    const MeshPart& part = object.mesh.parts[0];
+    char surface[256];
+    std::snprintf(surface, sizeof(surface),
+                  "units: metres, z up; mass %.0f g (set in the scene file); one group: a welded closed "
+                  "surface, %zu vertices, %zu triangles, genus %d, normals outward",
+                  object.mass_kg * 1000.0, part.vertices.size(), part.triangles.size(), object.genus);
+    return "Generated by tools/make_objects; do not edit, re-run the tool.\n" + object.description +
+           "\n" + dims + "\n" + surface;
+  }
   char mass[128];
   std::snprintf(mass, sizeof(mass), "mass %.0f g (set in the scene file), %zu convex parts",
                 object.mass_kg * 1000.0, object.mesh.parts.size());
@@ -412,6 +689,15 @@ void PrintSummary(const GeneratedObject& object, const std::string& path) {
     return std::abs(x) < 0.05 ? 0.0 : x;
   });
   const double rho = MaxVertexDistance(object.mesh, props.com) / kMetresPerMm;
+  if (object.genus >= 0) {
+    std::fprintf(stderr,
+                 "%-14s %6.1f x %6.1f x %6.1f mm, %4d triangles, genus %d, volume %7.1f cm^3, mass %.3f kg, "
+                 "com (%.1f, %.1f, %.1f) mm, rho %.1f mm -> %s\n",
+                 object.name.c_str(), size.x(), size.y(), size.z(), object.mesh.NumTriangles(),
+                 object.genus, props.volume * 1e6, props.mass, com.x(), com.y(), com.z(), rho,
+                 path.c_str());
+    return;
+  }
   std::fprintf(stderr,
                "%-6s %6.1f x %6.1f x %6.1f mm, %3zu parts, volume %7.1f cm^3, mass %.3f kg, "
                "com (%.1f, %.1f, %.1f) mm, rho %.1f mm -> %s\n",
