@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -34,6 +35,9 @@ const ObjectSpec kObjects[] = {
     {"flask", Vec3(136, 136, 207), 0.300}, {"phone", Vec3(57, 52, 203), 0.500},
     {"plane", Vec3(431, 358, 114), 0.750},
 };
+
+// The single-surface objects make_objects also writes (checked in surface_objects_test.cc).
+const char* const kSurfaceObjects[] = {"cup_surface", "mug_surface", "bottle_surface"};
 
 std::string ObjectPath(const std::string& name) {
   return std::string(GRASPSIM_SOURCE_DIR) + "/scenes/objects/" + name + ".obj";
@@ -221,8 +225,9 @@ TEST_P(ObjectsTest, PartsSumToTheWhole) {
   EXPECT_TRUE(inertia_sum.isApprox(whole.inertia, 1e-9));
 }
 
-// Re-running the generator reproduces the committed files byte for byte. Skipped when
-// make_objects has not been built; after changing the generator, rebuild and re-run it.
+// Re-running the generator reproduces the committed files byte for byte, the five and the
+// single-surface objects. Skipped when make_objects has not been built; after changing the
+// generator, rebuild and re-run it.
 TEST(ObjectsGeneratorTest, CommittedFilesAreUpToDate) {
   namespace fs = std::filesystem;
   std::string tool;
@@ -237,9 +242,14 @@ TEST(ObjectsGeneratorTest, CommittedFilesAreUpToDate) {
   fs::create_directories(out);
   const std::string command = "'" + tool + "' --out '" + out.string() + "' 2>/dev/null";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  for (const ObjectSpec& spec : kObjects) {
-    EXPECT_EQ(ReadFile((out / (std::string(spec.name) + ".obj")).string()), ReadFile(ObjectPath(spec.name)))
-        << spec.name << ".obj differs from make_objects' output: re-run tools/make_objects";
+  std::vector<std::string> names;
+  for (const ObjectSpec& spec : kObjects) names.push_back(spec.name);
+  names.insert(names.end(), std::begin(kSurfaceObjects), std::end(kSurfaceObjects));
+  for (const std::string& name : names) {
+    const std::string written = ReadFile((out / (name + ".obj")).string());
+    EXPECT_FALSE(written.empty()) << name << ".obj not written";
+    EXPECT_EQ(written, ReadFile(ObjectPath(name)))
+        << name << ".obj differs from make_objects' output: re-run tools/make_objects";
   }
   fs::remove_all(out);
 }
