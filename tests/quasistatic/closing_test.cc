@@ -2,6 +2,7 @@
 // wall stops where geometry says, and GraspIt!'s blocking rule holds for a two-joint finger.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "core/hand_io.h"
@@ -123,6 +124,65 @@ TEST(ClosingTest, NoObjectInReachLeavesTheFingerFree) {
   EXPECT_NEAR(r.final_q[0], 0.8, 1e-9);
   EXPECT_NEAR(r.final_q[1], 0.8, 1e-9);
   EXPECT_EQ(r.outcome, QsOutcome::kTooFewContacts);
+}
+
+// A thick-walled cup as one closed surface (revolved in 64 segments): outer radius R, inner r,
+// height h, bottom b, its axis at (cx, 0) and its bottom at z0.
+MeshPart CupSurface(double R, double r, double h, double b, double cx, double z0) {
+  const int n = 64;
+  const std::vector<std::array<double, 2>> profile = {{0, 0}, {R, 0}, {R, h}, {r, h}, {r, b}, {0, b}};
+  MeshPart part;
+  std::vector<std::vector<int>> ring(profile.size());
+  for (size_t i = 0; i < profile.size(); ++i)
+    for (int k = 0; k < (profile[i][0] == 0.0 ? 1 : n); ++k) {
+      const double a = 2.0 * kPi * k / n;
+      ring[i].push_back(static_cast<int>(part.vertices.size()));
+      part.vertices.emplace_back(cx + profile[i][0] * std::cos(a), profile[i][0] * std::sin(a), z0 + profile[i][1]);
+    }
+  auto at = [&](size_t i, int k) { return ring[i].size() == 1 ? ring[i][0] : ring[i][k % n]; };
+  for (size_t i = 0; i + 1 < profile.size(); ++i)
+    for (int k = 0; k < n; ++k) {
+      const int a = at(i, k), bq = at(i, k + 1), c = at(i + 1, k + 1), d = at(i + 1, k);
+      if (a != bq) part.triangles.emplace_back(a, bq, c);
+      if (c != d) part.triangles.emplace_back(a, c, d);
+    }
+  return part;
+}
+
+TEST(ClosingTest, AFingerInACupTouchesItsInnerWall) {
+  // The one-joint finger stands in the cavity of a cup given as one surface (inner radius 50 mm,
+  // axis at x = 20 mm): flexing toward -x, its tip meets the inner wall near x = -30 mm, inside
+  // the cup's convex hull (radius 60 mm), where a hull would have stopped nothing: the finger
+  // starts inside the hull.
+  Scene scene = FingerScene(false, Vec3(-0.15, -0.05, -0.05), Vec3(-0.05, 0.05, 0.2), 10.0);
+  Mesh mesh;
+  mesh.parts.push_back(CupSurface(0.06, 0.05, 0.16, 0.01, 0.02, -0.04));
+  SceneObject& obj = scene.object;
+  obj.mesh = mesh;
+  obj.mass_properties = ComputeMassProperties(mesh, 0.2, "cup");
+  obj.bbox = ComputeBoundingBox(mesh);
+  obj.rho = MaxVertexDistance(mesh, obj.mass_properties.com);
+  obj.convex_parts = false;
+  obj.surface = mesh.parts[0];
+  QsWorkspace ws(scene);
+  const QsResult r = Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  ASSERT_FALSE(r.contacts.empty()) << r.message;
+  // Where the circle would be met: the tip's corners (x -0.005, y +-0.005, z 0.1 in the link)
+  // meet the inner circle at x = 0.02 - sqrt(0.05^2 - 0.005^2) = -0.02975 when
+  // 0.005 cos t + 0.1 sin t = 0.02975.
+  const double R = std::hypot(0.005, 0.1);
+  const double wall = 0.02 - std::sqrt(0.05 * 0.05 - 0.005 * 0.005);
+  const double t_circle = std::asin(-wall / R) - std::atan2(0.005, 0.1);
+  for (const QsContact& c : r.contacts) {
+    EXPECT_EQ(c.link_name, "proximal");
+    const double radius = std::hypot(c.point.x() - 0.02, c.point.y());
+    EXPECT_GT(radius, 0.05 * std::cos(kPi / 64) - 1e-6);  // on the inner wall (a 64-gon)
+    EXPECT_LT(radius, 0.05 + 1e-6);
+    EXPECT_LT(radius, 0.06 - 0.005);                      // strictly inside the convex hull
+    EXPECT_LT(c.normal.x(), -0.98);                      // the finger pushes the wall outward (-x)
+  }
+  // The joint stopped near the circle's angle (the 64-gon's flats lie up to 0.06 mm inside it).
+  EXPECT_NEAR(r.final_q[0], t_circle, 0.002);
 }
 
 }  // namespace
