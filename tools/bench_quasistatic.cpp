@@ -24,19 +24,13 @@ double Percentile(std::vector<double> v, double p) {
   return v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))];
 }
 
-int Main(int argc, char** argv) {
-  CLI::App app{"bench_quasistatic: quasistatic analysis time per candidate and per QP, one thread"};
-  std::string scene_path = "scenes/mug.yaml";
-  int repeat = 1;
-  app.add_option("--scene", scene_path, "scene YAML file");
-  app.add_option("--repeat", repeat, "passes over the candidates")->check(CLI::PositiveNumber);
-  if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
-  const Scene scene = LoadScene(scene_path, StderrWarnings("bench_quasistatic"));
+// Analyses every candidate of `scene` `repeat` times on one thread and prints the figures.
+void Bench(const Scene& scene, int repeat) {
   const std::vector<Candidate> candidates = GenerateCandidates(scene);
   QsWorkspace ws(scene);
   std::vector<double> per_candidate, per_qp, qps, stable_times;
   std::map<std::string, int> outcomes;
-  double total = 0.0, qp_total = 0.0;
+  double total = 0.0, qp_total = 0.0, queries = 0.0;
   for (int pass = 0; pass < repeat; ++pass)
     for (const Candidate& c : candidates) {
       const QsResult r = AnalyzeCandidate(scene, c, &ws);
@@ -44,11 +38,14 @@ int Main(int argc, char** argv) {
       qps.push_back(r.num_qps);
       total += r.seconds;
       qp_total += r.qp_seconds;
+      queries += r.num_distance_queries;
       if (r.num_qps > 0) per_qp.push_back(r.qp_seconds / r.num_qps);
       if (r.outcome == QsOutcome::kStable) stable_times.push_back(r.seconds);
       if (pass == 0) outcomes[OutcomeName(r.outcome)]++;
     }
-  std::printf("scene %s: %zu candidates x %d pass(es), one thread\n", scene.name.c_str(), candidates.size(), repeat);
+  std::printf("scene %s (%s, %d triangles): %zu candidates x %d pass(es), one thread\n", scene.name.c_str(),
+              scene.object.convex_parts ? "convex parts" : "one surface", scene.object.mesh.NumTriangles(),
+              candidates.size(), repeat);
   std::printf("per candidate: median %.2f ms, p90 %.2f ms, mean %.2f ms, max %.2f ms\n",
               1e3 * Percentile(per_candidate, 0.5), 1e3 * Percentile(per_candidate, 0.9),
               1e3 * total / per_candidate.size(), 1e3 * Percentile(per_candidate, 1.0));
@@ -57,10 +54,27 @@ int Main(int argc, char** argv) {
   std::printf("per QP (candidate means): median %.2f ms, p90 %.2f ms; QPs per candidate: mean %.2f, max %.0f\n",
               1e3 * Percentile(per_qp, 0.5), 1e3 * Percentile(per_qp, 0.9),
               std::accumulate(qps.begin(), qps.end(), 0.0) / qps.size(), Percentile(qps, 1.0));
-  std::printf("time in QPs: %.0f%% of %.2f s\n", 100.0 * qp_total / total, total);
+  std::printf("time in QPs: %.0f%% of %.2f s; distance queries per candidate: mean %.0f\n", 100.0 * qp_total / total,
+              total, queries / per_candidate.size());
   std::printf("outcomes:");
   for (const auto& [k, v] : outcomes) std::printf(" %s %d", k.c_str(), v);
   std::printf("\n");
+}
+
+int Main(int argc, char** argv) {
+  CLI::App app{"bench_quasistatic: quasistatic analysis time per candidate and per QP, one thread"};
+  std::vector<std::string> scene_paths;
+  int repeat = 1;
+  app.add_option("--scene", scene_paths, "scene YAML file(s), benchmarked one after the other (default: the shipped mug)");
+  app.add_option("--repeat", repeat, "passes over the candidates")->check(CLI::PositiveNumber);
+  if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
+  if (scene_paths.empty()) scene_paths.push_back(ShippedScene(FindScenesDir(""), "mug"));
+  std::vector<Scene> scenes;
+  for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path, StderrWarnings("bench_quasistatic")));
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    if (i > 0) std::printf("\n");
+    Bench(scenes[i], repeat);
+  }
   return 0;
 }
 
