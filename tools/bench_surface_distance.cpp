@@ -50,7 +50,7 @@ void Bench(const std::string& path, int n) {
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     overlapping += d < 0.0;
   }
-  std::printf("%s (%s, %d triangles, %zu parts): distance query median %.1f us, p90 %.1f us over %d poses (%d overlapping)\\n",
+  std::printf("%s (%s, %d triangles, %zu parts): distance query median %.1f us, p90 %.1f us over %d poses (%d overlapping)\n",
               path.c_str(), scene.object.convex_parts ? "convex parts" : "one surface", scene.object.mesh.NumTriangles(),
               scene.object.mesh.parts.size(), 1e6 * Percentile(times, 0.5), 1e6 * Percentile(times, 0.9), n, overlapping);
 }
