@@ -175,6 +175,10 @@ MassProperties ComputeMassProperties(const Mesh& mesh, double mass, const std::s
     first += f;
     second += s;
   }
+  return MassPropertiesFromMoments(mass, volume, first, second);
+}
+
+MassProperties MassPropertiesFromMoments(double mass, double volume, const Vec3& first, const Mat3& second) {
   MassProperties props;
   props.mass = mass;
   props.volume = volume;

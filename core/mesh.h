@@ -54,6 +54,11 @@ MassProperties ComputeMassProperties(const Mesh& mesh, double mass, const std::s
 // Signed volume, first and second moments of one closed part (density 1). Used by the above.
 void PartMoments(const MeshPart& part, double* volume, Vec3* first, Mat3* second);
 
+// Mass properties of total `mass` (kg) from the density-1 moments PartMoments gives (summed over
+// parts): volume (m^3), first moment (m^4) and second moment (m^5) about the origin. The volume
+// must be positive. Used by ComputeMassProperties.
+MassProperties MassPropertiesFromMoments(double mass, double volume, const Vec3& first, const Mat3& second);
+
 // Largest distance from `point` to a mesh vertex (the paper's rho, with point = com).
 double MaxVertexDistance(const Mesh& mesh, const Vec3& point);
 
