@@ -109,6 +109,15 @@ Mesh LoadMesh(const std::string& path, double scale) {
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(path, std::string("cannot read mesh: ") + importer.GetErrorString());
   }
+  // Checked before the vertices are joined by position: a NaN would compare equal to any vertex.
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh& in = *scene->mMeshes[m];
+    for (unsigned i = 0; i < in.mNumVertices; ++i) {
+      const aiVector3D& v = in.mVertices[i];
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+        throw InputError(path, "mesh '" + std::string(in.mName.C_Str()) + "' has a non-finite vertex");
+    }
+  }
   Mesh mesh;
   CollectParts(*scene, *scene->mRootNode, Affine::Identity(), &mesh);
   DropEmptyParts(&mesh);
