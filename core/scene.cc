@@ -1,10 +1,15 @@
 // Scene loading and validation (docs/design.md section 4).
 #include "core/scene.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <set>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/hand_io.h"
@@ -22,12 +27,53 @@ std::string Resolve(const fs::path& dir, const std::string& relative) {
   return (p.is_absolute() ? p : dir / p).lexically_normal().string();
 }
 
+std::string Kgm2(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.6g", x);
+  return buf;
+}
+
+// object.inertia: [ixx, iyy, izz, ixy, ixz, iyz] (kg m^2, about the com, object-frame axes), the
+// tensor's entries as in URDF; it must be positive definite and its moments must satisfy the
+// triangle inequalities (each at most the sum of the other two), on the diagonal and on the
+// principal axes, to a relative 1e-9 of the trace.
+Mat3 ReadInertia(const YamlReader& r) {
+  const std::vector<double> v = r.Numbers("inertia", {});
+  if (v.size() != 6) r.Fail("inertia", "must be a list of 6 numbers [ixx, iyy, izz, ixy, ixz, iyz] (kg m^2)");
+  Mat3 inertia;
+  inertia << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia);
+  const Vec3 principal = eig.eigenvalues();
+  if (!(principal.minCoeff() > 0.0)) {
+    r.Fail("inertia", "must be positive definite (principal moments " + Kgm2(principal[0]) + ", " +
+                          Kgm2(principal[1]) + ", " + Kgm2(principal[2]) + " kg m^2)");
+  }
+  const double slack = 1e-9 * inertia.trace();
+  const char* names[3] = {"ixx", "iyy", "izz"};
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    if (inertia(j, j) + inertia(k, k) < inertia(i, i) - slack)
+      r.Fail("inertia", std::string("violates the triangle inequality ") + names[j] + " + " + names[k] +
+                            " >= " + names[i] + " (" + Kgm2(inertia(j, j)) + " + " + Kgm2(inertia(k, k)) + " < " +
+                            Kgm2(inertia(i, i)) + " kg m^2)");
+    if (principal[j] + principal[k] < principal[i] - slack)
+      r.Fail("inertia", "violates the triangle inequality on its principal moments (" + Kgm2(principal[0]) + ", " +
+                            Kgm2(principal[1]) + ", " + Kgm2(principal[2]) +
+                            " kg m^2: each must be at most the sum of the other two)");
+  }
+  return inertia;
+}
+
 void ReadObject(const YamlReader& r, const fs::path& dir, const WarningSink& warn, Scene* scene) {
-  r.AllowOnly({"mesh", "mass", "scale", "pose"});
+  r.AllowOnly({"mesh", "mass", "scale", "pose", "com", "inertia"});
   const std::string mesh_path = Resolve(dir, r.String("mesh"));
   const double mass = r.Number("mass");
   if (!(mass > 0.0)) r.Fail("mass", "must be positive");
   const double scale = r.Positive("scale", 1.0);
+  std::optional<Vec3> com;
+  if (r.Has("com")) com = r.Vector3("com", Vec3::Zero());
+  std::optional<Mat3> inertia;
+  if (r.Has("inertia")) inertia = ReadInertia(r);
   Mesh mesh = LoadMesh(mesh_path, scale);
   scene->files_read.push_back(mesh_path);
   const WarningSink keep = [&](const std::string& message) {
@@ -35,8 +81,19 @@ void ReadObject(const YamlReader& r, const fs::path& dir, const WarningSink& war
     if (warn) warn(message);
   };
   scene->object = MakeSceneObject(std::move(mesh), mass, mesh_path, keep);
-  scene->object.mesh_path = mesh_path;
-  scene->object.scale = scale;
+  SceneObject& obj = scene->object;
+  obj.mesh_path = mesh_path;
+  obj.scale = scale;
+  if (com) {
+    // The com of a solid lies within its bounding box.
+    const Vec3 margin = Vec3::Constant(1e-9 * obj.bbox.Size().norm());
+    if ((com->array() < (obj.bbox.min - margin).array()).any() || (com->array() > (obj.bbox.max + margin).array()).any())
+      r.Fail("com", "lies outside the object's bounding box");
+    obj.mass_properties.com = *com;
+    obj.rho = MaxVertexDistance(obj.mesh, *com);
+  }
+  if (inertia) obj.mass_properties.inertia = *inertia;
+  if (com || inertia) obj.mass_source = "scene";
   if (r.Has("pose")) {
     const YamlReader p = r.Child("pose");
     p.AllowOnly({"xyz", "rpy_deg"});
@@ -107,23 +164,132 @@ void ReadSection(const YamlReader& r, const ParamSection& section, Scene* scene)
 
 }  // namespace
 
+namespace {
+
+// Parts with more triangles than this are tested for convexity against their hull (the direct
+// test of IsConvex is quadratic).
+constexpr size_t kDirectConvexityTriangles = 4000;
+
+// IsConvex's test (no vertex more than `tolerance` (m) outside any face's plane), each face's
+// farthest vertex found by climbing the edges of the vertices' convex hull: on a convex polytope
+// a vertex no neighbour improves on is the farthest.
+bool HullSupportsEveryFace(const MeshPart& part, double tolerance) {
+  MeshPart hull;
+  try {
+    hull = ConvexHullPart(part.vertices, "hull");
+  } catch (const std::invalid_argument&) {
+    return false;  // flat
+  }
+  std::vector<std::vector<int>> next(hull.vertices.size());
+  for (const Eigen::Vector3i& t : hull.triangles)
+    for (int k = 0; k < 3; ++k) next[t[k]].push_back(t[(k + 1) % 3]);
+  const double size = ComputeBoundingBox(part).Size().norm();
+  const double min_double_area = 1e-12 * size * size;
+  int at = 0;
+  for (const Eigen::Vector3i& t : part.triangles) {
+    const Vec3& a = part.vertices[t[0]];
+    const Vec3 n = (part.vertices[t[1]] - a).cross(part.vertices[t[2]] - a);
+    const double norm = n.norm();
+    if (norm <= min_double_area) continue;  // sliver, as IsConvex
+    const Vec3 unit = n / norm;
+    double best = unit.dot(hull.vertices[at] - a);
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (int v : next[at]) {
+        const double d = unit.dot(hull.vertices[v] - a);
+        if (d > best) {
+          best = d;
+          at = v;
+          moved = true;
+        }
+      }
+    }
+    if (best > tolerance) return false;
+  }
+  return true;
+}
+
+bool IsConvexPart(const MeshPart& part, double tolerance) {
+  return part.triangles.size() <= kDirectConvexityTriangles ? IsConvex(part, tolerance)
+                                                             : HullSupportsEveryFace(part, tolerance);
+}
+
+// True when every part is closed with positive volume (what ComputeMassProperties needs).
+bool PartsClosed(const Mesh& mesh, std::string* why) {
+  for (const MeshPart& part : mesh.parts) {
+    if (!IsClosed(part)) {
+      *why = "part '" + part.name + "' is not closed";
+      return false;
+    }
+    double volume = 0.0;
+    Vec3 first;
+    Mat3 second;
+    PartMoments(part, &volume, &first, &second);
+    if (!(volume > 0.0)) {
+      *why = "part '" + part.name + "' is inside out";
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string Holes(int n) { return std::to_string(n) + (n == 1 ? " hole" : " holes"); }
+
+}  // namespace
+
 SceneObject MakeSceneObject(Mesh mesh, double mass, const std::string& source, const WarningSink& warn) {
   if (mesh.Empty()) throw InputError(source, "mesh has no triangles");
   for (const MeshPart& part : mesh.parts)
     for (const Vec3& v : part.vertices)
       if (!v.allFinite()) throw InputError(source, "mesh part '" + part.name + "' has a non-finite vertex");
+  if (!(mass > 0.0) || !std::isfinite(mass))
+    throw InputError(source, "object mass must be positive and finite (got " + std::to_string(mass) + " kg)");
   SceneObject obj;
   obj.mesh_path = source;
   obj.mass = mass;
-  obj.mass_properties = ComputeMassProperties(mesh, mass, source);
-  obj.bbox = ComputeBoundingBox(mesh);
-  obj.rho = MaxVertexDistance(mesh, obj.mass_properties.com);
-  // Collision queries and the dynamic check use each part's convex hull.
-  for (const MeshPart& part : mesh.parts)
-    if (part.triangles.size() <= 4000 && !IsConvex(part, 1e-6 * (1.0 + obj.rho)) && warn)
-      warn(source + ": part '" + part.name + "' is not convex; collisions and dynamics use its convex hull");
-  if (!(obj.rho > 0.0)) throw InputError(source, "degenerate mesh (all vertices at one point)");
-  obj.mesh = std::move(mesh);
+  std::string why;
+  if (PartsClosed(mesh, &why)) {
+    // Closed convex parts: used part by part, mass properties summed over them.
+    obj.mass_properties = ComputeMassProperties(mesh, mass, source);
+    obj.bbox = ComputeBoundingBox(mesh);
+    obj.rho = MaxVertexDistance(mesh, obj.mass_properties.com);
+    const double tolerance = 1e-6 * (1.0 + obj.rho);
+    const auto concave = std::find_if(mesh.parts.begin(), mesh.parts.end(),
+                                      [&](const MeshPart& part) { return !IsConvexPart(part, tolerance); });
+    if (concave == mesh.parts.end()) {
+      if (!(obj.rho > 0.0)) throw InputError(source, "degenerate mesh (all vertices at one point)");
+      obj.mesh = std::move(mesh);
+      return obj;
+    }
+    why = "part '" + concave->name + "' is not convex";
+  }
+
+  // One surface, repaired.
+  MeshRepairReport report;
+  MeshPart surface = RepairSurface(mesh, MeshRepairOptions{}, source, &report);
+  double volume = 0.0;
+  Vec3 first;
+  Mat3 second;
+  PartMoments(report.holes > 0 ? FilledCopy(surface) : surface, &volume, &first, &second);
+  if (!(volume > 0.0))
+    throw InputError(source, "the mesh encloses no volume (" + std::to_string(volume) + " m^3)");
+  auto say = [&](const std::string& message) {
+    if (warn) warn(source + ": " + message);
+  };
+  if (mesh.parts.size() > 1) say(why + "; the " + std::to_string(mesh.parts.size()) + " parts are used as one surface");
+  if (report.Repaired()) say("repaired: " + report.Summary());
+  if (report.holes > 0) say("open mesh with " + Holes(report.holes) + "; mass properties from a filled copy");
+  if (report.non_manifold_edges > 0)
+    say(std::to_string(report.non_manifold_edges) + " non-manifold edge" + (report.non_manifold_edges == 1 ? "" : "s") +
+        " (shared by more than two triangles)");
+  obj.convex_parts = false;
+  obj.mass_properties = MassPropertiesFromMoments(mass, volume, first, second);
+  obj.mass_source = report.holes > 0 ? "filled copy" : "mesh";
+  obj.mesh.parts.assign(1, surface);
+  obj.bbox = ComputeBoundingBox(surface);
+  obj.rho = MaxVertexDistance(obj.mesh, obj.mass_properties.com);
+  obj.surface = std::move(surface);
+  obj.repair = report;
   return obj;
 }
 

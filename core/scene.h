@@ -8,6 +8,7 @@
 
 #include "core/hand.h"
 #include "core/mesh.h"
+#include "core/mesh_repair.h"
 #include "core/types.h"
 #include "core/warnings.h"
 
@@ -49,15 +50,21 @@ struct RenderParams {
   int height{600};
 };
 
+// The object (docs/design.md section 4, "Object meshes: convex parts or one surface"): either a
+// union of closed convex parts, used part by part, or one repaired surface.
 struct SceneObject {
   std::string mesh_path;        // absolute path of the mesh file
   double scale{1.0};
-  Mesh mesh;                    // object frame (= mesh frame, scale applied)
+  Mesh mesh;                    // object frame (= mesh frame, scale applied); a surface object's one part is `surface`
   double mass{0.0};             // kg
   Pose pose{Pose::Identity()};  // object frame in the world (z up)
   MassProperties mass_properties;
   BoundingBox bbox;             // object frame
   double rho{0.0};              // largest com-to-vertex distance (m)
+  bool convex_parts{true};      // every part of the mesh closed and convex; false: a surface object
+  MeshPart surface;             // surface objects: the repaired surface (object frame); empty otherwise
+  MeshRepairReport repair;      // surface objects: what the import did; all zero otherwise
+  std::string mass_source{"mesh"};  // com and inertia from "mesh", "filled copy" (open surface) or "scene"
 };
 
 struct Scene {
@@ -77,7 +84,10 @@ struct Scene {
 // Loads a scene YAML and all it names; bad input throws InputError (file, line), warnings go to `warn` and `warnings`.
 Scene LoadScene(const std::string& path, const WarningSink& warn = {});
 
-// Builds a scene object from a mesh in memory (tests, generated objects); warns once per non-convex part.
+// Builds a scene object from a mesh in memory (tests, generated objects). A mesh of closed convex
+// parts keeps its parts; any other is repaired into one surface (RepairSurface), with warnings
+// for what was repaired, for holes (mass properties from FilledCopy) and non-manifold edges.
+// Bad meshes throw InputError naming `source`.
 SceneObject MakeSceneObject(Mesh mesh, double mass, const std::string& source, const WarningSink& warn = {});
 
 }  // namespace graspsim

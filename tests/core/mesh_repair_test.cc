@@ -18,6 +18,7 @@
 
 #include "core/error.h"
 #include "core/mesh.h"
+#include "core/scene.h"
 
 namespace graspsim {
 namespace {
@@ -374,6 +375,18 @@ TEST(MeshRepairTest, HundredThousandTriangleSoup) {
   EXPECT_EQ(r.components, 1);
   EXPECT_TRUE(r.closed);
   EXPECT_NEAR(r.volume, Volume(sphere), 1e-15);
+
+  // Loaded as an object: the soup is a surface object; the indexed sphere one closed convex part
+  // (tested against its hull).
+  auto timed = [](const Mesh& mesh, const char* what) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const SceneObject obj = MakeSceneObject(mesh, 1.0, what);
+    std::printf("MakeSceneObject, %s: %.3f s\n", what,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    return obj;
+  };
+  EXPECT_FALSE(timed(soup, "100,000-triangle soup").convex_parts);
+  EXPECT_TRUE(timed(OnePart(sphere), "indexed 100,000-triangle sphere").convex_parts);
 }
 
 }  // namespace

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <map>
+#include <set>
 #include <regex>
 #include <sstream>
 
@@ -72,6 +75,11 @@ TEST(SceneIoTest, EveryRepositorySceneLoads) {
     const Scene scene = LoadScene(SourcePath(std::string("scenes/") + name + ".yaml"));
     EXPECT_EQ(scene.name, name);
     EXPECT_GT(scene.object.mesh.parts.size(), 1u) << name;
+    EXPECT_TRUE(scene.object.convex_parts) << name;
+    EXPECT_EQ(scene.object.mass_source, "mesh") << name;
+    EXPECT_TRUE(scene.object.surface.triangles.empty()) << name;
+    EXPECT_EQ(scene.object.repair.input_triangles, 0) << name;
+    EXPECT_TRUE(scene.warnings.empty()) << name;
   }
 }
 
@@ -213,15 +221,6 @@ TEST(SceneIoTest, MissingMesh) {
   ExpectSceneError(path, dir.path() + "/nowhere.obj", ".");
 }
 
-TEST(SceneIoTest, OpenMeshWhereMassPropertiesAreNeeded) {
-  TempDir dir;
-  // A unit cube with its top face (two triangles) missing.
-  dir.Write("open.obj",
-            "g lid_missing\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
-            "f 1 3 2\nf 1 4 3\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n");
-  const std::string path = dir.Write("s.yaml", SceneText("object: {mesh: open.obj, mass: 0.1}"));
-  ExpectSceneError(path, dir.path() + "/open.obj", "open|closed");
-}
 
 TEST(SceneIoTest, TendonForceAboveTheHandsMaximum) {
   TempDir dir;
@@ -265,16 +264,25 @@ std::string ThreePartObj() {
   return text;
 }
 
-TEST(SceneIoTest, EachNonConvexPartWarnsOnceThroughTheSinkAndIsKept) {
+// Parts that are not all convex make one surface of three components: 2 L prisms of 3 x 0.001 m^3
+// and a 0.001 m^3 cube.
+TEST(SceneIoTest, PartsNotAllConvexBecomeOneSurfaceWithAWarning) {
   TempDir dir;
   const std::string mesh = dir.Write("parts.obj", ThreePartObj());
   const std::string path = dir.Write("s.yaml", SceneText("object: {mesh: parts.obj, mass: 0.3}"));
   std::vector<std::string> given;
   const Scene scene = LoadScene(path, [&](const std::string& w) { given.push_back(w); });
-  ASSERT_EQ(scene.object.mesh.parts.size(), 3u);
-  const std::vector<std::string> expected = {
-      mesh + ": part 'l_a' is not convex; collisions and dynamics use its convex hull",
-      mesh + ": part 'l_b' is not convex; collisions and dynamics use its convex hull"};
+  const SceneObject& obj = scene.object;
+  EXPECT_FALSE(obj.convex_parts);
+  ASSERT_EQ(obj.mesh.parts.size(), 1u);
+  EXPECT_EQ(obj.mesh.parts[0].triangles, obj.surface.triangles);
+  EXPECT_EQ(obj.repair.components, 3);
+  EXPECT_EQ(obj.repair.welded_vertices, 0);
+  EXPECT_TRUE(obj.repair.closed);
+  EXPECT_NEAR(obj.repair.volume, 0.007, 1e-9);  // the loader reads single precision
+  EXPECT_NEAR(obj.mass_properties.volume, 0.007, 1e-9);
+  EXPECT_EQ(obj.mass_source, "mesh");
+  const std::vector<std::string> expected = {mesh + ": part 'l_a' is not convex; the 3 parts are used as one surface"};
   EXPECT_EQ(given, expected);
   EXPECT_EQ(scene.warnings, expected);
   // Without a sink the warnings are kept all the same.
@@ -294,9 +302,271 @@ TEST(SceneIoTest, MakeSceneObjectWarnsThroughTheSink) {
   const std::string mesh_path = dir.Write("parts.obj", ThreePartObj());
   std::vector<std::string> given;
   MakeSceneObject(LoadMesh(mesh_path, 1.0), 0.3, "generated", [&](const std::string& w) { given.push_back(w); });
-  ASSERT_EQ(given.size(), 2u);
-  EXPECT_EQ(given[0], "generated: part 'l_a' is not convex; collisions and dynamics use its convex hull");
+  ASSERT_EQ(given.size(), 1u);
+  EXPECT_EQ(given[0], "generated: part 'l_a' is not convex; the 3 parts are used as one surface");
   EXPECT_NO_THROW(MakeSceneObject(LoadMesh(mesh_path, 1.0), 0.3, "generated"));  // no sink: dropped
+}
+
+
+// ---- Surface objects: real meshes repaired on import (docs/design.md section 4) ----
+
+// Shortest text that reads back as the same double.
+std::string Num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", x);
+  return buf;
+}
+
+// The 12 triangles of the box [0, a] x [0, b] x [0, c] (MakeBoxPart's, outward), each as three
+// "v" lines of its own: an OBJ triangle soup of 36 vertices. Triangles in `reversed` are wound
+// inward; `skip` ones are left out; copy k of a corner is moved by k x `spread` m along x.
+std::string BoxSoupObj(const Vec3& size, const std::set<int>& reversed, const std::set<int>& skip = {},
+                       double spread = 0.0) {
+  MeshPart box = MakeBoxPart(size);
+  std::string text = "g soup\n";
+  std::map<int, int> copies;
+  int n = 0;
+  for (int t = 0; t < 12; ++t) {
+    if (skip.count(t)) continue;
+    Eigen::Vector3i tri = box.triangles[t];
+    if (reversed.count(t)) std::swap(tri[1], tri[2]);
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 v = box.vertices[tri[k]] + 0.5 * size + Vec3(spread * copies[tri[k]]++, 0, 0);
+      text += "v " + Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()) + "\n";
+    }
+    text += "f " + std::to_string(n + 1) + " " + std::to_string(n + 2) + " " + std::to_string(n + 3) + "\n";
+    n += 3;
+  }
+  return text;
+}
+
+// The same soup as ASCII STL (every facet's corners written out, the format's own way).
+std::string BoxSoupStl(const Vec3& size, const std::set<int>& reversed) {
+  MeshPart box = MakeBoxPart(size);
+  std::string text = "solid box\n";
+  for (int t = 0; t < 12; ++t) {
+    Eigen::Vector3i tri = box.triangles[t];
+    if (reversed.count(t)) std::swap(tri[1], tri[2]);
+    text += "facet normal 0 0 0\nouter loop\n";
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 v = box.vertices[tri[k]] + 0.5 * size;
+      text += "vertex " + Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()) + "\n";
+    }
+    text += "endloop\nendfacet\n";
+  }
+  return text + "endsolid box\n";
+}
+
+// The test box: sides a, b, c = 0.125, 0.25, 0.5 m (exact in the loader's single precision).
+const Vec3 kBox(0.125, 0.25, 0.5);
+
+// The test box of 0.6 kg: volume abc = 0.015625 m^3, com at its centre, I = m/12 diag(b^2 + c^2,
+// a^2 + c^2, a^2 + b^2) = 0.05 diag(0.3125, 0.265625, 0.078125) kg m^2.
+void ExpectBoxMass(const SceneObject& obj) {
+  EXPECT_DOUBLE_EQ(obj.mass, 0.6);
+  EXPECT_NEAR(obj.mass_properties.volume, 0.015625, 1e-17);
+  EXPECT_LT((obj.mass_properties.com - Vec3(0.0625, 0.125, 0.25)).norm(), 1e-16) << obj.mass_properties.com;
+  const Mat3 expected = Vec3(0.015625, 0.01328125, 0.00390625).asDiagonal();
+  EXPECT_LT((obj.mass_properties.inertia - expected).norm(), 1e-16) << obj.mass_properties.inertia;
+  EXPECT_EQ(obj.bbox.min, Vec3::Zero());
+  EXPECT_EQ(obj.bbox.max, kBox);
+  // rho: half the diagonal, sqrt(0.0625^2 + 0.125^2 + 0.25^2) m.
+  EXPECT_NEAR(obj.rho, std::sqrt(0.08203125), 1e-16);
+}
+
+struct Loaded {
+  Scene scene;
+  std::vector<std::string> given;
+};
+
+Loaded LoadWithWarnings(const std::string& path) {
+  Loaded out;
+  out.scene = LoadScene(path, [&](const std::string& w) { out.given.push_back(w); });
+  return out;
+}
+
+// 36 corners 2^-21 m (0.48 um) apart, within the weld tolerance 1e-6 x 0.573 m: the loader keeps
+// them apart, the repair welds them to the exact copy, the lexicographically smallest. Triangles 1,
+// 4 and 7 inward.
+TEST(SurfaceObjectTest, UnweldedCubeSoupLoadsAsAClosedSurfaceWithTheBoxMass) {
+  TempDir dir;
+  const std::string mesh = dir.Write("soup.obj", BoxSoupObj(kBox, {1, 4, 7}, {}, std::ldexp(1.0, -21)));
+  const Loaded l = LoadWithWarnings(dir.Write("s.yaml", SceneText("object: {mesh: soup.obj, mass: 0.6}")));
+  const SceneObject& obj = l.scene.object;
+  EXPECT_FALSE(obj.convex_parts);
+  EXPECT_EQ(obj.repair.input_vertices, 36);
+  EXPECT_EQ(obj.repair.input_triangles, 12);
+  EXPECT_EQ(obj.repair.welded_vertices, 28);
+  EXPECT_EQ(obj.repair.flipped_faces, 3);
+  EXPECT_TRUE(obj.repair.closed);
+  EXPECT_NEAR(obj.repair.volume, 0.015625, 1e-17);
+  EXPECT_EQ(obj.mass_source, "mesh");
+  ASSERT_EQ(obj.mesh.parts.size(), 1u);
+  EXPECT_EQ(obj.mesh.parts[0].vertices.size(), 8u);
+  EXPECT_EQ(obj.surface.vertices, obj.mesh.parts[0].vertices);
+  ExpectBoxMass(obj);
+  const std::vector<std::string> expected = {
+      mesh + ": repaired: welded 28 vertices, 0 degenerate, 0 duplicate, 3 flipped, 0 holes, 0 non-manifold edges, "
+             "1 component"};
+  EXPECT_EQ(l.given, expected);
+  EXPECT_EQ(l.scene.warnings, expected);
+}
+
+// In STL every facet has its own corners; the loader joins those at exactly one position, so the
+// repair only turns the 2 inward facets.
+TEST(SurfaceObjectTest, StlSoupWithInwardFacetsIsTurned) {
+  TempDir dir;
+  const std::string mesh = dir.Write("soup.stl", BoxSoupStl(kBox, {0, 11}));
+  const Loaded l = LoadWithWarnings(dir.Write("s.yaml", SceneText("object: {mesh: soup.stl, mass: 0.6}")));
+  const SceneObject& obj = l.scene.object;
+  EXPECT_FALSE(obj.convex_parts);
+  EXPECT_EQ(obj.repair.input_vertices, 8);
+  EXPECT_EQ(obj.repair.welded_vertices, 0);
+  EXPECT_EQ(obj.repair.flipped_faces, 2);
+  EXPECT_TRUE(obj.repair.closed);
+  ExpectBoxMass(obj);
+  ASSERT_EQ(l.given.size(), 1u);
+  EXPECT_EQ(l.given[0], mesh + ": repaired: welded 0 vertices, 0 degenerate, 0 duplicate, 2 flipped, 0 holes, "
+                               "0 non-manifold edges, 1 component");
+  // Wound outward throughout, the same STL is one closed convex part: today's path, no warning.
+  const std::string ok = dir.Write("ok.stl", BoxSoupStl(kBox, {}));
+  const Loaded k = LoadWithWarnings(dir.Write("k.yaml", SceneText("object: {mesh: ok.stl, mass: 0.6}")));
+  EXPECT_TRUE(k.scene.object.convex_parts);
+  EXPECT_TRUE(k.given.empty());
+  EXPECT_TRUE(k.scene.object.surface.triangles.empty());
+  ExpectBoxMass(k.scene.object);
+}
+
+// The box without its +z face (MakeBoxPart's triangles 2 and 3): one hole of 4 edges; the filled
+// copy is the whole box, so the mass properties are the box's.
+TEST(SurfaceObjectTest, OpenCubeLoadsWithMassPropertiesFromTheFilledCopy) {
+  TempDir dir;
+  const std::string mesh = dir.Write("open.obj", BoxSoupObj(kBox, {}, {2, 3}));
+  const Loaded l = LoadWithWarnings(dir.Write("s.yaml", SceneText("object: {mesh: open.obj, mass: 0.6}")));
+  const SceneObject& obj = l.scene.object;
+  EXPECT_FALSE(obj.convex_parts);
+  EXPECT_EQ(obj.repair.holes, 1);
+  EXPECT_EQ(obj.repair.boundary_edges, 4);
+  EXPECT_FALSE(obj.repair.closed);
+  EXPECT_EQ(obj.repair.volume, 0.0);
+  EXPECT_EQ(obj.mass_source, "filled copy");
+  EXPECT_EQ(obj.surface.triangles.size(), 10u);  // the surface itself stays open
+  ExpectBoxMass(obj);
+  const std::vector<std::string> expected = {mesh + ": open mesh with 1 hole; mass properties from a filled copy"};
+  EXPECT_EQ(l.given, expected);  // the loader welded the exact copies: nothing else to repair
+}
+
+TEST(SurfaceObjectTest, TwoCubesSharingAnEdgeWarnOfTheNonManifoldEdge) {
+  TempDir dir;
+  // Cubes of side s = 0.125 m centred on (0, 0, 0) and (s, s, 0): they meet along x = y = s/2.
+  // One OBJ group: the loader joins the shared corners, and the part is not closed.
+  const double side = 0.125;
+  Mesh mesh;
+  mesh.parts.push_back(MakeBoxPart(Vec3::Constant(side), "two"));
+  const MeshPart b = MakeBoxPart(Vec3::Constant(side));
+  for (const Vec3& v : b.vertices) mesh.parts[0].vertices.push_back(v + Vec3(side, side, 0.0));
+  for (const Eigen::Vector3i& t : b.triangles) mesh.parts[0].triangles.push_back(t + Eigen::Vector3i::Constant(8));
+  const std::string path = dir.path() + "/two.obj";
+  WriteObj(mesh, path);
+  const Loaded l = LoadWithWarnings(dir.Write("s.yaml", SceneText("object: {mesh: two.obj, mass: 2.0}")));
+  const SceneObject& obj = l.scene.object;
+  EXPECT_FALSE(obj.convex_parts);
+  EXPECT_EQ(obj.repair.non_manifold_edges, 1);
+  EXPECT_EQ(obj.repair.components, 1);
+  EXPECT_FALSE(obj.repair.closed);
+  EXPECT_EQ(obj.mass_source, "mesh");
+  EXPECT_NEAR(obj.mass_properties.volume, 2 * side * side * side, 1e-17);
+  // The com halfway between the cube centres.
+  EXPECT_LT((obj.mass_properties.com - Vec3(side / 2, side / 2, 0.0)).norm(), 1e-16) << obj.mass_properties.com;
+  EXPECT_EQ(l.given.back(), path + ": 1 non-manifold edge (shared by more than two triangles)");
+}
+
+std::string BoxLine(const std::string& extra) {
+  return "object: {mesh: " + SourcePath("tests/data/scenes/box.obj") + ", mass: 0.2" + extra + "}";
+}
+
+// The 60 mm box of 0.2 kg centred on the origin: com 0, I = m a^2 / 6 = 1.2e-4 kg m^2 on each axis.
+TEST(SceneIoTest, ComAndInertiaKeysOverrideTheComputedOnes) {
+  TempDir dir;
+  const SceneObject both = LoadScene(dir.Write("b.yaml", SceneText(BoxLine(
+      ", com: [0.01, -0.02, 0.005], inertia: [2e-4, 3e-4, 4e-4, 1e-5, -2e-5, 3e-5]")))).object;
+  EXPECT_TRUE(both.convex_parts);
+  EXPECT_EQ(both.mass_source, "scene");
+  EXPECT_EQ(both.mass_properties.com, Vec3(0.01, -0.02, 0.005));
+  Mat3 inertia;
+  inertia << 2e-4, 1e-5, -2e-5, 1e-5, 3e-4, 3e-5, -2e-5, 3e-5, 4e-4;
+  EXPECT_EQ(both.mass_properties.inertia, inertia);
+  // rho from the given com: the farthest corner is (-0.03, 0.03, -0.03), (-0.04, 0.05, -0.035) away.
+  EXPECT_NEAR(both.rho, std::sqrt(0.04 * 0.04 + 0.05 * 0.05 + 0.035 * 0.035), 1e-8);  // single-precision mesh
+
+  // The other one stays computed.
+  const SceneObject computed = LoadScene(dir.Write("n.yaml", SceneText(BoxLine("")))).object;
+  EXPECT_EQ(computed.mass_source, "mesh");
+  EXPECT_LT((computed.mass_properties.inertia - 1.2e-4 * Mat3::Identity()).norm(), 1e-10);  // single-precision mesh
+  EXPECT_LT(computed.mass_properties.com.norm(), 1e-9);
+  const SceneObject com_only = LoadScene(dir.Write("c.yaml", SceneText(BoxLine(", com: [0, 0, 0.01]")))).object;
+  EXPECT_EQ(com_only.mass_source, "scene");
+  EXPECT_EQ(com_only.mass_properties.com, Vec3(0, 0, 0.01));
+  EXPECT_EQ(com_only.mass_properties.inertia, computed.mass_properties.inertia);
+  const SceneObject inertia_only =
+      LoadScene(dir.Write("i.yaml", SceneText(BoxLine(", inertia: [1e-4, 1e-4, 1e-4, 0, 0, 0]")))).object;
+  EXPECT_EQ(inertia_only.mass_source, "scene");
+  EXPECT_EQ(inertia_only.mass_properties.com, computed.mass_properties.com);
+  EXPECT_EQ(inertia_only.mass_properties.inertia, 1e-4 * Mat3::Identity());
+  EXPECT_EQ(inertia_only.rho, computed.rho);
+}
+
+TEST(SceneIoTest, BadComOrInertiaNamesTheKeyAndLine) {
+  TempDir dir;
+  auto expect = [&](const std::string& extra, const std::string& pattern) {
+    const std::string path = dir.Write("s.yaml", SceneText(BoxLine(extra)));
+    ExpectSceneError(path, path, pattern, 3);
+  };
+  // Eigenvalues -1e-4, 1e-4, 3e-4.
+  expect(", inertia: [1e-4, 1e-4, 1e-4, 2e-4, 0, 0]", "'object.inertia': must be positive definite");
+  expect(", inertia: [1e-4, 1e-4, 3e-4, 0, 0, 0]", "'object.inertia': violates the triangle inequality ixx \\+ iyy >= izz");
+  // diag(1, 1, 2.5) e-4 turned 45 deg about x: the diagonal (1, 1.75, 1.75) e-4 passes, the principal
+  // moments do not (1 + 1 < 2.5).
+  expect(", inertia: [1e-4, 1.75e-4, 1.75e-4, 0, 0, 0.75e-4]",
+         "'object.inertia': violates the triangle inequality on its principal moments");
+  expect(", inertia: [1e-4, 1e-4, 1e-4]", "'object.inertia': must be a list of 6 numbers");
+  expect(", inertia: [1e-4, 1e-4, .nan, 0, 0, 0]", "'object.inertia'.*finite");
+  expect(", com: [0.05, 0, 0]", "'object.com': lies outside the object's bounding box");
+  expect(", com: [0, 0]", "'object.com': must be a list of 3 numbers");
+}
+
+// Errors of the repair name the mesh file.
+TEST(SurfaceObjectTest, BadMeshesNameTheFile) {
+  TempDir dir;
+  auto expect = [&](const std::string& obj, const std::string& pattern) {
+    const std::string mesh = dir.Write("m.obj", obj);
+    ExpectSceneError(dir.Write("s.yaml", SceneText("object: {mesh: m.obj, mass: 0.1}")), mesh, pattern);
+  };
+  expect("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 nan\nf 1 2 3\nf 1 3 4\nf 1 4 2\nf 2 4 3\n", "non-finite vertex");
+  // Every triangle's corners on the line x = y = z.
+  expect("v 0 0 0\nv 1 1 1\nv 2 2 2\nv 3 3 3\nf 1 2 3\nf 2 3 4\nf 1 2 4\n", "no triangle left after repair");
+  expect("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n", "a single flat sheet has no volume");
+}
+
+// Parts of more than 4000 triangles are tested for convexity against their hull: a fine sphere
+// (9440 triangles) is a convex part; dented at one vertex, or as two spheres in one part, it is not.
+TEST(SurfaceObjectTest, LargePartsAreTestedForConvexity) {
+  Mesh sphere;
+  sphere.parts.push_back(MakeSpherePart(0.05, 60, 80));
+  ASSERT_EQ(sphere.parts[0].triangles.size(), 9440u);
+  EXPECT_TRUE(MakeSceneObject(sphere, 1.0, "sphere").convex_parts);
+  Mesh dented = sphere;
+  dented.parts[0].vertices[1 + 29 * 80] *= 0.99;  // a vertex of the equator ring, 0.5 mm in
+  EXPECT_FALSE(MakeSceneObject(dented, 1.0, "dented").convex_parts);
+  Mesh two = sphere;
+  MeshPart& part = two.parts[0];
+  const int n = static_cast<int>(part.vertices.size());
+  const size_t nt = part.triangles.size();
+  for (int i = 0; i < n; ++i) part.vertices.push_back(part.vertices[i] + Vec3(0.2, 0, 0));
+  for (size_t t = 0; t < nt; ++t) part.triangles.push_back(part.triangles[t] + Eigen::Vector3i::Constant(n));
+  const SceneObject obj = MakeSceneObject(two, 1.0, "two");
+  EXPECT_FALSE(obj.convex_parts);
+  EXPECT_EQ(obj.repair.components, 2);
 }
 
 }  // namespace
