@@ -116,13 +116,31 @@ std::string ResultsJson(const Scene& scene, const SceneRun& run, const PipelineO
   for (int i : run.top) top.push_back(run.records[i].candidate.id);
   const char* mode = options.dynamics == PipelineOptions::DynamicsMode::kAll ? "all"
                      : options.dynamics == PipelineOptions::DynamicsMode::kTop ? "top" : "none";
+  json object = {{"mass", scene.object.mass}, {"com", ToJson(scene.object.mass_properties.com)},
+                 {"rho", scene.object.rho}, {"bbox_min", ToJson(scene.object.bbox.min)},
+                 {"bbox_max", ToJson(scene.object.bbox.max)}};
+  if (!scene.object.convex_parts) {  // convex-parts objects write only the members above
+    const MeshRepairReport& rep = scene.object.repair;
+    object["geometry"] = "surface";
+    object["mass_source"] = scene.object.mass_source;
+    object["repair"] = {{"input_vertices", rep.input_vertices},
+                        {"input_triangles", rep.input_triangles},
+                        {"welded_vertices", rep.welded_vertices},
+                        {"degenerate_triangles", rep.degenerate_triangles},
+                        {"duplicate_triangles", rep.duplicate_triangles},
+                        {"flipped_faces", rep.flipped_faces},
+                        {"holes", rep.holes},
+                        {"boundary_edges", rep.boundary_edges},
+                        {"non_manifold_edges", rep.non_manifold_edges},
+                        {"components", rep.components},
+                        {"closed", rep.closed},
+                        {"volume", rep.volume}};
+  }
   json out = {
       {"software", {{"name", "graspsim"}, {"version", GRASPSIM_VERSION}}},
       {"scene", {{"name", scene.name}, {"path", scene.path}, {"files", scene.files_read}}},
       {"parameters", ParametersJson(scene, options, mode)},
-      {"object",
-       {{"mass", scene.object.mass}, {"com", ToJson(scene.object.mass_properties.com)}, {"rho", scene.object.rho},
-        {"bbox_min", ToJson(scene.object.bbox.min)}, {"bbox_max", ToJson(scene.object.bbox.max)}}},
+      {"object", object},
       {"summary",
        {{"generated", run.num_generated}, {"analysed", static_cast<int>(run.records.size())},
         {"G", run.num_touching}, {"stable", run.num_stable}, {"dynamics_checked", run.num_dyn_checked},

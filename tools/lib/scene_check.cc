@@ -55,6 +55,10 @@ void PrintSceneCheck(const Scene& scene, std::ostream& out) {
                 obj.bbox.max.z() * 1e3);
   out << Format("  mass %.3f kg, volume %.1f cm^3, centre of mass (%.1f, %.1f, %.1f) mm, rho %.1f mm\n",
                 obj.mass, obj.mass_properties.volume * 1e6, com.x(), com.y(), com.z(), obj.rho * 1e3);
+  if (obj.convex_parts)
+    out << "  geometry: convex parts" << (obj.mass_source == "scene" ? ", mass properties from scene" : "") << "\n";
+  else
+    out << "  geometry: one surface (" << obj.repair.Summary() << "), mass properties from " << obj.mass_source << "\n";
   const Mat3& I = obj.mass_properties.inertia;
   out << Format("  inertia about com (kg m^2): xx %.3e yy %.3e zz %.3e xy %.3e xz %.3e yz %.3e\n", I(0, 0),
                 I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
