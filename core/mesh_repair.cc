@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <unordered_map>
@@ -67,9 +68,9 @@ struct CellHash {
   }
 };
 
-// Partitions the vertices `ids` of `points` into clusters linked by distances <= tol (m): the
-// connected components of that "near" relation, which do not depend on the order of the input.
-// Returns, for each point in `ids`, the root id of its cluster in `sets`.
+// Joins in `sets` the vertices `ids` of `points` linked by distances <= tol (m), transitively: the
+// clusters are the connected components of that "near" relation, whatever the order of the input.
+// tol = 0 joins vertices at exactly one position.
 void WeldClusters(const std::vector<Vec3>& points, const std::vector<int>& ids, const Vec3& origin,
                   double tol, DisjointSets* sets) {
   if (tol == 0.0) {
@@ -292,7 +293,8 @@ MeshPart RepairSurface(const Mesh& mesh, const MeshRepairOptions& options, const
   for (const Triangle& t : input)
     for (int k = 0; k < 3; ++k) in_use[t[k]] = 1;
   std::vector<int> ids;
-  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = -lo;
   for (int i = 0; i < static_cast<int>(points.size()); ++i) {
     if (!in_use[i]) continue;
     ids.push_back(i);
