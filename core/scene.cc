@@ -162,10 +162,6 @@ void ReadSection(const YamlReader& r, const ParamSection& section, Scene* scene)
   for (const SceneParam& p : section.params) p.set(scene, ReadParam(r, p, p.get(*scene)));
 }
 
-}  // namespace
-
-namespace {
-
 // Parts with more triangles than this are tested for convexity against their hull (the direct
 // test of IsConvex is quadratic).
 constexpr size_t kDirectConvexityTriangles = 4000;
