@@ -32,6 +32,9 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+# HACD (Bullet's Extras, no pkg-config file): the build whose library name matches graspsim's
+# double-precision Bullet; its headers' Real is double (core/convex_decomposition.cc checks).
+find_library(HACD_LIBRARY NAMES HACD-float64 REQUIRED)
 
 set(GRASPSIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_compile_definitions(GRASPSIM_VERSION="${PROJECT_VERSION}")

@@ -3,4 +3,4 @@ add_library(core ${CORE_SOURCES})
 target_include_directories(core PUBLIC ${GRASPSIM_SOURCE_DIR})
 target_link_libraries(core
   PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp assimp::assimp PkgConfig::URDFDOM PkgConfig::BULLET)
+  PRIVATE yaml-cpp assimp::assimp PkgConfig::URDFDOM PkgConfig::BULLET ${HACD_LIBRARY})
