@@ -10,6 +10,9 @@ foreach(suite core quasistatic dynamics render tools)
     else()
       target_link_libraries(${suite}_tests PRIVATE ${suite})
     endif()
+    if(suite STREQUAL "dynamics")  # decomposition_drop_test builds its own Bullet world
+      target_link_libraries(${suite}_tests PRIVATE PkgConfig::BULLET)
+    endif()
     target_compile_definitions(${suite}_tests PRIVATE
       GRASPSIM_SOURCE_DIR="${GRASPSIM_SOURCE_DIR}" GRASPSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
     gtest_discover_tests(${suite}_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/..
