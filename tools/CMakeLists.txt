@@ -13,7 +13,7 @@ else()
 endif()
 
 # Executable targets are <name>_cli where <name> is also a library (render); the files keep <name>.
-foreach(tool simulate render make_objects sweep bench_quasistatic compare_results)
+foreach(tool simulate render make_objects sweep bench_quasistatic bench_decomposition compare_results)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}.cpp)
     set(target ${tool})
     if(TARGET ${tool})
