@@ -1,12 +1,13 @@
 // bench_decomposition: the convex decomposition of one non-convex surface (HACD, with its disk
 // cache): parts, deviation, volumes, compute time and cache-load time. Prints figures only.
 //
-//   bench_decomposition [--obj FILE [--scale S]] [--concavity C] [--min-clusters N]
-//                       [--max-vertices N] [--no-extra-points] [--no-face-points] [--loads N]
+//   bench_decomposition [--obj FILE [--scale S] | --segments N --wall-pieces N] [--concavity C]
+//                       [--min-clusters N] [--max-vertices N] [--no-extra-points]
+//                       [--no-face-points] [--loads N] [--samples N]
 //
 // Without --obj it decomposes a thick-walled cup generated here: a revolved profile (outer
-// radius 40 mm, height 100 mm, 5 mm wall, 8 mm bottom, 38 segments around), welded and closed,
-// 3,040 triangles. An OBJ's groups are merged into one surface and its vertices welded where
+// radius 40 mm, height 100 mm, 5 mm wall, 8 mm bottom; by default 38 segments around and 14
+// pieces up each wall), welded and closed, 3,040 triangles. An OBJ's groups are merged into one surface and its vertices welded where
 // their coordinates are equal. The cache goes to a fresh temporary folder, removed at the end.
 // Volumes are estimated on a grid of sample points over the box (--samples per axis): inside the
 // surface by ray parity, inside the union by the parts' face planes.
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -33,17 +35,16 @@
 namespace graspsim {
 namespace {
 
-// The cup's profile in (r, z), m, from the outer bottom pole to the inner floor's pole, with the
-// number of pieces each straight run is cut into.
-MeshPart MakeCup() {
+// The cup: its profile in (r, z), m, from the outer bottom pole to the inner floor's pole, each
+// straight run cut into pieces (`wall_pieces` for the two walls), turned in `segments` steps.
+MeshPart MakeCup(int segments, int wall_pieces) {
   const double ro = 0.040, ri = 0.035, height = 0.100, bottom = 0.008;
-  const int segments = 38;
   struct Run {
     double r0, z0, r1, z1;
     int pieces;
   };
-  const Run runs[] = {{0.0, 0.0, ro, 0.0, 6},       {ro, 0.0, ro, height, 14}, {ro, height, ri, height, 2},
-                      {ri, height, ri, bottom, 14}, {ri, bottom, 0.0, bottom, 5}};
+  const Run runs[] = {{0.0, 0.0, ro, 0.0, 6},       {ro, 0.0, ro, height, wall_pieces}, {ro, height, ri, height, 2},
+                      {ri, height, ri, bottom, wall_pieces}, {ri, bottom, 0.0, bottom, 5}};
   std::vector<Eigen::Vector2d> profile{{0.0, 0.0}};
   for (const Run& run : runs) {
     for (int k = 1; k <= run.pieces; ++k) {
@@ -137,12 +138,16 @@ int Main(int argc, char** argv) {
   double scale = 1.0;
   DecompositionOptions options;
   bool no_extra = false, no_face = false;
-  int loads = 20, samples = 40;
+  int loads = 20, samples = 40, segments = 38, wall_pieces = 14;
   app.add_option("--obj", obj, "mesh file (default: a generated thick-walled cup)");
+  app.add_option("--segments", segments, "the cup's steps around")->check(CLI::Range(3, 100000));
+  app.add_option("--wall-pieces", wall_pieces, "the cup's pieces up each wall")->check(CLI::Range(1, 100000));
   app.add_option("--scale", scale, "factor applied to the file's coordinates")->check(CLI::PositiveNumber);
-  app.add_option("--concavity", options.concavity, "HACD concavity (bounding-box diagonal = 2000)");
-  app.add_option("--min-clusters", options.min_clusters, "HACD's minimum number of parts");
-  app.add_option("--max-vertices", options.max_vertices_per_hull, "most vertices per part");
+  app.add_option("--concavity", options.concavity, "HACD concavity (bounding-box diagonal = 2000)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--min-clusters", options.min_clusters, "HACD's minimum number of parts")->check(CLI::PositiveNumber);
+  app.add_option("--max-vertices", options.max_vertices_per_hull, "most vertices per part")
+      ->check(CLI::Range(4, 1 << 30));
   app.add_flag("--no-extra-points", no_extra, "without HACD's extra distance points");
   app.add_flag("--no-face-points", no_face, "without HACD's face points");
   app.add_option("--loads", loads, "cache loads timed")->check(CLI::PositiveNumber);
@@ -151,10 +156,10 @@ int Main(int argc, char** argv) {
   options.extra_distance_points = !no_extra;
   options.face_points = !no_face;
   std::string error;
-  if (!options.IsValid(&error)) throw InputError("bench_decomposition", error);
+  if (!options.IsValid(&error)) throw InputError("<command line>", error);
 
   const std::string source = obj.empty() ? std::string("<generated cup>") : obj;
-  const MeshPart surface = obj.empty() ? MakeCup() : Weld(LoadMesh(obj, scale));
+  const MeshPart surface = obj.empty() ? MakeCup(segments, wall_pieces) : Weld(LoadMesh(obj, scale));
   double volume = 0.0;
   Vec3 first;
   Mat3 second;
@@ -180,7 +185,9 @@ int Main(int argc, char** argv) {
     }
   } cleanup{options.cache_dir};
 
+  const std::clock_t cpu_start = std::clock();
   const Decomposition d = DecomposeConvex(surface, options, source);
+  const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   size_t max_vertices = 0;
   double hull_volume = 0.0;
   for (const MeshPart& h : d.hulls) {
@@ -189,10 +196,10 @@ int Main(int argc, char** argv) {
     PartMoments(h, &v, &first, &second);
     hull_volume += v;
   }
-  std::printf("decomposition: %zu parts (%d flat left out), largest %zu vertices, deviation %.2f mm, "
+  std::printf("decomposition: %zu parts (%d of them flat, thickened; %d flat left out), largest %zu vertices, deviation %.2f mm, "
               "sum of part volumes %.1f%% of the surface's\n",
-              d.hulls.size(), d.flat_dropped, max_vertices, 1e3 * d.deviation, 100.0 * hull_volume / volume);
-  std::printf("compute time: %.3f s\n", d.seconds);
+              d.hulls.size(), d.flat_thickened, d.flat_dropped, max_vertices, 1e3 * d.deviation, 100.0 * hull_volume / volume);
+  std::printf("compute time: %.3f s wall, %.3f s processor\n", d.seconds, cpu_seconds);
 
   std::vector<double> load_times;
   for (int i = 0; i < loads; ++i) {
