@@ -80,10 +80,12 @@ std::string Hex16(std::uint64_t v) {
 // ---------------------------------------------------------------------------------------------
 // Cache file, version 1 (native byte order, little-endian on every supported machine):
 //   "GSDECOMP" (8 bytes) | u32 version | u64 key | f64 deviation (m) | u32 flat_thickened |
-//   u32 flat_dropped | u32 hull count | per hull: u32 vertex count, u32 triangle count, 3 f64 per vertex (m),
-//   3 i32 per triangle | u64 FNV-1a of every byte before it.
+//   u32 flat_dropped | u32 hull count | per hull: u32 vertex count, u32 triangle count,
+//   3 f64 per vertex (m), 3 i32 per triangle | u64 FNV-1a of every byte before it.
 
 constexpr char kMagic[8] = {'G', 'S', 'D', 'E', 'C', 'O', 'M', 'P'};
+// Raised whenever the layout or what DecomposeConvex computes changes: older files are then
+// recomputed and rewritten.
 constexpr std::uint32_t kFormatVersion = 1;
 
 template <typename T>
@@ -254,7 +256,9 @@ std::vector<HacdPart> RunHacd(const MeshPart& surface, const DecompositionOption
   }
   const long* partition = hacd.GetPartition();
   for (size_t t = 0; t < surface.triangles.size(); ++t) {
-    if (partition[t] >= 0 && static_cast<size_t>(partition[t]) < n) parts[partition[t]].triangles.push_back(static_cast<int>(t));
+    if (partition[t] >= 0 && static_cast<size_t>(partition[t]) < n) {
+      parts[partition[t]].triangles.push_back(static_cast<int>(t));
+    }
   }
   return parts;
 }

@@ -7,10 +7,11 @@
 //
 // Without --obj it decomposes a thick-walled cup generated here: a revolved profile (outer
 // radius 40 mm, height 100 mm, 5 mm wall, 8 mm bottom; by default 38 segments around and 14
-// pieces up each wall), welded and closed, 3,040 triangles. An OBJ's groups are merged into one surface and its vertices welded where
-// their coordinates are equal. The cache goes to a fresh temporary folder, removed at the end.
-// Volumes are estimated on a grid of sample points over the box (--samples per axis): inside the
-// surface by ray parity, inside the union by the parts' face planes.
+// pieces up each wall), welded and closed, 3,040 triangles. An OBJ's groups are merged into one
+// surface and its vertices welded where their coordinates are equal. The cache goes to a fresh
+// temporary folder, removed at the end. Volumes are estimated on a grid of sample points over the
+// box (--samples per axis): inside the surface by ray parity, inside the union by face planes.
+// Compute time is wall time (DecomposeConvex's own figure) and processor time of the call.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -86,7 +87,8 @@ MeshPart Weld(const Mesh& mesh) {
     std::vector<int> map(part.vertices.size());
     for (size_t i = 0; i < part.vertices.size(); ++i) {
       const Vec3& v = part.vertices[i];
-      const auto [it, added] = index.emplace(std::array<double, 3>{v.x(), v.y(), v.z()}, static_cast<int>(out.vertices.size()));
+      const auto [it, added] =
+          index.emplace(std::array<double, 3>{v.x(), v.y(), v.z()}, static_cast<int>(out.vertices.size()));
       if (added) out.vertices.push_back(v);
       map[i] = it->second;
     }
@@ -151,7 +153,8 @@ int Main(int argc, char** argv) {
   app.add_flag("--no-extra-points", no_extra, "without HACD's extra distance points");
   app.add_flag("--no-face-points", no_face, "without HACD's face points");
   app.add_option("--loads", loads, "cache loads timed")->check(CLI::PositiveNumber);
-  app.add_option("--samples", samples, "sample points per axis for the volumes (0: none)")->check(CLI::NonNegativeNumber);
+  app.add_option("--samples", samples, "sample points per axis for the volumes (0: none)")
+      ->check(CLI::NonNegativeNumber);
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   options.extra_distance_points = !no_extra;
   options.face_points = !no_face;
@@ -196,9 +199,10 @@ int Main(int argc, char** argv) {
     PartMoments(h, &v, &first, &second);
     hull_volume += v;
   }
-  std::printf("decomposition: %zu parts (%d of them flat, thickened; %d flat left out), largest %zu vertices, deviation %.2f mm, "
-              "sum of part volumes %.1f%% of the surface's\n",
-              d.hulls.size(), d.flat_thickened, d.flat_dropped, max_vertices, 1e3 * d.deviation, 100.0 * hull_volume / volume);
+  std::printf("decomposition: %zu parts (%d of them flat, thickened; %d flat left out), largest %zu vertices, "
+              "deviation %.2f mm, sum of part volumes %.1f%% of the surface's\n",
+              d.hulls.size(), d.flat_thickened, d.flat_dropped, max_vertices, 1e3 * d.deviation,
+              100.0 * hull_volume / volume);
   std::printf("compute time: %.3f s wall, %.3f s processor\n", d.seconds, cpu_seconds);
 
   std::vector<double> load_times;
@@ -219,7 +223,8 @@ int Main(int argc, char** argv) {
         for (int k = 0; k < samples; ++k) {
           const Vec3 p = box.min + Vec3((i + 0.5) * step.x(), (j + 0.5) * step.y(), (k + 0.5) * step.z());
           const bool in_solid = InsideSurface(surface, p);
-          const bool in_union = std::any_of(d.hulls.begin(), d.hulls.end(), [&](const MeshPart& h) { return InsideHull(h, p); });
+          const bool in_union =
+              std::any_of(d.hulls.begin(), d.hulls.end(), [&](const MeshPart& h) { return InsideHull(h, p); });
           solid += in_solid;
           solid_covered += in_solid && in_union;
           covered_outside += !in_solid && in_union;

@@ -155,7 +155,8 @@ TEST(ConvexDecompositionTest, BoxIsItsOwnDecomposition) {
   // ... and covering it: every point of a 2 mm grid strictly inside is in some part.
   for (double x = 0.001; x < 0.040; x += 0.002)
     for (double y = 0.001; y < 0.030; y += 0.002)
-      for (double z = 0.001; z < 0.020; z += 0.002) ASSERT_TRUE(InsideAny(d.hulls, Vec3(x, y, z), 1e-12)) << x << " " << y << " " << z;
+      for (double z = 0.001; z < 0.020; z += 0.002)
+        ASSERT_TRUE(InsideAny(d.hulls, Vec3(x, y, z), 1e-12)) << x << " " << y << " " << z;
 }
 
 TEST(ConvexDecompositionTest, LShapeSplitsAtTheNotch) {
