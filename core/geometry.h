@@ -11,6 +11,8 @@
 #include <memory>
 #include <string>
 
+#include "core/convex_decomposition.h"
+
 namespace graspsim {
 
 struct Scene;
@@ -19,6 +21,7 @@ class SceneGeometry;
 struct GeometryOptions {
   double dynamics_margin{0.0005};  // m, Bullet collision margin of every dynamics shape
   bool polyhedral_contacts{true};  // face contact clipping for dynamics boxes and hulls (else GJK)
+  DecompositionOptions decomposition;  // a surface object's convex pieces (and their disk cache)
 
   bool IsValid(std::string* error) const;
 };
@@ -31,5 +34,8 @@ std::shared_ptr<const SceneGeometry> BuildSceneGeometry(const Scene& scene,
 
 // The options the geometry was built with.
 const GeometryOptions& GeometryOptionsOf(const SceneGeometry& geometry);
+
+// A surface object's convex decomposition (its dynamics body); null for a convex-part object.
+const Decomposition* ObjectDecomposition(const SceneGeometry& geometry);
 
 }  // namespace graspsim

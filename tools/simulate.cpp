@@ -55,7 +55,7 @@ int Main(int argc, char** argv) {
   CLI::App app{"graspsim simulate: quasistatic grasp analysis checked against Bullet dynamics"};
   std::vector<std::string> scene_paths;
   bool all = false, check = false, no_dynamics = false, quiet = false, no_render = false;
-  std::string out_dir = "out", dynamics = "all", dump_qp;
+  std::string out_dir = "out", dynamics = "all", dump_qp, cache_dir;
   int threads = 0, limit = -1;
   std::string scenes_dir;
   app.add_option("--scene", scene_paths, "scene YAML file(s); default the shipped mug.yaml");
@@ -73,6 +73,7 @@ int Main(int argc, char** argv) {
   app.add_option("--dump-qp", dump_qp, "write every QP solved as JSON into this folder");
   app.add_flag("--quiet", quiet, "no progress on stderr");
   app.add_flag("--no-render", no_render, "no pictures and no report.html");
+  app.add_option("--cache", cache_dir, "where surface objects' convex decompositions are cached (default: OUT/cache)");
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   if (all || scene_paths.empty() || !scenes_dir.empty()) scenes_dir = FindScenesDir(scenes_dir);
   if (all) {
@@ -93,6 +94,7 @@ int Main(int argc, char** argv) {
   options.only_candidate = only;
   options.quiet = quiet;
   options.dump_qp_dir = dump_qp;
+  options.cache_dir = cache_dir.empty() ? out_dir + "/cache" : cache_dir;
   options.dynamics = no_dynamics || dynamics == "none" ? PipelineOptions::DynamicsMode::kNone
                      : dynamics == "top"               ? PipelineOptions::DynamicsMode::kTop
                                                        : PipelineOptions::DynamicsMode::kAll;

@@ -113,7 +113,7 @@ bool GeometryOptions::IsValid(std::string* error) const {
 SceneGeometry::SceneGeometry(const Scene& scene, const GeometryOptions& options)
     : scene_(scene), options_(options) {
   std::string error;
-  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  if (!options.IsValid(&error) || !options.decomposition.IsValid(&error)) throw std::invalid_argument(error);
   BuildProximity();
   BuildDynamicsObject();
   BuildDynamicsHand();
@@ -210,7 +210,14 @@ void SceneGeometry::BuildDynamicsObject() {
   object_body_.frame = ComputePrincipalFrame(mp.com, mp.inertia);
   const Pose to_body = object_body_.frame.pose.inverse();
   btCompoundShape* compound = NewCompound();
-  for (const MeshPart& part : obj.mesh.parts) {
+  const std::vector<MeshPart>* parts = &obj.mesh.parts;
+  if (!obj.convex_parts) {
+    // One surface: its convex decomposition is the body (cached on disk when asked).
+    decomposition_ = std::make_unique<Decomposition>(
+        DecomposeConvex(obj.surface, options_.decomposition, obj.mesh_path));
+    parts = &decomposition_->hulls;
+  }
+  for (const MeshPart& part : *parts) {
     if (part.vertices.size() < 4) continue;
     std::vector<Vec3> points;
     points.reserve(part.vertices.size());
@@ -262,5 +269,7 @@ std::shared_ptr<const SceneGeometry> BuildSceneGeometry(const Scene& scene, cons
 }
 
 const GeometryOptions& GeometryOptionsOf(const SceneGeometry& geometry) { return geometry.options(); }
+
+const Decomposition* ObjectDecomposition(const SceneGeometry& geometry) { return geometry.decomposition(); }
 
 }  // namespace graspsim

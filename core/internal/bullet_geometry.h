@@ -82,6 +82,8 @@ class SceneGeometry {
   const internal::DynamicsBody& link_body(int link) const { return link_bodies_[link]; }
   const internal::DynamicsBody& object_body() const { return object_body_; }
   const btStaticPlaneShape* table_shape() const { return table_shape_.get(); }
+  // A surface object's convex decomposition; null for convex parts.
+  const Decomposition* decomposition() const { return decomposition_.get(); }
 
  private:
   void BuildProximity();
@@ -102,6 +104,7 @@ class SceneGeometry {
   std::vector<internal::DynamicsBody> link_bodies_;  // Hand order
   internal::DynamicsBody object_body_;
   std::unique_ptr<btStaticPlaneShape> table_shape_;
+  std::unique_ptr<Decomposition> decomposition_;
 };
 
 }  // namespace graspsim

@@ -96,7 +96,15 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
   for (size_t i = 0; i < candidates.size(); ++i) run.records[i].candidate = candidates[i];
 
   // Built once and shared by every thread of both stages.
-  const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene);
+  GeometryOptions geometry_options;
+  geometry_options.decomposition.cache_dir = options.cache_dir;
+  const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene, geometry_options);
+  if (const Decomposition* d = ObjectDecomposition(*geometry)) {
+    run.decomposition_parts = static_cast<int>(d->hulls.size());
+    run.decomposition_deviation = d->deviation;
+    run.decomposition_from_cache = d->from_cache;
+    run.decomposition_seconds = d->seconds;
+  }
   const Actuation actuation = SceneActuation(scene);
   auto t0 = std::chrono::steady_clock::now();
   AnalyzeAll(scene, geometry, actuation, options, &run.records);

@@ -21,6 +21,8 @@ struct PipelineOptions {
   int only_candidate{-1};                     // analyse only this candidate id (-1: all)
   std::string dump_qp_dir;                    // every QP as JSON there, when set
   bool quiet{false};                          // no progress on stderr
+  std::string cache_dir;                      // where surface objects' decompositions are cached
+                                              // (empty: computed every run)
 };
 
 struct CandidateRecord {
@@ -58,6 +60,10 @@ struct SceneRun {
   double dyn_cpu_seconds{0.0};
   ConfusionMatrix confusion;             // over candidates with both verdicts
   int threads{1};
+  int decomposition_parts{0};            // a surface object's convex pieces (0: convex parts)
+  double decomposition_deviation{0.0};   // m, largest mesh-vertex distance to their union's surface
+  bool decomposition_from_cache{false};
+  double decomposition_seconds{0.0};     // compute or cache-load time
   double GSuccess() const;               // %G-S as a fraction
   double QsSuccess() const;              // %QS-S as a fraction
 };

@@ -135,6 +135,9 @@ std::string ResultsJson(const Scene& scene, const SceneRun& run, const PipelineO
                         {"components", rep.components},
                         {"closed", rep.closed},
                         {"volume", rep.volume}};
+    object["decomposition"] = {{"parts", run.decomposition_parts}, {"deviation", run.decomposition_deviation},
+                               {"from_cache", run.decomposition_from_cache},
+                               {"timing", {{"seconds", run.decomposition_seconds}}}};
   }
   json out = {
       {"software", {{"name", "graspsim"}, {"version", GRASPSIM_VERSION}}},
