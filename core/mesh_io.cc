@@ -4,12 +4,15 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <system_error>
@@ -93,6 +96,131 @@ void DropEmptyParts(Mesh* mesh) {
   mesh->parts = std::move(kept);
 }
 
+// The first face without vertices or with one out of range, or "" when there is none.
+std::string BadFace(const aiScene& scene) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[m];
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      bool ok = face.mNumIndices > 0 && face.mIndices != nullptr && mesh.mVertices != nullptr;
+      for (unsigned k = 0; ok && k < face.mNumIndices; ++k) ok = face.mIndices[k] < mesh.mNumVertices;
+      if (!ok) return "face " + std::to_string(f) + " has no vertices or one out of range";
+    }
+  }
+  return "";
+}
+
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// True when a run of digits in `token` is a number above `limit`.
+bool CountAbove(const std::string& token, uintmax_t limit) {
+  for (size_t at = token.find_first_of("0123456789"); at != std::string::npos;) {
+    const size_t end = std::min(token.find_first_not_of("0123456789", at), token.size());
+    if (end - at > 18 || std::stoull(token.substr(at, end - at)) > limit) return true;
+    at = token.find_first_of("0123456789", end);
+  }
+  return false;
+}
+
+// assimp 5.2's OFF reader, followed as far as needed to refuse what it mishandles: it allocates
+// the counts of its header, copies each line into 4096 bytes with no room left for the end of a
+// longer one, and drops a face line without a vertex count in 1..9 by decrementing its face
+// count, which more such lines than faces wrap around. `text` ends with '\0', as its buffer.
+std::string OffProblem(const std::string& text, const std::string& limit) {
+  const char* car = text.c_str();
+  const char* const end = car + text.size() + 1;
+  const auto line_end = [](char c) { return c == '\r' || c == '\n' || c == '\0' || c == '\f'; };
+  const auto next_token = [&] {
+    while (*car == ' ' || *car == '\t' || *car == '\r' || *car == '\n') ++car;
+    while (car < end && (*car == '#' || *car == '\n' || *car == '\r')) {
+      while (*car != '\r' && *car != '\n' && *car != '\0') ++car;
+      while (*car == ' ' || *car == '\t' || *car == '\r' || *car == '\n') ++car;
+    }
+  };
+  const auto number = [](const char*& p) {  // wrapping as assimp's strtoul10
+    unsigned value = 0;
+    for (; *p >= '0' && *p <= '9'; ++p) value = value * 10 + static_cast<unsigned>(*p - '0');
+    return value;
+  };
+  next_token();
+  if (car < end - 2 && car[0] == 'S' && car[1] == 'T') car += 2;
+  for (const char flag : {'C', 'N', '4'})
+    if (car < end - 1 && car[0] == flag) ++car;
+  const bool dimension = car < end - 1 && car[0] == 'n';
+  if (dimension) ++car;
+  if (car < end - 3 && car[0] == 'O' && car[1] == 'F' && car[2] == 'F') car += 3;
+  next_token();
+  if (dimension && number(car) > 3) return "";  // refused by assimp
+  next_token();
+  const unsigned vertices = number(car);
+  next_token();
+  const unsigned faces = number(car);
+  next_token();
+  number(car);
+  next_token();
+  if (vertices > text.size() || faces > text.size())
+    return "OFF header declares " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+           " faces" + limit;
+  unsigned read = 0, dropped = 0;
+  for (unsigned line = 0; *car != '\0' && read < faces; ++line) {
+    const char* const start = car;
+    while (!line_end(*car)) ++car;
+    if (car - start >= 4096) return "OFF line longer than 4095 characters (the reader's limit)";
+    const char* p = start;
+    while (*p == ' ' || *p == '\t') ++p;
+    const unsigned count = number(p);
+    if (line >= vertices && (count == 0 || count > 9) && ++dropped > faces)
+      return "OFF file has more face lines without a vertex count in 1..9 than the " +
+             std::to_string(faces) + " faces its header declares";
+    if (line >= vertices && count > 0 && count <= 9) ++read;
+    while (line_end(*car) && *car != '\0') ++car;
+  }
+  return "";
+}
+
+// assimp 5.2 reads a PLY header until an 'end_header' line (forever when there is none), and
+// allocates the counts an OFF or PLY header declares before reading them: such files are
+// refused before assimp sees them. Empty when the file may go to assimp.
+std::string HeaderProblem(const std::string& path) {
+  std::error_code ec;
+  const uintmax_t size = std::filesystem::file_size(path, ec);
+  const bool off = Lower(std::filesystem::path(path).extension().string()) == ".off";
+  constexpr size_t kHeadBytes = size_t{1} << 20;  // a PLY header, or the whole of an OFF file
+  std::ifstream in(path, std::ios::binary);
+  std::string head(static_cast<size_t>(off ? size : std::min<uintmax_t>(size, kHeadBytes)), '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  const std::string limit = " (a header may declare at most one element per byte of the file, " +
+                            std::to_string(size) + ")";
+  const size_t start = head.find_first_not_of(std::string("\r\n\f\0", 4));
+  if (start != std::string::npos && Lower(head.substr(start, 3)) == "ply") {
+    std::istringstream lines(head);
+    for (std::string line; std::getline(lines, line);) {
+      const size_t at = line.find_first_not_of(" \t");  // assimp ends a line at \r, \f or \0
+      if (at == std::string::npos || std::strchr("\r\f\v", line[at]) != nullptr) continue;
+      std::istringstream words(line.substr(at));
+      std::string word, name, count;
+      words >> word >> name >> count;
+      const char after = line.size() > at + word.size() ? line[at + word.size()] : ' ';
+      if (word == "end_header" && std::strchr(" \t\r\f", after) != nullptr) return "";
+      if (word == "element" && CountAbove(count, size))
+        return "PLY element '" + name + "' declares " + count + " entries" + limit;
+    }
+    return "PLY header has no 'end_header' line in its first " + std::to_string(kHeadBytes) + " bytes";
+  }
+  if (off || Lower(head.substr(0, 3)) == "off") {
+    if (!off) {  // read by assimp's OFF reader when no other claims it: all of it is needed
+      std::ifstream whole(path, std::ios::binary);
+      head.assign(std::istreambuf_iterator<char>(whole), std::istreambuf_iterator<char>());
+    }
+    return OffProblem(head, limit);
+  }
+  return "";
+}
+
 }  // namespace
 
 Mesh LoadMesh(const std::string& path, double scale) {
@@ -103,9 +231,17 @@ Mesh LoadMesh(const std::string& path, double scale) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "mesh file not found");
   if (!std::ifstream(path).good()) throw InputError(path, "mesh file cannot be opened");
+  const std::string header_problem = HeaderProblem(path);
+  if (!header_problem.empty()) throw InputError(path, "cannot read mesh: " + header_problem);
   Assimp::Importer importer;
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  // Read, check the faces, then post-process: assimp's steps fail on a face without vertices
+  // or with one out of range.
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (scene != nullptr && scene->mRootNode != nullptr) {
+    const std::string bad_face = BadFace(*scene);
+    if (!bad_face.empty()) throw InputError(path, "cannot read mesh: " + bad_face);
+    scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  }
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(path, std::string("cannot read mesh: ") + importer.GetErrorString());
   }
