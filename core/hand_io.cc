@@ -56,6 +56,8 @@ Hand LoadHand(const std::string& yaml_path, std::vector<std::string>* files_read
   joints.RequireMap();
   std::set<std::string> seen;
   for (const auto& kv : joints.node()) {
+    if (!kv.first.IsScalar())
+      throw InputError(yaml_path, "a joint name must be a plain name", kv.first.Mark().line + 1);
     const std::string name = kv.first.as<std::string>();
     const int j = hand.JointIndex(name);
     if (j < 0)

@@ -275,8 +275,10 @@ Hand ParseUrdf(const std::string& urdf_xml, const std::string& source, const std
 
 Hand LoadUrdf(const std::string& urdf_path, const std::string& palm_link,
               std::vector<std::string>* files_read) {
+  std::error_code ec;
   std::ifstream in(urdf_path);
-  if (!in) throw InputError(urdf_path, "cannot open URDF file (missing or unreadable)");
+  if (!in || !fs::is_regular_file(urdf_path, ec))
+    throw InputError(urdf_path, "cannot open URDF file (missing, unreadable or not a regular file)");
   std::stringstream text;
   text << in.rdbuf();
   if (files_read) files_read->push_back(urdf_path);

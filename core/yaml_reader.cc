@@ -1,14 +1,18 @@
 #include "core/yaml_reader.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace graspsim {
 
 YAML::Node LoadYamlFile(const std::string& path) {
+  std::error_code ec;
   std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot open file (missing or unreadable)");
+  if (!in || !std::filesystem::is_regular_file(path, ec))
+    throw InputError(path, "cannot open file (missing, unreadable or not a regular file)");
   std::stringstream text;
   text << in.rdbuf();
   try {
@@ -37,6 +41,9 @@ void YamlReader::RequireMap() const {
 void YamlReader::AllowOnly(const std::set<std::string>& allowed) const {
   RequireMap();
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar())
+      throw InputError(file_, "a key must be a plain name" + (context_.empty() ? "" : " in '" + context_ + "'"),
+                       kv.first.Mark().line + 1);
     const std::string key = kv.first.as<std::string>();
     if (!allowed.count(key)) {
       std::string list;
@@ -53,7 +60,7 @@ bool YamlReader::Has(const std::string& key) const { return node_.IsMap() && nod
 
 int YamlReader::LineOf(const std::string& key) const {
   for (const auto& kv : node_)
-    if (kv.first.as<std::string>() == key) return kv.second.Mark().line + 1;
+    if (kv.first.IsScalar() && kv.first.as<std::string>() == key) return kv.second.Mark().line + 1;
   return Line();
 }
 
@@ -111,6 +118,8 @@ int YamlReader::Integer(const std::string& key, int fallback) const {
   if (!Has(key)) return fallback;
   const double v = Number(key);
   if (v != std::floor(v)) Fail(key, "must be an integer");
+  if (!(std::abs(v) <= std::numeric_limits<int>::max()))
+    Fail(key, "must be an integer of magnitude at most " + std::to_string(std::numeric_limits<int>::max()));
   return static_cast<int>(v);
 }
 
