@@ -15,6 +15,16 @@ if(GRASPSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+option(GRASPSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang, ASan, UBSan)" OFF)
+if(GRASPSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "GRASPSIM_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  # Coverage instrumentation everywhere; the fuzz targets alone link libFuzzer (-fsanitize=fuzzer).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 # Every third-party dependency is found here, once; tools/setup.sh lists the Debian packages.

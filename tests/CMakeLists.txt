@@ -16,3 +16,6 @@ foreach(suite core quasistatic dynamics render tools)
       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+
+# The loader fuzz targets: replayed on their corpus in every build, libFuzzer with GRASPSIM_FUZZ.
+add_subdirectory(fuzz)

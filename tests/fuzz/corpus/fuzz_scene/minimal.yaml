@@ -1,0 +1,3 @@
+name: m
+hand: hands/sdm.yaml
+object: {mesh: box.stl, mass: 0.1}

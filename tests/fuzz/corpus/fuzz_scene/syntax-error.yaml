@@ -1,0 +1,3 @@
+name: s
+hand: [hands/sdm.yaml
+object: {mesh: box.stl
