@@ -4,6 +4,8 @@
 #   bash tools/setup.sh run [simulate flags...]   install, Release build, run `simulate` (mug scene)
 #   bash tools/setup.sh test                      install, Release build, run every test (ctest)
 #   bash tools/setup.sh sanitize                  install, ASan+UBSan build, run every test
+#   bash tools/setup.sh fuzz [RUNS [SECONDS]]     install, clang libFuzzer build, run each loader
+#                                                 fuzz target RUNS times (default 10^6), SECONDS at most
 #   bash tools/setup.sh deps                      install only
 #
 # This list is the one place where the project's dependencies are named.
@@ -25,6 +27,7 @@ PACKAGES=(
   libpng-dev             # libpng: PNG writing
   libgtest-dev           # GoogleTest
   libfreetype-dev fonts-dejavu-core   # text labels in rendered pictures
+  clang libfuzzer-14-dev # clang and libFuzzer: the loader fuzz targets (bash tools/setup.sh fuzz)
 )
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -72,5 +75,44 @@ case "$cmd" in
     ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       GRASPSIM_SANITIZED=1 ctest --output-on-failure -j "$JOBS" --timeout 1200
     ;;
-  *) echo "usage: bash tools/setup.sh run|test|sanitize|deps" >&2; exit 2 ;;
+  fuzz)
+    install_deps
+    runs="${1:-1000000}"
+    seconds="${2:-14400}"
+    dir="$ROOT/build-fuzz"
+    CC=clang CXX=clang++ cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DGRASPSIM_FUZZ=ON >/dev/null
+    cmake --build "$dir" -j "$JOBS" --target fuzz_mesh fuzz_scene fuzz_urdf
+    found=0
+    # One target at a time, one process each; each runs on a copy of its corpus, so the
+    # committed corpus stays as it is. Leaks inside assimp and urdfdom are suppressed.
+    for target in fuzz_mesh fuzz_scene fuzz_urdf; do
+      work="$dir/fuzz-runs/$target"
+      rm -rf "$work" && mkdir -p "$work/corpus" "$work/artifacts"
+      cp "$ROOT/tests/fuzz/corpus/$target/"* "$work/corpus/"
+      echo "setup: $target: $runs runs, at most $seconds s (log: $work/log)"
+      start=$(date +%s)
+      LSAN_OPTIONS="suppressions=$ROOT/tests/fuzz/lsan.supp" UBSAN_OPTIONS=print_stacktrace=1 \
+        "$dir/tests/fuzz/$target" -runs="$runs" -max_total_time="$seconds" -timeout=10 \
+        -dict="$ROOT/tests/fuzz/$target.dict" -artifact_prefix="$work/artifacts/" \
+        -print_final_stats=1 "$work/corpus" >"$work/log" 2>&1 || true
+      elapsed=$(( $(date +%s) - start ))
+      execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log" | tail -1)
+      last=$(grep -E '^#[0-9]+' "$work/log" | tail -1)
+      cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<<"$last")
+      execs=${execs:-$(sed -n 's/^#\([0-9]*\).*/\1/p' <<<"$last")}
+      ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<<"$last")
+      corp=$(sed -n 's/.* corp: \([0-9]*\).*/\1/p' <<<"$last")
+      crashes=$(find "$work/artifacts" -type f | wc -l)
+      echo "setup: $target: ${execs:-?} executions in ${elapsed} s, cov ${cov:-?} ft ${ft:-?}," \
+           "corpus ${corp:-?}, crashes $crashes"
+      if [ "$crashes" -gt 0 ]; then
+        found=1
+        find "$work/artifacts" -type f -printf "setup: $target:   %p\n"
+        grep -m1 -E 'ERROR|SUMMARY|runtime error' "$work/log" | sed "s/^/setup: $target:   /" || true
+      fi
+    done
+    exit "$found"
+    ;;
+  *) echo "usage: bash tools/setup.sh run|test|sanitize|fuzz|deps" >&2; exit 2 ;;
 esac
