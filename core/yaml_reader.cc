@@ -73,7 +73,9 @@ std::string YamlReader::String(const std::string& key) const {
   if (!Has(key)) Fail(key, "missing required key");
   const YAML::Node v = node_[key];
   if (!v.IsScalar()) Fail(key, "must be a string");
-  return v.as<std::string>();
+  const std::string text = v.as<std::string>();
+  if (text.find('\0') != std::string::npos) Fail(key, "must not contain a NUL character");
+  return text;
 }
 
 std::string YamlReader::String(const std::string& key, const std::string& fallback) const {
