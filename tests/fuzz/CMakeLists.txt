@@ -4,8 +4,12 @@
 #    and a fixed number of deterministic mutations of it;
 #  - GRASPSIM_FUZZ=ON (clang): <t> is the libFuzzer binary (bash tools/setup.sh fuzz runs it).
 set(FUZZ_TARGETS fuzz_mesh fuzz_scene fuzz_urdf)
-set(FUZZ_MUTATIONS 2000)            # per target: a few seconds in Release
-set(FUZZ_SANITIZED_MUTATIONS 500)   # under GRASPSIM_SANITIZED=1 (ASan/UBSan), about as long
+set(FUZZ_MUTATIONS 2000)  # per target: under 10 s in Release
+# Under GRASPSIM_SANITIZED=1 (ASan, UBSan), under 20 s each: assimp's OBJ reader fills two 16 MB
+# buffers per file, slow in a sanitized process.
+set(FUZZ_SANITIZED_MUTATIONS_fuzz_mesh 200)
+set(FUZZ_SANITIZED_MUTATIONS_fuzz_scene 500)
+set(FUZZ_SANITIZED_MUTATIONS_fuzz_urdf 500)
 
 foreach(target ${FUZZ_TARGETS})
   add_executable(${target}_replay ${target}.cc replay_main.cc)
@@ -13,7 +17,7 @@ foreach(target ${FUZZ_TARGETS})
   target_compile_definitions(${target}_replay PRIVATE GRASPSIM_SOURCE_DIR="${GRASPSIM_SOURCE_DIR}")
   add_test(NAME FuzzReplay.${target}
            COMMAND ${target}_replay --mutations ${FUZZ_MUTATIONS}
-                   --sanitized-mutations ${FUZZ_SANITIZED_MUTATIONS}
+                   --sanitized-mutations ${FUZZ_SANITIZED_MUTATIONS_${target}}
                    --dict ${CMAKE_CURRENT_SOURCE_DIR}/${target}.dict
                    --save ${CMAKE_CURRENT_BINARY_DIR}
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
