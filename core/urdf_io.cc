@@ -6,6 +6,7 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -242,10 +243,50 @@ struct UrdfBuilder {
   }
 };
 
+// tinyxml 2.6, under urdfdom, parses nested elements by recursion without a limit, and the builder
+// above recurses along the kinematic tree: deeper XML and more links than these are refused.
+constexpr int kMaxXmlDepth = 100;
+constexpr size_t kMaxLinks = 1000;
+
+// Element nesting depth as tinyxml sees it: comments and CDATA skipped, quoted values in tags.
+int XmlDepth(const std::string& xml) {
+  int depth = 0, deepest = 0;
+  for (size_t i = xml.find('<'); i != std::string::npos; i = xml.find('<', i + 1)) {
+    const char next = i + 1 < xml.size() ? xml[i + 1] : '\0';
+    size_t end = std::string::npos;
+    if (xml.compare(i, 4, "<!--") == 0) {
+      end = xml.find("-->", i);
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      end = xml.find("]]>", i);
+    } else if (next == '!' || next == '?') {
+      end = xml.find('>', i);
+    } else {
+      char quote = 0;
+      for (end = i + 1; end < xml.size() && (quote != 0 || xml[end] != '>'); ++end) {
+        if (quote == 0 && (xml[end] == '"' || xml[end] == '\'')) {
+          quote = xml[end];
+        } else if (xml[end] == quote) {
+          quote = 0;
+        }
+      }
+      if (next == '/') {
+        --depth;
+      } else if (end >= xml.size() || xml[end - 1] != '/') {
+        deepest = std::max(deepest, ++depth);
+      }
+    }
+    if (end == std::string::npos || end >= xml.size()) break;
+    i = end;
+  }
+  return deepest;
+}
+
 }  // namespace
 
 Hand ParseUrdf(const std::string& urdf_xml, const std::string& source, const std::string& palm_link,
                const std::string& mesh_base_dir, std::vector<std::string>* files_read) {
+  if (XmlDepth(urdf_xml) > kMaxXmlDepth)
+    throw InputError(source, "invalid URDF: elements nested deeper than " + std::to_string(kMaxXmlDepth));
   urdf::ModelInterfaceSharedPtr model;
   std::string messages;
   {
@@ -259,6 +300,9 @@ Hand ParseUrdf(const std::string& urdf_xml, const std::string& source, const std
   if (!model) throw InputError(source, "invalid URDF: " + (messages.empty() ? "parse failed" : messages));
   const urdf::LinkConstSharedPtr root = model->getRoot();
   if (!root) throw InputError(source, "invalid URDF: no root link");
+  if (model->links_.size() > kMaxLinks)
+    throw InputError(source, "URDF has " + std::to_string(model->links_.size()) + " links, more than the " +
+                                 std::to_string(kMaxLinks) + " supported");
   if (!palm_link.empty() && root->name != palm_link) {
     if (!model->getLink(palm_link))
       throw InputError(source, "palm link '" + palm_link + "' is not a <link> of the URDF");

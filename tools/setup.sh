@@ -93,7 +93,7 @@ case "$cmd" in
       echo "setup: $target: $runs runs, at most $seconds s (log: $work/log)"
       start=$(date +%s)
       LSAN_OPTIONS="suppressions=$ROOT/tests/fuzz/lsan.supp" UBSAN_OPTIONS=print_stacktrace=1 \
-        "$dir/tests/fuzz/$target" -runs="$runs" -max_total_time="$seconds" -timeout=10 \
+        "$dir/tests/fuzz/$target" -runs="$runs" -max_total_time="$seconds" -timeout=10 -max_len=8192 \
         -dict="$ROOT/tests/fuzz/$target.dict" -artifact_prefix="$work/artifacts/" \
         -print_final_stats=1 "$work/corpus" >"$work/log" 2>&1 || true
       elapsed=$(( $(date +%s) - start ))
