@@ -77,7 +77,7 @@ json Parse(const std::string& text, const char* which) {
 
 std::vector<std::string> CompareResults(const std::string& expected, const std::string& actual,
                                         double relative_tolerance, int max_lines) {
-  Comparer c{relative_tolerance, max_lines};
+  Comparer c{relative_tolerance, max_lines, 0, {}};
   c.Compare(Parse(expected, "the expected file"), Parse(actual, "the actual file"), "");
   if (c.count > max_lines) c.lines.push_back("... and " + std::to_string(c.count - max_lines) + " more");
   return c.lines;
