@@ -86,7 +86,7 @@ void CollisionWorld::VisitPairs(int link, const std::function<double()>& bound,
       if (AabbGap(smin, smax, ToBt(b.min), ToBt(b.max)) > bound()) continue;
       ContactPoint cp;
       ++num_queries_;
-      if (surface->Closest(s, shape_pose, &cp)) {
+      if (surface->Closest(s, shape_pose, &cp, bound())) {
         cp.link = link;
         visit(cp);
       }
@@ -134,7 +134,7 @@ std::vector<ContactPoint> CollisionWorld::LinkContacts(int link, double toleranc
       const Pose shape_pose = link_poses_[link] * ls.origin;
       ContactPoint cp;
       ++num_queries_;
-      if (!surface->Closest(s, shape_pose, &cp) || cp.distance > tolerance) continue;
+      if (!surface->Closest(s, shape_pose, &cp, std::nextafter(tolerance, std::numeric_limits<double>::infinity())) || cp.distance > tolerance) continue;
       cp.link = link;
       const size_t first = out.size();
       out.push_back(cp);

@@ -38,7 +38,8 @@ class CollisionWorld {
   const std::vector<Pose>& LinkPoses() const { return link_poses_; }
 
   // Signed distance from `link` to the object (min over object parts and link shapes);
-  // `closest` (if not null) receives the closest pair. +infinity when far beyond `max_distance`.
+  // `closest` (if not null) receives the closest pair. At `max_distance` or beyond the value is
+  // only known to be that far: +infinity (or the exact distance, when it was cheap to find).
   double LinkDistance(int link, ContactPoint* closest = nullptr, double max_distance = 1.0) const;
   // Min of LinkDistance over all links (the palm included).
   double HandDistance(int* closest_link = nullptr) const;

@@ -26,16 +26,23 @@ struct GeometryOptions {
   bool IsValid(std::string* error) const;
 };
 
-// Builds every shape of `scene` once. `scene` must outlive the result. Throws
-// std::invalid_argument when the options are invalid, the object has no mass or no part
-// with volume.
+// Builds every shape of `scene` once; the object's dynamics body (for a surface object, its
+// convex decomposition, which can take seconds) on first use by a dynamics world or
+// ObjectDecomposition, or by PrepareDynamics. `scene` must outlive the result. Throws
+// std::invalid_argument when the options are invalid or the object has no mass.
 std::shared_ptr<const SceneGeometry> BuildSceneGeometry(const Scene& scene,
                                                         const GeometryOptions& options = {});
+
+// Builds the object's dynamics body now (thread-safe, once): a failing decomposition then
+// throws here (InputError naming the mesh; std::invalid_argument when no part has volume)
+// rather than in the first dynamics world.
+void PrepareDynamics(const SceneGeometry& geometry);
 
 // The options the geometry was built with.
 const GeometryOptions& GeometryOptionsOf(const SceneGeometry& geometry);
 
-// A surface object's convex decomposition (its dynamics body); null for a convex-part object.
+// A surface object's convex decomposition (its dynamics body, built now if it was not yet);
+// null for a convex-part object.
 const Decomposition* ObjectDecomposition(const SceneGeometry& geometry);
 
 }  // namespace graspsim

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <numeric>
 #include <set>
 
 #include "quasistatic/contact_qp.h"
@@ -142,15 +143,25 @@ class Closer {
   // Conservative advancement in alpha until a moving link touches, a joint reaches a limit or
   // alpha reaches alpha_max. Returns false when the analysis has ended (unstable grasp).
   bool AdvanceToNextEvent(double alpha_max) {
+    // The step is the smallest over the moving links; the link that limited the last step is
+    // queried first, so that the others' queries are bounded early. The order changes no result.
+    std::vector<int> order(hand_.NumLinks());
+    std::iota(order.begin(), order.end(), 0);
+    std::vector<double> last_step(hand_.NumLinks(), 0.0);
     for (int step = 0; step < options_.max_advance_steps; ++step) {
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return last_step[a] < last_step[b]; });
       double dalpha = std::numeric_limits<double>::infinity();
-      for (int l = 0; l < hand_.NumLinks(); ++l) {
+      for (int l : order) {
         if (state_.link_touching[l]) continue;
         const double v = LinkSpeedBound(l);
         if (v <= 0.0) continue;
-        const double d = ws_->world()->LinkDistance(l, nullptr, 1.0);
+        // A link farther than this neither touches nor shortens the step: its distance need
+        // not be known beyond it (LinkDistance then returns +infinity).
+        const double bound = std::min(1.0, std::max(2.0 * tol_, dalpha * v + tol_));
+        const double d = ws_->world()->LinkDistance(l, nullptr, bound);
         if (d <= tol_) return HandleNewContacts();
-        dalpha = std::min(dalpha, std::max(d - 0.5 * tol_, 0.5 * tol_) / v);
+        last_step[l] = std::max(d - 0.5 * tol_, 0.5 * tol_) / v;
+        dalpha = std::min(dalpha, last_step[l]);
       }
       const double limit_alpha = NextLimitAlpha();
       double next = std::min({state_.alpha + dalpha, limit_alpha, alpha_max});

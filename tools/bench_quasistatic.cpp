@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <numeric>
 #include <vector>
@@ -18,6 +19,13 @@
 namespace graspsim {
 namespace {
 
+// Processor time of the calling thread (s): unlike wall time, not inflated by other processes.
+double ThreadSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 double Percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -28,12 +36,14 @@ double Percentile(std::vector<double> v, double p) {
 void Bench(const Scene& scene, int repeat) {
   const std::vector<Candidate> candidates = GenerateCandidates(scene);
   QsWorkspace ws(scene);
-  std::vector<double> per_candidate, per_qp, qps, stable_times;
+  std::vector<double> per_candidate, per_candidate_cpu, per_qp, qps, stable_times;
   std::map<std::string, int> outcomes;
   double total = 0.0, qp_total = 0.0, queries = 0.0;
   for (int pass = 0; pass < repeat; ++pass)
     for (const Candidate& c : candidates) {
+      const double cpu0 = ThreadSeconds();
       const QsResult r = AnalyzeCandidate(scene, c, &ws);
+      per_candidate_cpu.push_back(ThreadSeconds() - cpu0);
       per_candidate.push_back(r.seconds);
       qps.push_back(r.num_qps);
       total += r.seconds;
@@ -49,6 +59,8 @@ void Bench(const Scene& scene, int repeat) {
   std::printf("per candidate: median %.2f ms, p90 %.2f ms, mean %.2f ms, max %.2f ms\n",
               1e3 * Percentile(per_candidate, 0.5), 1e3 * Percentile(per_candidate, 0.9),
               1e3 * total / per_candidate.size(), 1e3 * Percentile(per_candidate, 1.0));
+  std::printf("per candidate, processor time of the thread: median %.2f ms, p90 %.2f ms\n",
+              1e3 * Percentile(per_candidate_cpu, 0.5), 1e3 * Percentile(per_candidate_cpu, 0.9));
   std::printf("per stable candidate: median %.2f ms (%zu stable; the paper: 100-200 ms)\n",
               1e3 * Percentile(stable_times, 0.5), stable_times.size());
   std::printf("per QP (candidate means): median %.2f ms, p90 %.2f ms; QPs per candidate: mean %.2f, max %.0f\n",

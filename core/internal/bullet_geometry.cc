@@ -114,8 +114,8 @@ SceneGeometry::SceneGeometry(const Scene& scene, const GeometryOptions& options)
     : scene_(scene), options_(options) {
   std::string error;
   if (!options.IsValid(&error) || !options.decomposition.IsValid(&error)) throw std::invalid_argument(error);
+  if (!(scene.object.mass_properties.mass > 0.0)) throw std::invalid_argument("SceneGeometry: the object has no mass");
   BuildProximity();
-  BuildDynamicsObject();
   BuildDynamicsHand();
   table_shape_ = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0);
 }
@@ -203,20 +203,33 @@ std::unique_ptr<btCollisionShape> SceneGeometry::MakeDynamicsLeaf(const Shape& s
   return nullptr;
 }
 
-void SceneGeometry::BuildDynamicsObject() {
+const internal::DynamicsBody& SceneGeometry::object_body() const {
+  std::call_once(object_once_, [this] { BuildDynamicsObject(); });
+  return object_body_;
+}
+
+const Decomposition* SceneGeometry::decomposition() const {
+  object_body();
+  return decomposition_.get();
+}
+
+void SceneGeometry::BuildDynamicsObject() const {
   const SceneObject& obj = scene_.object;
   const MassProperties& mp = obj.mass_properties;
-  if (!(mp.mass > 0.0)) throw std::invalid_argument("SceneGeometry: the object has no mass");
-  object_body_.frame = ComputePrincipalFrame(mp.com, mp.inertia);
-  const Pose to_body = object_body_.frame.pose.inverse();
-  btCompoundShape* compound = NewCompound();
+  // Everything is built into locals first: a throw leaves the members untouched for a retry.
+  internal::DynamicsBody body;
+  body.frame = ComputePrincipalFrame(mp.com, mp.inertia);
+  const Pose to_body = body.frame.pose.inverse();
+  auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/true);
+  compound->setMargin(options_.dynamics_margin);
+  std::unique_ptr<Decomposition> decomposition;
   const std::vector<MeshPart>* parts = &obj.mesh.parts;
   if (!obj.convex_parts) {
     // One surface: its convex decomposition is the body (cached on disk when asked).
-    decomposition_ = std::make_unique<Decomposition>(
-        DecomposeConvex(obj.surface, options_.decomposition, obj.mesh_path));
-    parts = &decomposition_->hulls;
+    decomposition = std::make_unique<Decomposition>(DecomposeConvex(obj.surface, options_.decomposition, obj.mesh_path));
+    parts = &decomposition->hulls;
   }
+  std::vector<std::unique_ptr<btCollisionShape>> leaves;
   for (const MeshPart& part : *parts) {
     if (part.vertices.size() < 4) continue;
     std::vector<Vec3> points;
@@ -224,11 +237,15 @@ void SceneGeometry::BuildDynamicsObject() {
     for (const Vec3& v : part.vertices) points.push_back(to_body * v);
     auto hull = MakeDynamicsHull(points);
     compound->addChildShape(btTransform::getIdentity(), hull.get());
-    dynamics_leaves_.push_back(std::move(hull));
+    leaves.push_back(std::move(hull));
   }
   if (compound->getNumChildShapes() == 0)
     throw std::invalid_argument("SceneGeometry: the object mesh has no part with volume");
-  object_body_.shape = Simplify(compound);
+  body.shape = Simplify(compound.get());
+  object_body_ = body;
+  decomposition_ = std::move(decomposition);
+  object_leaves_ = std::move(leaves);
+  object_compound_ = std::move(compound);
 }
 
 void SceneGeometry::BuildDynamicsHand() {
@@ -271,5 +288,7 @@ std::shared_ptr<const SceneGeometry> BuildSceneGeometry(const Scene& scene, cons
 const GeometryOptions& GeometryOptionsOf(const SceneGeometry& geometry) { return geometry.options(); }
 
 const Decomposition* ObjectDecomposition(const SceneGeometry& geometry) { return geometry.decomposition(); }
+
+void PrepareDynamics(const SceneGeometry& geometry) { geometry.object_body(); }
 
 }  // namespace graspsim

@@ -10,6 +10,7 @@
 #include <LinearMath/btTransform.h>
 
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "core/geometry.h"
@@ -80,14 +81,16 @@ class SceneGeometry {
 
   // Dynamics role.
   const internal::DynamicsBody& link_body(int link) const { return link_bodies_[link]; }
-  const internal::DynamicsBody& object_body() const { return object_body_; }
+  // The object's body, built on first use (a surface object's decomposition can take seconds);
+  // thread-safe. Throws what BuildDynamicsObject throws, on every call until one succeeds.
+  const internal::DynamicsBody& object_body() const;
   const btStaticPlaneShape* table_shape() const { return table_shape_.get(); }
-  // A surface object's convex decomposition; null for convex parts.
-  const Decomposition* decomposition() const { return decomposition_.get(); }
+  // A surface object's convex decomposition (built with the object's body); null for convex parts.
+  const Decomposition* decomposition() const;
 
  private:
   void BuildProximity();
-  void BuildDynamicsObject();
+  void BuildDynamicsObject() const;  // the object's body and decomposition, once (mutable members)
   void BuildDynamicsHand();
   btCompoundShape* NewCompound();
   std::unique_ptr<btCollisionShape> MakeDynamicsLeaf(const Shape& shape);
@@ -102,9 +105,13 @@ class SceneGeometry {
   std::vector<std::unique_ptr<btCollisionShape>> dynamics_leaves_;
   std::vector<std::unique_ptr<btCompoundShape>> dynamics_compounds_;
   std::vector<internal::DynamicsBody> link_bodies_;  // Hand order
-  internal::DynamicsBody object_body_;
   std::unique_ptr<btStaticPlaneShape> table_shape_;
-  std::unique_ptr<Decomposition> decomposition_;
+  // Built under object_once_ by object_body(), then read-only.
+  mutable std::once_flag object_once_;
+  mutable internal::DynamicsBody object_body_;
+  mutable std::unique_ptr<Decomposition> decomposition_;
+  mutable std::vector<std::unique_ptr<btCollisionShape>> object_leaves_;
+  mutable std::unique_ptr<btCompoundShape> object_compound_;
 };
 
 }  // namespace graspsim

@@ -4,7 +4,8 @@
 // tolerance (1e-6) the distance can be tens of micrometres off, so the request asks for 1e-9.
 // Mesh-shape distance has no signed form: when a link overlaps the surface, a collision query
 // gives a contact point and normal, and its depth (a per-triangle estimate) is used as the
-// negative distance.
+// negative distance. Queries go through the geometry-level calls: a CollisionObject would
+// recompute (and write) the shared model's bounding box on every construction.
 #include "core/internal/surface_proximity.h"
 
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -17,6 +18,8 @@
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace graspsim::internal {
@@ -104,16 +107,20 @@ SurfaceProximity::SurfaceProximity(const MeshPart& surface, const std::vector<co
 
 SurfaceProximity::~SurfaceProximity() = default;
 
-bool SurfaceProximity::Closest(int shape, const Pose& shape_pose, ContactPoint* out) const {
-  const fcl::CollisionObjectd link(model_->links[shape], fcl::Transform3d(shape_pose.matrix()));
-  const fcl::CollisionObjectd object(model_->mesh, fcl::Transform3d::Identity());
+bool SurfaceProximity::Closest(int shape, const Pose& shape_pose, ContactPoint* out, double bound) const {
+  const fcl::Transform3d link_tf(shape_pose.matrix());
+  const fcl::Transform3d identity = fcl::Transform3d::Identity();
   fcl::DistanceRequestd request(/*enable_nearest_points=*/true);
   request.distance_tolerance = 1e-9;
   fcl::DistanceResultd result;
+  // FCL keeps the smallest distance found so far in the result and prunes every bounding volume
+  // at least that far: starting from `bound` prunes what lies beyond it from the start.
+  if (bound < result.min_distance) result.min_distance = bound;
   // The mesh first: FCL 0.7 reports the nearest points of a shape-mesh query in the order of
   // its internal mesh-shape call, so this order gives nearest_points[0] on the mesh.
-  fcl::distance(&object, &link, request, result);
+  fcl::distance(model_->mesh.get(), identity, model_->links[shape].get(), link_tf, request, result);
   out->part = 0;
+  if (result.b1 == fcl::DistanceResultd::NONE && !(result.min_distance < bound)) return false;
   if (result.min_distance > 0.0) {
     out->distance = result.min_distance;
     out->point = result.nearest_points[0];
@@ -129,7 +136,7 @@ bool SurfaceProximity::Closest(int shape, const Pose& shape_pose, ContactPoint* 
   // Overlapping: the deepest of the per-triangle contacts.
   fcl::CollisionRequestd creq(/*num_max_contacts=*/64, /*enable_contact=*/true);
   fcl::CollisionResultd cres;
-  fcl::collide(&object, &link, creq, cres);
+  fcl::collide(model_->mesh.get(), identity, model_->links[shape].get(), link_tf, creq, cres);
   if (!cres.isCollision()) {
     // Touching at the tolerance of the distance query.
     out->distance = 0.0;
@@ -158,17 +165,18 @@ bool SurfaceProximity::Closest(int shape, const Pose& shape_pose, ContactPoint* 
 
 void SurfaceProximity::AddPatchPoints(int shape, const Pose& shape_pose, double tolerance, double spacing,
                                       std::vector<ContactPoint>* contacts) const {
-  const fcl::CollisionObjectd object(model_->mesh, fcl::Transform3d::Identity());
+  const fcl::Transform3d identity = fcl::Transform3d::Identity();
   for (const Vec3& corner : model_->corners[shape]) {
     const Vec3 c = shape_pose * corner;
     fcl::Transform3d at = fcl::Transform3d::Identity();
     at.translation() = c;
-    const fcl::CollisionObjectd probe(model_->point, at);
     fcl::DistanceRequestd request(/*enable_nearest_points=*/true);
     request.distance_tolerance = 1e-9;
     fcl::DistanceResultd result;
-    fcl::distance(&object, &probe, request, result);
-    if (!(result.min_distance > 0.0) || result.min_distance > tolerance) continue;
+    result.min_distance = std::nextafter(tolerance, std::numeric_limits<double>::infinity());  // prunes beyond it
+    fcl::distance(model_->mesh.get(), identity, model_->point.get(), at, request, result);
+    if (result.b1 == fcl::DistanceResultd::NONE || !(result.min_distance > 0.0) || result.min_distance > tolerance)
+      continue;
     const Vec3 p = result.nearest_points[0];
     bool near = false;
     for (size_t i = 0; i < contacts->size(); ++i)

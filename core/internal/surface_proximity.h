@@ -4,6 +4,7 @@
 // the geometry (core/geometry.h), read-only after; FCL allows concurrent queries on one model.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -27,8 +28,10 @@ class SurfaceProximity {
   // The closest pair between link shape `shape` posed at `shape_pose` (shape frame in the object
   // frame) and the surface: point on the surface, point on the link, normal from the hand into
   // the object, signed distance (< 0 when they overlap; its depth is then only an estimate).
-  // False when the query gave nothing.
-  bool Closest(int shape, const Pose& shape_pose, ContactPoint* out) const;
+  // False when the query gave nothing or the distance is `bound` (m) or more: the hierarchy is
+  // not searched beyond it, which makes far queries cheap.
+  bool Closest(int shape, const Pose& shape_pose, ContactPoint* out,
+               double bound = std::numeric_limits<double>::infinity()) const;
 
   // The patch around a contact: the corners of link shape `shape` (box corners, points on a
   // cylinder's rims, a hull's vertices) within `tolerance` (m) of the surface, each as a contact

@@ -99,7 +99,9 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
   GeometryOptions geometry_options;
   geometry_options.decomposition.cache_dir = options.cache_dir;
   const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene, geometry_options);
-  if (const Decomposition* d = ObjectDecomposition(*geometry)) {
+  // The decomposition is the dynamics body: built (or loaded) only when there are dynamics.
+  const Decomposition* d = options.dynamics != PipelineOptions::DynamicsMode::kNone ? ObjectDecomposition(*geometry) : nullptr;
+  if (d) {
     run.decomposition_parts = static_cast<int>(d->hulls.size());
     run.decomposition_deviation = d->deviation;
     run.decomposition_from_cache = d->from_cache;
