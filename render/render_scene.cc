@@ -28,6 +28,24 @@ Color FingerColor(int finger) {
   return kPalette[((finger % n) + n) % n];
 }
 
+Color PartColor(int part) {
+  // Hue steps of the golden angle (137.5 deg) keep neighbours apart for any count; hues within
+  // 25 deg of red (the contacts' colour) are moved out of that band.
+  double hue = std::fmod(40.0 + 137.508 * std::max(part, 0), 360.0);
+  if (hue < 25.0) hue += 25.0;
+  if (hue > 335.0) hue -= 25.0;
+  const double s = part % 2 == 0 ? 0.55 : 0.40, v = part % 3 == 0 ? 0.85 : 0.75;
+  const double c = v * s, h = hue / 60.0, x = c * (1.0 - std::abs(std::fmod(h, 2.0) - 1.0)), m = v - c;
+  double r = 0, g = 0, b = 0;
+  if (h < 1) r = c, g = x;
+  else if (h < 2) r = x, g = c;
+  else if (h < 3) g = c, b = x;
+  else if (h < 4) g = x, b = c;
+  else if (h < 5) r = x, b = c;
+  else r = c, b = x;
+  return Color{r + m, g + m, b + m, 1.0};
+}
+
 MeshItem& RenderScene::AddMesh(const Mesh& mesh, const Pose& pose, const Color& color) {
   MeshItem item;
   item.mesh = mesh;

@@ -16,6 +16,7 @@ namespace graspsim {
 
 // Palette shared by the pictures: one colour per finger, the palm, the object, overlays.
 Color FingerColor(int finger);  // finger 0, 1, 2... cycles through 8 distinct colours
+Color PartColor(int part);      // object part 0, 1, 2...: hues a golden angle apart, never red
 inline constexpr Color kPalmColor{0.42, 0.44, 0.48, 1.0};
 inline constexpr Color kObjectColor{0.80, 0.78, 0.74, 1.0};  // neutral warm grey
 inline constexpr Color kContactColor{0.90, 0.10, 0.10, 1.0};

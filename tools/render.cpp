@@ -1,17 +1,24 @@
-// render: a picture of any candidate of a scene.
+// render: a picture of any candidate of a scene, or of the object's convex parts.
 //
 //   render --scene scenes/mug.yaml --candidate 12 [--posture rest|final] [--view three_quarter]
 //          [--cones] [--width 800 --height 600] -o grasp.png
+//   render --scene scenes/cup.yaml --decomposition [--candidate 12] [--cache DIR] -o parts.png
 //
 // Without --scene, the shipped mug (found as by simulate: --scenes-dir DIR, $GRASPSIM_SCENES, ...).
 // `rest`: the hand placed by the approach, fingers at rest; `final`: after the quasistatic
-// closing (Algorithm 1), with its contacts. Exit codes: 0 success, 2 bad input, 1 internal failure.
+// closing (Algorithm 1), with its contacts. `--decomposition` draws the object as the dynamic
+// check's body, each convex part in its own colour (a one-surface object's decomposition, loaded
+// from the cache or computed; a convex-part object's parts), with the hand when a candidate is
+// given. Exit codes: 0 success, 2 bad input, 1 internal failure.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "core/candidates.h"
 #include "core/error.h"
+#include "core/geometry.h"
 #include "tools/lib/cli.h"
 #include "core/scene.h"
 #include "quasistatic/grasp_analysis.h"
@@ -22,38 +29,67 @@
 namespace graspsim {
 namespace {
 
+std::string Millimetres(double m) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.2f mm", m * 1e3);
+  return buf;
+}
+
 int Main(int argc, char** argv) {
-  CLI::App app{"graspsim render: a picture of one grasp candidate"};
-  std::string scene_path, posture = "final", view = "approach", output;
-  int candidate_id = 0, width = 0, height = 0;
-  bool cones = false;
+  CLI::App app{"graspsim render: a picture of one grasp candidate, or of the object's convex parts"};
+  std::string scene_path, posture = "final", view, output, cache_dir = "out/cache";
+  int candidate_id = -1, width = 0, height = 0;
+  bool cones = false, decomposition = false;
   std::string scenes_dir;
   app.add_option("--scene", scene_path, "scene YAML file (default: the shipped mug.yaml)");
   AddScenesDirOption(&app, &scenes_dir);
-  app.add_option("--candidate", candidate_id, "candidate id (as in results.json)")->required()
+  app.add_option("--candidate", candidate_id, "candidate id (as in results.json); required without --decomposition")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--posture", posture, "rest (after the approach) or final (after the closing)")
       ->check(CLI::IsMember({"rest", "final"}));
   std::vector<std::string> views = NamedViewNames();
   views.push_back("approach");
-  app.add_option("--view", view, "approach (across the closing axis) or a named view")->check(CLI::IsMember(views));
+  app.add_option("--view", view,
+                 "approach (across the closing axis; the default with a candidate) or a named view "
+                 "(three_quarter without one)")
+      ->check(CLI::IsMember(views));
   app.add_flag("--cones", cones, "draw the friction cones at the contacts");
+  app.add_flag("--decomposition", decomposition, "draw the object's convex parts (the dynamics body) in colours");
+  app.add_option("--cache", cache_dir, "where convex decompositions are cached (default: out/cache, as simulate)");
   app.add_option("--width", width, "image width (default: the scene's render.width)")->check(CLI::Range(16, 8192));
   app.add_option("--height", height, "image height (default: the scene's render.height)")->check(CLI::Range(16, 8192));
   app.add_option("-o,--output", output, "PNG file to write")->required();
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
+  if (candidate_id < 0 && !decomposition) {
+    std::cerr << "render: error: --candidate is required (or --decomposition for the object's parts)\n";
+    return 2;
+  }
+  if (view.empty()) view = candidate_id >= 0 ? "approach" : "three_quarter";
+  if (view == "approach" && candidate_id < 0) {
+    std::cerr << "render: error: --view approach needs a --candidate\n";
+    return 2;
+  }
   if (scene_path.empty() || !scenes_dir.empty()) scenes_dir = FindScenesDir(scenes_dir);
   if (scene_path.empty()) scene_path = ShippedScene(scenes_dir, "mug");
   const Scene scene = LoadScene(scene_path, StderrWarnings("render"));
-  const std::vector<Candidate> candidates = GenerateCandidates(scene);
-  if (candidate_id >= static_cast<int>(candidates.size())) {
-    std::cerr << "render: error: " << scene_path << " has " << candidates.size() << " candidates (0.."
-              << candidates.size() - 1 << "), not " << candidate_id << "\n";
-    return 2;
+
+  // The dynamics body, when asked for: a surface object's decomposition, or the convex parts.
+  GeometryOptions geometry_options;
+  geometry_options.decomposition.cache_dir = cache_dir;
+  const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene, geometry_options);
+  const std::vector<MeshPart>* parts = nullptr;
+  std::string parts_label;
+  if (decomposition) {
+    if (const Decomposition* d = ObjectDecomposition(*geometry)) {
+      parts = &d->hulls;
+      parts_label = "convex decomposition: " + std::to_string(d->hulls.size()) + " parts, deviation " +
+                    Millimetres(d->deviation) + (d->from_cache ? " (from the cache)" : "");
+    } else {
+      parts = &scene.object.mesh.parts;
+      parts_label = "convex parts: " + std::to_string(parts->size()) + " (used as given)";
+    }
   }
-  const Candidate& c = candidates[candidate_id];
-  QsWorkspace ws(scene);
-  const QsResult r = AnalyzeCandidate(scene, c, &ws);
+
   RenderOptions ro;
   ro.width = width > 0 ? width : scene.render.width;
   ro.height = height > 0 ? height : scene.render.height;
@@ -61,16 +97,37 @@ int Main(int argc, char** argv) {
   GraspPictureOptions o;
   o.view = view;
   o.cones = cones;
-  const bool final_posture = posture == "final";
-  o.label = scene.name + "  candidate " + std::to_string(c.id) + " (" + c.face + ", roll " +
-            std::to_string(static_cast<int>(c.roll_deg)) + ")  " + posture + "\nquasistatic: " +
-            OutcomeName(r.outcome) + (r.outcome == QsOutcome::kStable ? "" : " - " + r.message);
-  const std::vector<QsContact> none;
-  const Image img = RenderGrasp(&renderer, scene, r.palm, final_posture ? r.final_q : scene.hand.RestPosture(),
-                                final_posture ? r.contacts : none, o);
+  o.object_parts = parts;
+  Image img;
+  std::string what;
+  if (candidate_id < 0) {
+    o.hand = false;
+    o.label = scene.name + "  " + parts_label;
+    img = RenderGrasp(&renderer, scene, Pose::Identity(), scene.hand.RestPosture(), {}, o);
+    what = parts_label;
+  } else {
+    const std::vector<Candidate> candidates = GenerateCandidates(scene);
+    if (candidate_id >= static_cast<int>(candidates.size())) {
+      std::cerr << "render: error: " << scene_path << " has " << candidates.size() << " candidates (0.."
+                << candidates.size() - 1 << "), not " << candidate_id << "\n";
+      return 2;
+    }
+    const Candidate& c = candidates[candidate_id];
+    QsWorkspace ws(scene, geometry);
+    const QsResult r = AnalyzeCandidate(scene, c, &ws);
+    const bool final_posture = posture == "final";
+    o.label = scene.name + "  candidate " + std::to_string(c.id) + " (" + c.face + ", roll " +
+              std::to_string(static_cast<int>(c.roll_deg)) + ")  " + posture + "\nquasistatic: " +
+              OutcomeName(r.outcome) + (r.outcome == QsOutcome::kStable ? "" : " - " + r.message) +
+              (parts_label.empty() ? "" : "\n" + parts_label);
+    const std::vector<QsContact> none;
+    img = RenderGrasp(&renderer, scene, r.palm, final_posture ? r.final_q : scene.hand.RestPosture(),
+                      final_posture ? r.contacts : none, o);
+    what = "candidate " + std::to_string(c.id) + ", " + OutcomeName(r.outcome) +
+           (parts_label.empty() ? "" : "; " + parts_label);
+  }
   WritePng(img, output);
-  std::cout << "wrote " << output << " (" << img.width << " x " << img.height << "): candidate " << c.id << ", "
-            << OutcomeName(r.outcome) << "\n";
+  std::cout << "wrote " << output << " (" << img.width << " x " << img.height << "): " << what << "\n";
   return 0;
 }
 

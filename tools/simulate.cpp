@@ -1,6 +1,7 @@
 // simulate: plan grasps for a hand and objects, check them in dynamics, reproduce Table II.
 //
-//   simulate --scene scenes/mug.yaml --check     load, validate and describe a scene
+//   simulate --scene scenes/mug.yaml --check     load, validate and describe a scene (of a one-surface
+//                                                object, its decomposition too: cached under --cache)
 //   simulate --scene scenes/mug.yaml             candidates -> quasistatic analysis -> top grasps ->
 //                                                dynamic check -> out/mug/{results.json,...}
 //   simulate --all                               the paper's five objects, and out/table2.md
@@ -26,6 +27,7 @@
 #include "tools/lib/pipeline.h"
 #include "tools/lib/report.h"
 #include "tools/lib/results_io.h"
+#include "core/geometry.h"
 #include "tools/lib/scene_check.h"
 
 namespace graspsim {
@@ -84,8 +86,15 @@ int Main(int argc, char** argv) {
 
   std::vector<Scene> scenes;  // all loaded before any work starts: bad input writes nothing
   for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path, StderrWarnings("simulate")));
+  const std::string cache = cache_dir.empty() ? out_dir + "/cache" : cache_dir;
   if (check) {
-    for (const Scene& scene : scenes) PrintSceneCheck(scene, std::cout);
+    for (const Scene& scene : scenes) {
+      // A one-surface object's decomposition (from the cache, or computed and cached).
+      GeometryOptions geometry_options;
+      geometry_options.decomposition.cache_dir = cache;
+      const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene, geometry_options);
+      PrintSceneCheck(scene, std::cout, scene.object.convex_parts ? nullptr : ObjectDecomposition(*geometry));
+    }
     return 0;
   }
   PipelineOptions options;
@@ -94,7 +103,7 @@ int Main(int argc, char** argv) {
   options.only_candidate = only;
   options.quiet = quiet;
   options.dump_qp_dir = dump_qp;
-  options.cache_dir = cache_dir.empty() ? out_dir + "/cache" : cache_dir;
+  options.cache_dir = cache;
   options.dynamics = no_dynamics || dynamics == "none" ? PipelineOptions::DynamicsMode::kNone
                      : dynamics == "top"               ? PipelineOptions::DynamicsMode::kTop
                                                        : PipelineOptions::DynamicsMode::kAll;

@@ -46,13 +46,23 @@ std::string TopLabel(const Scene& scene, const CandidateRecord& r) {
 RenderScene GraspRenderScene(const Scene& scene, const Pose& palm, const VecX& q,
                              const std::vector<QsContact>& contacts, const GraspPictureOptions& options) {
   RenderScene rs;
-  rs.AddMesh(scene.object.mesh, Pose::Identity(), kObjectColor);
-  std::vector<Pose> poses;
-  ForwardKinematics(scene.hand, palm, q, &poses);
-  for (int l = 0; l < scene.hand.NumLinks(); ++l) {
-    const Link& link = scene.hand.links[l];
-    const Color color = link.finger < 0 ? kPalmColor : FingerColor(link.finger);
-    for (const Shape& s : link.shapes) rs.AddMesh(s.ToMesh(), poses[l], color).shading = Shading::kFlat;
+  if (options.object_parts) {
+    for (size_t i = 0; i < options.object_parts->size(); ++i) {
+      Mesh part;
+      part.parts.push_back((*options.object_parts)[i]);
+      rs.AddMesh(part, Pose::Identity(), PartColor(static_cast<int>(i))).shading = Shading::kFlat;
+    }
+  } else {
+    rs.AddMesh(scene.object.mesh, Pose::Identity(), kObjectColor);
+  }
+  if (options.hand) {
+    std::vector<Pose> poses;
+    ForwardKinematics(scene.hand, palm, q, &poses);
+    for (int l = 0; l < scene.hand.NumLinks(); ++l) {
+      const Link& link = scene.hand.links[l];
+      const Color color = link.finger < 0 ? kPalmColor : FingerColor(link.finger);
+      for (const Shape& s : link.shapes) rs.AddMesh(s.ToMesh(), poses[l], color).shading = Shading::kFlat;
+    }
   }
   const double size = scene.object.bbox.Size().norm();
   if (options.contacts)
@@ -61,7 +71,7 @@ RenderScene GraspRenderScene(const Scene& scene, const Pose& palm, const VecX& q
       rs.AddArrow(c.point - 0.12 * size * c.normal, 0.12 * size * c.normal, kNormalColor, 0.004 * size).on_top = true;
       if (options.cones) rs.AddFrictionCone(c.point, -c.normal, c.mu, 0.08 * size, scene.contact.friction_edges);
     }
-  if (options.approach_arrow) {
+  if (options.approach_arrow && options.hand) {
     const Vec3 dir = palm.linear().col(2);
     rs.AddArrow(palm.translation() - 0.35 * size * dir, 0.25 * size * dir, kApproachColor, 0.006 * size);
   }

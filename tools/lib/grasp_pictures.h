@@ -18,6 +18,10 @@ struct GraspPictureOptions {
   bool cones{false};                  // friction cones at the contacts
   bool approach_arrow{true};
   std::string label;                  // top-left text
+  // When set, the object is drawn as these closed convex parts (object frame), each in its own
+  // PartColor, instead of its mesh: the dynamics body as Bullet sees it.
+  const std::vector<MeshPart>* object_parts{nullptr};
+  bool hand{true};                    // draw the hand (false: the object alone)
 };
 
 // The hand (palm in the object frame, joint angles q) on the object, in the object frame.

@@ -21,7 +21,7 @@ std::string Format(const char* fmt, ...) {
 
 }  // namespace
 
-void PrintSceneCheck(const Scene& scene, std::ostream& out) {
+void PrintSceneCheck(const Scene& scene, std::ostream& out, const Decomposition* decomposition) {
   const Hand& hand = scene.hand;
   const SceneObject& obj = scene.object;
   out << "scene " << scene.name << " (" << scene.path << "): OK\n";
@@ -59,6 +59,10 @@ void PrintSceneCheck(const Scene& scene, std::ostream& out) {
     out << "  geometry: convex parts" << (obj.mass_source == "scene" ? ", mass properties from scene" : "") << "\n";
   else
     out << "  geometry: one surface (" << obj.repair.Summary() << "), mass properties from " << obj.mass_source << "\n";
+  if (!obj.convex_parts && decomposition)
+    out << Format("  dynamics body: convex decomposition, %zu parts, deviation %.2f mm (%s in %.2f s)\n",
+                  decomposition->hulls.size(), decomposition->deviation * 1e3,
+                  decomposition->from_cache ? "loaded from the cache" : "computed", decomposition->seconds);
   const Mat3& I = obj.mass_properties.inertia;
   out << Format("  inertia about com (kg m^2): xx %.3e yy %.3e zz %.3e xy %.3e xz %.3e yz %.3e\n", I(0, 0),
                 I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));

@@ -3,11 +3,14 @@
 
 #include <ostream>
 
+#include "core/convex_decomposition.h"
 #include "core/scene.h"
 
 namespace graspsim {
 
-// Prints the files read, hand joints, design ratios, object, run parameters with units, and warnings.
-void PrintSceneCheck(const Scene& scene, std::ostream& out);
+// Prints the files read, hand joints, design ratios, object, run parameters with units, and
+// warnings; for a one-surface object also its convex decomposition (`decomposition`, when given:
+// parts, deviation, computed or from the cache).
+void PrintSceneCheck(const Scene& scene, std::ostream& out, const Decomposition* decomposition = nullptr);
 
 }  // namespace graspsim
