@@ -47,6 +47,43 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 # double-precision Bullet; its headers' Real is double (core/convex_decomposition.cc checks).
 find_library(HACD_LIBRARY NAMES HACD-float64 REQUIRED)
 
+# The Python module (python/; Debian's python3-dev, python3-numpy, pybind11-dev). Not built under
+# the sanitizers: an ASan runtime cannot be brought into a python3 process by its dlopen of an
+# extension module, so neither the module nor its tests exist in those builds.
+option(GRASPSIM_BUILD_PYTHON "Build the Python module graspsim (python/)" ON)
+set(GRASPSIM_PYTHON OFF)
+if(GRASPSIM_BUILD_PYTHON AND NOT GRASPSIM_SANITIZE AND NOT GRASPSIM_FUZZ)
+  set(GRASPSIM_PYTHON ON)
+  # The first python3 on PATH that imports numpy (Debian's /usr/bin/python3 when an earlier one,
+  # such as a pyenv or virtualenv interpreter, has no numpy); -DPython3_EXECUTABLE=... chooses.
+  if(NOT Python3_EXECUTABLE)
+    string(REPLACE ":" ";" path_dirs "$ENV{PATH}")
+    foreach(dir IN LISTS path_dirs)
+      if(EXISTS "${dir}/python3" AND NOT Python3_EXECUTABLE)
+        execute_process(COMMAND "${dir}/python3" -c "import numpy" RESULT_VARIABLE no_numpy
+                        OUTPUT_QUIET ERROR_QUIET)
+        if(no_numpy EQUAL 0)
+          set(Python3_EXECUTABLE "${dir}/python3" CACHE FILEPATH "The Python of the graspsim module")
+        endif()
+      endif()
+    endforeach()
+  endif()
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+  find_package(pybind11 2.6 CONFIG REQUIRED)  # after Python3: pybind11 then uses FindPython's targets
+  # Where `cmake --install` puts the module, relative to the prefix: Debian's layout for its python3
+  # (/usr/lib/python3/dist-packages with the prefix /usr; PYTHONPATH=<prefix>/<dir> otherwise).
+  set(GRASPSIM_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+      "Install folder of the Python module, relative to the prefix")
+endif()
+
+# The installed layout (docs/design.md section 17): libraries in lib/, public headers in
+# include/graspsim/<folder>/, the package config in lib/cmake/graspsim/, scenes in share/.
+include(GNUInstallDirs)
+set(GRASPSIM_INCLUDE_INSTALL_DIR "${CMAKE_INSTALL_INCLUDEDIR}/graspsim")
+set(GRASPSIM_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/graspsim")
+set(GRASPSIM_SCENES_INSTALL_DIR "share/graspsim/scenes")  # where FindScenesDir (tools/lib/cli.h) looks
+include(cmake/GraspsimInstall.cmake)
+
 set(GRASPSIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_compile_definitions(GRASPSIM_VERSION="${PROJECT_VERSION}")
 
@@ -55,6 +92,10 @@ add_subdirectory(quasistatic)
 add_subdirectory(dynamics)
 add_subdirectory(render)
 add_subdirectory(tools)
+if(GRASPSIM_PYTHON)
+  add_subdirectory(python)
+endif()
+add_subdirectory(cmake)
 
 if(GRASPSIM_BUILD_TESTS)
   enable_testing()

@@ -3,5 +3,6 @@ find_package(Freetype REQUIRED)
 add_library(render ${RENDER_SOURCES})
 target_link_libraries(render PUBLIC core PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype
   Threads::Threads)
+graspsim_install_library(render)
 
 add_subdirectory(bench)

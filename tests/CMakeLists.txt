@@ -22,3 +22,10 @@ endforeach()
 
 # The loader fuzz targets: replayed on their corpus in every build, libFuzzer with GRASPSIM_FUZZ.
 add_subdirectory(fuzz)
+
+# The Python module's pytest files, one ctest test each (not in sanitizer builds: see the top level).
+if(GRASPSIM_PYTHON)
+  add_subdirectory(python)
+endif()
+# `cmake --install` into a folder of its own, then an outside project built against it.
+add_subdirectory(install)

@@ -27,5 +27,6 @@ endforeach()
 
 # `cmake --install`: the CLIs in bin/, the shipped scenes in share/graspsim/scenes (where the CLIs
 # look for them relative to their own folder; see FindScenesDir in tools/lib/cli.h).
+# tools_lib itself is linked into the CLIs and the Python module and is not installed.
 install(TARGETS simulate sweep render_cli make_objects compare_results RUNTIME DESTINATION bin)
-install(DIRECTORY ${GRASPSIM_SOURCE_DIR}/scenes/ DESTINATION share/graspsim/scenes)
+install(DIRECTORY ${GRASPSIM_SOURCE_DIR}/scenes/ DESTINATION ${GRASPSIM_SCENES_INSTALL_DIR})

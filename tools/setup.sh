@@ -28,6 +28,8 @@ PACKAGES=(
   nlohmann-json3-dev     # nlohmann-json: results.json, QP dumps
   libpng-dev             # libpng: PNG writing
   libgtest-dev           # GoogleTest
+  pybind11-dev python3-dev python3-numpy   # the Python module graspsim (python/)
+  python3-pytest         # its tests (tests/python/)
   libfreetype-dev fonts-dejavu-core   # text labels in rendered pictures
   clang libfuzzer-14-dev # clang and libFuzzer: the loader fuzz targets (bash tools/setup.sh fuzz)
 )

@@ -1,0 +1,588 @@
+// The Python module `graspsim` (docs/design.md section 16): pybind11 bindings over the library's
+// own API (python/scene_handle.h holds a scene's shared state). Every pybind11 type stays in
+// this file. Poses are 4 x 4 homogeneous numpy arrays (child frame in the parent frame), vectors
+// and joint angles 1-D float64 arrays, in SI units; outcomes and verdicts are the strings of
+// results.json. The long calls release the GIL and take a thread count.
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/error.h"
+#include "core/scene_params.h"
+#include "python/scene_handle.h"
+#include "render/camera.h"
+#include "tools/lib/design_sweep.h"
+#include "tools/lib/sweep_outputs.h"
+
+namespace py = pybind11;
+
+namespace graspsim {
+namespace {
+
+using Matrix4 = Eigen::Matrix4d;
+using Points = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+using Design = std::optional<std::pair<double, double>>;
+using SceneRef = std::shared_ptr<SceneHandle>;
+
+Matrix4 PoseMatrix(const Pose& pose) { return pose.matrix(); }
+
+// The final contacts of an analysis, as arrays.
+struct Contacts {
+  std::vector<QsContact> items;
+};
+
+Points ContactPoints(const Contacts& c, bool normals) {
+  Points out(c.items.size(), 3);
+  for (size_t i = 0; i < c.items.size(); ++i) out.row(i) = normals ? c.items[i].normal : c.items[i].point;
+  return out;
+}
+
+// A result of the design sweep: the cells and their counts as an (objects x torque x
+// stiffness) array, with the library's best cell.
+struct SweepResult {
+  std::vector<SweepCell> cells;
+  std::vector<std::string> objects;
+  std::vector<double> torque;
+  std::vector<double> stiffness;
+  std::vector<int> candidates;  // per object
+  SweepSummary best;
+  double seconds{0.0};
+};
+
+// A candidate given as a Candidate or as its id in the scene's list.
+Candidate ResolveCandidate(const SceneHandle& scene, const py::handle& candidate) {
+  if (py::isinstance<Candidate>(candidate)) return candidate.cast<Candidate>();
+  if (py::isinstance<py::int_>(candidate)) return scene.CandidateById(candidate.cast<int>());
+  throw py::type_error("a candidate is a graspsim.Candidate or an int id, not " +
+                       std::string(py::str(py::type::of(candidate).attr("__name__"))));
+}
+
+// None: every candidate of the scene; otherwise each item resolved as above.
+std::vector<Candidate> ResolveCandidates(const SceneHandle& scene, const py::object& candidates) {
+  if (candidates.is_none()) return scene.candidates();
+  std::vector<Candidate> out;
+  for (const py::handle item : candidates) out.push_back(ResolveCandidate(scene, item));
+  return out;
+}
+
+Actuation DesignActuation(const SceneHandle& scene, const Design& design) {
+  if (design && !(design->first > 0.0 && design->second > 0.0))
+    throw py::value_error("design ratios (torque_ratio, stiffness_ratio) must be positive");
+  return scene.ActuationFor(design ? &*design : nullptr);
+}
+
+void CheckThreads(int threads) {
+  if (threads < 0) throw py::value_error("threads must be >= 0 (0: all cores)");
+}
+
+// Load warnings go to Python's warnings module (category graspsim.SceneWarning).
+void Warn(const std::vector<std::string>& warnings, PyObject* category) {
+  for (const std::string& w : warnings)
+    if (PyErr_WarnEx(category, w.c_str(), 1) != 0) throw py::error_already_set();  // warnings as errors
+}
+
+py::object ParamToPython(const ParamValue& value) {
+  return std::visit([](const auto& v) -> py::object { return py::cast(v); }, value);
+}
+
+// An RGBA image as an H x W x 3 uint8 array (the pictures are opaque).
+py::array_t<uint8_t> ToRgbArray(const Image& img) {
+  py::array_t<uint8_t> out(std::vector<py::ssize_t>{img.height, img.width, 3});
+  auto a = out.mutable_unchecked<3>();
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const uint8_t* p = img.Pixel(x, y);
+      for (int k = 0; k < 3; ++k) a(y, x, k) = p[k];
+    }
+  return out;
+}
+
+// A (start, stop, step) range, checked as the sweep tool checks its --torque and --stiffness.
+RatioRange ToRange(const std::tuple<double, double, double>& t, const char* what) {
+  std::ostringstream text;
+  text.precision(17);
+  text << std::get<0>(t) << ":" << std::get<1>(t) << ":" << std::get<2>(t);
+  try {
+    return ParseRatioRange(text.str());
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string(what) + ": " + e.what());
+  }
+}
+
+std::string TemporaryFolder() {
+  static std::atomic<int> counter{0};
+  const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("graspsim_sweep_" + std::to_string(stamp) + "_" + std::to_string(counter++));
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+SweepResult Sweep(const std::vector<SceneRef>& scenes, const std::tuple<double, double, double>& torque,
+                  const std::tuple<double, double, double>& stiffness, int candidates, int threads,
+                  const std::optional<std::string>& out_dir, bool fresh, bool progress) {
+  if (scenes.empty()) throw py::value_error("sweep needs at least one scene");
+  if (candidates < 1) throw py::value_error("candidates must be >= 1");
+  CheckThreads(threads);
+  SweepOptions options;
+  options.torque = ToRange(torque, "torque");
+  options.stiffness = ToRange(stiffness, "stiffness");
+  options.candidates = candidates;
+  options.threads = threads;
+  options.fresh = fresh;
+  options.quiet = !progress;
+  options.out_dir = out_dir ? *out_dir : TemporaryFolder();
+  SweepResult result;
+  {
+    py::gil_scoped_release release;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      result.cells = RunSweep(scenes, options);
+      result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      result.best = WriteSweepOutputs(result.cells, options, result.seconds);
+    } catch (...) {
+      if (!out_dir) std::filesystem::remove_all(options.out_dir);
+      throw;
+    }
+    if (!out_dir) std::filesystem::remove_all(options.out_dir);
+  }
+  for (const SceneRef& s : scenes) result.objects.push_back(s->scene().name);
+  result.torque = options.torque.Values();
+  result.stiffness = options.stiffness.Values();
+  const size_t per_object = result.torque.size() * result.stiffness.size();
+  for (size_t o = 0; o < result.objects.size(); ++o) result.candidates.push_back(result.cells[o * per_object].candidates);
+  return result;
+}
+
+py::array_t<int> SweepCounts(const SweepResult& r) {
+  const size_t nt = r.torque.size(), ns = r.stiffness.size();
+  py::array_t<int> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(r.objects.size()),
+                                                static_cast<py::ssize_t>(nt), static_cast<py::ssize_t>(ns)});
+  auto a = out.mutable_unchecked<3>();
+  for (size_t o = 0; o < r.objects.size(); ++o)
+    for (size_t t = 0; t < nt; ++t)
+      for (size_t s = 0; s < ns; ++s) a(o, t, s) = r.cells[(o * nt + t) * ns + s].stable;
+  return out;
+}
+
+std::string CandidateRepr(const Candidate& c) {
+  return "<graspsim.Candidate " + std::to_string(c.id) + ": face " + c.face + ", roll " +
+         std::to_string(static_cast<int>(c.roll_deg)) + " deg>";
+}
+
+}  // namespace
+}  // namespace graspsim
+
+using namespace graspsim;
+
+PYBIND11_MODULE(graspsim, m) {
+  m.doc() =
+      "graspsim: quasistatic grasp analysis of underactuated compliant hands (Ipopt), checked "
+      "against a Bullet dynamic simulation, with off-screen pictures and the design sweep.\n\n"
+      "    scene = graspsim.load_scene('scenes/mug.yaml')\n"
+      "    r = graspsim.analyze(scene, scene.candidates()[12])\n"
+      "    r.outcome, r.quality, r.epsilon, r.contacts.points\n\n"
+      "Units are SI; poses are 4 x 4 homogeneous arrays (a child frame in its parent frame, the "
+      "palm in the object frame); joint angles are radians in the hand's joint order. Long calls "
+      "release the GIL; those over many candidates take `threads` (0: all cores).";
+  m.attr("__version__") = GRASPSIM_VERSION;
+
+  // InputError: bad input (file missing, syntax, unknown key, bad value), with the C++
+  // message "FILE[:LINE]: message" and attributes `file` and `line`.
+  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  input_error.doc() =
+      "Bad input (a missing or malformed scene, hand, URDF or mesh file, or a bad value): the "
+      "message is 'FILE[:LINE]: message', as the command-line tools print it. Subclass of "
+      "ValueError; `file` is the file named and `line` the 1-based line (-1 when not known).";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      py::object error = py::handle(input_error.ptr())(e.what());  // an instance of the type
+      error.attr("file") = e.file();
+      error.attr("line") = e.line();
+      PyErr_SetObject(input_error.ptr(), error.ptr());
+    }
+  });
+  // Held for the life of the process, as the module's other types are.
+  static PyObject* scene_warning = PyErr_NewExceptionWithDoc(
+      "graspsim.SceneWarning", "A warning given while loading a scene (e.g. an object mesh repaired on import).",
+      PyExc_UserWarning, nullptr);
+  if (!scene_warning) throw py::error_already_set();
+  m.attr("SceneWarning") = py::handle(scene_warning);
+
+  py::class_<Candidate>(m, "Candidate",
+                        "A grasp candidate on the object's bounding box (docs/design.md section 6): the "
+                        "hand outside the box, its +z along the approach.")
+      .def_readonly("id", &Candidate::id, "Index in the scene's candidate list.")
+      .def_readonly("face", &Candidate::face, "The box face approached: '+x', '-x', ...")
+      .def_readonly("roll_deg", &Candidate::roll_deg, "Hand roll about the approach (degrees).")
+      .def_property_readonly("approach", [](const Candidate& c) -> Vec3 { return c.approach; },
+                             "Unit approach direction (object frame), shape (3,).")
+      .def_property_readonly("face_point", [](const Candidate& c) -> Vec3 { return c.face_point; },
+                             "The grid point on the box face (object frame, m), shape (3,).")
+      .def_property_readonly("start", [](const Candidate& c) { return PoseMatrix(c.start); },
+                             "Start pose of the palm in the object frame, 4 x 4.")
+      .def("__repr__", &CandidateRepr);
+
+  py::class_<Placement>(m, "Placement",
+                        "The hand advanced along its approach to first contact (docs/design.md section 12).")
+      .def_readonly("contact", &Placement::contact, "False when no link touched the object within reach.")
+      .def_property_readonly("palm", [](const Placement& p) { return PoseMatrix(p.palm); },
+                             "Palm pose in the object frame at first contact, 4 x 4.")
+      .def_property_readonly("q", [](const Placement& p) -> VecX { return p.q; },
+                             "Joint angles the hand is placed in (its rest posture, rad).")
+      .def_readonly("travel", &Placement::travel, "Distance advanced from the candidate's start (m).")
+      .def_readonly("first_link", &Placement::first_link, "Index of the link that touched first (-1: none).");
+
+  py::class_<Contacts>(m, "Contacts", "The final contacts of an analysis, in the object frame.")
+      .def_property_readonly("points", [](const Contacts& c) { return ContactPoints(c, false); },
+                             "Contact points on the object (m), shape (n, 3).")
+      .def_property_readonly("normals", [](const Contacts& c) { return ContactPoints(c, true); },
+                             "Unit normals from the hand into the object, shape (n, 3).")
+      .def_property_readonly("links",
+                             [](const Contacts& c) {
+                               std::vector<int> v;
+                               for (const QsContact& k : c.items) v.push_back(k.link);
+                               return py::array_t<int>(v.size(), v.data());
+                             },
+                             "Hand link index of each contact, shape (n,).")
+      .def_property_readonly("link_names",
+                             [](const Contacts& c) {
+                               std::vector<std::string> v;
+                               for (const QsContact& k : c.items) v.push_back(k.link_name);
+                               return v;
+                             },
+                             "Hand link name of each contact.")
+      .def_property_readonly("mu",
+                             [](const Contacts& c) {
+                               VecX v(c.items.size());
+                               for (size_t i = 0; i < c.items.size(); ++i) v[i] = c.items[i].mu;
+                               return v;
+                             },
+                             "Friction coefficient of each contact, shape (n,).")
+      .def("__len__", [](const Contacts& c) { return c.items.size(); }, "Number of contacts.");
+
+  py::class_<QsEvent>(m, "QsEvent", "One contact-force QP solved during the closing (or the final one).")
+      .def_property_readonly("stage", [](const QsEvent& e) { return std::string(StageName(e.stage)); },
+                             "'closing' (a new contact) or 'final' (alpha = tendon_force).")
+      .def_readonly("alpha", &QsEvent::alpha, "Tendon force at the event (N).")
+      .def_readonly("new_links", &QsEvent::new_links, "Links that touched at this event.")
+      .def_property_readonly("qp_status", [](const QsEvent& e) { return std::string(QpStatusName(e.qp_status)); },
+                             "'optimal', 'infeasible' or 'error'.")
+      .def_readonly("unbalanced_force", &QsEvent::unbalanced_force, "|o_f| (N).")
+      .def_readonly("unbalanced_torque", &QsEvent::unbalanced_torque, "|o_t| (N m).")
+      .def_readonly("unbalanced", &QsEvent::unbalanced, "|o| with torque over rho (N).")
+      .def_readonly("num_contacts", &QsEvent::num_contacts, "Contacts in the QP.");
+
+  py::class_<QsResult>(m, "QsResult",
+                       "The quasistatic analysis of one candidate (Algorithm 1; docs/design.md section 5).")
+      .def_property_readonly("outcome", [](const QsResult& r) { return std::string(OutcomeName(r.outcome)); },
+                             "'stable', 'slip', 'pushed', 'final_slip', 'no_contact', 'too_few_contacts', "
+                             "'low_epsilon' or 'solver_error'.")
+      .def_property_readonly("stable", &IsStable, "True when the outcome is 'stable' (the one definition).")
+      .def_readonly("message", &QsResult::message, "Why the analysis ended as it did.")
+      .def_property_readonly("palm", [](const QsResult& r) { return PoseMatrix(r.palm); },
+                             "Palm pose in the object frame after the placement, 4 x 4.")
+      .def_property_readonly("final_q", [](const QsResult& r) -> VecX { return r.final_q; },
+                             "Joint angles at the end of the closing (rad).")
+      .def_property_readonly("contacts", [](const QsResult& r) { return Contacts{r.contacts}; },
+                             "The final contacts (graspsim.Contacts: points, normals, links...).")
+      .def_readonly("events", &QsResult::events, "Every QP solved, in order (graspsim.QsEvent).")
+      .def_readonly("quality", &QsResult::quality, "Final unbalanced wrench |o| (N; smaller is better).")
+      .def_readonly("epsilon", &QsResult::epsilon, "GWS epsilon (Ferrari-Canny L1) of the final contacts.")
+      .def_readonly("max_unbalanced", &QsResult::max_unbalanced, "Largest |o_f| over the closing QPs (N).")
+      .def_readonly("final_unbalanced", &QsResult::final_unbalanced, "|o| of the final QP (N).")
+      .def_readonly("final_unbalanced_force", &QsResult::final_unbalanced_force, "|o_f| of the final QP (N).")
+      .def_readonly("final_unbalanced_torque", &QsResult::final_unbalanced_torque, "|o_t| of the final QP (N m).")
+      .def_property_readonly("com", [](const QsResult& r) -> Vec3 { return r.com; }, "Object com (object frame, m).")
+      .def_readonly("rho", &QsResult::rho, "Torque scale: largest com-vertex distance (m).")
+      .def_readonly("num_qps", &QsResult::num_qps, "QPs solved.")
+      .def_readonly("num_distance_queries", &QsResult::num_distance_queries, "Link-object distance queries.")
+      .def_readonly("seconds", &QsResult::seconds, "Time of the placement and the analysis in C++ (s).")
+      .def_readonly("qp_seconds", &QsResult::qp_seconds, "Of which in the QP solver (s).")
+      .def("__repr__", [](const QsResult& r) {
+        return "<graspsim.QsResult " + std::string(OutcomeName(r.outcome)) + ", quality " +
+               std::to_string(r.quality) + ", epsilon " + std::to_string(r.epsilon) + ">";
+      });
+
+  py::class_<DynamicResult>(m, "DynamicResult", "The dynamic check of one grasp in Bullet (docs/design.md section 7).")
+      .def_property_readonly("verdict", [](const DynamicResult& r) { return std::string(VerdictName(r.verdict)); },
+                             "'held', 'dropped', 'ejected', 'sim_error' or 'no_contact'.")
+      .def_property_readonly("held", [](const DynamicResult& r) { return r.verdict == DynamicResult::Verdict::kHeld; },
+                             "True when the verdict is 'held'.")
+      .def_readonly("message", &DynamicResult::message, "Why the run ended as it did.")
+      .def_readonly("displacement", &DynamicResult::displacement, "Com motion relative to the palm over the hold (m).")
+      .def_readonly("rotation_deg", &DynamicResult::rotation_deg, "Rotation relative to the palm over the hold (deg).")
+      .def_readonly("slip_speed", &DynamicResult::slip_speed, "Com speed relative to the palm at the end (m/s).")
+      .def_readonly("close_displacement", &DynamicResult::close_displacement,
+                    "Largest com motion relative to the palm while closing (m).")
+      .def_readonly("links_touching", &DynamicResult::links_touching, "Hand links touching at the end (palm included).")
+      .def_readonly("touching_links", &DynamicResult::touching_links, "Their link indices, ascending.")
+      .def_readonly("max_penetration", &DynamicResult::max_penetration, "Deepest hand-object contact (m).")
+      .def_readonly("steps", &DynamicResult::steps, "Time steps taken.")
+      .def_readonly("wall_seconds", &DynamicResult::wall_seconds, "World construction and stepping (s).")
+      .def_property_readonly("final_object_in_palm", [](const DynamicResult& r) { return PoseMatrix(r.final_object_in_palm); },
+                             "Object frame in the palm frame at the end, 4 x 4.")
+      .def_property_readonly("final_q", [](const DynamicResult& r) -> VecX { return r.final_q; },
+                             "Joint angles at the end (rad).")
+      .def("__repr__", [](const DynamicResult& r) {
+        return "<graspsim.DynamicResult " + std::string(VerdictName(r.verdict)) + ", displacement " +
+               std::to_string(r.displacement) + " m>";
+      });
+
+  py::class_<SceneHandle, SceneRef>(
+      m, "Scene",
+      "An immutable scene (hand, object, run parameters). Its geometry is built once, on first use, "
+      "and shared by every call on every thread.")
+      .def(py::init([](const std::string& hand, const std::string& mesh, double mass, const std::string& name,
+                       double scale, const std::optional<std::string>& cache_dir) {
+             std::vector<std::string> warnings;
+             SceneRef s;
+             {
+               py::gil_scoped_release release;
+               s = SceneHandle::FromFiles(hand, mesh, mass, name, scale, cache_dir.value_or(""), &warnings);
+             }
+             Warn(warnings, scene_warning);
+             return s;
+           }),
+           py::arg("hand"), py::arg("mesh"), py::arg("mass"), py::arg("name") = "", py::arg("scale") = 1.0,
+           py::arg("cache_dir") = py::none(),
+           "A scene of a hand YAML file and an object mesh (OBJ, STL, PLY...) of `mass` kg, mesh "
+           "coordinates times `scale`, every run parameter at its default (docs/design.md section 4). "
+           "`name` defaults to the mesh file's stem; `cache_dir` keeps a one-surface object's convex "
+           "decomposition between runs. Raises graspsim.InputError naming the bad file.")
+      .def_property_readonly("name", [](const SceneHandle& s) { return s.scene().name; }, "The scene's name.")
+      .def_property_readonly("path", [](const SceneHandle& s) { return s.scene().path; }, "The scene file.")
+      .def_property_readonly("files_read", [](const SceneHandle& s) { return s.scene().files_read; },
+                             "Every file read while loading.")
+      .def_property_readonly("warnings", [](const SceneHandle& s) { return s.scene().warnings; },
+                             "Every warning given while loading, in order.")
+      .def_property_readonly("joint_names",
+                             [](const SceneHandle& s) {
+                               std::vector<std::string> v;
+                               for (const Joint& j : s.scene().hand.joints) v.push_back(j.name);
+                               return v;
+                             },
+                             "The hand's joints, in the order of every joint-angle array.")
+      .def_property_readonly("link_names",
+                             [](const SceneHandle& s) {
+                               std::vector<std::string> v;
+                               for (const Link& l : s.scene().hand.links) v.push_back(l.name);
+                               return v;
+                             },
+                             "The hand's links (index 0 the palm).")
+      .def_property_readonly("rest_posture", [](const SceneHandle& s) -> VecX { return s.scene().hand.RestPosture(); },
+                             "The hand's rest joint angles (rad).")
+      .def_property_readonly("mass", [](const SceneHandle& s) { return s.scene().object.mass; }, "Object mass (kg).")
+      .def_property_readonly("com", [](const SceneHandle& s) -> Vec3 { return s.scene().object.mass_properties.com; },
+                             "Object com (object frame, m).")
+      .def_property_readonly("rho", [](const SceneHandle& s) { return s.scene().object.rho; },
+                             "Largest com-vertex distance (m).")
+      .def_property_readonly("bbox",
+                             [](const SceneHandle& s) {
+                               Eigen::Matrix<double, 2, 3, Eigen::RowMajor> b;
+                               b.row(0) = s.scene().object.bbox.min;
+                               b.row(1) = s.scene().object.bbox.max;
+                               return b;
+                             },
+                             "Object bounding box (object frame, m): rows min and max, shape (2, 3).")
+      .def_property_readonly("object_pose", [](const SceneHandle& s) { return PoseMatrix(s.scene().object.pose); },
+                             "Object frame in the world, 4 x 4.")
+      .def_property_readonly("parameters",
+                             [](const SceneHandle& s) {
+                               py::dict out;
+                               for (const ParamSection& section : SceneParamSections()) {
+                                 py::dict d;
+                                 for (const SceneParam& p : section.params) d[p.key.c_str()] = ParamToPython(p.get(s.scene()));
+                                 out[section.name.c_str()] = d;
+                               }
+                               return out;
+                             },
+                             "The run parameters, {section: {key: value}} as in the scene YAML.")
+      .def("candidates", [](const SceneHandle& s) { return s.candidates(); },
+           "The scene's grasp candidates, in their deterministic order (ids 0, 1, ...).")
+      .def("candidate", &SceneHandle::CandidateById, py::arg("id"),
+           "The candidate with this id; graspsim.InputError when there is none.")
+      .def("__repr__", [](const SceneHandle& s) {
+        return "<graspsim.Scene '" + s.scene().name + "': " + std::to_string(s.candidates().size()) + " candidates>";
+      });
+
+  m.def(
+      "load_scene",
+      [](const std::string& path, const std::optional<std::string>& cache_dir) {
+        std::vector<std::string> warnings;
+        SceneRef s;
+        {
+          py::gil_scoped_release release;
+          s = SceneHandle::Load(path, cache_dir.value_or(""), &warnings);
+        }
+        Warn(warnings, scene_warning);
+        return s;
+      },
+      py::arg("path"), py::arg("cache_dir") = py::none(),
+      "Loads a scene YAML and everything it names (paths relative to the file). Bad input raises "
+      "graspsim.InputError with the message the tools print ('FILE[:LINE]: message'); load "
+      "warnings are given as graspsim.SceneWarning. `cache_dir` keeps a one-surface object's "
+      "convex decomposition between runs.");
+
+  m.def(
+      "place",
+      [](const SceneRef& s, const py::object& candidate) {
+        const Candidate c = ResolveCandidate(*s, candidate);
+        py::gil_scoped_release release;
+        return s->Place(c);
+      },
+      py::arg("scene"), py::arg("candidate"),
+      "The one placement stage: the rest-posture hand advanced along the candidate's approach "
+      "to first contact (graspsim.Placement). `candidate` is a Candidate or its id.");
+
+  m.def(
+      "analyze",
+      [](const SceneRef& s, const py::object& candidate, const Design& design) {
+        const Candidate c = ResolveCandidate(*s, candidate);
+        const Actuation actuation = DesignActuation(*s, design);
+        py::gil_scoped_release release;
+        return s->Analyze(c, actuation);
+      },
+      py::arg("scene"), py::arg("candidate"), py::arg("design") = py::none(),
+      "The quasistatic analysis of one candidate (a Candidate or its id): the placement, then "
+      "Algorithm 1 and the GWS epsilon, as `simulate` does it. `design` = (torque_ratio, "
+      "stiffness_ratio) analyses the hand with those design ratios instead of its file's. "
+      "Returns a graspsim.QsResult.");
+
+  m.def(
+      "analyze_all",
+      [](const SceneRef& s, const py::object& candidates, int threads, const Design& design) {
+        CheckThreads(threads);
+        const std::vector<Candidate> cs = ResolveCandidates(*s, candidates);
+        const Actuation actuation = DesignActuation(*s, design);
+        py::gil_scoped_release release;
+        return s->AnalyzeAll(cs, actuation, threads);
+      },
+      py::arg("scene"), py::arg("candidates") = py::none(), py::arg("threads") = 0, py::arg("design") = py::none(),
+      "analyze() of every candidate (default: all of the scene's), on `threads` worker threads "
+      "(0: all cores); the results in the candidates' order.");
+
+  m.def(
+      "simulate",
+      [](const SceneRef& s, const py::object& candidate, const Design& design) {
+        const Candidate c = ResolveCandidate(*s, candidate);
+        const Actuation actuation = DesignActuation(*s, design);
+        py::gil_scoped_release release;
+        return s->Simulate(c, actuation);
+      },
+      py::arg("scene"), py::arg("candidate"), py::arg("design") = py::none(),
+      "The dynamic check of one candidate in Bullet from its placement (as `simulate` does it): the "
+      "hand closes, then gravity is turned on. Returns a graspsim.DynamicResult (verdict 'held', "
+      "'dropped', ...; 'no_contact' when the approach touches nothing).");
+
+  m.def(
+      "simulate_all",
+      [](const SceneRef& s, const py::object& candidates, int threads, const Design& design) {
+        CheckThreads(threads);
+        const std::vector<Candidate> cs = ResolveCandidates(*s, candidates);
+        const Actuation actuation = DesignActuation(*s, design);
+        py::gil_scoped_release release;
+        return s->SimulateAll(cs, actuation, threads);
+      },
+      py::arg("scene"), py::arg("candidates") = py::none(), py::arg("threads") = 0, py::arg("design") = py::none(),
+      "simulate() of every candidate (default: all of the scene's) on `threads` worker threads "
+      "(0: all cores); the results in the candidates' order.");
+
+  m.def(
+      "render",
+      [](const SceneRef& s, const py::object& candidate, const std::optional<QsResult>& analysis,
+         const std::string& posture, const std::string& view, int width, int height, bool contacts, bool cones,
+         const std::string& label) {
+        const Candidate c = ResolveCandidate(*s, candidate);
+        if (posture != "final" && posture != "rest") throw py::value_error("posture must be 'final' or 'rest', not '" + posture + "'");
+        const std::vector<std::string> views = NamedViewNames();
+        if (view != "approach" && std::find(views.begin(), views.end(), view) == views.end()) {
+          std::string names = "'approach'";
+          for (const std::string& v : views) names += ", '" + v + "'";
+          throw py::value_error("view must be one of " + names + ", not '" + view + "'");
+        }
+        if ((width != 0 && (width < 16 || width > 8192)) || (height != 0 && (height < 16 || height > 8192)))
+          throw py::value_error("width and height must be within 16..8192 pixels");
+        GraspView v;
+        v.final_posture = posture == "final";
+        v.view = view;
+        v.width = width;
+        v.height = height;
+        v.contacts = contacts;
+        v.cones = cones;
+        v.label = label;
+        Image img;
+        {
+          py::gil_scoped_release release;
+          const QsResult r = analysis ? *analysis : s->Analyze(c, s->ActuationFor(nullptr));
+          img = s->Render(c, r, v);
+        }
+        return ToRgbArray(img);
+      },
+      py::arg("scene"), py::arg("candidate"), py::arg("analysis") = py::none(), py::arg("posture") = "final",
+      py::arg("view") = "approach", py::arg("width") = 0, py::arg("height") = 0, py::arg("contacts") = true,
+      py::arg("cones") = false, py::arg("label") = "",
+      "A picture of one grasp as an H x W x 3 uint8 array (OSMesa, off-screen): the hand on the "
+      "object after the closing ('final', with its contacts and normals) or as placed ('rest'). "
+      "`analysis` is the candidate's QsResult (analysed here when not given); `view` is "
+      "'approach' (across the closing axis) or a named view such as 'three_quarter'; width and "
+      "height default to the scene's render size; `cones` adds the friction cones, `label` a caption.");
+
+  py::class_<SweepCell>(m, "SweepCell", "One design cell of the sweep for one object.")
+      .def_readonly("object", &SweepCell::object, "The scene's name.")
+      .def_readonly("torque_ratio", &SweepCell::torque_ratio, "r_distal / r_proximal.")
+      .def_readonly("stiffness_ratio", &SweepCell::stiffness_ratio, "k_distal / k_proximal.")
+      .def_readonly("stable", &SweepCell::stable, "Candidates with outcome 'stable'.")
+      .def_readonly("candidates", &SweepCell::candidates, "Candidates analysed.")
+      .def_readonly("seconds", &SweepCell::seconds, "Wall time of the cell (s).");
+
+  py::class_<SweepResult>(m, "SweepResult", "The design sweep's cells, counts and best cell (docs/design.md section 8).")
+      .def_readonly("cells", &SweepResult::cells, "Every cell, object-major, then torque, then stiffness.")
+      .def_readonly("objects", &SweepResult::objects, "The scenes' names.")
+      .def_property_readonly("torque", [](const SweepResult& r) { return py::array_t<double>(r.torque.size(), r.torque.data()); },
+                             "Torque ratios, shape (T,).")
+      .def_property_readonly("stiffness", [](const SweepResult& r) { return py::array_t<double>(r.stiffness.size(), r.stiffness.data()); },
+                             "Stiffness ratios, shape (S,).")
+      .def_property_readonly("stable", &SweepCounts, "Stable counts, shape (objects, T, S), int.")
+      .def_readonly("candidates", &SweepResult::candidates, "Candidates per object.")
+      .def_property_readonly("best", [](const SweepResult& r) { return std::make_pair(r.best.best_torque_ratio, r.best.best_stiffness_ratio); },
+                             "(torque_ratio, stiffness_ratio) of the best average of the per-object normalized counts.")
+      .def_property_readonly("best_average", [](const SweepResult& r) { return r.best.best_average; },
+                             "That average (1 when every object peaks there).")
+      .def_readonly("seconds", &SweepResult::seconds, "Wall time of the cells run (s).");
+
+  m.def("sweep", &Sweep, py::arg("scenes"), py::arg("torque") = std::make_tuple(0.2, 1.0, 0.2),
+        py::arg("stiffness") = std::make_tuple(0.1, 1.0, 0.1), py::arg("candidates") = 400, py::arg("threads") = 0,
+        py::arg("out_dir") = py::none(), py::arg("fresh") = false, py::arg("progress") = false,
+        "The design sweep of the paper's Fig. 2 (the `sweep` tool's): for every (torque ratio, "
+        "stiffness ratio) cell of the (start, stop, step) ranges, the stable grasps among "
+        "`candidates` fixed candidates per scene, on `threads` worker threads (0: all cores). With "
+        "`out_dir` the state is saved there after each cell and a rerun resumes (unless `fresh`), "
+        "and the tool's outputs (sweep.csv, sweep.json, heatmaps, best.txt) are written there; "
+        "without it a temporary folder is used and removed. Returns a graspsim.SweepResult.");
+
+  m.def("sweep_candidates", [](const SceneRef& s, int count) { return SweepCandidates(s->scene(), count); },
+        py::arg("scene"), py::arg("count"),
+        "The `count` candidates the sweep analyses for this scene (evenly chosen, from a finer grid "
+        "when the scene's has fewer).");
+
+  m.def("view_names", []() {
+        std::vector<std::string> v{"approach"};
+        for (const std::string& n : NamedViewNames()) v.push_back(n);
+        return v;
+      }, "The views render() accepts.");
+}

@@ -1,0 +1,174 @@
+#include "python/scene_handle.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/hand_io.h"
+#include "core/mesh_io.h"
+#include "tools/lib/grasp_pictures.h"
+
+namespace graspsim {
+namespace {
+
+double Since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+WarningSink Collect(std::vector<std::string>* warnings) {
+  return [warnings](const std::string& message) {
+    if (warnings) warnings->push_back(message);
+  };
+}
+
+}  // namespace
+
+void InArena(int threads, const std::function<void()>& body) {
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute(body);
+}
+
+SceneHandle::SceneHandle(Scene scene, std::string cache_dir)
+    : scene_(std::make_shared<const Scene>(std::move(scene))),
+      cache_dir_(std::move(cache_dir)),
+      candidates_(GenerateCandidates(*scene_)),
+      workspaces_([this] { return std::make_unique<QsWorkspace>(*scene_, geometry()); }),
+      simulators_([this] { return std::make_unique<GraspSimulator>(*scene_, geometry()); }) {}
+
+std::shared_ptr<SceneHandle> SceneHandle::Load(const std::string& path, const std::string& cache_dir,
+                                               std::vector<std::string>* warnings) {
+  return std::make_shared<SceneHandle>(LoadScene(path, Collect(warnings)), cache_dir);
+}
+
+std::shared_ptr<SceneHandle> SceneHandle::FromFiles(const std::string& hand_path, const std::string& mesh_path,
+                                                    double mass, const std::string& name, double scale,
+                                                    const std::string& cache_dir,
+                                                    std::vector<std::string>* warnings) {
+  if (!(mass > 0.0)) throw InputError(mesh_path, "the object's mass must be positive (kg)");
+  if (!(scale > 0.0)) throw InputError(mesh_path, "the mesh scale must be positive");
+  Scene scene;
+  scene.name = name.empty() ? std::filesystem::path(mesh_path).stem().string() : name;
+  if (scene.name.empty() || scene.name.find('/') != std::string::npos)
+    throw InputError(mesh_path, "the scene name must be non-empty and without '/'");
+  scene.path = mesh_path;
+  scene.hand = LoadHand(hand_path, &scene.files_read);
+  if (scene.quasistatic.tendon_force > scene.hand.max_force + 1e-9)
+    throw InputError(hand_path, "the default tendon_force (" + std::to_string(scene.quasistatic.tendon_force) +
+                                    " N) exceeds the hand's max_force (" + std::to_string(scene.hand.max_force) +
+                                    " N)");
+  Mesh mesh = LoadMesh(mesh_path, scale);
+  scene.files_read.push_back(mesh_path);
+  const WarningSink keep = [&](const std::string& message) {
+    scene.warnings.push_back(message);
+    if (warnings) warnings->push_back(message);
+  };
+  scene.object = MakeSceneObject(std::move(mesh), mass, mesh_path, keep);
+  scene.object.mesh_path = mesh_path;
+  scene.object.scale = scale;
+  return std::make_shared<SceneHandle>(std::move(scene), cache_dir);
+}
+
+const Candidate& SceneHandle::CandidateById(int id) const {
+  if (id < 0 || id >= static_cast<int>(candidates_.size()))
+    throw InputError(scene_->path, "no candidate " + std::to_string(id) + " (the scene has " +
+                                       std::to_string(candidates_.size()) + ")");
+  return candidates_[id];
+}
+
+std::shared_ptr<const SceneGeometry> SceneHandle::geometry() {
+  std::call_once(geometry_once_, [this] {
+    GeometryOptions options;
+    options.decomposition.cache_dir = cache_dir_;
+    geometry_ = BuildSceneGeometry(*scene_, options);
+  });
+  return geometry_;
+}
+
+Actuation SceneHandle::ActuationFor(const std::pair<double, double>* ratios) const {
+  const Actuation actuation = SceneActuation(*scene_);
+  if (!ratios) return actuation;
+  return WithDesignRatios(scene_->hand, actuation, ratios->first, ratios->second);
+}
+
+Placement SceneHandle::Place(const Candidate& candidate) {
+  auto ws = workspaces_.Take();
+  return graspsim::Place(*scene_, candidate, ws->world());
+}
+
+QsResult SceneHandle::Analyze(const Candidate& candidate, const Actuation& actuation) {
+  auto ws = workspaces_.Take();
+  const auto t0 = std::chrono::steady_clock::now();
+  const Placement placement = graspsim::Place(*scene_, candidate, ws->world());
+  QsResult result = graspsim::Analyze(*scene_, placement, actuation, ws.get(), {}, candidate.id);
+  result.seconds = Since(t0);
+  return result;
+}
+
+std::vector<QsResult> SceneHandle::AnalyzeAll(const std::vector<Candidate>& candidates, const Actuation& actuation,
+                                              int threads) {
+  geometry();  // built once, before the workers start
+  std::vector<QsResult> results(candidates.size());
+  InArena(threads, [&] {
+    tbb::parallel_for(size_t{0}, candidates.size(), [&](size_t i) { results[i] = Analyze(candidates[i], actuation); });
+  });
+  return results;
+}
+
+DynamicResult SceneHandle::Simulate(const Candidate& candidate, const Actuation& actuation) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Placement placement = Place(candidate);
+  if (!placement.contact) {
+    DynamicResult result;
+    result.verdict = DynamicResult::Verdict::kNoContact;
+    result.message = "the hand touches nothing along the approach";
+    result.final_q = placement.q;
+    result.wall_seconds = Since(t0);
+    return result;
+  }
+  auto sim = simulators_.Take();
+  return sim->Simulate(placement, actuation);
+}
+
+std::vector<DynamicResult> SceneHandle::SimulateAll(const std::vector<Candidate>& candidates,
+                                                    const Actuation& actuation, int threads) {
+  geometry();
+  std::vector<DynamicResult> results(candidates.size());
+  InArena(threads, [&] {
+    tbb::parallel_for(size_t{0}, candidates.size(), [&](size_t i) { results[i] = Simulate(candidates[i], actuation); });
+  });
+  return results;
+}
+
+Image SceneHandle::Render(const Candidate& candidate, const QsResult& analysed, const GraspView& view) {
+  RenderOptions options;
+  options.width = view.width > 0 ? view.width : scene_->render.width;
+  options.height = view.height > 0 ? view.height : scene_->render.height;
+  ObjectPool<Renderer>* pool = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(renderers_mutex_);
+    std::unique_ptr<ObjectPool<Renderer>>& slot = renderers_[{options.width, options.height}];
+    if (!slot) slot = std::make_unique<ObjectPool<Renderer>>([options] { return std::make_unique<Renderer>(options); });
+    pool = slot.get();
+  }
+  GraspPictureOptions picture;
+  picture.view = view.view;
+  picture.contacts = view.contacts;
+  picture.cones = view.cones;
+  picture.label = view.label;
+  const std::vector<QsContact> none;
+  auto renderer = pool->Take();
+  return RenderGrasp(renderer.get(), *scene_, analysed.palm,
+                     view.final_posture ? analysed.final_q : scene_->hand.RestPosture(),
+                     view.final_posture ? analysed.contacts : none, picture);
+}
+
+std::vector<SweepCell> RunSweep(const std::vector<std::shared_ptr<SceneHandle>>& scenes, const SweepOptions& options) {
+  std::vector<Scene> copies;
+  for (const std::shared_ptr<SceneHandle>& s : scenes) copies.push_back(s->scene());
+  return RunSweep(copies, options);
+}
+
+}  // namespace graspsim
