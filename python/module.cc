@@ -32,7 +32,6 @@ namespace graspsim {
 namespace {
 
 using Matrix4 = Eigen::Matrix4d;
-using Points = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 using Design = std::optional<std::pair<double, double>>;
 using SceneRef = std::shared_ptr<SceneHandle>;
 
@@ -43,9 +42,14 @@ struct Contacts {
   std::vector<QsContact> items;
 };
 
-Points ContactPoints(const Contacts& c, bool normals) {
-  Points out(c.items.size(), 3);
-  for (size_t i = 0; i < c.items.size(); ++i) out.row(i) = normals ? c.items[i].normal : c.items[i].point;
+// Points or normals as an (n, 3) float64 array.
+py::array_t<double> ContactPoints(const Contacts& c, bool normals) {
+  py::array_t<double> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(c.items.size()), 3});
+  auto a = out.mutable_unchecked<2>();
+  for (size_t i = 0; i < c.items.size(); ++i) {
+    const Vec3& v = normals ? c.items[i].normal : c.items[i].point;
+    for (int k = 0; k < 3; ++k) a(i, k) = v[k];
+  }
   return out;
 }
 

@@ -27,7 +27,9 @@ def main():
 
     scene = graspsim.load_scene(args.scene)
     cands = scene.candidates()
-    graspsim.analyze(scene, cands[0])  # builds the geometry and one workspace
+    # Untimed: the geometry and one workspace are built, numpy is imported on the first array.
+    r = graspsim.analyze(scene, cands[0])
+    _ = (r.contacts.points, r.final_q, r.palm)
 
     call_wall, call_cpp, read_wall = [], [], []
     for _ in range(args.repeat):
