@@ -4,7 +4,6 @@
 // and joint angles 1-D float64 arrays, in SI units; outcomes and verdicts are the strings of
 // results.json. The long calls release the GIL and take a thread count.
 #include <pybind11/eigen.h>
-#include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
