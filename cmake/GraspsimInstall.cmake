@@ -6,7 +6,7 @@
 function(graspsim_install_library target)
   cmake_parse_arguments(ARG "" "" "PRIVATE_HEADERS" ${ARGN})
   file(RELATIVE_PATH folder ${GRASPSIM_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-  file(GLOB headers ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+  file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
   foreach(h IN LISTS ARG_PRIVATE_HEADERS)
     list(REMOVE_ITEM headers ${CMAKE_CURRENT_SOURCE_DIR}/${h})
   endforeach()
