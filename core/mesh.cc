@@ -139,6 +139,14 @@ void PartMoments(const MeshPart& part, double* volume, Vec3* first, Mat3* second
   *second = s_sum + r * f_sum.transpose() + f_sum * r.transpose() + v_sum * r * r.transpose();
 }
 
+double PartVolume(const MeshPart& part) {
+  double volume = 0.0;
+  Vec3 first;
+  Mat3 second;
+  PartMoments(part, &volume, &first, &second);
+  return volume;
+}
+
 namespace {
 
 std::string PartLabel(const MeshPart& part, size_t index) {
@@ -288,13 +296,6 @@ MeshPart MakeSpherePart(double radius, int rings, int segments, const std::strin
 
 namespace {
 
-double SignedVolume(const MeshPart& part) {
-  double volume = 0.0;
-  Vec3 first;
-  Mat3 second;
-  PartMoments(part, &volume, &first, &second);
-  return volume;
-}
 
 // Hull vertices are the input points themselves (Bullet reports which), so touching parts built
 // from shared points share them exactly rather than up to Bullet's integer quantization.
@@ -343,7 +344,7 @@ MeshPart ConvexHullPart(const std::vector<Vec3>& points, const std::string& name
   part.vertices = HullVertices(hull, points);
   part.triangles = HullTriangles(hull);
   const double size = ComputeBoundingBox(part).Size().maxCoeff();
-  double volume = part.triangles.empty() ? 0.0 : SignedVolume(part);
+  double volume = part.triangles.empty() ? 0.0 : PartVolume(part);
   if (volume < 0.0) {  // make the winding outward whatever Bullet's face convention
     for (Eigen::Vector3i& t : part.triangles) std::swap(t[1], t[2]);
     volume = -volume;

@@ -53,6 +53,8 @@ MassProperties ComputeMassProperties(const Mesh& mesh, double mass, const std::s
 
 // Signed volume, first and second moments of one closed part (density 1). Used by the above.
 void PartMoments(const MeshPart& part, double* volume, Vec3* first, Mat3* second);
+// The enclosed volume of a closed part (m^3): PartMoments' volume, negative when it faces inward.
+double PartVolume(const MeshPart& part);
 
 // Mass properties of total `mass` (kg) from the density-1 moments PartMoments gives (summed over
 // parts): volume (m^3), first moment (m^4) and second moment (m^5) about the origin. The volume

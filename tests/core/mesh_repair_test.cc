@@ -58,14 +58,6 @@ MeshPart OpenBox(const Vec3& size) {
   return box;
 }
 
-double Volume(const MeshPart& part) {
-  double volume = 0.0;
-  Vec3 first;
-  Mat3 second;
-  PartMoments(part, &volume, &first, &second);
-  return volume;
-}
-
 MassProperties Mass(const MeshPart& part, double mass) {
   double volume = 0.0;
   Vec3 first;
@@ -109,7 +101,7 @@ TEST(MeshRepairTest, UnweldedCubeBecomesEightVerticesWoundOutward) {
   ASSERT_EQ(s.vertices.size(), 8u);
   EXPECT_EQ(s.triangles.size(), 12u);
   EXPECT_TRUE(IsClosed(s));
-  EXPECT_GT(Volume(s), 0.0);
+  EXPECT_GT(PartVolume(s), 0.0);
   // Lexicographic order: x, then y, then z.
   EXPECT_EQ(s.vertices[0], Vec3(0, 0, 0));
   EXPECT_EQ(s.vertices[1], Vec3(0, 0, 0.3));
@@ -126,7 +118,7 @@ TEST(MeshRepairTest, InsideOutCubeIsTurned) {
   MeshRepairReport r;
   const MeshPart s = Repair(OnePart(Soup(Box(Vec3(0.1, 0.1, 0.1)), all)), &r);
   EXPECT_EQ(r.flipped_faces, 12);
-  EXPECT_NEAR(Volume(s), 1e-3, 1e-17);
+  EXPECT_NEAR(PartVolume(s), 1e-3, 1e-17);
 }
 
 TEST(MeshRepairTest, AWeldedClosedMeshIsLeftAsItIs) {
@@ -231,7 +223,7 @@ TEST(MeshRepairTest, InwardOpenBoxIsTurnedByItsFilledVolume) {
   MeshRepairReport r;
   const MeshPart s = Repair(OnePart(open), &r);
   EXPECT_EQ(r.flipped_faces, 10);
-  EXPECT_NEAR(Volume(FilledCopy(s)), 1.0, 1e-14);
+  EXPECT_NEAR(PartVolume(FilledCopy(s)), 1.0, 1e-14);
 }
 
 // Cube A = [0,1]^3 and cube B = [1,2] x [1,2] x [0,1] meet along the edge x = y = 1: 4 triangles
@@ -254,7 +246,7 @@ TEST(MeshRepairTest, TwoCubesSharingAnEdgeHaveOneNonManifoldEdge) {
   EXPECT_FALSE(r.closed);
   EXPECT_EQ(r.volume, 0.0);
   EXPECT_EQ(s.vertices.size(), 14u);
-  EXPECT_NEAR(Volume(s), 2.0, 1e-14);
+  EXPECT_NEAR(PartVolume(s), 2.0, 1e-14);
   EXPECT_NE(r.Summary().find("1 non-manifold edge, 1 component"), std::string::npos) << r.Summary();
 }
 
@@ -374,7 +366,7 @@ TEST(MeshRepairTest, HundredThousandTriangleSoup) {
   EXPECT_EQ(r.flipped_faces, 0);
   EXPECT_EQ(r.components, 1);
   EXPECT_TRUE(r.closed);
-  EXPECT_NEAR(r.volume, Volume(sphere), 1e-15);
+  EXPECT_NEAR(r.volume, PartVolume(sphere), 1e-15);
 
   // Loaded as an object: the soup is a surface object; the indexed sphere one closed convex part
   // (tested against its hull).

@@ -27,6 +27,7 @@
 
 #include "core/convex_decomposition.h"
 #include "core/mesh.h"
+#include "tests/core/voxel_surface.h"
 
 #ifndef BT_USE_DOUBLE_PRECISION
 #error "the decomposition drop test needs Bullet in double precision (pkg-config bullet-float64)"
@@ -35,55 +36,11 @@
 namespace graspsim {
 namespace {
 
-constexpr double kCell = 0.005;       // m, grid cell of the L's surface
 constexpr double kComXY = 0.095 / 7;  // m, the L's com x and y (13.571 mm)
 constexpr double kMargin = 2e-4;      // m, collision margin of the hull shapes (outside the hulls)
 constexpr double kMass = 0.05;        // kg
 
-// The L's closed, welded, outward surface in 5 mm cells: every cell face not shared by two cells.
-MeshPart LShape() {
-  std::set<std::array<int, 3>> cells;
-  for (int k = 0; k < 2; ++k) {
-    for (int i = 0; i < 8; ++i)
-      for (int j = 0; j < 2; ++j) cells.insert({i, j, k});
-    for (int i = 0; i < 2; ++i)
-      for (int j = 2; j < 8; ++j) cells.insert({i, j, k});
-  }
-  MeshPart part;
-  part.name = "l_shape";
-  std::map<std::array<int, 3>, int> index;
-  const auto vertex = [&](std::array<int, 3> g) {
-    const auto [it, added] = index.emplace(g, static_cast<int>(part.vertices.size()));
-    if (added) part.vertices.push_back(kCell * Vec3(g[0], g[1], g[2]));
-    return it->second;
-  };
-  for (const std::array<int, 3>& c : cells) {
-    for (int a = 0; a < 3; ++a) {
-      const int b = (a + 1) % 3, d = (a + 2) % 3;
-      for (int side : {-1, 1}) {
-        std::array<int, 3> n = c;
-        n[a] += side;
-        if (cells.count(n)) continue;
-        std::array<int, 3> p0 = c;
-        if (side > 0) p0[a] += 1;
-        std::array<int, 3> p1 = p0, p2 = p0, p3 = p0;
-        p1[b] += 1;
-        p2[b] += 1;
-        p2[d] += 1;
-        p3[d] += 1;
-        const int i0 = vertex(p0), i1 = vertex(p1), i2 = vertex(p2), i3 = vertex(p3);
-        if (side > 0) {
-          part.triangles.emplace_back(i0, i1, i2);
-          part.triangles.emplace_back(i0, i2, i3);
-        } else {
-          part.triangles.emplace_back(i0, i2, i1);
-          part.triangles.emplace_back(i0, i3, i2);
-        }
-      }
-    }
-  }
-  return part;
-}
+using test::LShape;
 
 btVector3 Bt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
 Vec3 Eig(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }

@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
 
@@ -26,6 +28,11 @@ class FuzzDir {
         (std::filesystem::temp_directory_path() / ("graspsim_fuzz_" + label + "_XXXXXX")).string();
     if (mkdtemp(tmpl.data()) == nullptr) Die("cannot create a folder under " + tmpl);
     path_ = tmpl;
+  }
+  // The folder with repository files copied in: {repository path, name in the folder} pairs.
+  FuzzDir(const std::string& label, std::initializer_list<std::pair<const char*, const char*>> files)
+      : FuzzDir(label) {
+    for (const auto& [from, to] : files) Copy(from, to);
   }
   ~FuzzDir() {
     std::error_code ec;

@@ -14,15 +14,10 @@ namespace {
 
 // Set up on first use, removed at exit.
 const graspsim::fuzz::FuzzDir& SceneDir() {
-  static const graspsim::fuzz::FuzzDir dir("scene");
-  static const bool ready = [] {
-    dir.Copy("scenes/hands/sdm.yaml", "hands/sdm.yaml");
-    dir.Copy("scenes/hands/sdm.urdf", "hands/sdm.urdf");
-    dir.Copy("tests/data/meshes/box_20x30x40_mm.stl", "box.stl");
-    dir.Copy("tests/fuzz/data/l_shape.stl", "l_shape.stl");
-    return true;
-  }();
-  (void)ready;
+  static const graspsim::fuzz::FuzzDir dir("scene", {{"scenes/hands/sdm.yaml", "hands/sdm.yaml"},
+                                                     {"scenes/hands/sdm.urdf", "hands/sdm.urdf"},
+                                                     {"tests/data/meshes/box_20x30x40_mm.stl", "box.stl"},
+                                                     {"tests/fuzz/data/l_shape.stl", "l_shape.stl"}});
   return dir;
 }
 

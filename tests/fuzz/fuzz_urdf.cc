@@ -16,13 +16,8 @@ namespace {
 
 // Set up on first use, removed at exit.
 const graspsim::fuzz::FuzzDir& UrdfDir() {
-  static const graspsim::fuzz::FuzzDir dir("urdf");
-  static const bool ready = [] {
-    dir.Copy("scenes/hands/sdm.urdf", "sdm.urdf");
-    dir.Copy("tests/data/meshes/box_20x30x40_mm.stl", "box.stl");
-    return true;
-  }();
-  (void)ready;
+  static const graspsim::fuzz::FuzzDir dir(
+      "urdf", {{"scenes/hands/sdm.urdf", "sdm.urdf"}, {"tests/data/meshes/box_20x30x40_mm.stl", "box.stl"}});
   return dir;
 }
 
