@@ -13,6 +13,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <system_error>
 
 #include "core/error.h"
 #include "core/mesh_io.h"
@@ -55,7 +56,10 @@ std::string ResolveMeshPath(const std::string& filename, const std::string& base
     std::string rest = f.substr(package_scheme.size());
     const size_t slash = rest.find('/');
     const std::string without_pkg = slash == std::string::npos ? rest : rest.substr(slash + 1);
-    if (fs::exists(fs::path(base_dir) / without_pkg)) return (fs::path(base_dir) / without_pkg).string();
+    // The non-throwing form: a name the file system refuses (too long, say) is simply not there,
+    // and the mesh loader then names the file it cannot open.
+    std::error_code ec;
+    if (fs::exists(fs::path(base_dir) / without_pkg, ec)) return (fs::path(base_dir) / without_pkg).string();
     return (fs::path(base_dir) / rest).string();
   }
   if (fs::path(f).is_absolute()) return f;
