@@ -39,6 +39,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(mujoco 2.2 REQUIRED)  # MuJoCo 2.2.2 (libmujoco-dev): the dynamic check's second engine
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -35,6 +35,9 @@ struct PlannerParams {
 };
 
 enum class Support { kVirtual, kTable };
+// The physics engine(s) of the dynamic check (docs/design.md section 7a); kBoth runs both and
+// calls a grasp held only when both hold it.
+enum class DynamicsEngine { kBullet, kMujoco, kBoth };
 
 struct DynamicsParams {
   double timestep{0.001};      // s
@@ -43,6 +46,7 @@ struct DynamicsParams {
   Support support{Support::kVirtual};
   int solver_iterations{50};
   double joint_damping{0.002}; // N m s / rad
+  DynamicsEngine engine{DynamicsEngine::kBullet};
 };
 
 struct RenderParams {

@@ -58,6 +58,12 @@ void SetSupport(Scene* scene, const ParamValue& value) {
   scene->dynamics.support = std::get<std::string>(value) == "table" ? Support::kTable : Support::kVirtual;
 }
 
+ParamValue GetEngine(const Scene& scene) { return std::string(DynamicsEngineName(scene.dynamics.engine)); }
+
+void SetEngine(Scene* scene, const ParamValue& value) {
+  ParseDynamicsEngine(std::get<std::string>(value), &scene->dynamics.engine);
+}
+
 std::vector<ParamSection> MakeSections() {
   using S = Scene;
   using C = ContactParams;
@@ -96,7 +102,9 @@ std::vector<ParamSection> MakeSections() {
         Field<&S::dynamics, &D::solver_iterations>("solver_iterations", "", "constraint solver iterations per step",
                                                    IntegerAtLeast(1)),
         Field<&S::dynamics, &D::joint_damping>("joint_damping", "N m s/rad", "damping of every hand joint",
-                                               NonNegative())}},
+                                               NonNegative()),
+        {"engine", "", "physics engine of the dynamic check (both: held only when both agree)",
+         OneOf({"bullet", "mujoco", "both"}), &GetEngine, &SetEngine}}},
       {"render",
        {Field<&S::render, &R::width>("width", "pixels", "image width", IntegerWithin(16, 8192, "image size")),
         Field<&S::render, &R::height>("height", "pixels", "image height", IntegerWithin(16, 8192, "image size"))}},
@@ -121,6 +129,23 @@ std::string Text(const std::vector<T>& v) {
 }
 
 }  // namespace
+
+const char* DynamicsEngineName(DynamicsEngine engine) {
+  switch (engine) {
+    case DynamicsEngine::kBullet: return "bullet";
+    case DynamicsEngine::kMujoco: return "mujoco";
+    case DynamicsEngine::kBoth: return "both";
+  }
+  return "bullet";
+}
+
+bool ParseDynamicsEngine(const std::string& name, DynamicsEngine* engine) {
+  if (name == "bullet") *engine = DynamicsEngine::kBullet;
+  else if (name == "mujoco") *engine = DynamicsEngine::kMujoco;
+  else if (name == "both") *engine = DynamicsEngine::kBoth;
+  else return false;
+  return true;
+}
 
 const std::vector<ParamSection>& SceneParamSections() {
   static const std::vector<ParamSection> sections = MakeSections();

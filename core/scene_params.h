@@ -10,6 +10,7 @@
 namespace graspsim {
 
 struct Scene;
+enum class DynamicsEngine;  // core/scene.h
 
 // A parameter's value: double, int, string, list of numbers or list of strings.
 using ParamValue = std::variant<double, int, std::string, std::vector<double>, std::vector<std::string>>;
@@ -48,6 +49,10 @@ struct ParamSection {
 
 // The five sections in file order, each with its parameters in file order; keys are unique overall.
 const std::vector<ParamSection>& SceneParamSections();
+
+// "bullet", "mujoco", "both"; and back (false, `engine` unchanged, for any other name).
+const char* DynamicsEngineName(DynamicsEngine engine);
+bool ParseDynamicsEngine(const std::string& name, DynamicsEngine* engine);
 
 // The value as text: numbers as %g, strings as they are, lists as "[a, b, c]".
 std::string ParamValueText(const ParamValue& value);

@@ -1,6 +1,7 @@
 #include "dynamics/bullet_world.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace graspsim::internal {
@@ -57,6 +58,46 @@ Pose BulletWorld::ObjectWorld() const {
   return FromBt(object_->getCenterOfMassTransform()) * geometry_.object_body().frame.pose.inverse();
 }
 
+void BulletWorld::JointState(VecX* q, VecX* qd) const {
+  const int n = hand_->getNumLinks();
+  q->resize(n);
+  qd->resize(n);
+  for (int j = 0; j < n; ++j) {
+    (*q)[j] = hand_->getJointPos(j);
+    (*qd)[j] = hand_->getJointVel(j);
+  }
+}
+
+void BulletWorld::SetJointTorques(const VecX& tau, const VecX& damping) {
+  for (int j = 0; j < hand_->getNumLinks(); ++j) hand_->addJointTorque(j, tau[j] - damping[j] * hand_->getJointVel(j));
+}
+
+void BulletWorld::ApplyObjectWrench(const Vec3& force, const Vec3& torque) {
+  object_->applyCentralForce(ToBt(force));
+  object_->applyTorque(ToBt(torque));
+}
+
+bool BulletWorld::Step() {
+  const double dt = scene_.dynamics.timestep;
+  world_.stepSimulation(dt, 0, dt);
+  const btTransform& t = object_->getCenterOfMassTransform();
+  const btVector3& o = t.getOrigin();
+  const btMatrix3x3& b = t.getBasis();
+  bool ok = std::isfinite(o.x()) && std::isfinite(o.y()) && std::isfinite(o.z());
+  for (int i = 0; i < 3; ++i) ok = ok && std::isfinite(b[i].x()) && std::isfinite(b[i].y()) && std::isfinite(b[i].z());
+  return ok;
+}
+
+BodyState BulletWorld::ObjectBody() const {
+  BodyState s;
+  const btTransform& t = object_->getCenterOfMassTransform();
+  s.com = FromBt(t.getOrigin());
+  s.rotation = FromBt(t).linear();
+  s.velocity = FromBt(object_->getLinearVelocity());
+  s.angular_velocity = FromBt(object_->getAngularVelocity());
+  return s;
+}
+
 std::vector<Pose> BulletWorld::LinkPosesWorld() const {
   const Hand& hand = scene_.hand;
   std::vector<Pose> poses(hand.links.size());
@@ -88,6 +129,26 @@ double BulletWorld::ScanContacts(double touch_distance, std::vector<char>* touch
     }
   }
   return deepest;
+}
+
+Vec3 BulletWorld::HandForceOnObject() const {
+  Vec3 total = Vec3::Zero();
+  btCollisionDispatcher& dispatcher = const_cast<btCollisionDispatcher&>(dispatcher_);
+  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+    const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+    const bool object_a = m->getBody0()->getUserIndex2() == kObjectTag;
+    const btCollisionObject* other = object_a ? m->getBody1() : m->getBody0();
+    if (!object_a && m->getBody1()->getUserIndex2() != kObjectTag) continue;
+    if (other->getUserIndex2() != kHandTag) continue;
+    for (int p = 0; p < m->getNumContacts(); ++p) {
+      const btManifoldPoint& pt = m->getContactPoint(p);
+      // The impulse on body A is +normal (m_normalWorldOnB points from B to A).
+      const btVector3 j = pt.m_normalWorldOnB * pt.m_appliedImpulse + pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                          pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
+      total += (object_a ? 1.0 : -1.0) * FromBt(j);
+    }
+  }
+  return total / scene_.dynamics.timestep;
 }
 
 void BulletWorld::SetupCollider(btMultiBodyLinkCollider* col, btCollisionShape* shape, int hand_link) {

@@ -9,7 +9,7 @@
 //   colliders carry scene.contact.friction and the object 1.0: the pair's friction is mu. The
 //   table carries DynamicsOptions::table_friction.
 // - Hand self-collision is off; the palm collides with the object; the table touches the object only.
-// - Bullet's own velocity damping is zero; joint damping is applied as a joint torque.
+// - Bullet's own velocity damping is zero; joint damping is applied as a joint torque (explicit).
 #pragma once
 
 #include <btBulletDynamicsCommon.h>
@@ -25,6 +25,7 @@
 
 #include "core/internal/bullet_geometry.h"
 #include "dynamics/dynamics_options.h"
+#include "dynamics/engine_world.h"
 
 #ifndef BT_USE_DOUBLE_PRECISION
 #error "graspsim's dynamics needs Bullet in double precision (pkg-config bullet-float64)"
@@ -34,7 +35,7 @@ namespace graspsim::internal {
 
 constexpr double kMinMass = 1e-4;  // kg, floor for massless links (Featherstone needs mass)
 
-class BulletWorld {
+class BulletWorld final : public EngineWorld {
  public:
   // The hand with its palm at `palm_in_object` and joints at `q`, the object at its scene pose.
   BulletWorld(const SceneGeometry& geometry, const DynamicsOptions& options,
@@ -47,17 +48,23 @@ class BulletWorld {
   btMultiBodyDynamicsWorld& world() { return world_; }
   btMultiBody& hand() { return *hand_; }
   btRigidBody& object() { return *object_; }
-  const Pose& palm_world() const { return palm_world_; }
+  const Pose& palm_world() const override { return palm_world_; }
 
-  void SetGravity(double g) { world_.setGravity(btVector3(0, 0, -g)); }
-  void RemoveTable();
-  // Object frame in the world.
-  Pose ObjectWorld() const;
-  // Hand link frames in the world (Hand order).
-  std::vector<Pose> LinkPosesWorld() const;
+  void SetGravity(double g) override { world_.setGravity(btVector3(0, 0, -g)); }
+  void RemoveTable() override;
+  void JointState(VecX* q, VecX* qd) const override;
+  // Adds tau_j - damping_j qd_j to each joint (Bullet clears applied torques after a step).
+  void SetJointTorques(const VecX& tau, const VecX& damping) override;
+  void ApplyObjectWrench(const Vec3& force, const Vec3& torque) override;
+  bool Step() override;
+  BodyState ObjectBody() const override;
+  Pose ObjectWorld() const override;
+  std::vector<Pose> LinkPosesWorld() const override;
   // Scans the hand-object contact manifolds: returns the deepest penetration (m) and marks the
   // hand links with a contact closer than `touch_distance`.
-  double ScanContacts(double touch_distance, std::vector<char>* touching);
+  double ScanContacts(double touch_distance, std::vector<char>* touching) override;
+  // Normal and friction impulses of the hand-object manifold points over the step, / dt.
+  Vec3 HandForceOnObject() const override;
 
  private:
   void SetupCollider(btMultiBodyLinkCollider* col, btCollisionShape* shape, int hand_link);

@@ -30,6 +30,7 @@ const char* VerdictName(DynamicResult::Verdict verdict) {
     case DynamicResult::Verdict::kEjected: return "ejected";
     case DynamicResult::Verdict::kSimError: return "sim_error";
     case DynamicResult::Verdict::kNoContact: return "no_contact";
+    case DynamicResult::Verdict::kUncertain: return "uncertain";
   }
   return "unknown";
 }

@@ -42,7 +42,7 @@
 
 namespace graspsim {
 
-// What a built world holds, read back from Bullet (for tests and diagnostics).
+// What a built world holds, read back from the engine (for tests and diagnostics).
 struct DynamicsWorldInfo {
   double object_mass{0.0};                      // kg, btRigidBody::getMass()
   Vec3 object_inertia{Vec3::Zero()};            // kg m^2, principal (body-frame diagonal)
@@ -67,15 +67,19 @@ class GraspSimulator {
   GraspSimulator(const GraspSimulator&) = delete;
   GraspSimulator& operator=(const GraspSimulator&) = delete;
 
-  // Runs the protocol from a placement (palm pose and starting joint angles) with `actuation`.
+  // Runs the protocol from a placement (palm pose and starting joint angles) with `actuation`,
+  // on the scene's dynamics.engine (both: each engine, then the combined verdict).
   DynamicResult Simulate(const Placement& placement, const Actuation& actuation);
+  // The same on one engine (kBullet or kMujoco), whatever the scene says.
+  DynamicResult SimulateWith(DynamicsEngine engine, const Placement& placement, const Actuation& actuation);
   // The same from the palm pose `palm_in_object` (object frame), the hand at rest, with the
   // scene's own actuation.
   DynamicResult Simulate(const Pose& palm_in_object);
   // Places the hand with core's Place (kNoContact if nothing is touched), then Simulate.
   // `collision` may be null (one is built over the simulator's geometry for the call).
   DynamicResult SimulateCandidate(const Candidate& candidate, CollisionWorld* collision);
-  // Builds the world with the palm at `palm_in_object` and the joints at `q`, and reads it back.
+  // Builds the world with the palm at `palm_in_object` and the joints at `q`, and reads it back
+  // (the MuJoCo world when the scene's engine is mujoco: link poses, q, object mass and frame).
   DynamicsWorldInfo Inspect(const Pose& palm_in_object, const VecX& q);
 
   const DynamicsOptions& options() const { return options_; }

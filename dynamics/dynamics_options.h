@@ -31,7 +31,8 @@ struct DynamicsOptions {
 };
 
 struct DynamicResult {
-  enum class Verdict { kHeld, kDropped, kEjected, kSimError, kNoContact };
+  // kUncertain: dynamics.engine both, and the engines disagree on whether the object is held.
+  enum class Verdict { kHeld, kDropped, kEjected, kSimError, kNoContact, kUncertain };
   Verdict verdict{Verdict::kSimError};
   std::string message;
   double displacement{0.0};      // m, object com relative to the palm over the hold
@@ -45,6 +46,8 @@ struct DynamicResult {
   double wall_seconds{0.0};      // world construction and stepping
   Pose final_object_in_palm{Pose::Identity()};  // object frame in the palm frame, at the end
   VecX final_q;                  // joint angles at the end (rad)
+  std::string engine;            // "bullet", "mujoco", or "both" (then `engines` holds each run)
+  std::vector<DynamicResult> engines;  // engine both: each engine's own result, Bullet first
 };
 
 const char* VerdictName(DynamicResult::Verdict verdict);  // "held", "dropped", ...

@@ -15,6 +15,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev          # Eigen: linear algebra
   libbullet-dev          # Bullet (double precision: bullet-float64): collision and multibody dynamics
+  libmujoco-dev libgl-dev libopengl-dev   # MuJoCo 2.2.2: the dynamic check's second engine (its CMake config wants GL)
   libbullet-extras-dev   # HACD (libHACD-float64): convex decomposition of non-convex objects
   coinor-libipopt-dev    # Ipopt with MUMPS: the contact-force QP
   libassimp-dev          # assimp: OBJ/STL/PLY mesh loading

@@ -21,6 +21,7 @@
 #include "core/error.h"
 #include "tools/lib/cli.h"
 #include "core/scene.h"
+#include "core/scene_params.h"
 #include "tools/lib/grasp_pictures.h"
 #include "core/atomic_file.h"
 #include "tools/lib/pipeline.h"
@@ -47,6 +48,14 @@ void PrintSummary(const SceneRun& run, std::ostream& out) {
     for (const auto& [k, v] : verdicts) out << " " << k << " " << v;
     out << "\n";
   }
+  if (run.engines.checked > 0) {
+    const EngineAgreement& e = run.engines;
+    out << "  engines: held bullet " << e.held[0] << ", mujoco " << e.held[1] << "; agree " << e.agree << " of "
+        << e.checked << " (" << 100.0 * e.Rate() << "%); CPU per candidate bullet " << e.cpu_seconds[0] / e.checked
+        << " s, mujoco " << e.cpu_seconds[1] / e.checked << " s\n  uncertain (" << e.uncertain.size() << "):";
+    for (int id : e.uncertain) out << " " << id;
+    out << "\n";
+  }
   if (!run.top.empty() && run.num_dyn_checked > 0)
     out << "  top " << run.top.size() << " stable grasps: " << run.num_top_held << " held\n";
 }
@@ -55,7 +64,7 @@ int Main(int argc, char** argv) {
   CLI::App app{"graspsim simulate: quasistatic grasp analysis checked against Bullet dynamics"};
   std::vector<std::string> scene_paths;
   bool all = false, check = false, no_dynamics = false, quiet = false, no_render = false;
-  std::string out_dir = "out", dynamics = "all", dump_qp, cache_dir;
+  std::string out_dir = "out", dynamics = "all", dump_qp, cache_dir, engine;
   int threads = 0, limit = -1;
   std::string scenes_dir;
   app.add_option("--scene", scene_paths, "scene YAML file(s); default the shipped mug.yaml");
@@ -67,6 +76,9 @@ int Main(int argc, char** argv) {
   app.add_flag("--no-dynamics", no_dynamics, "quasistatic analysis only");
   app.add_option("--dynamics", dynamics, "dynamic check of: all (every candidate, for %G-S), top, none")
       ->check(CLI::IsMember({"all", "top", "none"}));
+  app.add_option("--engine", engine, "physics engine of the dynamic check: bullet, mujoco, both (overrides "
+                 "the scenes' dynamics.engine; both: held only when both hold, else uncertain)")
+      ->check(CLI::IsMember({"bullet", "mujoco", "both"}));
   app.add_option("--limit", limit, "analyse only the first N candidates")->check(CLI::NonNegativeNumber);
   int only = -1;
   app.add_option("--candidate", only, "analyse and simulate only this candidate id")->check(CLI::NonNegativeNumber);
@@ -84,6 +96,8 @@ int Main(int argc, char** argv) {
 
   std::vector<Scene> scenes;  // all loaded before any work starts: bad input writes nothing
   for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path, StderrWarnings("simulate")));
+  if (!engine.empty())
+    for (Scene& scene : scenes) ParseDynamicsEngine(engine, &scene.dynamics.engine);
   if (check) {
     for (const Scene& scene : scenes) PrintSceneCheck(scene, std::cout);
     return 0;

@@ -1,8 +1,9 @@
 // Benchmark of the dynamic cross-check: wall time per candidate, steps per second and creep
 // (slip speed) over the first N candidates of a scene, with the scene's protocol.
 //
-//   bench_dynamics [--scene scenes/mug.yaml] [--n 20] [--stride 1] [--iterations K]
-//                  [--timestep S] [--gjk] [--residual R] [--verbose]
+//   bench_dynamics [--scene scenes/mug.yaml] [--n 20] [--first 0] [--stride 1] [--iterations K]
+//                  [--timestep S] [--gjk] [--residual R] [--engine bullet|mujoco|both] [--verbose]
+// With --engine both, each engine's CPU per candidate and the two engines' agreement.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "core/candidates.h"
 #include "core/collision.h"
 #include "core/scene.h"
+#include "core/scene_params.h"
 #include "dynamics/dynamic_grasp.h"
 
 namespace {
@@ -28,8 +30,8 @@ double CpuSeconds() {
 
 void Usage() {
   std::fprintf(stderr,
-               "usage: bench_dynamics [--scene FILE] [--n N] [--stride K] [--iterations K]\n"
-               "                      [--timestep S] [--gjk] [--residual R] [--verbose]\n");
+               "usage: bench_dynamics [--scene FILE] [--n N] [--first I] [--stride K] [--iterations K]\n"
+               "                      [--timestep S] [--gjk] [--residual R] [--engine E] [--verbose]\n");
 }
 
 }  // namespace
@@ -37,9 +39,10 @@ void Usage() {
 int main(int argc, char** argv) {
   using namespace graspsim;
   std::string scene_path = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug.yaml";
-  int n = 20, stride = 1, iterations = -1;
+  int n = 20, stride = 1, iterations = -1, first = 0;
   double timestep = -1.0;
-  bool verbose = false;
+  bool verbose = false, engine_given = false;
+  DynamicsEngine engine = DynamicsEngine::kBullet;
   DynamicsOptions options;
   GeometryOptions geometry_options;
   for (int i = 1; i < argc; ++i) {
@@ -50,23 +53,29 @@ int main(int argc, char** argv) {
     };
     if (a == "--scene") scene_path = next();
     else if (a == "--n") n = std::atoi(next());
+    else if (a == "--first") first = std::max(0, std::atoi(next()));
     else if (a == "--stride") stride = std::max(1, std::atoi(next()));
     else if (a == "--iterations") iterations = std::atoi(next());
     else if (a == "--timestep") timestep = std::atof(next());
     else if (a == "--gjk") geometry_options.polyhedral_contacts = false;
     else if (a == "--residual") options.solver_residual = std::atof(next());
     else if (a == "--verbose") verbose = true;
+    else if (a == "--engine") {
+      if (!ParseDynamicsEngine(next(), &engine)) { Usage(); return 2; }
+      engine_given = true;
+    }
     else { Usage(); return 2; }
   }
 
   Scene scene = LoadScene(scene_path, [](const std::string& w) { std::fprintf(stderr, "bench_dynamics: warning: %s\n", w.c_str()); });
   if (iterations > 0) scene.dynamics.solver_iterations = iterations;
   if (timestep > 0.0) scene.dynamics.timestep = timestep;
+  if (engine_given) scene.dynamics.engine = engine;
   const std::vector<Candidate> candidates = GenerateCandidates(scene);
-  std::printf("scene %s: %zu candidates; protocol %.2f s close + %.2f s hold at %.4f s, %d iterations, %s contacts\n",
+  std::printf("scene %s: %zu candidates; protocol %.2f s close + %.2f s hold at %.4f s, %d iterations, %s contacts, engine %s\n",
               scene.name.c_str(), candidates.size(), scene.dynamics.close_time, scene.dynamics.hold_time,
               scene.dynamics.timestep, scene.dynamics.solver_iterations,
-              geometry_options.polyhedral_contacts ? "polyhedral" : "GJK");
+              geometry_options.polyhedral_contacts ? "polyhedral" : "GJK", DynamicsEngineName(scene.dynamics.engine));
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto geometry = BuildSceneGeometry(scene, geometry_options);
@@ -75,11 +84,14 @@ int main(int argc, char** argv) {
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   int runs = 0, held = 0, steps = 0;
-  int counts[5] = {0, 0, 0, 0, 0};
+  int counts[6] = {0, 0, 0, 0, 0, 0};
+  int agree = 0, both_runs = 0;
+  double engine_wall[2] = {0.0, 0.0};
+  std::vector<int> disagree;
   double wall = 0.0, cpu = 0.0, wall_max = 0.0, slip_held = 0.0, slip_held_max = 0.0;
   const auto t1 = std::chrono::steady_clock::now();
   int tried = 0;
-  for (size_t c = 0; c < candidates.size() && tried < n; c += stride, ++tried) {
+  for (size_t c = first; c < candidates.size() && tried < n; c += stride, ++tried) {
     const double cpu0 = CpuSeconds();
     const DynamicResult r = sim.SimulateCandidate(candidates[c], &collision);
     const double cpu_run = CpuSeconds() - cpu0;
@@ -100,11 +112,32 @@ int main(int argc, char** argv) {
                   candidates[c].id, candidates[c].face.c_str(), candidates[c].roll_deg, VerdictName(r.verdict),
                   r.wall_seconds, cpu_run, r.steps, r.displacement * 1e3, r.rotation_deg, r.slip_speed * 1e3,
                   r.links_touching, r.max_penetration * 1e3);
+    if (r.engines.size() == 2) {
+      ++both_runs;
+      const bool h0 = r.engines[0].verdict == DynamicResult::Verdict::kHeld;
+      const bool h1 = r.engines[1].verdict == DynamicResult::Verdict::kHeld;
+      if (h0 == h1) ++agree;
+      else disagree.push_back(candidates[c].id);
+      engine_wall[0] += r.engines[0].wall_seconds;
+      engine_wall[1] += r.engines[1].wall_seconds;
+      if (verbose)
+        for (const DynamicResult& e : r.engines)
+          std::printf("    %-6s %-9s %6.3f s %5d steps  disp %6.2f mm  rot %5.1f deg  slip %8.3f mm/s  links %d  pen %.2f mm\n",
+                      e.engine.c_str(), VerdictName(e.verdict), e.wall_seconds, e.steps, e.displacement * 1e3,
+                      e.rotation_deg, e.slip_speed * 1e3, e.links_touching, e.max_penetration * 1e3);
+    }
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   std::printf("setup (shapes + collision world): %.3f s\n", setup);
-  std::printf("candidates tried %d: held %d, dropped %d, ejected %d, sim_error %d, no_contact %d\n", tried,
-              counts[0], counts[1], counts[2], counts[3], counts[4]);
+  std::printf("candidates tried %d: held %d, dropped %d, ejected %d, sim_error %d, no_contact %d, uncertain %d\n",
+              tried, counts[0], counts[1], counts[2], counts[3], counts[4], counts[5]);
+  if (both_runs > 0) {
+    std::printf("engines agree on held / not held: %d of %d (%.1f%%); time per candidate (one core): bullet %.3f s, mujoco %.3f s\n",
+                agree, both_runs, 100.0 * agree / both_runs, engine_wall[0] / both_runs, engine_wall[1] / both_runs);
+    std::printf("uncertain (engines disagree):");
+    for (int id : disagree) std::printf(" %d", id);
+    std::printf("\n");
+  }
   if (runs > 0) {
     std::printf("simulated %d: wall %.3f s per candidate (max %.3f), %.0f steps/s, %.1f us/step; total %.2f s (with approach)\n",
                 runs, wall / runs, wall_max, steps / wall, 1e6 * wall / steps, total);

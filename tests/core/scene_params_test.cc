@@ -46,7 +46,7 @@ TEST(SceneParamsTest, TheTablesDescribeExactlyTheKeysOfEverySection) {
       {"contact", {"friction", "friction_edges"}},
       {"quasistatic", {"tendon_force", "unbalanced_threshold", "epsilon_min", "contact_tolerance"}},
       {"planner", {"spacing", "rolls_deg", "faces", "top", "standoff"}},
-      {"dynamics", {"timestep", "close_time", "hold_time", "support", "solver_iterations", "joint_damping"}},
+      {"dynamics", {"timestep", "close_time", "hold_time", "support", "solver_iterations", "joint_damping", "engine"}},
       {"render", {"width", "height"}}};
   std::map<std::string, std::set<std::string>> described;
   std::set<std::string> all;

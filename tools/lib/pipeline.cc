@@ -152,6 +152,16 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
     run.num_dyn_checked++;
     if (held) run.num_dyn_held++;
     if (held && r.rank > 0) run.num_top_held++;
+    if (r.dyn.engines.size() == 2) {
+      EngineAgreement& e = run.engines;
+      e.checked++;
+      for (int k = 0; k < 2; ++k) {
+        e.held[k] += r.dyn.engines[k].verdict == DynamicResult::Verdict::kHeld;
+        e.cpu_seconds[k] += r.dyn.engines[k].wall_seconds;
+      }
+      if (r.dyn.verdict == DynamicResult::Verdict::kUncertain) e.uncertain.push_back(r.candidate.id);
+      else e.agree++;
+    }
     if (stable_qs) (held ? run.confusion.stable_held : run.confusion.stable_dropped)++;
     else (held ? run.confusion.unstable_held : run.confusion.unstable_dropped)++;
   }

@@ -44,6 +44,16 @@ struct ConfusionMatrix {
   int Total() const { return stable_held + stable_dropped + unstable_held + unstable_dropped; }
 };
 
+// Engine both: each engine's own verdicts over the candidates with a dynamic verdict.
+struct EngineAgreement {
+  int checked{0};                 // candidates run on both engines
+  int agree{0};                   // both held, or neither
+  int held[2]{0, 0};              // held by Bullet, by MuJoCo
+  double cpu_seconds[2]{0.0, 0.0};// summed run times of Bullet, of MuJoCo (one core each)
+  std::vector<int> uncertain;     // candidate ids the engines disagree on (verdict `uncertain`)
+  double Rate() const { return checked > 0 ? static_cast<double>(agree) / checked : 0.0; }
+};
+
 struct SceneRun {
   std::string name;
   std::vector<CandidateRecord> records;  // every candidate generated (no_contact included)
@@ -59,6 +69,7 @@ struct SceneRun {
   double qs_cpu_seconds{0.0};            // sum over candidates
   double dyn_cpu_seconds{0.0};
   ConfusionMatrix confusion;             // over candidates with both verdicts
+  EngineAgreement engines;               // dynamics.engine both only (else checked == 0)
   int threads{1};
   int decomposition_parts{0};            // a surface object's convex pieces (0: convex parts)
   double decomposition_deviation{0.0};   // m, largest mesh-vertex distance to their union's surface

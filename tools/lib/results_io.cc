@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -53,12 +54,19 @@ json QsJson(const Scene& scene, const QsResult& r) {
 json DynJson(const Scene& scene, const DynamicResult& d) {
   json links = json::array();
   for (int l : d.touching_links) links.push_back(scene.hand.links[l].name);
-  return {{"verdict", VerdictName(d.verdict)}, {"message", d.message}, {"displacement", d.displacement},
+  json out = {{"verdict", VerdictName(d.verdict)}, {"message", d.message}, {"displacement", d.displacement},
           {"rotation_deg", d.rotation_deg}, {"slip_speed", d.slip_speed},
           {"close_displacement", d.close_displacement}, {"links_touching", d.links_touching},
           {"touching_links", links}, {"max_penetration", d.max_penetration}, {"steps", d.steps},
           {"final_object_in_palm", ToJson(d.final_object_in_palm)}, {"final_q", ToJson(d.final_q)},
           {"timing", {{"seconds", d.wall_seconds}}}};
+  // Engine both: each engine's own verdict and motion.
+  if (!d.engines.empty()) {
+    json engines = json::object();
+    for (const DynamicResult& e : d.engines) engines[e.engine] = DynJson(scene, e);
+    out["engines"] = engines;
+  }
+  return out;
 }
 
 json ToJson(const ParamValue& v) {
@@ -161,6 +169,14 @@ std::string ResultsJson(const Scene& scene, const SceneRun& run, const PipelineO
   for (const CandidateRecord& r : run.records)
     if (r.has_dynamics) verdicts[VerdictName(r.dyn.verdict)]++;
   out["summary"]["verdicts"] = verdicts;
+  if (run.engines.checked > 0) {
+    const EngineAgreement& e = run.engines;
+    out["summary"]["engines"] = {
+        {"checked", e.checked}, {"agree", e.agree}, {"agreement", e.Rate()}, {"uncertain", e.uncertain},
+        {"held", {{"bullet", e.held[0]}, {"mujoco", e.held[1]}}}};
+    out["timing"]["engine_cpu_seconds_per_candidate"] = {{"bullet", e.cpu_seconds[0] / e.checked},
+                                                         {"mujoco", e.cpu_seconds[1] / e.checked}};
+  }
   return out.dump(1) + "\n";
 }
 
@@ -224,6 +240,35 @@ std::string Table2Markdown(const std::vector<const SceneRun*>& runs, bool dynami
       << total.unstable_dropped << " | " << Fixed(total.Precision(), 2) << " | " << Fixed(total.Recall(), 2) << " |\n";
   s << "\nStable: quasistatic outcome `stable` (no slip, no push-away, final QP feasible, epsilon >= "
        "epsilon_min). Held: the Bullet check's verdict `held`.\n";
+  bool any_both = false;
+  for (const SceneRun* r : runs) any_both = any_both || r->engines.checked > 0;
+  if (any_both) {
+    s << "\n## Bullet against MuJoCo (dynamics.engine both)\n\n"
+      << "| object | checked | held (Bullet) | held (MuJoCo) | agree | agreement | uncertain | CPU/candidate Bullet | "
+         "CPU/candidate MuJoCo |\n|---|---|---|---|---|---|---|---|---|\n";
+    EngineAgreement total;
+    for (const SceneRun* r : runs) {
+      const EngineAgreement& e = r->engines;
+      if (e.checked == 0) continue;
+      total.checked += e.checked;
+      total.agree += e.agree;
+      for (int k = 0; k < 2; ++k) {
+        total.held[k] += e.held[k];
+        total.cpu_seconds[k] += e.cpu_seconds[k];
+      }
+      total.uncertain.insert(total.uncertain.end(), e.uncertain.begin(), e.uncertain.end());
+      s << "| " << r->name << " | " << e.checked << " | " << e.held[0] << " | " << e.held[1] << " | " << e.agree
+        << " | " << Percent(e.Rate()) << " | " << e.uncertain.size() << " | " << Fixed(e.cpu_seconds[0] / e.checked, 3)
+        << " s | " << Fixed(e.cpu_seconds[1] / e.checked, 3) << " s |\n";
+    }
+    if (runs.size() > 1)
+      s << "| all | " << total.checked << " | " << total.held[0] << " | " << total.held[1] << " | " << total.agree
+        << " | " << Percent(total.Rate()) << " | " << total.uncertain.size() << " | "
+        << Fixed(total.cpu_seconds[0] / std::max(1, total.checked), 3) << " s | "
+        << Fixed(total.cpu_seconds[1] / std::max(1, total.checked), 3) << " s |\n";
+    s << "\nAgree: both engines hold the object, or neither does; the others get the verdict `uncertain` "
+         "(listed in results.json, summary.engines.uncertain). CPU: one core per candidate, each engine's run.\n";
+  }
   return s.str();
 }
 

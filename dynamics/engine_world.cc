@@ -1,0 +1,38 @@
+#include "dynamics/engine_world.h"
+
+#include <stdexcept>
+
+#include "dynamics/bullet_world.h"
+#include "dynamics/mujoco_world.h"
+
+namespace graspsim::internal {
+
+struct WorldFactory::State {
+  State(const SceneGeometry& g, const DynamicsOptions& o) : geometry(g), options(o) {}
+  const SceneGeometry& geometry;
+  const DynamicsOptions& options;
+  btDefaultCollisionConfiguration collision_config;  // reused by every Bullet world
+  std::unique_ptr<MujocoModel> mujoco;               // compiled on first use
+};
+
+WorldFactory::WorldFactory(const SceneGeometry& geometry, const DynamicsOptions& options)
+    : state_(std::make_unique<State>(geometry, options)) {}
+
+WorldFactory::~WorldFactory() = default;
+
+void WorldFactory::PrepareMujoco() {
+  if (!state_->mujoco) state_->mujoco = std::make_unique<MujocoModel>(state_->geometry, state_->options);
+}
+
+std::unique_ptr<EngineWorld> WorldFactory::Make(DynamicsEngine engine, const Pose& palm_in_object, const VecX& q,
+                                                bool with_table) {
+  if (engine == DynamicsEngine::kMujoco) {
+    PrepareMujoco();
+    return std::make_unique<MujocoWorld>(state_->mujoco.get(), palm_in_object, q, with_table);
+  }
+  if (engine != DynamicsEngine::kBullet) throw std::invalid_argument("WorldFactory: one engine at a time");
+  return std::make_unique<BulletWorld>(state_->geometry, state_->options, &state_->collision_config, palm_in_object,
+                                       q, with_table);
+}
+
+}  // namespace graspsim::internal
