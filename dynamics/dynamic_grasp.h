@@ -92,6 +92,11 @@ class GraspSimulator {
   std::unique_ptr<Engine> engine_;
 };
 
+// Engine both: kHeld only when both engines hold; kUncertain when one holds and the other does
+// not; two different ways of not holding keep Bullet's verdict. The figures are Bullet's, the
+// message names both verdicts, `engines` keeps each result (Bullet first), the time is the sum.
+DynamicResult CombineEngines(const DynamicResult& bullet, const DynamicResult& mujoco);
+
 // One-shot forms of the above (each builds the scene's geometry anew).
 DynamicResult SimulateGrasp(const Scene& scene, const Pose& palm_in_object,
                             const DynamicsOptions& options = {});

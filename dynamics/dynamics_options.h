@@ -44,6 +44,7 @@ struct DynamicResult {
   double max_penetration{0.0};   // m, deepest hand-object contact over the run
   int steps{0};                  // time steps taken
   double wall_seconds{0.0};      // world construction and stepping
+  double cpu_seconds{0.0};       // the same in this thread's CPU time
   Pose final_object_in_palm{Pose::Identity()};  // object frame in the palm frame, at the end
   VecX final_q;                  // joint angles at the end (rad)
   std::string engine;            // "bullet", "mujoco", or "both" (then `engines` holds each run)

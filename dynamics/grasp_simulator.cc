@@ -1,6 +1,8 @@
 // The protocol of the dynamic check (see dynamic_grasp.h): closing with the virtual support or
 // the table, then the hold, the same for every engine (dynamics/engine_world.h); the run is
 // recorded and judged by dynamics/hold_verdict.h.
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -25,6 +27,13 @@ using internal::MujocoWorld;
 using internal::ToBt;
 
 double Clamp(double x, double lo, double hi) { return std::min(std::max(x, lo), hi); }
+
+// CPU time of the calling thread (s).
+double ThreadCpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 
 // The virtual support at the object body's start pose (docs/design.md section 7).
 VirtualSupport SupportAtStart(const SceneGeometry& geometry, const BodyState& body,
@@ -113,8 +122,8 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
   return run;
 }
 
-// Engine both: held only when both hold; a disagreement on held is kUncertain; two different
-// ways of not holding keep Bullet's verdict. The figures are Bullet's; `engines` has both.
+}  // namespace
+
 DynamicResult CombineEngines(const DynamicResult& bullet, const DynamicResult& mujoco) {
   using Verdict = DynamicResult::Verdict;
   DynamicResult r = bullet;
@@ -124,11 +133,10 @@ DynamicResult CombineEngines(const DynamicResult& bullet, const DynamicResult& m
               VerdictName(mujoco.verdict) + ": " + mujoco.message;
   r.engine = "both";
   r.wall_seconds = bullet.wall_seconds + mujoco.wall_seconds;
+  r.cpu_seconds = bullet.cpu_seconds + mujoco.cpu_seconds;
   r.engines = {bullet, mujoco};
   return r;
 }
-
-}  // namespace
 
 struct GraspSimulator::Engine {
   Engine(const SceneGeometry& geometry, const DynamicsOptions& options) : worlds(geometry, options) {}
@@ -196,11 +204,13 @@ DynamicResult GraspSimulator::Simulate(const Pose& palm_in_object) {
 DynamicResult GraspSimulator::SimulateWith(DynamicsEngine engine, const Placement& placement,
                                            const Actuation& actuation) {
   const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = ThreadCpuSeconds();
   const bool table = scene_.dynamics.support == Support::kTable;
   const std::unique_ptr<EngineWorld> world = engine_->worlds.Make(engine, placement.palm, placement.q, table);
   DynamicResult result = JudgeHold(RunProtocol(world.get(), *geometry_, options_, actuation, table), options_);
   result.engine = DynamicsEngineName(engine);
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.cpu_seconds = ThreadCpuSeconds() - cpu_start;
   return result;
 }
 

@@ -118,12 +118,12 @@ int main(int argc, char** argv) {
       const bool h1 = r.engines[1].verdict == DynamicResult::Verdict::kHeld;
       if (h0 == h1) ++agree;
       else disagree.push_back(candidates[c].id);
-      engine_wall[0] += r.engines[0].wall_seconds;
-      engine_wall[1] += r.engines[1].wall_seconds;
+      engine_wall[0] += r.engines[0].cpu_seconds;
+      engine_wall[1] += r.engines[1].cpu_seconds;
       if (verbose)
         for (const DynamicResult& e : r.engines)
-          std::printf("    %-6s %-9s %6.3f s %5d steps  disp %6.2f mm  rot %5.1f deg  slip %8.3f mm/s  links %d  pen %.2f mm\n",
-                      e.engine.c_str(), VerdictName(e.verdict), e.wall_seconds, e.steps, e.displacement * 1e3,
+          std::printf("    %-6s %-9s %6.3f s cpu %5d steps  disp %6.2f mm  rot %5.1f deg  slip %8.3f mm/s  links %d  pen %.2f mm\n",
+                      e.engine.c_str(), VerdictName(e.verdict), e.cpu_seconds, e.steps, e.displacement * 1e3,
                       e.rotation_deg, e.slip_speed * 1e3, e.links_touching, e.max_penetration * 1e3);
     }
   }
@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
   std::printf("candidates tried %d: held %d, dropped %d, ejected %d, sim_error %d, no_contact %d, uncertain %d\n",
               tried, counts[0], counts[1], counts[2], counts[3], counts[4], counts[5]);
   if (both_runs > 0) {
-    std::printf("engines agree on held / not held: %d of %d (%.1f%%); time per candidate (one core): bullet %.3f s, mujoco %.3f s\n",
+    std::printf("engines agree on held / not held: %d of %d (%.1f%%); CPU per candidate: bullet %.3f s, mujoco %.3f s\n",
                 agree, both_runs, 100.0 * agree / both_runs, engine_wall[0] / both_runs, engine_wall[1] / both_runs);
     std::printf("uncertain (engines disagree):");
     for (int id : disagree) std::printf(" %d", id);

@@ -157,7 +157,7 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
       e.checked++;
       for (int k = 0; k < 2; ++k) {
         e.held[k] += r.dyn.engines[k].verdict == DynamicResult::Verdict::kHeld;
-        e.cpu_seconds[k] += r.dyn.engines[k].wall_seconds;
+        e.cpu_seconds[k] += r.dyn.engines[k].cpu_seconds;
       }
       if (r.dyn.verdict == DynamicResult::Verdict::kUncertain) e.uncertain.push_back(r.candidate.id);
       else e.agree++;

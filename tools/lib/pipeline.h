@@ -49,7 +49,7 @@ struct EngineAgreement {
   int checked{0};                 // candidates run on both engines
   int agree{0};                   // both held, or neither
   int held[2]{0, 0};              // held by Bullet, by MuJoCo
-  double cpu_seconds[2]{0.0, 0.0};// summed run times of Bullet, of MuJoCo (one core each)
+  double cpu_seconds[2]{0.0, 0.0};// summed thread CPU time of the Bullet runs, of the MuJoCo runs
   std::vector<int> uncertain;     // candidate ids the engines disagree on (verdict `uncertain`)
   double Rate() const { return checked > 0 ? static_cast<double>(agree) / checked : 0.0; }
 };

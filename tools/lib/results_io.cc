@@ -59,7 +59,7 @@ json DynJson(const Scene& scene, const DynamicResult& d) {
           {"close_displacement", d.close_displacement}, {"links_touching", d.links_touching},
           {"touching_links", links}, {"max_penetration", d.max_penetration}, {"steps", d.steps},
           {"final_object_in_palm", ToJson(d.final_object_in_palm)}, {"final_q", ToJson(d.final_q)},
-          {"timing", {{"seconds", d.wall_seconds}}}};
+          {"timing", {{"seconds", d.wall_seconds}, {"cpu_seconds", d.cpu_seconds}}}};
   // Engine both: each engine's own verdict and motion.
   if (!d.engines.empty()) {
     json engines = json::object();
@@ -267,7 +267,7 @@ std::string Table2Markdown(const std::vector<const SceneRun*>& runs, bool dynami
         << Fixed(total.cpu_seconds[0] / std::max(1, total.checked), 3) << " s | "
         << Fixed(total.cpu_seconds[1] / std::max(1, total.checked), 3) << " s |\n";
     s << "\nAgree: both engines hold the object, or neither does; the others get the verdict `uncertain` "
-         "(listed in results.json, summary.engines.uncertain). CPU: one core per candidate, each engine's run.\n";
+         "(listed in results.json, summary.engines.uncertain). CPU: each engine's run, its thread's CPU time, per candidate.\n";
   }
   return s.str();
 }
