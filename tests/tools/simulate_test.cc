@@ -80,6 +80,38 @@ TEST(SimulateTest, EndToEndFilesExistParseAndAgree) {
   fs::remove_all(out);
 }
 
+// --engine both: each candidate keeps both engines' results, the summary counts their
+// agreement, `uncertain` is exactly the disagreements, and table2.md has the agreement table.
+TEST(SimulateTest, EngineBothKeepsEachEngineAndCountsAgreement) {
+  const std::string out = test::MakeTempDir("graspsim_sim_both");
+  std::string log;
+  ASSERT_EQ(RunSimulate("--scene " + kBoxScene + " --limit 6 --threads 2 --quiet --no-render --engine both --out " +
+                            out, &log), 0) << log;
+  const json results = json::parse(ReadFile(out + "/box/results.json"));
+  EXPECT_EQ(results["parameters"]["engine"], "both");
+  int checked = 0, agree = 0;
+  std::vector<int> uncertain;
+  for (const json& c : results["candidates"]) {
+    if (c["dynamics"].is_null()) continue;
+    const json& e = c["dynamics"]["engines"];
+    ASSERT_TRUE(e.contains("bullet") && e.contains("mujoco")) << c["dynamics"].dump();
+    const bool bh = e["bullet"]["verdict"] == "held", mh = e["mujoco"]["verdict"] == "held";
+    checked++;
+    if (bh == mh) agree++;
+    else uncertain.push_back(c["id"].get<int>());
+    EXPECT_EQ(c["dynamics"]["verdict"] == "uncertain", bh != mh);
+    EXPECT_EQ(c["dynamics"]["verdict"] == "held", bh && mh);
+  }
+  const json& s = results["summary"]["engines"];
+  EXPECT_EQ(s["checked"].get<int>(), checked);
+  EXPECT_EQ(s["agree"].get<int>(), agree);
+  EXPECT_EQ(s["uncertain"].get<std::vector<int>>(), uncertain);
+  EXPECT_NE(ReadFile(out + "/box/table2.md").find("Bullet against MuJoCo"), std::string::npos);
+  EXPECT_NE(log.find("engines: held bullet"), std::string::npos) << log;
+  EXPECT_EQ(RunSimulate("--scene " + kBoxScene + " --engine dart --check", &log), 2) << log;
+  fs::remove_all(out);
+}
+
 TEST(SimulateTest, SameRunTwiceGivesIdenticalResults) {
   const std::string out1 = test::MakeTempDir("graspsim_sim"), out2 = test::MakeTempDir("graspsim_sim");
   ASSERT_EQ(RunSimulate("--scene " + kBoxScene + " --limit 10 --threads 2 --quiet --out " + out1), 0);
