@@ -85,6 +85,26 @@ std::string ConfusionHtml(const std::vector<ReportScene>& scenes) {
   return s.str();
 }
 
+// Engine both: the two engines' verdicts side by side (empty when no scene ran both).
+std::string EnginesHtml(const std::vector<ReportScene>& scenes) {
+  std::ostringstream s;
+  for (const ReportScene& rs : scenes) {
+    const EngineAgreement& e = rs.run->engines;
+    if (e.checked == 0) continue;
+    if (s.tellp() == 0)
+      s << "<h2>Bullet against MuJoCo</h2>\n<table><tr><th>object</th><th>checked</th><th>held (Bullet)</th>"
+           "<th>held (MuJoCo)</th><th>agreement</th><th>uncertain (candidate ids)</th><th>CPU/candidate Bullet (s)</th>"
+           "<th>CPU/candidate MuJoCo (s)</th></tr>\n";
+    std::string ids;
+    for (int id : e.uncertain) ids += (ids.empty() ? "" : " ") + std::to_string(id);
+    s << "<tr><td>" << Escape(rs.run->name) << "</td><td>" << e.checked << "</td><td>" << e.held[0] << "</td><td>"
+      << e.held[1] << "</td><td>" << Num(100.0 * e.Rate(), 1) << "%</td><td>" << ids << "</td><td>"
+      << Num(e.cpu_seconds[0] / e.checked, 3) << "</td><td>" << Num(e.cpu_seconds[1] / e.checked, 3) << "</td></tr>\n";
+  }
+  if (s.tellp() > 0) s << "</table>\n<p>Agreement: both engines hold, or neither; the others are <code>uncertain</code>.</p>\n";
+  return s.str();
+}
+
 std::string OutcomesHtml(const SceneRun& run) {
   std::map<std::string, int> outcomes, verdicts;
   for (const CandidateRecord& r : run.records) {
@@ -114,6 +134,7 @@ std::string SceneReportHtml(const ReportScene& rs, bool dynamics_all) {
     << "<a href=\"candidates.csv\">candidates.csv</a>, <a href=\"table2.md\">table2.md</a>.</p>\n";
   s << "<h2>Table II</h2>\n" << Table2Html({rs}, dynamics_all, "");
   s << "<h2>Quasistatic verdict against the dynamic one</h2>\n" << ConfusionHtml({rs});
+  s << EnginesHtml({rs});
   s << "<h2>Outcomes</h2>\n" << OutcomesHtml(run);
   s << "<h2>Timings</h2>\n<table><tr><th>stage</th><th>wall (s)</th><th>sum over candidates (s)</th></tr>"
     << "<tr><td>quasistatic</td><td>" << Num(run.qs_seconds, 2) << "</td><td>" << Num(run.qs_cpu_seconds, 2)
@@ -139,6 +160,7 @@ std::string CombinedReportHtml(const std::vector<ReportScene>& scenes, bool dyna
   s << "<p>Data: <a href=\"table2.md\">table2.md</a>; each object's page holds its pictures and files.</p>\n";
   s << "<h2>Table II</h2>\n" << Table2Html(scenes, dynamics_all, "./");
   s << "<h2>Quasistatic verdict against the dynamic one</h2>\n" << ConfusionHtml(scenes);
+  s << EnginesHtml(scenes);
   s << "<h2>Objects</h2>\n";
   for (const ReportScene& rs : scenes) {
     const std::string n = rs.run->name;
