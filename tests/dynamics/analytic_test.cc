@@ -5,7 +5,8 @@
 //   - a box resting in the palm is held at mu = 0;
 //   - one finger pushing a box that rests on the table applies F = r alpha / L;
 //   - a held pinch creeps less than 0.1 mm/s;
-//   - a free object falls with g.
+//   - a free object falls with g;
+//   - flat pads on a mesh cube hold above their friction limit (several contacts per pair).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -235,6 +236,23 @@ TEST_P(AnalyticTest, FreeObjectFallsWithG) {
   EXPECT_NEAR(fall + v0.z() * t, 0.5 * kG * t * t, 0.5 * kG * t * dt + 1e-5);
   EXPECT_NEAR(b.com.x(), start.x() + v0.x() * t, 1e-6);  // what the table left
   EXPECT_NEAR(b.com.y(), start.y() + v0.y() * t, 1e-6);
+}
+
+// Flat pads on a flat face: the SDM-like hand squeezes a 200 g, 60 mm cube (a mesh object)
+// between its finger rows with gravity along the fingers' width, so only friction holds it; with
+// about 20 N of grip from the 40 N tendon, Coulomb's capacity is the weight near mu = 0.1. Boxes
+// against a mesh: one contact point per pair (MuJoCo without multiccd) lost this grasp up to
+// mu = 0.3.
+TEST_P(AnalyticTest, SidePinchOfACubeHoldsAboveItsFrictionLimit) {
+  for (double mu : {0.04, 0.15, 0.3}) {
+    Scene scene = testing_dyn::MakeBoxScene(testing_dyn::MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, mu);
+    scene.dynamics.engine = GetParam();
+    GraspSimulator sim(scene);
+    const DynamicResult r = sim.Simulate(PalmPose(Vec3::UnitX(), Vec3::UnitY(), Vec3(-0.030, 0, 0)));
+    std::printf("[%s] side pinch of the cube at mu %.2f: %s, %s\n", engine(), mu, VerdictName(r.verdict),
+                r.message.c_str());
+    EXPECT_EQ(r.verdict, mu < 0.1 ? Verdict::kDropped : Verdict::kHeld) << "mu " << mu << ": " << r.message;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, AnalyticTest,

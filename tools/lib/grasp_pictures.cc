@@ -107,6 +107,10 @@ Image RenderCandidateSet(Renderer* renderer, const Scene& scene, const std::vect
   return renderer->Render(rs, FramePoints(SceneBoundPoints(rs), NamedView("three_quarter"), aspect));
 }
 
+namespace {
+constexpr int kUncertainPictures = 4;  // disagreements drawn (engine both)
+}  // namespace
+
 PictureTimes WriteRunPictures(const Scene& scene, const SceneRun& run, const std::string& dir) {
   RenderOptions ro;
   ro.width = scene.render.width;
@@ -145,6 +149,36 @@ PictureTimes WriteRunPictures(const Scene& scene, const SceneRun& run, const std
     cs.columns = 5;
     cs.title = scene.name + ": the top " + std::to_string(tiles.size()) + " quasistatic grasps";
     WritePng(ContactSheet(tiles, captions, cs), dir + "/top_sheet.png");
+  }
+  // Engine both: the first disagreements, each engine's final state side by side (the hand where
+  // it ends relative to the object).
+  std::vector<Image> pairs;
+  std::vector<std::string> pair_captions;
+  int shown = 0;
+  for (const CandidateRecord& r : run.records) {
+    if (shown >= kUncertainPictures) break;
+    if (!r.has_dynamics || r.dyn.verdict != DynamicResult::Verdict::kUncertain || r.dyn.engines.size() != 2) continue;
+    ++shown;
+    for (const DynamicResult& e : r.dyn.engines) {
+      GraspPictureOptions o;
+      o.contacts = false;
+      o.approach_arrow = false;
+      o.label = "#" + std::to_string(r.candidate.id) + " " + e.engine + ": " + VerdictName(e.verdict);
+      timed([&] {
+        pairs.push_back(RenderGrasp(&renderer, scene, e.final_object_in_palm.inverse(), e.final_q, {}, o));
+      });
+      char caption[96];
+      std::snprintf(caption, sizeof(caption), "#%d %s %s, %.1f mm %.0f deg", r.candidate.id, e.engine.c_str(),
+                    VerdictName(e.verdict), e.displacement * 1e3, e.rotation_deg);
+      pair_captions.push_back(caption);
+    }
+  }
+  if (!pairs.empty()) {
+    ContactSheetOptions cs;
+    cs.tile_width = 360;
+    cs.columns = 2;
+    cs.title = scene.name + ": where Bullet (left) and MuJoCo (right) disagree, at the end of the hold";
+    WritePng(ContactSheet(pairs, pair_captions, cs), dir + "/uncertain_sheet.png");
   }
   std::vector<Candidate> candidates;
   for (const CandidateRecord& r : run.records) candidates.push_back(r.candidate);

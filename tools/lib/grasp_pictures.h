@@ -36,7 +36,8 @@ struct PictureTimes {
 };
 
 // Writes top_01.png ... (final posture of each top grasp), top_sheet.png (their contact sheet)
-// and candidates.png into `dir`.
+// and candidates.png into `dir`; with engine both and disagreements, uncertain_sheet.png (the
+// first four, each engine's final state side by side).
 PictureTimes WriteRunPictures(const Scene& scene, const SceneRun& run, const std::string& dir);
 
 }  // namespace graspsim

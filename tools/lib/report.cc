@@ -135,6 +135,8 @@ std::string SceneReportHtml(const ReportScene& rs, bool dynamics_all) {
   s << "<h2>Table II</h2>\n" << Table2Html({rs}, dynamics_all, "");
   s << "<h2>Quasistatic verdict against the dynamic one</h2>\n" << ConfusionHtml({rs});
   s << EnginesHtml({rs});
+  if (run.engines.checked > 0 && !run.engines.uncertain.empty())
+    s << "<p><img src=\"uncertain_sheet.png\" alt=\"disagreements\"></p>\n";
   s << "<h2>Outcomes</h2>\n" << OutcomesHtml(run);
   s << "<h2>Timings</h2>\n<table><tr><th>stage</th><th>wall (s)</th><th>sum over candidates (s)</th></tr>"
     << "<tr><td>quasistatic</td><td>" << Num(run.qs_seconds, 2) << "</td><td>" << Num(run.qs_cpu_seconds, 2)
