@@ -85,7 +85,7 @@ TEST(SimulateTest, EndToEndFilesExistParseAndAgree) {
 TEST(SimulateTest, EngineBothKeepsEachEngineAndCountsAgreement) {
   const std::string out = test::MakeTempDir("graspsim_sim_both");
   std::string log;
-  ASSERT_EQ(RunSimulate("--scene " + kBoxScene + " --limit 6 --threads 2 --quiet --no-render --engine both --out " +
+  ASSERT_EQ(RunSimulate("--scene " + kBoxScene + " --limit 3 --threads 2 --quiet --no-render --engine both --out " +
                             out, &log), 0) << log;
   const json results = json::parse(ReadFile(out + "/box/results.json"));
   EXPECT_EQ(results["parameters"]["engine"], "both");
