@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/types.h"
@@ -42,8 +43,10 @@ class EngineWorld {
   virtual void SetJointTorques(const VecX& tau, const VecX& damping) = 0;
   // A force and torque on the object (world, about its com) for the next step only.
   virtual void ApplyObjectWrench(const Vec3& force, const Vec3& torque) = 0;
-  // One time step. False on a non-finite object state.
+  // One time step. False when the engine failed (a non-finite state; see StepError()).
   virtual bool Step() = 0;
+  // Why the last Step() failed.
+  virtual std::string StepError() const { return "non-finite object state"; }
   virtual BodyState ObjectBody() const = 0;
   // The object frame in the world.
   virtual Pose ObjectWorld() const = 0;

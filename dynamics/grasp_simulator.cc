@@ -99,7 +99,7 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
     const bool finite = w->Step();
     run.steps = step + 1;
     if (!finite) {
-      run.sim_error = "non-finite object state";
+      run.sim_error = w->StepError();
       break;
     }
     const double pen = w->ScanContacts(opt.contact_distance, &touching);

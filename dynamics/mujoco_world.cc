@@ -306,13 +306,26 @@ bool MujocoWorld::Step() {
   mj_step2(model_, data_);
   last_force_ = ComputeHandForce();
   std::fill(data_->xfrc_applied, data_->xfrc_applied + 6 * model_->nbody, 0.0);
-  if (data_->warning[mjWARN_BADQACC].number > 0 || data_->warning[mjWARN_BADQPOS].number > 0 ||
-      data_->warning[mjWARN_BADQVEL].number > 0)
+  auto failed = [this]() {
+    if (data_->warning[mjWARN_CONTACTFULL].number > 0 || data_->warning[mjWARN_CNSTRFULL].number > 0) {
+      error_ = "MuJoCo: more than " + std::to_string(kMaxContacts) + " contacts";
+      return true;
+    }
+    if (data_->warning[mjWARN_BADQACC].number > 0 || data_->warning[mjWARN_BADQPOS].number > 0 ||
+        data_->warning[mjWARN_BADQVEL].number > 0) {
+      error_ = "non-finite object state (MuJoCo: bad qpos, qvel or qacc)";
+      return true;
+    }
     return false;
+  };
+  if (failed()) return false;
   mj_step1(model_, data_);
   for (int i = 0; i < 7; ++i)
-    if (!std::isfinite(data_->qpos[m_.object_qpos_ + i])) return false;
-  return data_->warning[mjWARN_BADQPOS].number == 0 && data_->warning[mjWARN_BADQVEL].number == 0;
+    if (!std::isfinite(data_->qpos[m_.object_qpos_ + i])) {
+      error_ = "non-finite object state";
+      return false;
+    }
+  return !failed();
 }
 
 BodyState MujocoWorld::ObjectBody() const {

@@ -80,7 +80,9 @@ class MujocoWorld final : public EngineWorld {
   // qfrc_applied = tau; the damping is the model's dof damping (set here, implicit in Euler).
   void SetJointTorques(const VecX& tau, const VecX& damping) override;
   void ApplyObjectWrench(const Vec3& force, const Vec3& torque) override;
+  // False on a bad qpos/qvel/qacc, or when the contact or constraint buffer overflowed.
   bool Step() override;
+  std::string StepError() const override { return error_; }
   BodyState ObjectBody() const override;
   Pose ObjectWorld() const override;
   std::vector<Pose> LinkPosesWorld() const override;
@@ -99,6 +101,7 @@ class MujocoWorld final : public EngineWorld {
   Pose palm_world_{Pose::Identity()};
   Vec3 last_force_{Vec3::Zero()};
   bool stale_{false};  // the model changed since the last mj_step1
+  std::string error_;
 };
 
 }  // namespace graspsim::internal
