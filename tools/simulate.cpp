@@ -5,6 +5,9 @@
 //   simulate --scene scenes/mug.yaml             candidates -> quasistatic analysis -> top grasps ->
 //                                                dynamic check -> out/mug/{results.json,...}
 //   simulate --all                               the paper's five objects, and out/table2.md
+//   simulate --objects DIR --hand HAND.yaml      a corpus: every object of DIR (its manifest.csv),
+//                                                out/<corpus>/<object>/ and out/<corpus>/summary.md
+//   simulate --manifest FILE --template S.yaml --slurm   the same as a Slurm array job and a merge
 //
 // The shipped scenes (--all, and the default mug) are found from any working directory:
 // --scenes-dir DIR, $GRASPSIM_SCENES, the installed share/graspsim/scenes, the source tree's scenes/.
@@ -21,6 +24,7 @@
 
 #include "core/error.h"
 #include "tools/lib/cli.h"
+#include "tools/lib/corpus_simulate.h"
 #include "core/scene.h"
 #include "tools/lib/grasp_pictures.h"
 #include "core/atomic_file.h"
@@ -76,7 +80,26 @@ int Main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress on stderr");
   app.add_flag("--no-render", no_render, "no pictures and no report.html");
   app.add_option("--cache", cache_dir, "where surface objects' convex decompositions are cached (default: OUT/cache)");
+  CorpusFlags corpus;
+  AddCorpusOptions(&app, &corpus);
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
+  const std::string cache = cache_dir.empty() ? out_dir + "/cache" : cache_dir;
+  if (corpus.Given()) {
+    if (all || !scene_paths.empty() || check || only >= 0 || !dump_qp.empty())
+      throw InputError(corpus.manifest.empty() ? corpus.objects_dir : corpus.manifest,
+                       "a corpus (--objects, --manifest) goes without --scene, --all, --check, --candidate, --dump-qp");
+    PipelineOptions options;
+    options.threads = threads;
+    options.limit = limit;
+    options.dynamics = no_dynamics || dynamics == "none" ? PipelineOptions::DynamicsMode::kNone
+                       : dynamics == "top"               ? PipelineOptions::DynamicsMode::kTop
+                                                         : PipelineOptions::DynamicsMode::kAll;
+    options.quiet = quiet;
+    return SimulateCorpus(corpus, options, out_dir, cache);
+  }
+  if (!corpus.hand.empty() || !corpus.templ.empty() || corpus.OnSlurm() || corpus.shard >= 0 || corpus.merge)
+    throw InputError(!corpus.hand.empty() ? corpus.hand : corpus.templ,
+                     "--hand, --template and the Slurm flags are for a corpus (--objects DIR or --manifest FILE)");
   if (all || scene_paths.empty() || !scenes_dir.empty()) scenes_dir = FindScenesDir(scenes_dir);
   if (all) {
     const std::vector<std::string> paper = PaperScenes(scenes_dir);
@@ -86,7 +109,6 @@ int Main(int argc, char** argv) {
 
   std::vector<Scene> scenes;  // all loaded before any work starts: bad input writes nothing
   for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path, StderrWarnings("simulate")));
-  const std::string cache = cache_dir.empty() ? out_dir + "/cache" : cache_dir;
   if (check) {
     for (const Scene& scene : scenes) {
       // A one-surface object's decomposition (from the cache, or computed and cached).

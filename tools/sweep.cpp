@@ -4,6 +4,7 @@
 //
 //   sweep --all                                   the five objects, 0.2:1.0:0.2 x 0.1:1.0:0.1
 //   sweep --scene my.yaml --torque 0.2:1:0.1 --stiffness 0.1:1:0.05 --candidates 200
+//   sweep --objects DIR --hand HAND.yaml [--slurm]  a corpus: out/sweep/<corpus>/ (docs/design.md 18)
 //
 // Finished cells are saved in out/sweep/sweep_state.json: a rerun with the same arguments resumes
 // (--fresh starts over). Exit codes: 0 success, 2 bad input, 1 internal failure.
@@ -15,6 +16,7 @@
 
 #include "core/error.h"
 #include "tools/lib/cli.h"
+#include "tools/lib/corpus_sweep.h"
 #include "core/scene.h"
 #include "tools/lib/design_sweep.h"
 #include "tools/lib/sweep_outputs.h"
@@ -39,6 +41,8 @@ int Main(int argc, char** argv) {
   app.add_option("--threads", options.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   app.add_flag("--fresh", options.fresh, "ignore the cells saved by an earlier run");
   app.add_flag("--quiet", options.quiet, "no progress on stderr");
+  CorpusFlags corpus;
+  AddCorpusOptions(&app, &corpus);
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   try {
     options.torque = ParseRatioRange(torque);
@@ -47,6 +51,15 @@ int Main(int argc, char** argv) {
     std::cerr << "sweep: error: " << e.what() << "\n";
     return 2;
   }
+  if (corpus.Given()) {
+    if (all || !scene_paths.empty())
+      throw InputError(corpus.manifest.empty() ? corpus.objects_dir : corpus.manifest,
+                       "a corpus (--objects, --manifest) goes without --scene and --all");
+    return SweepCorpus(corpus, options);
+  }
+  if (!corpus.hand.empty() || !corpus.templ.empty() || corpus.OnSlurm() || corpus.shard >= 0 || corpus.merge)
+    throw InputError(!corpus.hand.empty() ? corpus.hand : corpus.templ,
+                     "--hand, --template and the Slurm flags are for a corpus (--objects DIR or --manifest FILE)");
   if (all || !scenes_dir.empty()) scenes_dir = FindScenesDir(scenes_dir);
   if (all) {
     const std::vector<std::string> paper = PaperScenes(scenes_dir);

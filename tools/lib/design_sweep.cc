@@ -149,4 +149,15 @@ std::vector<SweepCell> RunSweep(const std::vector<Scene>& scenes, const SweepOpt
   return out;
 }
 
+std::vector<SweepCell> RunCells(const Scene& scene, const SweepOptions& options,
+                                const std::vector<std::pair<double, double>>& ratios) {
+  const int threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  SweepObject object;
+  object.Prepare(scene, options.candidates);
+  std::vector<SweepCell> out;
+  for (const auto& [tr, sr] : ratios) out.push_back(RunCell(&object, tr, sr));
+  return out;
+}
+
 }  // namespace graspsim

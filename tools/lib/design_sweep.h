@@ -58,5 +58,10 @@ struct SweepOptions {
 std::vector<SweepCell> RunSweep(const std::vector<Scene>& scenes, const SweepOptions& options,
                                 const std::function<void(const SweepCell&)>& on_cell = nullptr);
 
+// The cells (torque ratio, stiffness ratio) of one scene, in the order given, its candidates
+// placed once; nothing saved. What a Slurm shard of a corpus sweep runs (the same counts as RunSweep).
+std::vector<SweepCell> RunCells(const Scene& scene, const SweepOptions& options,
+                                const std::vector<std::pair<double, double>>& ratios);
+
 
 }  // namespace graspsim

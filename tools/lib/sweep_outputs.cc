@@ -22,7 +22,7 @@ using nlohmann::json;
 }  // namespace
 
 SweepSummary WriteSweepOutputs(const std::vector<SweepCell>& cells, const SweepOptions& options,
-                               double wall_seconds) {
+                               double wall_seconds, const std::vector<SweepFailure>& failed) {
   const std::vector<double> trs = options.torque.Values(), srs = options.stiffness.Values();
   std::vector<std::string> objects;
   for (const SweepCell& c : cells)
@@ -71,6 +71,11 @@ SweepSummary WriteSweepOutputs(const std::vector<SweepCell>& cells, const SweepO
                {"candidates_per_object", options.candidates}, {"objects", objects}, {"cells", jcells},
                {"average", javg}, {"best", best}, {"paper_best", {{"torque_ratio", 0.6}, {"stiffness_ratio", 0.3}}},
                {"timing", {{"wall_seconds", wall_seconds}}}};
+  if (!failed.empty()) {
+    json jfailed = json::array();
+    for (const SweepFailure& f : failed) jfailed.push_back({{"object", f.object}, {"message", f.message}});
+    jout["failed"] = jfailed;
+  }
   WriteFileAtomic(options.out_dir + "/sweep.json", jout.dump(1) + "\n");
 
   auto heatmap = [&](const MatX& values, const std::string& title, const std::string& file) {
@@ -93,10 +98,12 @@ SweepSummary WriteSweepOutputs(const std::vector<SweepCell>& cells, const SweepO
   heatmap(average, "average over " + std::to_string(objects.size()) + " objects: best torque " +
                        FormatRatio(summary.best_torque_ratio) + ", stiffness " + FormatRatio(summary.best_stiffness_ratio),
           "heatmap_average.png");
+  std::string failures;
+  for (const SweepFailure& f : failed) failures += "not run (failed to load): " + f.object + ": " + f.message + "\n";
   WriteFileAtomic(options.out_dir + "/best.txt",
                   "best design (average of per-object normalized counts): torque ratio " +
                       FormatRatio(summary.best_torque_ratio) + ", stiffness ratio " + FormatRatio(summary.best_stiffness_ratio) +
-                      " (average " + FormatRatio(summary.best_average) + "); the paper: torque 0.6, stiffness 0.3\n");
+                      " (average " + FormatRatio(summary.best_average) + "); the paper: torque 0.6, stiffness 0.3\n" + failures);
   return summary;
 }
 

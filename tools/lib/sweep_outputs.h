@@ -2,6 +2,7 @@
 // maximum), the average heatmap with the best cell, and best.txt.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "tools/lib/design_sweep.h"
@@ -14,8 +15,15 @@ struct SweepSummary {
   double best_average{0.0};  // the average of the per-object normalized counts at the best cell
 };
 
-// Writes every output into options.out_dir; returns the best cell.
+// An object of a corpus sweep that did not load, and why.
+struct SweepFailure {
+  std::string object;
+  std::string message;
+};
+
+// Writes every output into options.out_dir; returns the best cell. `failed` objects (a corpus's)
+// are listed in sweep.json ("failed") and best.txt.
 SweepSummary WriteSweepOutputs(const std::vector<SweepCell>& cells, const SweepOptions& options,
-                               double wall_seconds);
+                               double wall_seconds, const std::vector<SweepFailure>& failed = {});
 
 }  // namespace graspsim

@@ -1,0 +1,188 @@
+// Corpora: a hand over the objects of a manifest. An object's results equal those of its own
+// scene; the summary adds up the objects' files; an object that does not load is recorded and
+// the corpus goes on; shards run apart and merged equal the local run (simulate and sweep);
+// bad manifests exit 2 and write nothing.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/tools/test_util.h"
+#include "tools/lib/corpus_run.h"
+#include "tools/lib/corpus_scene.h"
+#include "tools/lib/manifest.h"
+#include "tools/lib/results_compare.h"
+#include "tools/lib/slurm_shards.h"
+
+namespace graspsim {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using test::ReadFile;
+
+const std::string kBin = std::string(GRASPSIM_BINARY_DIR) + "/tools/";
+const std::string kData = std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/scenes/";
+
+int Tool(const std::string& tool, const std::string& args, std::string* output = nullptr) {
+  const std::string log = fs::temp_directory_path() / ("graspsim_corpus_log_" + std::to_string(getpid()));
+  const int status = std::system((kBin + tool + " " + args + " > " + log + " 2>&1").c_str());
+  if (output) *output = ReadFile(log);
+  fs::remove(log);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A corpus folder: the test box, two random objects and one mesh that does not load.
+class CorpusTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test::MakeTempDir("graspsim_corpus");
+    objects_ = dir_ + "/objs";
+    ASSERT_EQ(Tool("make_objects", "--random 2 --seed 5 --out " + objects_), 0);
+    fs::copy_file(objects_ + "/manifest.csv", dir_ + "/generated.csv");
+    fs::copy_file(kData + "box.obj", objects_ + "/box.obj");
+    std::ofstream(objects_ + "/broken.obj") << "v 0 0 0\nv 1 0 0\nf 1 2 9\n";
+    std::ofstream(objects_ + "/manifest.csv") << "# a test corpus\nname,mesh,mass,density\nbox,box.obj,0.2,\n"
+                                              << "broken,broken.obj,0.1,\nrandom_0000,random_0000.obj,,800\n"
+                                              << "random_0001,random_0001.obj,0.1,\n";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Args() const {
+    return "--objects " + objects_ + " --template " + kData + "box.yaml --limit 10 --dynamics none --threads 2 --quiet";
+  }
+  std::string dir_, objects_;
+};
+
+TEST_F(CorpusTest, ObjectsEqualTheirOwnScenesAndTheSummaryAddsThemUp) {
+  std::string log;
+  ASSERT_EQ(Tool("simulate", Args() + " --out " + dir_ + "/out", &log), 0) << log;
+  EXPECT_NE(log.find("broken not run"), std::string::npos) << log;
+  ASSERT_EQ(Tool("simulate", "--scene " + kData + "box.yaml --limit 10 --dynamics none --quiet --no-render --out " +
+                                 dir_ + "/single"), 0);
+  const json corpus_box = json::parse(ReadFile(dir_ + "/out/objs/box/results.json"));
+  const json single_box = json::parse(ReadFile(dir_ + "/single/box/results.json"));
+  EXPECT_TRUE(CompareResults(single_box["candidates"].dump(), corpus_box["candidates"].dump()).empty());
+  EXPECT_EQ(single_box["summary"], corpus_box["summary"]);
+  EXPECT_EQ(corpus_box["object"]["mass"], 0.2);
+
+  const json summary = json::parse(ReadFile(dir_ + "/out/objs/summary.json"));
+  ASSERT_EQ(summary["objects"].size(), 4u);
+  int touching = 0, stable = 0, ranked = 0;
+  for (const json& row : summary["objects"]) {
+    const std::string name = row["name"];
+    if (name == "broken") {
+      EXPECT_EQ(row["status"], "failed");
+      EXPECT_NE(row["message"].get<std::string>().find("broken.obj"), std::string::npos) << row["message"];
+      EXPECT_FALSE(fs::exists(dir_ + "/out/objs/broken/results.json"));
+      continue;
+    }
+    const json r = json::parse(ReadFile(dir_ + "/out/objs/" + name + "/results.json"));
+    EXPECT_EQ(row["G"], r["summary"]["G"]);
+    EXPECT_EQ(row["stable"], r["summary"]["stable"]);
+    touching += row["G"].get<int>();
+    stable += row["stable"].get<int>();
+    ranked += row["QS"].get<int>();
+  }
+  EXPECT_EQ(summary["totals"]["failed"], 1);
+  EXPECT_EQ(summary["totals"]["loaded"], 3);
+  EXPECT_EQ(summary["totals"]["G"], touching);
+  EXPECT_EQ(summary["totals"]["stable"], stable);
+  EXPECT_EQ(summary["totals"]["QS"], ranked);
+  EXPECT_GT(stable, 0);
+  // The density row: 800 kg/m^3 x the mesh's volume, the mass make_objects wrote for it.
+  const Manifest generated = LoadManifest(dir_ + "/generated.csv");
+  const json r0 = json::parse(ReadFile(dir_ + "/out/objs/random_0000/results.json"));
+  EXPECT_NEAR(r0["object"]["mass"].get<double>(), generated.entries[0].mass, 1e-4);
+  const std::string md = ReadFile(dir_ + "/out/objs/summary.md");
+  EXPECT_NE(md.find("| **all 3** | " + std::to_string(touching) + " |"), std::string::npos) << md;
+  EXPECT_NE(md.find("- broken: "), std::string::npos) << md;
+}
+
+TEST_F(CorpusTest, ShardsMergedEqualTheLocalRun) {
+  ASSERT_EQ(Tool("simulate", Args() + " --out " + dir_ + "/local"), 0);
+  std::string log;
+  EXPECT_EQ(Tool("simulate", Args() + " --out " + dir_ + "/sharded --shards 3 --merge", &log), 1);  // nothing run yet
+  EXPECT_NE(log.find("3 shard(s) not done"), std::string::npos) << log;
+  for (int s : {2, 0, 1}) ASSERT_EQ(Tool("simulate", Args() + " --out " + dir_ + "/sharded --shards 3 --shard " + std::to_string(s)), 0);
+  ASSERT_EQ(Tool("simulate", Args() + " --out " + dir_ + "/sharded --shards 3 --merge", &log), 0) << log;
+  for (const std::string f : {"summary.json", "box/results.json", "random_0000/results.json", "random_0001/results.json",
+                              "broken/error.json"})
+    EXPECT_TRUE(CompareResults(ReadFile(dir_ + "/local/objs/" + f), ReadFile(dir_ + "/sharded/objs/" + f)).empty()) << f;
+  EXPECT_TRUE(fs::exists(dir_ + "/sharded/objs/slurm/merge.done"));
+}
+
+// sweep.json without the cells' seconds (timings).
+json WithoutSeconds(json j) {
+  for (json& c : j["cells"]) c.erase("seconds");
+  return j;
+}
+
+TEST_F(CorpusTest, SweepShardsMergedEqualTheLocalSweep) {
+  const std::string args = "--objects " + objects_ + " --template " + kData +
+                           "box.yaml --torque 0.4:0.6:0.2 --stiffness 0.3:0.3:0.3 --candidates 8 --threads 2 --quiet";
+  std::string log;
+  ASSERT_EQ(Tool("sweep", args + " --out " + dir_ + "/local", &log), 0) << log;
+  for (int s = 0; s < 3; ++s) ASSERT_EQ(Tool("sweep", args + " --out " + dir_ + "/sharded --shards 3 --shard " + std::to_string(s)), 0);
+  ASSERT_EQ(Tool("sweep", args + " --out " + dir_ + "/sharded --shards 3 --merge", &log), 0) << log;
+  EXPECT_EQ(ReadFile(dir_ + "/local/objs/sweep.csv"), ReadFile(dir_ + "/sharded/objs/sweep.csv"));
+  const json local = json::parse(ReadFile(dir_ + "/local/objs/sweep.json"));
+  EXPECT_TRUE(CompareResults(WithoutSeconds(local).dump(),
+                             WithoutSeconds(json::parse(ReadFile(dir_ + "/sharded/objs/sweep.json"))).dump()).empty());
+  EXPECT_EQ(local["cells"].size(), 6u);  // three objects loaded x two cells
+  ASSERT_EQ(local["failed"].size(), 1u);
+  EXPECT_EQ(local["failed"][0]["object"], "broken");
+}
+
+TEST_F(CorpusTest, BadManifestsExitTwoNameTheFileAndWriteNothing) {
+  const std::string out = dir_ + "/out";
+  const std::string hand = " --hand " + std::string(GRASPSIM_SOURCE_DIR) + "/scenes/hands/sdm.yaml --out " + out;
+  std::string log;
+  EXPECT_EQ(Tool("simulate", "--manifest " + dir_ + "/none.csv" + hand, &log), 2);
+  EXPECT_NE(log.find("none.csv: manifest not found"), std::string::npos) << log;
+  auto bad = [&](const std::string& text, const std::string& expected) {
+    std::ofstream(dir_ + "/bad.csv") << text;
+    std::string message;
+    EXPECT_EQ(Tool("simulate", "--manifest " + dir_ + "/bad.csv" + hand, &message), 2) << text;
+    EXPECT_NE(message.find("bad.csv" + expected), std::string::npos) << message;
+    EXPECT_EQ(Tool("sweep", "--manifest " + dir_ + "/bad.csv" + hand, &message), 2) << text;
+    EXPECT_NE(message.find("bad.csv" + expected), std::string::npos) << message;
+  };
+  bad("name,mesh,mass\nbox,objs/box.obj,heavy\n", ":2: mass 'heavy' is not a positive number");
+  bad("# c\nname,mesh,weight\n", ":2: unknown column 'weight'");
+  bad("name,mesh,mass\nbox,objs/box.obj\n", ":2: 2 fields, the header has 3");
+  bad("name,mesh,mass\nbox,objs/box.obj,1\nbox,objs/box.obj,1\n", ":3: object name 'box' appears twice");
+  bad("name,mesh\nbox,objs/box.obj\n", ":2: object 'box' has neither a mass nor a density");
+  bad("name,mesh,mass\nmy box,objs/box.obj,1\n", ":2: object name 'my box'");
+  bad("", ": manifest is empty");
+  EXPECT_EQ(Tool("simulate", "--objects " + dir_ + hand, &log), 2);  // no manifest, no --density
+  EXPECT_NE(log.find("has no manifest.csv: give --density"), std::string::npos) << log;
+  EXPECT_EQ(Tool("simulate", "--objects " + objects_ + " --out " + out, &log), 2);  // no hand
+  EXPECT_NE(log.find("--hand FILE or --template SCENE"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CorpusUnitTest, DensityTimesVolumeShardsAndArrayLists) {
+  const std::string dir = test::MakeTempDir("graspsim_density");
+  fs::copy_file(kData + "box.obj", dir + "/box.obj");
+  const Manifest m = LoadObjectsDir(dir, 1000.0);
+  ASSERT_EQ(m.entries.size(), 1u);
+  const Scene scene = CorpusScene(LoadCorpusTemplate(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/hands/sdm.yaml", ""),
+                                  m.entries[0]);
+  EXPECT_NEAR(scene.object.mass, 1000.0 * 0.06 * 0.06 * 0.06, 1e-6);  // a 60 mm cube (assimp reads floats)
+  EXPECT_EQ(scene.name, "box");
+  fs::remove_all(dir);
+  // Shards cover every object once, in order.
+  std::vector<int> all;
+  for (int s = 0; s < 7; ++s)
+    for (int i : ShardObjects(30, s, 7)) all.push_back(i);
+  ASSERT_EQ(all.size(), 30u);
+  for (int i = 0; i < 30; ++i) EXPECT_EQ(all[i], i);
+  EXPECT_EQ(ArrayIndexList({0, 1, 2, 3, 5, 7, 8, 9}), "0-3,5,7-9");
+  EXPECT_EQ(ArrayIndexList({4}), "4");
+}
+
+}  // namespace
+}  // namespace graspsim

@@ -1,0 +1,90 @@
+#include "tools/lib/corpus_cli.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/error.h"
+
+namespace graspsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Absolute(const std::string& path) { return fs::absolute(path).lexically_normal().string(); }
+
+std::string Number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+void AddCorpusOptions(CLI::App* app, CorpusFlags* f) {
+  app->add_option("--objects", f->objects_dir, "corpus: every object of this folder (its manifest.csv, or its meshes with --density)");
+  app->add_option("--manifest", f->manifest, "corpus: the objects this manifest lists (name,mesh,mass|density)");
+  app->add_option("--hand", f->hand, "corpus: the hand YAML (default run parameters)");
+  app->add_option("--template", f->templ, "corpus: a scene YAML giving the hand and run parameters (its object is replaced)");
+  app->add_option("--density", f->density, "corpus: kg/m^3 for objects without a mass")->check(CLI::PositiveNumber);
+  app->add_option("--corpus", f->name, "corpus: its name, the output folder OUT/NAME (default: the objects' folder's name)");
+  app->add_flag("--slurm", f->slurm, "corpus: run the shards as a Slurm array job and merge them in a dependent job");
+  app->add_flag("--slurm-dry-run", f->dry_run, "corpus: print the sbatch scripts, submit nothing");
+  app->add_flag("--no-wait", f->no_wait, "corpus on Slurm: return once submitted");
+  app->add_option("--shards", f->shards, "corpus on Slurm: number of array tasks (default: one per object, at most 100)")
+      ->check(CLI::Range(1, 1000));
+  app->add_option("--sbatch-arg", f->sbatch_args, "corpus on Slurm: an argument for sbatch (repeatable), e.g. --partition=x");
+  app->add_option("--shard", f->shard, "corpus: run only this shard (what a Slurm array task runs)")->check(CLI::NonNegativeNumber)->group("");
+  app->add_flag("--merge", f->merge, "corpus: merge finished shards (what the Slurm merge job runs)")->group("");
+}
+
+void CheckCorpusFlags(const CorpusFlags& f) {
+  if (!f.objects_dir.empty() && !f.manifest.empty())
+    throw InputError("--manifest", "give --objects DIR or --manifest FILE, not both");
+  if (f.hand.empty() == f.templ.empty())
+    throw InputError(f.hand.empty() ? "--hand" : "--template", "a corpus needs --hand FILE or --template SCENE (one of them)");
+  if (f.shard >= 0 && f.merge) throw InputError("--shard", "--shard and --merge are separate jobs");
+  if ((f.shard >= 0 || f.merge) && f.OnSlurm()) throw InputError("--shard", "--shard and --merge run inside Slurm jobs, not with --slurm");
+  if (f.shard >= 0 && f.shards <= 0) throw InputError("--shard", "--shard needs --shards");
+  if (f.shard >= 0 && f.shard >= f.shards) throw InputError("--shard", "shard " + std::to_string(f.shard) + " of " + std::to_string(f.shards));
+}
+
+Manifest LoadCorpusManifest(const CorpusFlags& f) {
+  return f.manifest.empty() ? LoadObjectsDir(Absolute(f.objects_dir), f.density)
+                            : LoadManifest(Absolute(f.manifest), f.density);
+}
+
+CorpusTemplate LoadCorpusTemplate(const CorpusFlags& f) {
+  return LoadCorpusTemplate(f.hand.empty() ? "" : Absolute(f.hand), f.templ.empty() ? "" : Absolute(f.templ));
+}
+
+std::string CorpusName(const CorpusFlags& f, const Manifest& m) {
+  if (f.name.empty()) return m.name;
+  if (f.name.find('/') != std::string::npos || f.name == "." || f.name == "..")
+    throw InputError("--corpus", "'" + f.name + "' is not a folder name");
+  return f.name;
+}
+
+int CorpusShards(const CorpusFlags& f, int units) {
+  const int shards = f.shards > 0 ? f.shards : std::min(units, 100);
+  return std::max(1, std::min(shards, units));
+}
+
+std::vector<std::string> CorpusArguments(const CorpusFlags& f, const std::string& name) {
+  std::vector<std::string> a;
+  if (!f.manifest.empty()) a = {"--manifest", Absolute(f.manifest)};
+  else a = {"--objects", Absolute(f.objects_dir)};
+  if (!f.hand.empty()) a.insert(a.end(), {"--hand", Absolute(f.hand)});
+  else a.insert(a.end(), {"--template", Absolute(f.templ)});
+  if (f.density > 0.0) a.insert(a.end(), {"--density", Number(f.density)});
+  a.insert(a.end(), {"--corpus", name});
+  return a;
+}
+
+std::string SelfExecutable() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("simulate") : exe.string();
+}
+
+}  // namespace graspsim
