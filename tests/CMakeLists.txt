@@ -29,3 +29,8 @@ if(GRASPSIM_PYTHON)
 endif()
 # `cmake --install` into a folder of its own, then an outside project built against it.
 add_subdirectory(install)
+# simulate and sweep --slurm against a one-node Slurm the test starts and stops itself
+# (tools/local_slurm.sh); skipped (77) only when the Slurm daemons are not installed.
+add_test(NAME slurm.corpus
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_corpus_test.sh ${CMAKE_BINARY_DIR} ${GRASPSIM_SOURCE_DIR})
+set_tests_properties(slurm.corpus PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

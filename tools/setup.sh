@@ -32,6 +32,7 @@ PACKAGES=(
   python3-pytest         # its tests (tests/python/)
   libfreetype-dev fonts-dejavu-core   # text labels in rendered pictures
   clang libfuzzer-14-dev # clang and libFuzzer: the loader fuzz targets (bash tools/setup.sh fuzz)
+  slurmctld slurmd slurm-client munge   # a one-node Slurm for the corpus tests and benchmark (tools/local_slurm.sh)
 )
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

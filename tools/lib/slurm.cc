@@ -98,6 +98,15 @@ CommandResult RunCommand(const std::vector<std::string>& argv, const std::string
   return result;
 }
 
+void SlurmClient::Check() const {
+  const char* conf = std::getenv("SLURM_CONF");
+  if (conf && *conf && access(conf, R_OK) != 0)
+    throw SlurmError(std::string("SLURM_CONF names ") + conf + ", which cannot be read: " + std::strerror(errno));
+  const CommandResult r = RunCommand({"sinfo", "--noheader", "--format=%P"});
+  if (r.status != 0)
+    throw SlurmError("Slurm is not reachable" + Where() + ": sinfo: " + FirstLine(r.err.empty() ? r.out : r.err));
+}
+
 std::string SlurmClient::Submit(const std::string& script_path, const std::vector<std::string>& args) const {
   std::vector<std::string> argv = {"sbatch", "--parsable"};
   argv.insert(argv.end(), args.begin(), args.end());

@@ -28,6 +28,9 @@ class SlurmError : public std::runtime_error {
 
 class SlurmClient {
  public:
+  // Throws SlurmError unless the controller answers (sinfo): SLURM_CONF naming no file, the
+  // commands missing, the controller down.
+  void Check() const;
   // sbatch --parsable ARGS SCRIPT; returns the job id.
   std::string Submit(const std::string& script_path, const std::vector<std::string>& args = {}) const;
   // The jobs of `job_ids` (array tasks too) still in the queue: their id (123 or 123_4) -> state.

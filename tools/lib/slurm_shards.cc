@@ -119,6 +119,8 @@ int SubmitShardedJob(const ShardedJob& job, const SubmitOptions& options, std::o
     out << "# " << job.dir << "/merge.sbatch\n" << MergeScript(job, todo.empty() ? "" : "<array job id>");
     return 0;
   }
+  const SlurmClient slurm;
+  slurm.Check();  // before anything is written
   std::error_code ec;
   if (!same_plan) {
     fs::remove_all(job.dir, ec);
@@ -127,7 +129,6 @@ int SubmitShardedJob(const ShardedJob& job, const SubmitOptions& options, std::o
   fs::create_directories(job.dir + "/logs");
   RemoveStaleTemporaries(job.dir);
   fs::remove(MergeMarker(job.dir), ec);
-  const SlurmClient slurm;
   std::string array_id;
   if (!todo.empty()) {
     for (int i : todo) fs::remove(ShardLog(job.dir, i), ec);
