@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "tests/tools/test_util.h"
 #include "tools/lib/corpus_run.h"
@@ -162,6 +163,42 @@ TEST_F(CorpusTest, BadManifestsExitTwoNameTheFileAndWriteNothing) {
   EXPECT_EQ(Tool("simulate", "--objects " + objects_ + " --out " + out, &log), 2);  // no hand
   EXPECT_NE(log.find("--hand FILE or --template SCENE"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// The command lines of a dry run's scripts, run here without Slurm: what the jobs would run
+// parses, and the task and the merge give the local run's summary.
+TEST_F(CorpusTest, DryRunScriptsRunAsTheyAre) {
+  std::ofstream(dir_ + "/coarse.yaml") << "name: coarse\nhand: " << GRASPSIM_SOURCE_DIR
+                                       << "/scenes/hands/sdm.yaml\nobject: {mesh: " << kData
+                                       << "box.obj, mass: 0.2}\nplanner: {spacing: 0.08, rolls_deg: [0], faces: [+x, +z]}\n";
+  const std::string args = "--objects " + objects_ + " --template " + dir_ + "/coarse.yaml --dynamics none --quiet";
+  for (const std::string tool : {"simulate", "sweep"}) {
+    SCOPED_TRACE(tool);
+    const std::string extra = tool == "sweep" ? " --torque 0.5:0.5:0.1 --stiffness 0.3:0.3:0.1 --candidates 4" : "";
+    const std::string sweep_args = "--objects " + objects_ + " --template " + dir_ + "/coarse.yaml --quiet" + extra;
+    const std::string a = tool == "sweep" ? sweep_args : args;
+    std::string script;
+    ASSERT_EQ(Tool(tool, a + " --out " + dir_ + "/" + tool + "_dry --shards 1 --slurm-dry-run", &script), 0) << script;
+    EXPECT_FALSE(fs::exists(dir_ + "/" + tool + "_dry"));
+    std::vector<std::string> commands;
+    std::istringstream lines(script);
+    for (std::string l; std::getline(lines, l);)
+      if (l.rfind("exec ", 0) == 0) commands.push_back(l.substr(5));
+    ASSERT_EQ(commands.size(), 2u) << script;
+    const size_t id = commands[0].find("\"$SLURM_ARRAY_TASK_ID\"");
+    ASSERT_NE(id, std::string::npos);
+    commands[0].replace(id, std::string("\"$SLURM_ARRAY_TASK_ID\"").size(), "0");
+    for (const std::string& c : commands) {
+      const int status = std::system((c + " > /dev/null 2>&1").c_str());
+      EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0) << c;
+    }
+    ASSERT_EQ(Tool(tool, a + " --out " + dir_ + "/" + tool + "_local --threads 2"), 0);
+    if (tool == "simulate")
+      EXPECT_TRUE(CompareResults(ReadFile(dir_ + "/simulate_local/objs/summary.json"),
+                                 ReadFile(dir_ + "/simulate_dry/objs/summary.json")).empty());
+    else
+      EXPECT_EQ(ReadFile(dir_ + "/sweep_local/objs/sweep.csv"), ReadFile(dir_ + "/sweep_dry/objs/sweep.csv"));
+  }
 }
 
 TEST(CorpusUnitTest, DensityTimesVolumeShardsAndArrayLists) {

@@ -73,8 +73,8 @@ int SimulateCorpus(const CorpusFlags& flags, const PipelineOptions& given, const
     const std::vector<std::string> corpus = CorpusArguments(flags, name);
     common.insert(common.end(), corpus.begin(), corpus.end());
     common.insert(common.end(), {"--out", fs::absolute(out_dir).lexically_normal().string(), "--dynamics",
-                                 ModeName(given.dynamics), "--limit", std::to_string(given.limit), "--shards",
-                                 std::to_string(shards), "--quiet"});
+                                 ModeName(given.dynamics), "--shards", std::to_string(shards), "--quiet"});
+    if (given.limit >= 0) common.insert(common.end(), {"--limit", std::to_string(given.limit)});
     sj.merge_command = common;
     sj.merge_command.push_back("--merge");
     sj.task_command = common;

@@ -1,5 +1,6 @@
 #include "tools/lib/slurm_shards.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -166,7 +167,12 @@ int SubmitShardedJob(const ShardedJob& job, const SubmitOptions& options, std::o
       if (!failed.empty()) {
         slurm.Cancel(merge_id);
         err << failed.size() << " shard(s) of array job " << array_id << " failed; rerun the same command to resume them:\n";
-        for (int i : failed) err << "  shard " << i << ": log " << ShardLog(job.dir, i) << "\n" << Tail(ShardLog(job.dir, i), 3);
+        const size_t shown = std::min<size_t>(failed.size(), 10);
+        for (size_t k = 0; k < shown; ++k)
+          err << "  shard " << failed[k] << ": log " << ShardLog(job.dir, failed[k]) << "\n"
+              << Tail(ShardLog(job.dir, failed[k]), 3);
+        if (failed.size() > shown)
+          err << "  ... and " << failed.size() - shown << " more (logs in " << job.dir << "/logs/)\n";
         return 1;
       }
     }
