@@ -64,6 +64,7 @@ SchedulerType=sched/backfill
 SchedulerParameters=batch_sched_delay=0,sched_min_interval=0
 MpiDefault=none
 ReturnToService=2
+MessageTimeout=3
 MinJobAge=60
 MaxArraySize=10001
 MaxJobCount=20000

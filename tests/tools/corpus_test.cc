@@ -16,6 +16,7 @@
 #include "tools/lib/corpus_scene.h"
 #include "tools/lib/manifest.h"
 #include "tools/lib/results_compare.h"
+#include "tools/lib/slurm.h"
 #include "tools/lib/slurm_shards.h"
 
 namespace graspsim {
@@ -219,6 +220,25 @@ TEST(CorpusUnitTest, DensityTimesVolumeShardsAndArrayLists) {
   for (int i = 0; i < 30; ++i) EXPECT_EQ(all[i], i);
   EXPECT_EQ(ArrayIndexList({0, 1, 2, 3, 5, 7, 8, 9}), "0-3,5,7-9");
   EXPECT_EQ(ArrayIndexList({4}), "4");
+}
+
+TEST(CorpusUnitTest, CommandsRunWithTheirOutputAndStatus) {
+  const CommandResult ok = RunCommand({"sh", "-c", "echo out; echo err >&2; exit 3"});
+  EXPECT_EQ(ok.status, 3);
+  EXPECT_EQ(ok.out, "out\n");
+  EXPECT_EQ(ok.err, "err\n");
+  const CommandResult missing = RunCommand({"graspsim-no-such-command"});
+  EXPECT_EQ(missing.status, -1);
+  EXPECT_EQ(missing.err, "graspsim-no-such-command: No such file or directory");
+  const std::string conf = std::string(GRASPSIM_BINARY_DIR) + "/no_such_slurm.conf";
+  setenv("SLURM_CONF", conf.c_str(), 1);
+  try {
+    SlurmClient().Check();
+    ADD_FAILURE() << "no error";
+  } catch (const SlurmError& e) {
+    EXPECT_NE(std::string(e.what()).find("SLURM_CONF names " + conf + ", which cannot be read"), std::string::npos) << e.what();
+  }
+  unsetenv("SLURM_CONF");
 }
 
 }  // namespace

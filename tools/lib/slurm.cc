@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -32,36 +31,35 @@ std::string FirstLine(const std::string& s) {
 
 }  // namespace
 
-CommandResult RunCommand(const std::vector<std::string>& argv, const std::string& input) {
+CommandResult RunCommand(const std::vector<std::string>& argv) {
   CommandResult result;
-  int in_pipe[2], out_pipe[2], err_pipe[2], exec_pipe[2];
-  if (pipe(in_pipe) != 0) return result;
-  if (pipe(out_pipe) != 0 || pipe(err_pipe) != 0 || pipe2(exec_pipe, O_CLOEXEC) != 0) {
-    result.err = std::strerror(errno);
+  int out_pipe[2] = {-1, -1}, err_pipe[2] = {-1, -1}, exec_pipe[2] = {-1, -1};
+  if (pipe2(out_pipe, O_CLOEXEC) != 0 || pipe2(err_pipe, O_CLOEXEC) != 0 || pipe2(exec_pipe, O_CLOEXEC) != 0) {
+    result.err = std::string("pipe: ") + std::strerror(errno);
+    for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1], exec_pipe[0], exec_pipe[1]})
+      if (fd >= 0) close(fd);
     return result;
   }
+  std::vector<char*> args;  // built before fork: the child only calls async-signal-safe functions
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) {
     result.err = std::string("fork: ") + std::strerror(errno);
+    for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1], exec_pipe[0], exec_pipe[1]}) close(fd);
     return result;
   }
   if (pid == 0) {
-    dup2(in_pipe[0], 0);
-    dup2(out_pipe[1], 1);
+    const int null = open("/dev/null", O_RDONLY);
+    if (null >= 0) dup2(null, 0);
+    dup2(out_pipe[1], 1);  // dup2 clears close-on-exec on the copies
     dup2(err_pipe[1], 2);
-    for (int fd : {in_pipe[0], in_pipe[1], out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1], exec_pipe[0]}) close(fd);
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
     execvp(args[0], args.data());
     const int e = errno;  // exec failed: tell the parent why
     (void)!write(exec_pipe[1], &e, sizeof(e));
     _exit(127);
   }
-  for (int fd : {in_pipe[0], out_pipe[1], err_pipe[1], exec_pipe[1]}) close(fd);
-  signal(SIGPIPE, SIG_IGN);
-  if (!input.empty()) (void)!write(in_pipe[1], input.data(), input.size());
-  close(in_pipe[1]);
+  for (int fd : {out_pipe[1], err_pipe[1], exec_pipe[1]}) close(fd);
   pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}};
   std::string* sinks[2] = {&result.out, &result.err};
   int open_fds = 2;
@@ -83,6 +81,8 @@ CommandResult RunCommand(const std::vector<std::string>& argv, const std::string
       }
     }
   }
+  for (const pollfd& p : fds)
+    if (p.fd >= 0) close(p.fd);
   int exec_errno = 0;
   const bool exec_failed = read(exec_pipe[0], &exec_errno, sizeof(exec_errno)) == sizeof(exec_errno);
   close(exec_pipe[0]);

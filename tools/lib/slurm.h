@@ -17,8 +17,8 @@ struct CommandResult {
   std::string err;
 };
 
-// Runs argv[0] (looked up on PATH) with the arguments, `input` on its standard input.
-CommandResult RunCommand(const std::vector<std::string>& argv, const std::string& input = "");
+// Runs argv[0] (looked up on PATH) with the arguments, its standard input empty.
+CommandResult RunCommand(const std::vector<std::string>& argv);
 
 // Slurm not reachable, a command missing or refusing: the message says which and why.
 class SlurmError : public std::runtime_error {
