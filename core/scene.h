@@ -24,6 +24,16 @@ struct QuasistaticParams {
   double unbalanced_threshold{1.0};  // |o_f| above which a closing contact pushes the object (N)
   double epsilon_min{0.05};          // GWS epsilon below which a final grasp is pruned
   double contact_tolerance{1e-4};    // distance at which a link touches the object (m)
+  // The analysis model (docs/design.md section 14, "The review model"): "paper" is the analysis
+  // as the tree first shipped it; "review" settles what a review against the paper and GraspIt!
+  // found. Each switch below is "model" (follow `model`) or one explicit choice, for ablations.
+  std::string model{"paper"};
+  std::string ranking_keys{"model"};       // "quality" (|o|, ties 1e-9) | "force" (|o_f| then epsilon, ties at the QP's accuracy)
+  std::string outcome_order{"model"};      // "final_qp_first" | "links_first"
+  std::string closing_threshold{"model"};  // "fixed" (unbalanced_threshold) | "off" | "weight" (threshold_weight_fraction m g)
+  double threshold_weight_fraction{1.0};   // closing threshold per weight m g when closing_threshold is "weight" (-)
+  std::string palm_contacts{"model"};      // "in_qp" | "ignored" (left out of the QP, kept for epsilon and the link count)
+  std::string blocking{"model"};           // "any_touch" | "opposing" (a contact blocks only when it opposes the motion)
 };
 
 struct PlannerParams {

@@ -79,7 +79,28 @@ std::vector<ParamSection> MakeSections() {
         Field<&S::quasistatic, &Q::epsilon_min>("epsilon_min", "", "GWS epsilon below which a final grasp is pruned",
                                                 NonNegative()),
         Field<&S::quasistatic, &Q::contact_tolerance>("contact_tolerance", "m",
-                                                      "distance at which a link touches the object", Positive())}},
+                                                      "distance at which a link touches the object", Positive()),
+        Field<&S::quasistatic, &Q::model>("model", "",
+                                          "analysis model: the paper's as first shipped, or the review's fixes",
+                                          OneOf({"paper", "review"})),
+        Field<&S::quasistatic, &Q::ranking_keys>(
+            "ranking_keys", "", "rank stable grasps by |o| (ties 1e-9) or by |o_f| then epsilon (ties at QP accuracy)",
+            OneOf({"model", "quality", "force"})),
+        Field<&S::quasistatic, &Q::outcome_order>(
+            "outcome_order", "", "final QP before the two-link check, or the two-link check first",
+            OneOf({"model", "final_qp_first", "links_first"})),
+        Field<&S::quasistatic, &Q::closing_threshold>(
+            "closing_threshold", "", "push-away threshold: unbalanced_threshold, none, or a share of the weight",
+            OneOf({"model", "fixed", "off", "weight"})),
+        Field<&S::quasistatic, &Q::threshold_weight_fraction>(
+            "threshold_weight_fraction", "", "push-away threshold per object weight m g (closing_threshold: weight)",
+            Positive()),
+        Field<&S::quasistatic, &Q::palm_contacts>("palm_contacts", "",
+                                                  "palm contacts in the contact-force QP, or left out of it",
+                                                  OneOf({"model", "in_qp", "ignored"})),
+        Field<&S::quasistatic, &Q::blocking>(
+            "blocking", "", "a contact blocks its finger on any touch, or only when it opposes the link's motion",
+            OneOf({"model", "any_touch", "opposing"}))}},
       {"planner",
        {Field<&S::planner, &P::spacing>("spacing", "m", "grid spacing over a bounding-box face", Positive()),
         Field<&S::planner, &P::rolls_deg>("rolls_deg", "deg", "hand rolls about the approach direction",

@@ -161,6 +161,7 @@ void Finish(const QpProblem& p, const Scaling& s, const ScaledQp& q, const VecX&
   r->equality_residual = p.Aeq.rows() ? (p.Aeq * r->beta - p.beq).cwiseAbs().maxCoeff() : 0.0;
   r->inequality_violation = p.Ain.rows() ? std::max(0.0, (p.bin - p.Ain * r->beta).maxCoeff()) : 0.0;
   r->relative_violation = RelativeViolation(q, scaled_beta.cwiseMax(0.0));
+  r->force_scale = s.force;
 }
 
 // A problem without variables: only the right-hand sides can be judged.
@@ -182,6 +183,7 @@ QpResult ContactQpSolver::Solve(const QpProblem& input) {
     r.status = status;
     r.message = std::move(message);
     Finish(p, scaling, q, beta, &r);
+    r.accuracy = std::sqrt(options_.optimality_tol) * scaling.force;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
   };

@@ -87,6 +87,8 @@ struct QpResult {
   double equality_residual{0.0};    // max |Aeq beta - beq| (N m)
   double inequality_violation{0.0}; // max(0, max(bin - Ain beta)) (N m)
   double relative_violation{0.0};   // the L1 relative violation judged against feasibility_tol (-)
+  double force_scale{0.0};          // the normalization's force scale F (N)
+  double accuracy{0.0};             // |o| is accurate to about this: sqrt(optimality_tol) F (N)
   int iterations{0};                // Ipopt iterations, all steps
   int steps{0};                     // Ipopt solves run (1 to 4)
   double seconds{0.0};              // wall time of Solve

@@ -11,6 +11,7 @@
 #include "quasistatic/contact_qp.h"
 #include "quasistatic/friction.h"
 #include "quasistatic/gws.h"
+#include "quasistatic/qs_model.h"
 
 namespace graspsim {
 namespace {
@@ -63,7 +64,8 @@ class Closer {
   Closer(const Scene& scene, const Placement& placement, const Actuation& actuation, QsWorkspace* ws,
          const QsOptions& options, int candidate_id, QsResult* result)
       : scene_(scene), hand_(scene.hand), act_(actuation), palm_(placement.palm), ws_(ws), options_(options),
-        candidate_id_(candidate_id), result_(result), reach_(ws->reach()) {
+        candidate_id_(candidate_id), result_(result), reach_(ws->reach()), model_(ResolveModel(scene.quasistatic)),
+        threshold_(ClosingThreshold(scene, model_)) {
     const double tol = scene.quasistatic.contact_tolerance;
     tol_ = tol;
     state_.q = placement.q;
@@ -159,7 +161,12 @@ class Closer {
         // not be known beyond it (LinkDistance then returns +infinity).
         const double bound = std::min(1.0, std::max(2.0 * tol_, dalpha * v + tol_));
         const double d = ws_->world()->LinkDistance(l, nullptr, bound);
-        if (d <= tol_) return HandleNewContacts();
+        if (d <= tol_) {
+          if (!model_.block_on_opposing || Blocks(l, ws_->world()->LinkContacts(l, tol_))) return HandleNewContacts();
+          last_step[l] = 0.5 * tol_ / v;  // touching without opposing the motion: keeps closing
+          dalpha = std::min(dalpha, last_step[l]);
+          continue;
+        }
         last_step[l] = std::max(d - 0.5 * tol_, 0.5 * tol_) / v;
         dalpha = std::min(dalpha, last_step[l]);
       }
@@ -173,13 +180,40 @@ class Closer {
     return true;  // many small steps: the outer loop continues from here
   }
 
+  // Motion of a point of link l (object frame) per newton of tendon force, from the joints now moving.
+  Vec3 PointVelocity(int l, const Vec3& point) const {
+    const Mat3X jac = PointJacobian(hand_, ws_->world()->LinkPoses(), l, point);
+    Vec3 v = Vec3::Zero();
+    for (int j : hand_.JointsToRoot(l))
+      if (JointMoving(j)) v += jac.col(j) * (act_.moment_arm[j] / act_.stiffness[j]);
+    return v;
+  }
+
+  // Whether link l's contacts stop it. Under blocking "any_touch" every touch does; under
+  // "opposing" a touch does when the link does not move, or when at some contact point it moves
+  // into the object (v . n > 0, n into the object); a link grazing the object or touching it
+  // with its back keeps closing.
+  bool Blocks(int l, const std::vector<ContactPoint>& points) const {
+    if (points.empty()) return false;
+    if (!model_.block_on_opposing) return true;
+    bool moving = false;
+    for (const ContactPoint& cp : points) {
+      const Vec3 v = PointVelocity(l, cp.link_point);
+      const double speed = v.norm();
+      if (speed == 0.0) continue;
+      moving = true;
+      if (v.dot(cp.normal) > 1e-6 * speed) return true;
+    }
+    return !moving;
+  }
+
   // Adds the contacts of every link now touching, blocks joints, solves the closing QP.
   bool HandleNewContacts() {
     std::vector<int> new_links;
     for (int l = 0; l < hand_.NumLinks(); ++l) {
       if (state_.link_touching[l]) continue;
       const std::vector<ContactPoint> points = ws_->world()->LinkContacts(l, tol_);
-      if (points.empty()) continue;
+      if (!Blocks(l, points)) continue;
       new_links.push_back(l);
       state_.link_touching[l] = true;
       for (const ContactPoint& cp : points)
@@ -189,7 +223,7 @@ class Closer {
     if (new_links.empty()) return true;
     QsEvent event;
     if (!SolveQp(QsStage::kClosing, new_links, &event)) return false;
-    if (event.unbalanced_force > scene_.quasistatic.unbalanced_threshold) {
+    if (event.unbalanced_force > threshold_) {
       End(QsOutcome::kPushed, "unbalanced force " + std::to_string(event.unbalanced_force) +
                                   " N above the threshold at alpha " + std::to_string(state_.alpha) + " N");
       return false;
@@ -201,7 +235,11 @@ class Closer {
   // Builds the QP of the current contacts (eq. 1-7), in the generator form of the friction cone.
   QpProblem BuildQp() const {
     const int k = scene_.contact.friction_edges;
-    const int n = k * static_cast<int>(state_.contacts.size());
+    // Palm contacts have no joint row; with palm_contacts "ignored" they leave the QP entirely.
+    std::vector<QsContact> qp_contacts;
+    for (const QsContact& c : state_.contacts)
+      if (model_.palm_in_qp || !hand_.JointsToRoot(c.link).empty()) qp_contacts.push_back(c);
+    const int n = k * static_cast<int>(qp_contacts.size());
     const Vec3 com = scene_.object.mass_properties.com;
     const double rho = scene_.object.rho;
     QpProblem qp;
@@ -211,8 +249,8 @@ class Closer {
       if (state_.blocked[j]) (state_.limit[j] == 0 ? eq_rows : in_rows).push_back(j);
     MatX torque_rows = MatX::Zero(hand_.NumJoints(), n);  // J^T D: joint torque per unit beta
     const std::vector<Pose>& poses = ws_->world()->LinkPoses();
-    for (size_t i = 0; i < state_.contacts.size(); ++i) {
-      const QsContact& c = state_.contacts[i];
+    for (size_t i = 0; i < qp_contacts.size(); ++i) {
+      const QsContact& c = qp_contacts[i];
       const Mat3X edges = FrictionEdges(c.normal, c.mu, k);                    // eq. (2), (5)
       const Mat3X jac = PointJacobian(hand_, poses, c.link, c.point);          // J_c
       for (int e = 0; e < k; ++e) {
@@ -258,6 +296,7 @@ class Closer {
       event->unbalanced_torque = qr.wrench.tail<3>().norm() * scene_.object.rho;
       event->unbalanced = qr.wrench.norm();
     }
+    if (stage == QsStage::kFinal) result_->final_accuracy = qr.accuracy;
     if (!options_.dump_qp_dir.empty()) {
       const std::string name = "qp_c" + std::to_string(candidate_id_) + "_e" +
                                std::to_string(result_->events.size()) + "_" + StageName(stage) + ".json";
@@ -283,11 +322,24 @@ class Closer {
     result_->message = message;
     result_->final_q = state_.q;
     result_->contacts = state_.contacts;
+    result_->num_links = static_cast<int>(TouchingLinks().size());
+  }
+
+  std::set<int> TouchingLinks() const {
+    std::set<int> links;
+    for (const QsContact& c : state_.contacts) links.insert(c.link);
+    return links;
   }
 
   void Finish() {
     if (state_.contacts.empty()) {
       End(QsOutcome::kTooFewContacts, "the hand closed without touching the object");
+      return;
+    }
+    const std::set<int> links = TouchingLinks();
+    const std::string too_few = "the final grasp touches the object with " + std::to_string(links.size()) + " link(s)";
+    if (model_.links_before_final_qp && links.size() < 2) {
+      End(QsOutcome::kTooFewContacts, too_few);
       return;
     }
     QsEvent event;
@@ -296,16 +348,13 @@ class Closer {
     result_->final_unbalanced_force = event.unbalanced_force;
     result_->final_unbalanced_torque = event.unbalanced_torque;
     result_->quality = event.unbalanced;
-    std::set<int> links;
-    for (const QsContact& c : state_.contacts) links.insert(c.link);
     std::vector<GwsContact> gws;
     for (const QsContact& c : state_.contacts) gws.push_back({c.point, c.normal, c.mu});
     const GwsResult g = ComputeGwsEpsilon(gws, scene_.object.mass_properties.com, scene_.object.rho,
                                           scene_.contact.friction_edges);
     result_->epsilon = g.epsilon;
     if (links.size() < 2) {
-      End(QsOutcome::kTooFewContacts, "the final grasp touches the object with " +
-                                          std::to_string(links.size()) + " link(s)");
+      End(QsOutcome::kTooFewContacts, too_few);
     } else if (g.epsilon < scene_.quasistatic.epsilon_min) {
       End(QsOutcome::kLowEpsilon, "GWS epsilon " + std::to_string(g.epsilon) + " below epsilon_min");
     } else {
@@ -322,6 +371,8 @@ class Closer {
   int candidate_id_;
   QsResult* result_;
   const std::vector<std::vector<double>>& reach_;
+  QsModel model_;
+  double threshold_;  // N, the closing QPs' push-away threshold on |o_f|
   double tol_{1e-4};
   ClosingState state_;
 };

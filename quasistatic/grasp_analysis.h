@@ -6,8 +6,9 @@
 // event is the smallest alpha at which a moving link touches the object (conservative
 // advancement on distance queries, to within QuasistaticParams::contact_tolerance) or a free
 // joint reaches a limit. A contact on link L blocks every joint from the finger's root to L
-// (GraspIt!'s rule). Each new contact solves the QP: infeasible -> slip; |o_f| above
-// unbalanced_threshold -> pushed. When every finger is stopped or alpha reaches tendon_force,
+// (GraspIt!'s rule; under blocking "opposing" only a contact the link moves into blocks). Each
+// new contact solves the QP: infeasible -> slip; |o_f| above the closing threshold (qs_model.h)
+// -> pushed. When every finger is stopped or alpha reaches tendon_force,
 // alpha = tendon_force and the QP is solved once more (infeasible -> final_slip); then the GWS
 // epsilon (Ferrari-Canny L1) prunes weak grasps.
 #pragma once
@@ -34,7 +35,8 @@ enum class QsOutcome {
   kPushed,          // a closing QP's unbalanced force exceeded the threshold
   kFinalSlip,       // the final QP (alpha = tendon_force) was infeasible
   kNoContact,       // the approach never touched the object
-  kTooFewContacts,  // the final grasp touches the object with fewer than two links
+  kTooFewContacts,  // the final grasp touches the object with fewer than two links (the review
+                    // model decides this before the final QP, the paper model after it)
   kLowEpsilon,      // the final grasp's GWS epsilon is below epsilon_min
   kSolverError,     // the QP solver failed (not a verdict on the grasp)
 };
@@ -76,6 +78,8 @@ struct QsResult {
   double final_unbalanced_force{0.0};   // N
   double final_unbalanced_torque{0.0};  // N m
   double quality{0.0};              // = final_unbalanced: smaller is better (the paper's choice)
+  double final_accuracy{0.0};       // the final QP's stated accuracy of |o| (N; ContactQpSolver)
+  int num_links{0};                 // distinct links touching at the end (palm included)
   double epsilon{0.0};              // GWS epsilon of the final contacts
   Vec3 com{Vec3::Zero()};
   double rho{0.0};

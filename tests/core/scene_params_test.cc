@@ -44,7 +44,9 @@ void ExpectError(const std::string& extra, const std::string& pattern) {
 TEST(SceneParamsTest, TheTablesDescribeExactlyTheKeysOfEverySection) {
   const std::map<std::string, std::set<std::string>> expected = {
       {"contact", {"friction", "friction_edges"}},
-      {"quasistatic", {"tendon_force", "unbalanced_threshold", "epsilon_min", "contact_tolerance"}},
+      {"quasistatic",
+       {"tendon_force", "unbalanced_threshold", "epsilon_min", "contact_tolerance", "model", "ranking_keys",
+        "outcome_order", "closing_threshold", "threshold_weight_fraction", "palm_contacts", "blocking"}},
       {"planner", {"spacing", "rolls_deg", "faces", "top", "standoff"}},
       {"dynamics", {"timestep", "close_time", "hold_time", "support", "solver_iterations", "joint_damping"}},
       {"render", {"width", "height"}}};
@@ -85,6 +87,13 @@ TEST(SceneParamsTest, EveryKeyReadsIntoItsFieldAndRoundTrips) {
   EXPECT_DOUBLE_EQ(scene.quasistatic.unbalanced_threshold, 0.5);
   EXPECT_DOUBLE_EQ(scene.quasistatic.epsilon_min, 0.02);
   EXPECT_DOUBLE_EQ(scene.quasistatic.contact_tolerance, 0.0002);
+  EXPECT_EQ(scene.quasistatic.model, "review");
+  EXPECT_EQ(scene.quasistatic.ranking_keys, "force");
+  EXPECT_EQ(scene.quasistatic.outcome_order, "links_first");
+  EXPECT_EQ(scene.quasistatic.closing_threshold, "weight");
+  EXPECT_DOUBLE_EQ(scene.quasistatic.threshold_weight_fraction, 0.5);
+  EXPECT_EQ(scene.quasistatic.palm_contacts, "ignored");
+  EXPECT_EQ(scene.quasistatic.blocking, "opposing");
   EXPECT_DOUBLE_EQ(scene.planner.spacing, 0.03);
   EXPECT_EQ(scene.planner.rolls_deg, (std::vector<double>{0.0, 45.0, 90.0}));
   EXPECT_EQ(scene.planner.faces, (std::vector<std::string>{"+x", "-z"}));

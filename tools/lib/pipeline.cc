@@ -12,7 +12,9 @@
 #include <thread>
 
 #include "core/error.h"
+#include "quasistatic/qs_model.h"
 #include "tools/lib/progress.h"
+#include "tools/lib/ranking.h"
 
 namespace graspsim {
 namespace {
@@ -119,16 +121,12 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
     if (IsStable(r.qs)) stable.push_back(static_cast<int>(i));
   }
   run.num_stable = static_cast<int>(stable.size());
-  // Ties in quality (|o| = 0 is common once the palm touches) go to the larger epsilon, then
-  // to the smaller maximum unbalanced force of the closing, then to the candidate id.
-  std::stable_sort(stable.begin(), stable.end(), [&](int a, int b) {
-    const QsResult& qa = run.records[a].qs;
-    const QsResult& qb = run.records[b].qs;
-    const double tie = 1e-9;
-    if (std::abs(qa.quality - qb.quality) > tie) return qa.quality < qb.quality;
-    if (std::abs(qa.epsilon - qb.epsilon) > tie) return qa.epsilon > qb.epsilon;
-    return qa.max_unbalanced < qb.max_unbalanced;
-  });
+  // The paper model: by quality, ties (|o| = 0 is common once the palm touches) to the larger
+  // epsilon, then to the smaller maximum closing unbalanced force; the review model: by |o_f|,
+  // ties at the QP's accuracy, then epsilon (ranking.h).
+  std::vector<const QsResult*> results;
+  for (const CandidateRecord& r : run.records) results.push_back(&r.qs);
+  RankStable(results, ResolveModel(scene.quasistatic).rank_by_force, &stable);
   for (int i = 0; i < std::min<int>(scene.planner.top, stable.size()); ++i) {
     run.top.push_back(stable[i]);
     run.records[stable[i]].rank = i + 1;

@@ -1,0 +1,40 @@
+#include "quasistatic/qs_model.h"
+
+#include <limits>
+#include <string>
+
+namespace graspsim {
+namespace {
+
+// The switch's own value, or the model's when it says "model".
+std::string Pick(const std::string& value, bool review, const char* paper_value, const char* review_value) {
+  if (value != "model") return value;
+  return review ? review_value : paper_value;
+}
+
+}  // namespace
+
+QsModel ResolveModel(const QuasistaticParams& p) {
+  const bool review = p.model == "review";
+  QsModel m;
+  m.rank_by_force = Pick(p.ranking_keys, review, "quality", "force") == "force";
+  m.links_before_final_qp = Pick(p.outcome_order, review, "final_qp_first", "links_first") == "links_first";
+  const std::string threshold = Pick(p.closing_threshold, review, "fixed", "weight");
+  m.threshold = threshold == "off" ? QsModel::Threshold::kOff
+                                   : (threshold == "weight" ? QsModel::Threshold::kWeight : QsModel::Threshold::kFixed);
+  m.palm_in_qp = Pick(p.palm_contacts, review, "in_qp", "in_qp") == "in_qp";
+  m.block_on_opposing = Pick(p.blocking, review, "any_touch", "any_touch") == "opposing";
+  return m;
+}
+
+double ClosingThreshold(const Scene& scene, const QsModel& model) {
+  switch (model.threshold) {
+    case QsModel::Threshold::kOff: return std::numeric_limits<double>::infinity();
+    case QsModel::Threshold::kWeight:
+      return scene.quasistatic.threshold_weight_fraction * scene.object.mass * kGravity;
+    case QsModel::Threshold::kFixed: break;
+  }
+  return scene.quasistatic.unbalanced_threshold;
+}
+
+}  // namespace graspsim
