@@ -144,7 +144,8 @@ def main():
     ap.add_argument("--out", required=True, help="where each variant's scenes and results go")
     ap.add_argument("--scenes", default="scenes", help="the shipped scenes")
     ap.add_argument("--threads", default="2")
-    ap.add_argument("--compare-only", action="store_true")
+    ap.add_argument("--compare-only", action="store_true", help="only read the variants' outputs again")
+    ap.add_argument("--run-only", action="store_true", help="only run the variants (BASE may still be running)")
     args = ap.parse_args(rest)
     if not variants:
         variants = [("base", {})]
@@ -155,6 +156,8 @@ def main():
             subprocess.run([args.simulate, "--all", "--scenes-dir", os.path.join(vdir, "scenes"), "--dynamics",
                             "none", "--threads", args.threads, "--quiet", "--no-render", "--out",
                             os.path.join(vdir, "out")], check=True, stdout=subprocess.DEVNULL)
+        if args.run_only:
+            continue
         print("variant %s: %s" % (name, " ".join("%s=%s" % kv for kv in pairs.items()) or "(scenes as shipped)"))
         report(name, measure(os.path.join(vdir, "out"), args.base))
 

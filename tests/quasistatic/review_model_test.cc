@@ -17,7 +17,7 @@ namespace {
 using test::FingerScene;
 using test::FingerSceneOfBoxes;
 
-QsResult Run(const Scene& scene) {
+QsResult Close(const Scene& scene) {
   QsWorkspace ws(scene);
   return Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
 }
@@ -65,11 +65,11 @@ TEST(ReviewModelTest, AFingerAloneIsTooFewContactsNotFinalSlip) {
   // one link touching first (too_few_contacts).
   Scene scene = FingerScene(true, Vec3(-0.2, -0.05, -0.05), Vec3(-0.08, 0.05, 0.3), 8.0);
   scene.contact.friction = 0.001;
-  const QsResult paper = Run(scene);
+  const QsResult paper = Close(scene);
   EXPECT_EQ(paper.outcome, QsOutcome::kFinalSlip) << paper.message;
   EXPECT_EQ(paper.num_links, 1);
   scene.quasistatic.model = "review";
-  const QsResult review = Run(scene);
+  const QsResult review = Close(scene);
   EXPECT_EQ(review.outcome, QsOutcome::kTooFewContacts) << review.message;
   EXPECT_EQ(review.num_links, 1);
   EXPECT_EQ(review.events.back().stage, QsStage::kClosing);  // no final QP was solved
@@ -87,9 +87,9 @@ TEST(ReviewModelTest, IgnoredPalmContactsLeaveTheFingersForceUnbalanced) {
                                     {Vec3(0.11005, -0.05, -0.06), Vec3(0.2, 0.05, 0.0)}},
                                    10.0);
   scene.contact.friction = 0.001;
-  const QsResult in_qp = Run(scene);
+  const QsResult in_qp = Close(scene);
   scene.quasistatic.palm_contacts = "ignored";
-  const QsResult ignored = Run(scene);
+  const QsResult ignored = Close(scene);
   ASSERT_EQ(ignored.num_links, 2) << ignored.message;
   const QsContact* finger = nullptr;
   for (const QsContact& c : ignored.contacts)
@@ -107,10 +107,10 @@ TEST(ReviewModelTest, ALinkTouchedOnItsBackKeepsClosingWhenOnlyOpposingContactsB
   // contacts: the back contact does not oppose the motion, the finger closes freely to
   // theta = r alpha / k = 0.01 * 10 / 0.1 = 1.0 rad.
   Scene scene = FingerScene(false, Vec3(0.00505, -0.05, 0.02), Vec3(0.05, 0.05, 0.08), 10.0);
-  const QsResult any = Run(scene);
+  const QsResult any = Close(scene);
   EXPECT_NEAR(any.final_q[0], 0.0, 1e-12);
   scene.quasistatic.blocking = "opposing";
-  const QsResult opposing = Run(scene);
+  const QsResult opposing = Close(scene);
   EXPECT_NEAR(opposing.final_q[0], 1.0, 1e-9) << opposing.message;
   EXPECT_TRUE(opposing.contacts.empty());
 }
@@ -118,9 +118,9 @@ TEST(ReviewModelTest, ALinkTouchedOnItsBackKeepsClosingWhenOnlyOpposingContactsB
 TEST(ReviewModelTest, AContactTheLinkMovesIntoStillBlocks) {
   // The distal tip meets a wall it moves into: with either rule both joints stop at the contact.
   Scene scene = FingerScene(true, Vec3(-0.2, -0.05, -0.05), Vec3(-0.08, 0.05, 0.3), 8.0);
-  const QsResult any = Run(scene);
+  const QsResult any = Close(scene);
   scene.quasistatic.blocking = "opposing";
-  const QsResult opposing = Run(scene);
+  const QsResult opposing = Close(scene);
   ASSERT_FALSE(opposing.events.empty());
   EXPECT_EQ(scene.hand.links[opposing.events[0].new_links.at(0)].name, "distal");
   EXPECT_NEAR(opposing.final_q[0], any.final_q[0], 1e-12);
