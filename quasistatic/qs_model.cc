@@ -19,7 +19,7 @@ QsModel ResolveModel(const QuasistaticParams& p) {
   QsModel m;
   m.rank_by_force = Pick(p.ranking_keys, review, "quality", "force") == "force";
   m.links_before_final_qp = Pick(p.outcome_order, review, "final_qp_first", "links_first") == "links_first";
-  const std::string threshold = Pick(p.closing_threshold, review, "fixed", "weight");
+  const std::string threshold = Pick(p.closing_threshold, review, "fixed", "off");
   m.threshold = threshold == "off" ? QsModel::Threshold::kOff
                                    : (threshold == "weight" ? QsModel::Threshold::kWeight : QsModel::Threshold::kFixed);
   m.palm_in_qp = Pick(p.palm_contacts, review, "in_qp", "in_qp") == "in_qp";

@@ -50,6 +50,18 @@ def parse_variants(argv):
     return out, rest
 
 
+def number_or_text(value):
+    """A number when it reads as one, else the text as it is (never YAML's booleans: `off` stays 'off')."""
+    try:
+        return int(value)
+    except ValueError:
+        pass
+    try:
+        return float(value)
+    except ValueError:
+        return value
+
+
 def write_scenes(src, dst, pairs):
     """Copies the five scenes into dst with quasistatic keys overridden; hands and objects linked."""
     import yaml
@@ -63,7 +75,7 @@ def write_scenes(src, dst, pairs):
             scene = yaml.safe_load(f)
         qs = scene.setdefault("quasistatic", {})
         for k, v in pairs.items():
-            qs[k] = yaml.safe_load(v)
+            qs[k] = number_or_text(v)
         with open(os.path.join(dst, name + ".yaml"), "w") as f:
             yaml.safe_dump(scene, f, sort_keys=False)
 

@@ -34,15 +34,18 @@ TEST(ReviewModelTest, TheModelSetsEverySwitchAndASwitchOverridesIt) {
   m = ResolveModel(p);
   EXPECT_TRUE(m.rank_by_force);
   EXPECT_TRUE(m.links_before_final_qp);
-  EXPECT_EQ(m.threshold, QsModel::Threshold::kWeight);
+  EXPECT_EQ(m.threshold, QsModel::Threshold::kOff);  // as GraspIt!, chosen by measurement
   EXPECT_TRUE(m.palm_in_qp);  // the better physics stays
+  EXPECT_FALSE(m.block_on_opposing);
   p.outcome_order = "final_qp_first";
   p.palm_contacts = "ignored";
-  p.closing_threshold = "off";
+  p.closing_threshold = "weight";
+  p.blocking = "opposing";
   m = ResolveModel(p);
   EXPECT_FALSE(m.links_before_final_qp);
   EXPECT_FALSE(m.palm_in_qp);
-  EXPECT_EQ(m.threshold, QsModel::Threshold::kOff);
+  EXPECT_EQ(m.threshold, QsModel::Threshold::kWeight);
+  EXPECT_TRUE(m.block_on_opposing);
 }
 
 TEST(ReviewModelTest, TheClosingThresholdIsFixedOffOrAShareOfTheWeight) {
