@@ -19,6 +19,7 @@ namespace {
 
 using testing_dyn::MakeBoxScene;
 using testing_dyn::MakeSdmHand;
+using testing_dyn::MakeTwoBoxScene;
 using testing_dyn::PalmPose;
 using testing_dyn::Sanitized;
 using Verdict = DynamicResult::Verdict;
@@ -94,16 +95,7 @@ TEST(DynamicGraspTest, TestHandMatchesSdmFile) {
 TEST(DynamicGraspTest, WorldMatchesCoreModel) {
   Hand hand = MakeSdmHand();
   // An object whose frame is neither at its com nor along its principal axes: two boxes, turned.
-  Mesh mesh;
-  mesh.parts.push_back(MakeBoxPart(Vec3(0.04, 0.06, 0.10), "a"));
-  MeshPart b = MakeBoxPart(Vec3(0.02, 0.02, 0.05), "b");
-  for (Vec3& v : b.vertices) v += Vec3(0.03, 0.0, 0.02);
-  mesh.parts.push_back(b);
-  TransformMesh(PoseFromXyzRpy(Vec3(0.01, -0.02, 0.03), Vec3(0.3, -0.5, 0.8)), 1.0, &mesh);
-  Scene scene;
-  scene.hand = hand;
-  scene.object = MakeSceneObject(mesh, 0.3, "two_boxes");
-  scene.object.pose = PoseFromXyzRpy(Vec3(0.1, 0.2, 0.3), Vec3(0.1, 0.2, -0.4));
+  Scene scene = MakeTwoBoxScene(hand);
   const MassProperties& mp = scene.object.mass_properties;
 
   GraspSimulator sim(scene);

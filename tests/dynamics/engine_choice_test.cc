@@ -63,16 +63,7 @@ TEST(EngineChoiceTest, BothHoldOnlyWhenBothHold) {
 // com and the principal frame the Bullet world uses.
 TEST(EngineChoiceTest, MujocoWorldMatchesCoreModel) {
   Hand hand = MakeSdmHand();
-  Mesh mesh;
-  mesh.parts.push_back(MakeBoxPart(Vec3(0.04, 0.06, 0.10), "a"));
-  MeshPart b = MakeBoxPart(Vec3(0.02, 0.02, 0.05), "b");
-  for (Vec3& v : b.vertices) v += Vec3(0.03, 0.0, 0.02);
-  mesh.parts.push_back(b);
-  TransformMesh(PoseFromXyzRpy(Vec3(0.01, -0.02, 0.03), Vec3(0.3, -0.5, 0.8)), 1.0, &mesh);
-  Scene scene;
-  scene.hand = hand;
-  scene.object = MakeSceneObject(mesh, 0.3, "two_boxes");
-  scene.object.pose = PoseFromXyzRpy(Vec3(0.1, 0.2, 0.3), Vec3(0.1, 0.2, -0.4));
+  Scene scene = MakeTwoBoxScene(hand);
   scene.dynamics.engine = DynamicsEngine::kMujoco;
   GraspSimulator sim(scene);
   const Pose palm = PalmPose(Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(0.02, 0.01, 0.2));

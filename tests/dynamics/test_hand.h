@@ -96,6 +96,22 @@ inline Scene MakeBoxScene(const Hand& hand, const Vec3& size, double mass, doubl
 
 // Palm pose (object frame) with the hand's +z along `approach`, +x along `closing`, and the
 // palm origin at `origin`.
+// A scene whose object frame is neither at its com nor along its principal axes: two boxes
+// (40 x 60 x 100 mm and 20 x 20 x 50 mm beside it), turned and moved, 0.3 kg, posed in the world.
+inline Scene MakeTwoBoxScene(const Hand& hand) {
+  Mesh mesh;
+  mesh.parts.push_back(MakeBoxPart(Vec3(0.04, 0.06, 0.10), "a"));
+  MeshPart b = MakeBoxPart(Vec3(0.02, 0.02, 0.05), "b");
+  for (Vec3& v : b.vertices) v += Vec3(0.03, 0.0, 0.02);
+  mesh.parts.push_back(b);
+  TransformMesh(PoseFromXyzRpy(Vec3(0.01, -0.02, 0.03), Vec3(0.3, -0.5, 0.8)), 1.0, &mesh);
+  Scene scene;
+  scene.hand = hand;
+  scene.object = MakeSceneObject(mesh, 0.3, "two_boxes");
+  scene.object.pose = PoseFromXyzRpy(Vec3(0.1, 0.2, 0.3), Vec3(0.1, 0.2, -0.4));
+  return scene;
+}
+
 inline Pose PalmPose(const Vec3& approach, const Vec3& closing, const Vec3& origin) {
   Pose p = Pose::Identity();
   p.linear().col(0) = closing.normalized();
