@@ -16,6 +16,7 @@ namespace {
 
 using testing_dyn::MakeBoxScene;
 using testing_dyn::MakeSdmHand;
+using testing_dyn::MakeTwoBoxScene;
 using testing_dyn::PalmPose;
 using Verdict = DynamicResult::Verdict;
 
