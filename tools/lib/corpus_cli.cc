@@ -1,5 +1,7 @@
 #include "tools/lib/corpus_cli.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -85,6 +87,31 @@ std::string SelfExecutable() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   return ec ? std::string("simulate") : exe.string();
+}
+
+ShardedJob CorpusShardedJob(const std::string& tool, const std::string& job_name, const CorpusFlags& flags,
+                            const std::string& name, const Manifest& manifest, const std::string& slurm_dir,
+                            int shards, int threads, const std::vector<std::string>& args,
+                            const std::vector<std::string>& task_args) {
+  ShardedJob sj;
+  sj.name = job_name;
+  sj.dir = slurm_dir;
+  sj.shards = shards;
+  sj.cpus_per_task = threads > 0 ? threads : 1;
+  sj.sbatch_args = flags.sbatch_args;
+  std::vector<std::string> common = {SelfExecutable()};
+  const std::vector<std::string> corpus = CorpusArguments(flags, name);
+  common.insert(common.end(), corpus.begin(), corpus.end());
+  common.insert(common.end(), args.begin(), args.end());
+  sj.merge_command = common;
+  sj.merge_command.push_back("--merge");
+  sj.task_command = common;
+  sj.task_command.insert(sj.task_command.end(), task_args.begin(), task_args.end());
+  sj.task_command.insert(sj.task_command.end(), {"--threads", std::to_string(sj.cpus_per_task), "--shard"});
+  nlohmann::json objects = nlohmann::json::array();
+  for (const ManifestEntry& e : manifest.entries) objects.push_back({e.name, e.mesh, e.mass, e.density});
+  sj.signature = nlohmann::json{{"tool", tool}, {"task", sj.task_command}, {"objects", objects}}.dump();
+  return sj;
 }
 
 }  // namespace graspsim

@@ -11,6 +11,7 @@
 
 #include "tools/lib/corpus_scene.h"
 #include "tools/lib/manifest.h"
+#include "tools/lib/slurm_shards.h"
 
 namespace graspsim {
 
@@ -47,5 +48,14 @@ std::vector<std::string> CorpusArguments(const CorpusFlags& flags, const std::st
 
 // The running executable's absolute path.
 std::string SelfExecutable();
+
+// The Slurm job of a corpus that `tool` ("simulate", "sweep") runs: named `job_name`, `shards`
+// tasks of `threads` processors (at least 1). Both commands are this executable with the corpus
+// arguments and `args`; the merge adds --merge, each task `task_args`, --threads and --shard. The
+// signature covers the task command and the manifest's objects.
+ShardedJob CorpusShardedJob(const std::string& tool, const std::string& job_name, const CorpusFlags& flags,
+                            const std::string& name, const Manifest& manifest, const std::string& slurm_dir,
+                            int shards, int threads, const std::vector<std::string>& args,
+                            const std::vector<std::string>& task_args);
 
 }  // namespace graspsim

@@ -63,26 +63,11 @@ int SimulateCorpus(const CorpusFlags& flags, const PipelineOptions& given, const
     return 0;
   }
   if (flags.OnSlurm()) {
-    ShardedJob sj;
-    sj.name = "graspsim-" + name;
-    sj.dir = slurm_dir;
-    sj.shards = shards;
-    sj.cpus_per_task = given.threads > 0 ? given.threads : 1;
-    sj.sbatch_args = flags.sbatch_args;
-    std::vector<std::string> common = {SelfExecutable()};
-    const std::vector<std::string> corpus = CorpusArguments(flags, name);
-    common.insert(common.end(), corpus.begin(), corpus.end());
-    common.insert(common.end(), {"--out", fs::absolute(out_dir).lexically_normal().string(), "--dynamics",
-                                 ModeName(given.dynamics), "--shards", std::to_string(shards), "--quiet"});
-    if (given.limit >= 0) common.insert(common.end(), {"--limit", std::to_string(given.limit)});
-    sj.merge_command = common;
-    sj.merge_command.push_back("--merge");
-    sj.task_command = common;
-    sj.task_command.insert(sj.task_command.end(), {"--cache", job.options.cache_dir, "--threads",
-                                                   std::to_string(sj.cpus_per_task), "--shard"});
-    nlohmann::json objects_json = nlohmann::json::array();
-    for (const ManifestEntry& e : manifest.entries) objects_json.push_back({e.name, e.mesh, e.mass, e.density});
-    sj.signature = nlohmann::json{{"tool", "simulate"}, {"task", sj.task_command}, {"objects", objects_json}}.dump();
+    std::vector<std::string> args = {"--out", fs::absolute(out_dir).lexically_normal().string(), "--dynamics",
+                                      ModeName(given.dynamics), "--shards", std::to_string(shards), "--quiet"};
+    if (given.limit >= 0) args.insert(args.end(), {"--limit", std::to_string(given.limit)});
+    const ShardedJob sj = CorpusShardedJob("simulate", "graspsim-" + name, flags, name, manifest, slurm_dir, shards,
+                                           given.threads, args, {"--cache", job.options.cache_dir});
     SubmitOptions so;
     so.dry_run = flags.dry_run;
     so.wait = !flags.no_wait;

@@ -113,25 +113,11 @@ int SweepCorpus(const CorpusFlags& flags, SweepOptions options) {
     return 0;
   }
   if (flags.OnSlurm()) {
-    ShardedJob sj;
-    sj.name = "graspsim-sweep-" + name;
-    sj.dir = slurm_dir;
-    sj.shards = shards;
-    sj.cpus_per_task = options.threads > 0 ? options.threads : 1;
-    sj.sbatch_args = flags.sbatch_args;
-    std::vector<std::string> common = {SelfExecutable()};
-    const std::vector<std::string> corpus = CorpusArguments(flags, name);
-    common.insert(common.end(), corpus.begin(), corpus.end());
-    common.insert(common.end(), {"--out", root, "--torque", options.torque.ToString(), "--stiffness",
-                                 options.stiffness.ToString(), "--candidates", std::to_string(options.candidates),
-                                 "--shards", std::to_string(shards), "--quiet"});
-    sj.merge_command = common;
-    sj.merge_command.push_back("--merge");
-    sj.task_command = common;
-    sj.task_command.insert(sj.task_command.end(), {"--threads", std::to_string(sj.cpus_per_task), "--shard"});
-    json objects = json::array();
-    for (const ManifestEntry& e : manifest.entries) objects.push_back({e.name, e.mesh, e.mass, e.density});
-    sj.signature = json{{"tool", "sweep"}, {"task", sj.task_command}, {"objects", objects}}.dump();
+    const ShardedJob sj = CorpusShardedJob(
+        "sweep", "graspsim-sweep-" + name, flags, name, manifest, slurm_dir, shards, options.threads,
+        {"--out", root, "--torque", options.torque.ToString(), "--stiffness", options.stiffness.ToString(),
+         "--candidates", std::to_string(options.candidates), "--shards", std::to_string(shards), "--quiet"},
+        {});
     SubmitOptions so;
     so.dry_run = flags.dry_run;
     so.wait = !flags.no_wait;
