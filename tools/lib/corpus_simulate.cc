@@ -1,7 +1,5 @@
 #include "tools/lib/corpus_simulate.h"
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <iostream>
 
