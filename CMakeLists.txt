@@ -16,14 +16,17 @@ if(GRASPSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 option(GRASPSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang, ASan, UBSan)" OFF)
+# The sanitizers of the fuzz build: "address,undefined", or "undefined" alone for long campaigns of
+# the mesh loader (assimp's OBJ reader allocates and fills 16 MB per file, slow under ASan).
+set(GRASPSIM_FUZZ_SANITIZERS "address,undefined" CACHE STRING "Sanitizers of the fuzz build")
 if(GRASPSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "GRASPSIM_FUZZ needs clang: configure with CC=clang CXX=clang++")
   endif()
   # Coverage instrumentation everywhere; the fuzz targets alone link libFuzzer (-fsanitize=fuzzer).
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+  add_compile_options(-fsanitize=fuzzer-no-link,${GRASPSIM_FUZZ_SANITIZERS} -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  add_link_options(-fsanitize=${GRASPSIM_FUZZ_SANITIZERS})
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 

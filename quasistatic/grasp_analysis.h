@@ -81,6 +81,9 @@ struct QsResult {
   double final_accuracy{0.0};       // the final QP's stated accuracy of |o| (N; ContactQpSolver)
   int num_links{0};                 // distinct links touching at the end (palm included)
   double epsilon{0.0};              // GWS epsilon of the final contacts
+  // Beyond Algorithm 1 (docs/design.md section 14), each negative when not computed:
+  double weight_margin{-1.0};       // largest multiple of the weight held through the compliance
+  double robustness{-1.0};          // share of perturbed palm poses that stay stable, in [0, 1]
   Vec3 com{Vec3::Zero()};
   double rho{0.0};
   int num_qps{0};
