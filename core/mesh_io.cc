@@ -197,17 +197,33 @@ std::string HeaderProblem(const std::string& path) {
                             std::to_string(size) + ")";
   const size_t start = head.find_first_not_of(std::string("\r\n\f\0", 4));
   if (start != std::string::npos && Lower(head.substr(start, 3)) == "ply") {
-    std::istringstream lines(head);
+    // assimp ends a line at \n, \r, \f or \0. It sizes its vertex and face arrays by the first
+    // 'vertex' and the first 'face' or 'tristrips' element and writes every later one's entries
+    // into them, past their end: a second such element is refused.
+    std::string text = head;
+    for (char& c : text)
+      if (c == '\r' || c == '\f' || c == '\0') c = '\n';
+    std::istringstream lines(text);
+    int line_number = 0;
+    std::map<std::string, int> first_line;  // "vertex", "face": the line that declared it
     for (std::string line; std::getline(lines, line);) {
-      const size_t at = line.find_first_not_of(" \t");  // assimp ends a line at \r, \f or \0
-      if (at == std::string::npos || std::strchr("\r\f\v", line[at]) != nullptr) continue;
+      ++line_number;
+      const size_t at = line.find_first_not_of(" \t");
+      if (at == std::string::npos || line[at] == '\v') continue;
       std::istringstream words(line.substr(at));
       std::string word, name, count;
       words >> word >> name >> count;
       const char after = line.size() > at + word.size() ? line[at + word.size()] : ' ';
-      if (word == "end_header" && std::strchr(" \t\r\f", after) != nullptr) return "";
-      if (word == "element" && CountAbove(count, size))
-        return "PLY element '" + name + "' declares " + count + " entries" + limit;
+      if (word == "end_header" && std::strchr(" \t", after) != nullptr) return "";
+      if (word != "element") continue;
+      if (CountAbove(count, size)) return "PLY element '" + name + "' declares " + count + " entries" + limit;
+      const std::string kind = name == "vertex" ? "vertex" : name == "face" || name == "tristrips" ? "face" : "";
+      if (kind.empty()) continue;
+      const auto [it, first] = first_line.emplace(kind, line_number);
+      if (!first)
+        return "PLY header line " + std::to_string(line_number) + " declares a second " +
+               (kind == "vertex" ? std::string("'vertex' element") : "'face' or 'tristrips' element") +
+               " (the first is on line " + std::to_string(it->second) + "); one of each is supported";
     }
     return "PLY header has no 'end_header' line in its first " + std::to_string(kHeadBytes) + " bytes";
   }

@@ -232,6 +232,31 @@ TEST_F(MeshIoTest, GarbageFilesAreErrors) {
   ExpectInputErrorNaming(Write("garbage.xyz123", "neither is this\n"));
 }
 
+// assimp sizes its arrays by the first 'vertex' and the first 'face' element and writes a later
+// one's entries past their end: a second one is refused, naming both lines. A line may also end
+// at '\r' (the second file's 'element vertex 4' is on line 7 of assimp's reading).
+TEST_F(MeshIoTest, PlyWithASecondVertexOrFaceElementIsRefused) {
+  std::string two_vertex = kCubePly;
+  two_vertex.insert(two_vertex.find("end_header"), "element vertex 4\nproperty float x\n");
+  const std::string path = Write("two_vertex.ply", two_vertex);
+  try {
+    LoadMesh(path);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_NE(std::string(e.what()).find("line 9 declares a second 'vertex' element (the first is on line 3)"),
+              std::string::npos) << e.what();
+  }
+  std::string strips = kCubePly;
+  strips.replace(strips.find("end_header"), 0, "element tristrips 1\rproperty list int int vertex_indices\n");
+  ExpectInputErrorNaming(Write("face_and_strips.ply", strips));
+  std::string cr = kCubePly;
+  cr.replace(cr.find("\nelement face"), 1, "\relement vertex 4\r");
+  ExpectInputErrorNaming(Write("cr.ply", cr));
+  // One of each still loads.
+  EXPECT_EQ(LoadMesh(Write("cube_again.ply", kCubePly)).parts.size(), 1u);
+}
+
 TEST_F(MeshIoTest, WriteCreatesMissingDirectories) {
   Mesh mesh;
   mesh.parts.push_back(MakeBoxPart(Vec3(1, 1, 1)));
