@@ -21,7 +21,7 @@ class SceneGeometry;
 struct GeometryOptions {
   double dynamics_margin{0.0005};  // m, Bullet collision margin of every dynamics shape
   bool polyhedral_contacts{true};  // face contact clipping for dynamics boxes and hulls (else GJK)
-  DecompositionOptions decomposition;  // a surface object's convex pieces (and their disk cache)
+  std::string decomposition_cache_dir;  // where surface objects' decompositions are cached; empty: none
 
   bool IsValid(std::string* error) const;
 };

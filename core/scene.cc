@@ -64,8 +64,22 @@ Mat3 ReadInertia(const YamlReader& r) {
   return inertia;
 }
 
+// object.decomposition: how a one-surface object's dynamics body is split into convex parts.
+void ReadDecomposition(const YamlReader& object, const WarningSink& warn, SceneObject* obj) {
+  const YamlReader r = object.Child("decomposition");
+  r.AllowOnly({"concavity", "min_clusters", "max_vertices_per_hull"});
+  DecompositionOptions& d = obj->decomposition;
+  d.concavity = r.Number("concavity", d.concavity);
+  d.min_clusters = r.Integer("min_clusters", d.min_clusters);
+  d.max_vertices_per_hull = r.Integer("max_vertices_per_hull", d.max_vertices_per_hull);
+  std::string error;
+  if (!d.IsValid(&error)) object.Fail("decomposition", error);
+  if (obj->convex_parts)
+    warn(obj->mesh_path + ": object.decomposition ignored: the object is a union of closed convex parts, used as they are");
+}
+
 void ReadObject(const YamlReader& r, const fs::path& dir, const WarningSink& warn, Scene* scene) {
-  r.AllowOnly({"mesh", "mass", "scale", "pose", "com", "inertia"});
+  r.AllowOnly({"mesh", "mass", "scale", "pose", "com", "inertia", "decomposition"});
   const std::string mesh_path = Resolve(dir, r.String("mesh"));
   const double mass = r.Number("mass");
   if (!(mass > 0.0)) r.Fail("mass", "must be positive");
@@ -94,6 +108,7 @@ void ReadObject(const YamlReader& r, const fs::path& dir, const WarningSink& war
   }
   if (inertia) obj.mass_properties.inertia = *inertia;
   if (com || inertia) obj.mass_source = "scene";
+  if (r.Has("decomposition")) ReadDecomposition(r, keep, &obj);
   if (r.Has("pose")) {
     const YamlReader p = r.Child("pose");
     p.AllowOnly({"xyz", "rpy_deg"});

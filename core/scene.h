@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/convex_decomposition.h"
 #include "core/hand.h"
 #include "core/mesh.h"
 #include "core/mesh_repair.h"
@@ -79,6 +80,7 @@ struct SceneObject {
   MeshPart surface;             // surface objects: the repaired surface (object frame); empty otherwise
   MeshRepairReport repair;      // surface objects: what the import did; all zero otherwise
   std::string mass_source{"mesh"};  // com and inertia from "mesh", "filled copy" (open surface) or "scene"
+  DecompositionOptions decomposition;  // surface objects: how the dynamics body is decomposed (cache_dir unused)
 };
 
 struct Scene {

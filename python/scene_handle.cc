@@ -81,7 +81,7 @@ const Candidate& SceneHandle::CandidateById(int id) const {
 std::shared_ptr<const SceneGeometry> SceneHandle::geometry() {
   std::call_once(geometry_once_, [this] {
     GeometryOptions options;
-    options.decomposition.cache_dir = cache_dir_;
+    options.decomposition_cache_dir = cache_dir_;
     geometry_ = BuildSceneGeometry(*scene_, options);
   });
   return geometry_;

@@ -75,7 +75,7 @@ int Main(int argc, char** argv) {
 
   // The dynamics body, when asked for: a surface object's decomposition, or the convex parts.
   GeometryOptions geometry_options;
-  geometry_options.decomposition.cache_dir = cache_dir;
+  geometry_options.decomposition_cache_dir = cache_dir;
   const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene, geometry_options);
   const std::vector<MeshPart>* parts = nullptr;
   std::string parts_label;

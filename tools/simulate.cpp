@@ -128,7 +128,7 @@ int Main(int argc, char** argv) {
     for (const Scene& scene : scenes) {
       // A one-surface object's decomposition (from the cache, or computed and cached).
       GeometryOptions geometry_options;
-      geometry_options.decomposition.cache_dir = cache;
+      geometry_options.decomposition_cache_dir = cache;
       const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene, geometry_options);
       PrintSceneCheck(scene, std::cout, scene.object.convex_parts ? nullptr : ObjectDecomposition(*geometry));
     }

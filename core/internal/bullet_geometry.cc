@@ -113,7 +113,7 @@ bool GeometryOptions::IsValid(std::string* error) const {
 SceneGeometry::SceneGeometry(const Scene& scene, const GeometryOptions& options)
     : scene_(scene), options_(options) {
   std::string error;
-  if (!options.IsValid(&error) || !options.decomposition.IsValid(&error)) throw std::invalid_argument(error);
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
   if (!(scene.object.mass_properties.mass > 0.0)) throw std::invalid_argument("SceneGeometry: the object has no mass");
   BuildProximity();
   BuildDynamicsHand();
@@ -225,8 +225,10 @@ void SceneGeometry::BuildDynamicsObject() const {
   std::unique_ptr<Decomposition> decomposition;
   const std::vector<MeshPart>* parts = &obj.mesh.parts;
   if (!obj.convex_parts) {
-    // One surface: its convex decomposition is the body (cached on disk when asked).
-    decomposition = std::make_unique<Decomposition>(DecomposeConvex(obj.surface, options_.decomposition, obj.mesh_path));
+    // One surface: its convex decomposition is the body (the scene's options; cached on disk when asked).
+    DecompositionOptions decomposition_options = obj.decomposition;
+    decomposition_options.cache_dir = options_.decomposition_cache_dir;
+    decomposition = std::make_unique<Decomposition>(DecomposeConvex(obj.surface, decomposition_options, obj.mesh_path));
     parts = &decomposition->hulls;
   }
   std::vector<std::unique_ptr<btCollisionShape>> leaves;

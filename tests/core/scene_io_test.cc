@@ -535,6 +535,36 @@ TEST(SceneIoTest, BadComOrInertiaNamesTheKeyAndLine) {
   expect(", com: [0, 0]", "'object.com': must be a list of 3 numbers");
 }
 
+// object.decomposition sets a one-surface object's HACD options; the others keep their defaults.
+TEST(SceneIoTest, DecompositionKeysSetTheSurfaceObjectsOptions) {
+  TempDir dir;
+  dir.Write("open.obj", BoxSoupObj(kBox, {}, {2, 3}));
+  const DecompositionOptions defaults;
+  const SceneObject plain = LoadScene(dir.Write("p.yaml", SceneText("object: {mesh: open.obj, mass: 0.6}"))).object;
+  EXPECT_EQ(plain.decomposition.concavity, defaults.concavity);
+  EXPECT_EQ(plain.decomposition.min_clusters, defaults.min_clusters);
+  const SceneObject set = LoadScene(dir.Write("s.yaml", SceneText(
+      "object: {mesh: open.obj, mass: 0.6, decomposition: {concavity: 2.5, min_clusters: 7}}"))).object;
+  EXPECT_FALSE(set.convex_parts);
+  EXPECT_EQ(set.decomposition.concavity, 2.5);
+  EXPECT_EQ(set.decomposition.min_clusters, 7);
+  EXPECT_EQ(set.decomposition.max_vertices_per_hull, defaults.max_vertices_per_hull);
+  EXPECT_TRUE(set.decomposition.cache_dir.empty());
+  auto expect = [&](const std::string& extra, const std::string& pattern) {
+    const std::string path = dir.Write("bad.yaml", SceneText("object: {mesh: open.obj, mass: 0.6, decomposition: " + extra + "}"));
+    ExpectSceneError(path, path, pattern, 3);
+  };
+  expect("{concavity: 0}", "'object.decomposition': concavity must be a finite number > 0");
+  expect("{min_clusters: 0}", "'object.decomposition': min_clusters must be >= 1");
+  expect("{max_vertices_per_hull: 3}", "'object.decomposition': max_vertices_per_hull must be >= 4");
+  expect("{depth: 3}", "depth");
+  // A union of convex parts is used as it is: the key is ignored, with a warning.
+  const Loaded convex = LoadWithWarnings(dir.Write("c.yaml", SceneText(BoxLine(", decomposition: {concavity: 2}"))));
+  EXPECT_TRUE(convex.scene.object.convex_parts);
+  ASSERT_EQ(convex.given.size(), 1u);
+  EXPECT_NE(convex.given[0].find("object.decomposition ignored"), std::string::npos) << convex.given[0];
+}
+
 // Errors of the repair name the mesh file.
 TEST(SurfaceObjectTest, BadMeshesNameTheFile) {
   TempDir dir;

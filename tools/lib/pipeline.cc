@@ -99,7 +99,7 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
 
   // Built once and shared by every thread of both stages.
   GeometryOptions geometry_options;
-  geometry_options.decomposition.cache_dir = options.cache_dir;
+  geometry_options.decomposition_cache_dir = options.cache_dir;
   const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene, geometry_options);
   // The decomposition is the dynamics body: built (or loaded) only when there are dynamics.
   const Decomposition* d = options.dynamics != PipelineOptions::DynamicsMode::kNone ? ObjectDecomposition(*geometry) : nullptr;
