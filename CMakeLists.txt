@@ -47,6 +47,8 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+find_package(Coin REQUIRED)  # Coin3D (libcoin-dev): GraspIt!'s Open Inventor and VRML geometry
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # GraspIt!'s body and robot XML
 # HACD (Bullet's Extras, no pkg-config file): the build whose library name matches graspsim's
 # double-precision Bullet; its headers' Real is double (core/convex_decomposition.cc checks).
 find_library(HACD_LIBRARY NAMES HACD-float64 REQUIRED)

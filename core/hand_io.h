@@ -7,6 +7,9 @@
 //   joints:
 //     f1_proximal: {moment_arm: 0.010, stiffness: 0.25, rest_deg: -35, damping: 0.002}
 //     f1_distal: {rest_deg: 45}  # moment_arm/stiffness from the design ratios
+//
+// or, instead of `urdf` and `palm`, `graspit: robot.xml`, a GraspIt! robot (core/graspit_io.h)
+// whose actuation the `joints` entries (all optional) complete or override.
 #pragma once
 
 #include <string>
@@ -14,11 +17,13 @@
 
 #include "core/hand.h"
 #include "core/urdf_io.h"  // LoadUrdf, ParseUrdf: the URDF part of a hand
+#include "core/warnings.h"
 
 namespace graspsim {
 
 // Throws InputError naming the file (and the YAML line or URDF element).
-// Every file read is appended to `files_read` when not null.
-Hand LoadHand(const std::string& yaml_path, std::vector<std::string>* files_read = nullptr);
+// Every file read is appended to `files_read` when not null; warnings (GraspIt! robots) go to `warn`.
+Hand LoadHand(const std::string& yaml_path, std::vector<std::string>* files_read = nullptr,
+              const WarningSink& warn = {});
 
 }  // namespace graspsim

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/graspit_io.h"
 #include "core/hand_io.h"
 #include "core/mesh_io.h"
 #include "core/scene_params.h"
@@ -33,62 +34,116 @@ std::string Kgm2(double x) {
   return buf;
 }
 
-// object.inertia: [ixx, iyy, izz, ixy, ixz, iyz] (kg m^2, about the com, object-frame axes), the
-// tensor's entries as in URDF; it must be positive definite and its moments must satisfy the
-// triangle inequalities (each at most the sum of the other two), on the diagonal and on the
-// principal axes, to a relative 1e-9 of the trace.
-Mat3 ReadInertia(const YamlReader& r) {
-  const std::vector<double> v = r.Numbers("inertia", {});
-  if (v.size() != 6) r.Fail("inertia", "must be a list of 6 numbers [ixx, iyy, izz, ixy, ixz, iyz] (kg m^2)");
-  Mat3 inertia;
-  inertia << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+// What is wrong with an inertia tensor (kg m^2, about the com), or "" when nothing: it must be
+// positive definite and its moments must satisfy the triangle inequalities (each at most the sum
+// of the other two), on the diagonal and on the principal axes, to a relative 1e-9 of the trace.
+std::string InertiaProblem(const Mat3& inertia) {
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia);
   const Vec3 principal = eig.eigenvalues();
   if (!(principal.minCoeff() > 0.0)) {
-    r.Fail("inertia", "must be positive definite (principal moments " + Kgm2(principal[0]) + ", " +
-                          Kgm2(principal[1]) + ", " + Kgm2(principal[2]) + " kg m^2)");
+    return "must be positive definite (principal moments " + Kgm2(principal[0]) + ", " + Kgm2(principal[1]) + ", " +
+           Kgm2(principal[2]) + " kg m^2)";
   }
   const double slack = 1e-9 * inertia.trace();
   const char* names[3] = {"ixx", "iyy", "izz"};
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3, k = (i + 2) % 3;
     if (inertia(j, j) + inertia(k, k) < inertia(i, i) - slack)
-      r.Fail("inertia", std::string("violates the triangle inequality ") + names[j] + " + " + names[k] +
-                            " >= " + names[i] + " (" + Kgm2(inertia(j, j)) + " + " + Kgm2(inertia(k, k)) + " < " +
-                            Kgm2(inertia(i, i)) + " kg m^2)");
+      return std::string("violates the triangle inequality ") + names[j] + " + " + names[k] + " >= " + names[i] + " (" +
+             Kgm2(inertia(j, j)) + " + " + Kgm2(inertia(k, k)) + " < " + Kgm2(inertia(i, i)) + " kg m^2)";
     if (principal[j] + principal[k] < principal[i] - slack)
-      r.Fail("inertia", "violates the triangle inequality on its principal moments (" + Kgm2(principal[0]) + ", " +
-                            Kgm2(principal[1]) + ", " + Kgm2(principal[2]) +
-                            " kg m^2: each must be at most the sum of the other two)");
+      return "violates the triangle inequality on its principal moments (" + Kgm2(principal[0]) + ", " +
+             Kgm2(principal[1]) + ", " + Kgm2(principal[2]) + " kg m^2: each must be at most the sum of the other two)";
   }
+  return "";
+}
+
+// object.inertia: [ixx, iyy, izz, ixy, ixz, iyz] (kg m^2, about the com, object-frame axes), the
+// tensor's entries as in URDF, checked by InertiaProblem.
+Mat3 ReadInertia(const YamlReader& r) {
+  const std::vector<double> v = r.Numbers("inertia", {});
+  if (v.size() != 6) r.Fail("inertia", "must be a list of 6 numbers [ixx, iyy, izz, ixy, ixz, iyz] (kg m^2)");
+  Mat3 inertia;
+  inertia << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+  const std::string problem = InertiaProblem(inertia);
+  if (!problem.empty()) r.Fail("inertia", problem);
   return inertia;
 }
 
-void ReadObject(const YamlReader& r, const fs::path& dir, const WarningSink& warn, Scene* scene) {
-  r.AllowOnly({"mesh", "mass", "scale", "pose", "com", "inertia"});
-  const std::string mesh_path = Resolve(dir, r.String("mesh"));
-  const double mass = r.Number("mass");
-  if (!(mass > 0.0)) r.Fail("mass", "must be positive");
-  const double scale = r.Positive("scale", 1.0);
+// The com of a solid lies within its bounding box.
+bool InsideBox(const Vec3& com, const BoundingBox& bbox) {
+  const Vec3 margin = Vec3::Constant(1e-9 * bbox.Size().norm());
+  return !((com.array() < (bbox.min - margin).array()).any() || (com.array() > (bbox.max + margin).array()).any());
+}
+
+// object.graspit: a GraspIt! object XML (docs/design.md section 19). The scene's mass, scale, com
+// and inertia override the file's; its cog and inertia hold only at the file's own scaling.
+SceneObject ReadGraspitObject(const YamlReader& r, const fs::path& dir, const WarningSink& keep, Scene* scene) {
+  const std::string xml_path = Resolve(dir, ExpandGraspitVariable(r.String("graspit"), scene->path));
+  const GraspitBody body = ReadGraspitBody(xml_path, keep);
+  scene->files_read.push_back(xml_path);
+  double mass = 0.3;  // GraspIt!'s default, 300 g
+  if (r.Has("mass")) {
+    mass = r.Number("mass");
+    if (!(mass > 0.0)) r.Fail("mass", "must be positive");
+  } else if (body.mass) {
+    mass = *body.mass * kGraspitKilogram;
+  } else if (keep) {
+    keep(xml_path + ": no <mass> and no object.mass; GraspIt!'s default of 300 g is used");
+  }
+  const double scaling = r.Has("scale") ? r.Positive("scale", 1.0) : body.geometry_scaling;
+  const bool own_scaling = scaling == body.geometry_scaling;
+  if (!own_scaling && (body.cog || body.inertia) && keep)
+    keep(xml_path + ": object.scale replaces <geometryScaling>; the file's <cog> and <inertia_matrix> are not used");
+  Mesh mesh = LoadGraspitGeometry(body, scaling);
+  scene->files_read.push_back(body.geometry_path);
+  SceneObject obj = MakeSceneObject(std::move(mesh), mass, body.geometry_path, keep);
+  obj.mesh_path = body.geometry_path;
+  obj.scale = scaling * kGraspitMetre;
+  if (own_scaling && body.cog) {
+    const Vec3 com = *body.cog * kGraspitMetre;
+    if (!InsideBox(com, obj.bbox)) throw InputError(xml_path, "<cog> lies outside the object's bounding box", body.cog_line);
+    obj.mass_properties.com = com;
+    obj.rho = MaxVertexDistance(obj.mesh, com);
+  }
+  if (own_scaling && body.inertia) {
+    const Mat3 inertia = mass * *body.inertia * kGraspitMetre * kGraspitMetre;
+    const std::string problem = InertiaProblem(inertia);
+    if (!problem.empty()) throw InputError(xml_path, "<inertia_matrix> times the mass " + problem, body.inertia_line);
+    obj.mass_properties.inertia = inertia;
+  }
+  if (own_scaling && (body.cog || body.inertia)) obj.mass_source = "graspit";
+  return obj;
+}
+
+void ReadObject(const YamlReader& r, const fs::path& dir, const WarningSink& keep, Scene* scene) {
+  r.AllowOnly({"mesh", "graspit", "mass", "scale", "pose", "com", "inertia"});
+  const bool graspit = r.Has("graspit");
+  if (graspit && r.Has("mesh")) r.Fail("graspit", "give one of 'mesh' and 'graspit'");
   std::optional<Vec3> com;
-  if (r.Has("com")) com = r.Vector3("com", Vec3::Zero());
   std::optional<Mat3> inertia;
-  if (r.Has("inertia")) inertia = ReadInertia(r);
-  Mesh mesh = LoadMesh(mesh_path, scale);
-  scene->files_read.push_back(mesh_path);
-  const WarningSink keep = [&](const std::string& message) {
-    scene->warnings.push_back(message);
-    if (warn) warn(message);
+  auto read_overrides = [&] {
+    if (r.Has("com")) com = r.Vector3("com", Vec3::Zero());
+    if (r.Has("inertia")) inertia = ReadInertia(r);
   };
-  scene->object = MakeSceneObject(std::move(mesh), mass, mesh_path, keep);
+  if (graspit) {
+    read_overrides();
+    scene->object = ReadGraspitObject(r, dir, keep, scene);
+  } else {
+    const std::string mesh_path = Resolve(dir, r.String("mesh"));
+    const double mass = r.Number("mass");
+    if (!(mass > 0.0)) r.Fail("mass", "must be positive");
+    const double scale = r.Positive("scale", 1.0);
+    read_overrides();
+    Mesh mesh = LoadMesh(mesh_path, scale);
+    scene->files_read.push_back(mesh_path);
+    scene->object = MakeSceneObject(std::move(mesh), mass, mesh_path, keep);
+    scene->object.mesh_path = mesh_path;
+    scene->object.scale = scale;
+  }
   SceneObject& obj = scene->object;
-  obj.mesh_path = mesh_path;
-  obj.scale = scale;
   if (com) {
-    // The com of a solid lies within its bounding box.
-    const Vec3 margin = Vec3::Constant(1e-9 * obj.bbox.Size().norm());
-    if ((com->array() < (obj.bbox.min - margin).array()).any() || (com->array() > (obj.bbox.max + margin).array()).any())
-      r.Fail("com", "lies outside the object's bounding box");
+    if (!InsideBox(*com, obj.bbox)) r.Fail("com", "lies outside the object's bounding box");
     obj.mass_properties.com = *com;
     obj.rho = MaxVertexDistance(obj.mesh, *com);
   }
@@ -302,8 +357,12 @@ Scene LoadScene(const std::string& path, const WarningSink& warn) {
   scene.name = r.String("name");
   if (scene.name.empty() || scene.name.find('/') != std::string::npos)
     r.Fail("name", "must be a non-empty name without '/'");
-  scene.hand = LoadHand(Resolve(dir, r.String("hand")), &scene.files_read);
-  ReadObject(r.Child("object"), dir, warn, &scene);
+  const WarningSink keep = [&](const std::string& message) {
+    scene.warnings.push_back(message);
+    if (warn) warn(message);
+  };
+  scene.hand = LoadHand(Resolve(dir, r.String("hand")), &scene.files_read, keep);
+  ReadObject(r.Child("object"), dir, keep, &scene);
   for (const ParamSection& section : SceneParamSections())
     if (r.Has(section.name)) ReadSection(r.Child(section.name), section, &scene);
   if (scene.quasistatic.tendon_force > scene.hand.max_force + 1e-9)

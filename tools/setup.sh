@@ -20,6 +20,8 @@ PACKAGES=(
   coinor-libipopt-dev    # Ipopt with MUMPS: the contact-force QP
   libassimp-dev          # assimp: OBJ/STL/PLY mesh loading
   liburdfdom-dev         # urdfdom: URDF parsing
+  libcoin-dev            # Coin3D: GraspIt!'s Open Inventor and VRML 1.0 geometry
+  libtinyxml-dev         # TinyXML: GraspIt!'s body and robot XML
   libosmesa6-dev         # OSMesa: off-screen OpenGL rendering
   libyaml-cpp-dev        # yaml-cpp: scene and hand files
   libqhull-dev           # qhull: 6D convex hull for the GWS epsilon
