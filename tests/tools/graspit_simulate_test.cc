@@ -20,7 +20,7 @@ using nlohmann::json;
 const std::string kSimulate = std::string(GRASPSIM_BINARY_DIR) + "/tools/simulate";
 const std::string kData = std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/graspit";
 
-int Run(const std::string& args, std::string* output) {
+int RunSimulate(const std::string& args, std::string* output) {
   const std::string log = fs::temp_directory_path() / ("graspsim_graspit_log_" + std::to_string(getpid()));
   const int status = std::system((kSimulate + " " + args + " > " + log + " 2>&1").c_str());
   *output = test::ReadFile(log);
@@ -31,7 +31,7 @@ int Run(const std::string& args, std::string* output) {
 TEST(GraspitSimulateTest, RobotAndObjectXmlRunThroughSimulate) {
   const std::string out = test::MakeTempDir("graspsim_graspit");
   std::string log;
-  ASSERT_EQ(Run("--scene " + kData + "/objects/cube_scene.yaml --limit 6 --threads 2 --quiet --out " + out, &log), 0)
+  ASSERT_EQ(RunSimulate("--scene " + kData + "/objects/cube_scene.yaml --limit 6 --threads 2 --quiet --out " + out, &log), 0)
       << log;
   const json results = json::parse(test::ReadFile(out + "/graspit_cube/results.json"));
   EXPECT_EQ(results["candidates"].size(), 6u);
@@ -50,7 +50,7 @@ TEST(GraspitSimulateTest, BadGraspitFileExits2AndWritesNothing) {
   const std::string out = dir + "/out";
   fs::create_directories(out);
   std::string log;
-  EXPECT_EQ(Run("--scene " + dir + "/data/objects/cube_scene.yaml --out " + out, &log), 2);
+  EXPECT_EQ(RunSimulate("--scene " + dir + "/data/objects/cube_scene.yaml --out " + out, &log), 2);
   EXPECT_NE(log.find(dir + "/data/objects/cube.xml:2"), std::string::npos) << log;
   EXPECT_NE(log.find("<mass>"), std::string::npos) << log;
   EXPECT_TRUE(fs::is_empty(out));
