@@ -92,7 +92,8 @@ std::vector<const TiXmlElement*> Children(const TiXmlElement& parent, const char
   return out;
 }
 
-// Warns once per file for each child element of `parent` whose name is not in `read` or `ignored`.
+// Warns once per file (`warned` holds the names already reported) for each child element of
+// `parent` whose name is not in `known` (what is read, and what is left out on purpose).
 void WarnUnknownChildren(const XmlFile& xml, const TiXmlElement& parent, const std::set<std::string>& known,
                          const WarningSink& warn, std::set<std::string>* warned) {
   if (!warn) return;

@@ -64,7 +64,7 @@ struct Finger {
 
 struct Hand {
   std::string name;
-  std::string urdf_path;
+  std::string urdf_path;       // the URDF, or the GraspIt! robot XML
   std::vector<Link> links;     // links[0] is the palm
   std::vector<Joint> joints;   // topological order: a parent joint before its children
   std::vector<Finger> fingers;

@@ -72,7 +72,8 @@ Hand LoadHand(const std::string& yaml_path, std::vector<std::string>* files_read
     const std::string name = kv.first.as<std::string>();
     const int j = hand.JointIndex(name);
     if (j < 0)
-      throw InputError(yaml_path, "joint '" + name + "' is not a revolute joint of " + urdf_path,
+      throw InputError(yaml_path, "joint '" + name + "' is not a revolute joint of the " +
+                                           (graspit ? "GraspIt! robot " : "URDF ") + urdf_path,
                        kv.first.Mark().line + 1);
     seen.insert(name);
     const bool derived = has_design && !is_root_joint.count(j);

@@ -326,6 +326,42 @@ TEST_F(GraspitRobotTest, HandYamlOverridesTheActuation) {
   EXPECT_NEAR(d.joints[3].moment_arm, 0.5 * 0.040, 1e-15);  // chain 1 keeps the file's 40 mm root
 }
 
+// The shipped scenes/hands/harvard_graspit.yaml and scenes/graspit/*.yaml load against a GRASPIT
+// folder laid out as GraspIt!'s: here a stand-in robot of four two-joint chains (the test hand's
+// chains twice) and the test cube under each object's name. The YAML's actuation: root joints
+// 10 mm and 0.25 N m/rad, the distal ones 0.6 x both (6 mm, 0.15 N m/rad), damping 0.002.
+TEST(GraspitShippedFilesTest, HarvardHandYamlAndScenesLoad) {
+  test::TempDir dir;
+  const fs::path robot_dir = fs::path(dir.path()) / "models/robots/harvardHand";
+  fs::create_directories(robot_dir);
+  fs::copy(kData + "/two_finger/iv", robot_dir / "iv", fs::copy_options::recursive);
+  std::string xml = ReadText(kData + "/two_finger/two_finger.xml");
+  const size_t begin = xml.find("<chain>"), end = xml.rfind("</chain>") + std::string("</chain>").size();
+  xml.insert(end, "\n" + xml.substr(begin, end - begin));
+  dir.Write("models/robots/harvardHand/harvardHand.xml", xml);
+  fs::create_directories(fs::path(dir.path()) / "models/objects");
+  fs::copy(kData + "/objects/cube.iv", fs::path(dir.path()) / "models/objects/cube.iv");
+  for (const char* name : {"mug", "glass", "flask", "phone"})
+    dir.Write(std::string("models/objects/") + name + ".xml", ReadText(kData + "/objects/cube.xml"));
+  setenv("GRASPIT", dir.path().c_str(), 1);
+  const Hand hand = LoadHand(SourcePath("scenes/hands/harvard_graspit.yaml"));
+  ASSERT_EQ(hand.NumJoints(), 8);
+  EXPECT_DOUBLE_EQ(hand.max_force, 40.0);
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_DOUBLE_EQ(hand.joints[2 * c].moment_arm, 0.010);
+    EXPECT_DOUBLE_EQ(hand.joints[2 * c].stiffness, 0.25);
+    EXPECT_NEAR(hand.joints[2 * c + 1].moment_arm, 0.006, 1e-15);
+    EXPECT_NEAR(hand.joints[2 * c + 1].stiffness, 0.15, 1e-15);
+    EXPECT_DOUBLE_EQ(hand.joints[2 * c + 1].damping, 0.002);
+  }
+  for (const char* name : {"mug", "glass", "flask", "phone"}) {
+    const Scene scene = LoadScene(SourcePath(std::string("scenes/graspit/") + name + ".yaml"));
+    EXPECT_EQ(scene.name, std::string("graspit_") + name);
+    EXPECT_EQ(scene.object.mesh_path, (fs::path(dir.path()) / "models/objects/cube.iv").string());
+  }
+  unsetenv("GRASPIT");
+}
+
 // Bad input: each an InputError naming the file and the element or its line.
 class GraspitBadInputTest : public ::testing::Test {
  protected:
