@@ -280,6 +280,47 @@ TEST_F(GraspitRobotTest, ThetaExpressionsGiveTheRestAngles) {
   }
 }
 
+// Non-zero d and alpha, a turned chain base and spaces in the expressions: each link's GraspIt!
+// frame (graspsim's link pose times Tx(a) Rx(alpha)) equals GraspIt!'s product
+// T_chain DH_0 ... DH_j, DH(theta, d, a, alpha) = Rz(theta) Tz(d) Tx(a) Rx(alpha), theta = q + offset,
+// written out here from its definition.
+TEST_F(GraspitRobotTest, LinkFramesAreGraspitsDhProduct) {
+  test::TempDir dir;
+  fs::copy(kData + "/two_finger/iv", dir.path() + "/iv", fs::copy_options::recursive);
+  const std::string path = dir.Write(
+      "robot.xml",
+      "<robot type=\"Hand\"><palm>palm.xml</palm><dof type=\"c\"/>\n"
+      "<chain><transform><translation>10 0 5</translation><rotation>30 y</rotation></transform>\n"
+      "<joint type=\"Revolute\"><theta> d0 + 30 </theta><d>5</d><a>40</a><alpha>90</alpha>"
+      "<minValue>-90</minValue><maxValue>90</maxValue><springStiffness>100</springStiffness></joint>\n"
+      "<joint type=\"Revolute\"><theta>d0*0.5-20</theta><d>3</d><a>30</a><alpha>-45</alpha>"
+      "<minValue>-90</minValue><maxValue>90</maxValue><springStiffness>100</springStiffness></joint>\n"
+      "<link dynamicJointType=\"Revolute\">proximal.xml</link><link dynamicJointType=\"Revolute\">distal.xml</link>"
+      "</chain></robot>\n");
+  const Hand hand = LoadGraspitRobot(path);
+  ASSERT_EQ(hand.NumJoints(), 2);
+  EXPECT_NEAR(hand.joints[1].moment_arm, 0.5 * 0.040, 1e-15);
+  auto rz = [](double a) { return Pose(Eigen::AngleAxisd(a, Vec3::UnitZ())); };
+  auto rx = [](double a) { return Pose(Eigen::AngleAxisd(a, Vec3::UnitX())); };
+  auto t = [](double x, double y, double z) { return Pose(Eigen::Translation3d(x, y, z)); };
+  auto dh = [&](double theta, double d, double a, double alpha) {
+    return rz(theta) * t(0, 0, d) * t(a, 0, 0) * rx(alpha);
+  };
+  const Pose chain = t(0.010, 0, 0.005) * Pose(Eigen::AngleAxisd(Deg2Rad(30), Vec3::UnitY()));
+  for (const Vec3& q : {Vec3(0, 0, 0), Vec3(0.4, -0.7, 0), Vec3(-1.2, 0.9, 0)}) {
+    std::vector<Pose> poses;
+    ForwardKinematics(hand, Pose::Identity(), q.head<2>(), &poses);
+    const Pose l0 = chain * dh(q[0] + Deg2Rad(30), 0.005, 0.040, Deg2Rad(90));
+    const Pose l1 = l0 * dh(q[1] + Deg2Rad(-20), 0.003, 0.030, Deg2Rad(-45));
+    const Pose g0 = poses[1] * t(0.040, 0, 0) * rx(Deg2Rad(90));
+    const Pose g1 = poses[2] * t(0.030, 0, 0) * rx(Deg2Rad(-45));
+    EXPECT_LT((g0.matrix() - l0.matrix()).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((g1.matrix() - l1.matrix()).cwiseAbs().maxCoeff(), 1e-12);
+    // The proximal link's <cog> (-35, 0, 0) mm in its GraspIt! frame.
+    EXPECT_LT((poses[1] * hand.links[1].com - l0 * Vec3(-0.035, 0, 0)).norm(), 1e-12);
+  }
+}
+
 // <approachDirection> sets the hand frame as GraspIt! sets its approach frame: origin at the
 // reference location, z the direction, x the palm's x made orthogonal to it (its y when the
 // direction is within acos 0.9 of x). With reference (0, 0, -20) mm and direction (1, 0, 0): x =
