@@ -14,8 +14,10 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <sstream>
 #include <system_error>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -181,6 +183,80 @@ std::string OffProblem(const std::string& text, const std::string& limit) {
   return "";
 }
 
+// The header of a PLY file, held to the format's grammar before assimp 5.2 reads it: its reader
+// follows headers it cannot parse into out-of-bounds reads, sizes its vertex and face arrays by
+// the first 'vertex' and the first 'face' or 'tristrips' element and writes every later one's
+// entries past their end, and allocates what an element count declares. Lines end at \n, \r, \f
+// or \0 (as assimp ends them); words are separated by spaces and tabs. Empty when it may go on.
+std::string PlyHeaderProblem(std::string text, uintmax_t size, const std::string& limit, size_t head_bytes) {
+  for (char& c : text)
+    if (c == '\r' || c == '\f' || c == '\0') c = '\n';
+  static const std::set<std::string> kTypes = {"char",  "uchar",  "short",  "ushort", "int",    "uint",
+                                               "float", "double", "int8",   "uint8",  "int16",  "uint16",
+                                               "int32", "uint32", "float32", "float64"};
+  const auto words_of = [](const std::string& line) {
+    std::vector<std::string> words;
+    for (size_t at = line.find_first_not_of(" \t"); at != std::string::npos;) {
+      const size_t end = std::min(line.find_first_of(" \t", at), line.size());
+      words.push_back(line.substr(at, end - at));
+      at = line.find_first_not_of(" \t", end);
+    }
+    return words;
+  };
+  const auto printable = [](const std::string& word) {
+    return std::all_of(word.begin(), word.end(), [](char c) { return c > ' ' && c < 127; });
+  };
+  std::istringstream lines(text);
+  int line_number = 0;
+  bool format = false, in_element = false;
+  std::map<std::string, int> first_line;  // "vertex", "face": the line that declared it
+  for (std::string line; std::getline(lines, line);) {
+    ++line_number;
+    const std::vector<std::string> w = words_of(line);
+    const std::string at = "PLY header line " + std::to_string(line_number);
+    if (line_number == 1) {
+      if (w.size() != 1 || Lower(w[0]) != "ply") return at + ": the first line must be 'ply' alone";
+      continue;
+    }
+    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
+    if (!std::all_of(w.begin(), w.end(), printable))
+      return at + ": a character that is not printable ASCII outside a comment";
+    if (w[0] == "end_header") {
+      if (w.size() != 1) return at + ": 'end_header' must stand alone";
+      if (!format) return at + ": 'end_header' before a 'format' line";
+      return "";
+    }
+    if (w[0] == "format") {
+      static const std::set<std::string> kFormats = {"ascii", "binary_little_endian", "binary_big_endian"};
+      if (format) return at + ": a second 'format' line";
+      if (in_element) return at + ": 'format' after an element";
+      if (w.size() != 3 || kFormats.count(w[1]) == 0 || w[2] != "1.0")
+        return at + ": expected 'format ascii|binary_little_endian|binary_big_endian 1.0'";
+      format = true;
+    } else if (w[0] == "element") {
+      if (w.size() != 3 || w[2].find_first_not_of("0123456789") != std::string::npos)
+        return at + ": expected 'element NAME COUNT'";
+      if (CountAbove(w[2], size)) return "PLY element '" + w[1] + "' declares " + w[2] + " entries" + limit;
+      in_element = true;
+      const std::string kind = w[1] == "vertex" ? "vertex" : w[1] == "face" || w[1] == "tristrips" ? "face" : "";
+      if (kind.empty()) continue;
+      const auto [it, first] = first_line.emplace(kind, line_number);
+      if (!first)
+        return at + " declares a second " +
+               (kind == "vertex" ? std::string("'vertex' element") : "'face' or 'tristrips' element") +
+               " (the first is on line " + std::to_string(it->second) + "); one of each is supported";
+    } else if (w[0] == "property") {
+      if (!in_element) return at + ": a property before any element";
+      const bool list = w.size() == 5 && w[1] == "list" && kTypes.count(w[2]) && kTypes.count(w[3]);
+      if (!list && !(w.size() == 3 && kTypes.count(w[1])))
+        return at + ": expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'";
+    } else {
+      return at + ": '" + w[0] + "' is not a format, element, property, comment or end_header line";
+    }
+  }
+  return "PLY header has no 'end_header' line in its first " + std::to_string(head_bytes) + " bytes";
+}
+
 // assimp 5.2 reads a PLY header until an 'end_header' line (forever when there is none), and
 // allocates the counts an OFF or PLY header declares before reading them: such files are
 // refused before assimp sees them. Empty when the file may go to assimp.
@@ -196,37 +272,8 @@ std::string HeaderProblem(const std::string& path) {
   const std::string limit = " (a header may declare at most one element per byte of the file, " +
                             std::to_string(size) + ")";
   const size_t start = head.find_first_not_of(std::string("\r\n\f\0", 4));
-  if (start != std::string::npos && Lower(head.substr(start, 3)) == "ply") {
-    // assimp ends a line at \n, \r, \f or \0. It sizes its vertex and face arrays by the first
-    // 'vertex' and the first 'face' or 'tristrips' element and writes every later one's entries
-    // into them, past their end: a second such element is refused.
-    std::string text = head;
-    for (char& c : text)
-      if (c == '\r' || c == '\f' || c == '\0') c = '\n';
-    std::istringstream lines(text);
-    int line_number = 0;
-    std::map<std::string, int> first_line;  // "vertex", "face": the line that declared it
-    for (std::string line; std::getline(lines, line);) {
-      ++line_number;
-      const size_t at = line.find_first_not_of(" \t");
-      if (at == std::string::npos || line[at] == '\v') continue;
-      std::istringstream words(line.substr(at));
-      std::string word, name, count;
-      words >> word >> name >> count;
-      const char after = line.size() > at + word.size() ? line[at + word.size()] : ' ';
-      if (word == "end_header" && std::strchr(" \t", after) != nullptr) return "";
-      if (word != "element") continue;
-      if (CountAbove(count, size)) return "PLY element '" + name + "' declares " + count + " entries" + limit;
-      const std::string kind = name == "vertex" ? "vertex" : name == "face" || name == "tristrips" ? "face" : "";
-      if (kind.empty()) continue;
-      const auto [it, first] = first_line.emplace(kind, line_number);
-      if (!first)
-        return "PLY header line " + std::to_string(line_number) + " declares a second " +
-               (kind == "vertex" ? std::string("'vertex' element") : "'face' or 'tristrips' element") +
-               " (the first is on line " + std::to_string(it->second) + "); one of each is supported";
-    }
-    return "PLY header has no 'end_header' line in its first " + std::to_string(kHeadBytes) + " bytes";
-  }
+  if (start != std::string::npos && Lower(head.substr(start, 3)) == "ply")
+    return PlyHeaderProblem(head.substr(start), size, limit, kHeadBytes);
   if (off || Lower(head.substr(0, 3)) == "off") {
     if (!off) {  // read by assimp's OFF reader when no other claims it: all of it is needed
       std::ifstream whole(path, std::ios::binary);

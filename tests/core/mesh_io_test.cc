@@ -257,6 +257,35 @@ TEST_F(MeshIoTest, PlyWithASecondVertexOrFaceElementIsRefused) {
   EXPECT_EQ(LoadMesh(Write("cube_again.ply", kCubePly)).parts.size(), 1u);
 }
 
+// A PLY header outside the format's grammar is refused before assimp reads it, naming the line.
+TEST_F(MeshIoTest, PlyHeaderOutsideTheGrammarIsRefused) {
+  auto expect = [&](const std::string& from, const std::string& to, const std::string& message) {
+    std::string text = kCubePly;
+    text.replace(text.find(from), from.size(), to);
+    const std::string path = Write("bad.ply", text);
+    try {
+      LoadMesh(path);
+      FAIL() << "expected InputError for " << to;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  };
+  expect("format ascii 1.0", "format binary_little_end\xff\xffian 1.0",
+         "line 2: a character that is not printable ASCII outside a comment");
+  expect("format ascii 1.0", "format ascii 2.0", "line 2: expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+  expect("format ascii 1.0\n", "", "line 8: 'end_header' before a 'format' line");
+  expect("property float y", "property float64x y", "line 5: expected 'property TYPE NAME'");
+  expect("element vertex 8", "elemen tvertex 8", "line 3: 'elemen' is not a format, element, property, comment or end_header line");
+  expect("element vertex 8\n", "property float w\nelement vertex 8\n", "line 3: a property before any element");
+  expect("element face 6", "element face six", "line 7: expected 'element NAME COUNT'");
+  expect("end_header", "end_header here", "line 9: 'end_header' must stand alone");
+  // Comments, object information and blank lines are passed over.
+  std::string commented = kCubePly;
+  commented.insert(commented.find("element"), "comment made by hand \xff\nobj_info x\n\t \n");
+  EXPECT_EQ(LoadMesh(Write("commented.ply", commented)).parts[0].triangles.size(), 12u);
+}
+
 TEST_F(MeshIoTest, WriteCreatesMissingDirectories) {
   Mesh mesh;
   mesh.parts.push_back(MakeBoxPart(Vec3(1, 1, 1)));
