@@ -106,7 +106,12 @@ std::vector<ParamSection> MakeSections() {
                                                   OneOf({"model", "in_qp", "ignored"})),
         Field<&S::quasistatic, &Q::blocking>(
             "blocking", "", "a contact blocks its finger on any touch, or only when it opposes the link's motion",
-            OneOf({"model", "any_touch", "opposing"}))}},
+            OneOf({"model", "any_touch", "opposing"})),
+        Field<&S::quasistatic, &Q::weight>("weight", "",
+                                           "a stable grasp must also hold its weight through the hand's compliance",
+                                           OneOf({"model", "off", "on"})),
+        Field<&S::quasistatic, &Q::weight_contact_stiffness>(
+            "weight_contact_stiffness", "N/m", "contact spring stiffness of the weight stage", Positive())}},
       {"planner",
        {Field<&S::planner, &P::spacing>("spacing", "m", "grid spacing over a bounding-box face", Positive()),
         Field<&S::planner, &P::rolls_deg>("rolls_deg", "deg", "hand rolls about the approach direction",

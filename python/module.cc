@@ -294,9 +294,11 @@ PYBIND11_MODULE(graspsim, m) {
                        "The quasistatic analysis of one candidate (Algorithm 1; docs/design.md section 5).")
       .def_property_readonly("outcome", [](const QsResult& r) { return std::string(OutcomeName(r.outcome)); },
                              "'stable', 'slip', 'pushed', 'final_slip', 'no_contact', 'too_few_contacts', "
-                             "'low_epsilon' or 'solver_error'.")
+                             "'low_epsilon', 'solver_error' or 'drops_weight'.")
       .def_property_readonly("stable", &IsStable, "True when the outcome is 'stable' (the one definition).")
       .def_readonly("message", &QsResult::message, "Why the analysis ended as it did.")
+      .def_readonly("weight_margin", &QsResult::weight_margin,
+                    "Largest multiple of the weight held through the compliance (-1 when not computed).")
       .def_property_readonly("palm", [](const QsResult& r) { return PoseMatrix(r.palm); },
                              "Palm pose in the object frame after the placement, 4 x 4.")
       .def_property_readonly("final_q", [](const QsResult& r) -> VecX { return r.final_q; },

@@ -12,6 +12,7 @@
 #include "quasistatic/friction.h"
 #include "quasistatic/gws.h"
 #include "quasistatic/qs_model.h"
+#include "quasistatic/weight_hold.h"
 
 namespace graspsim {
 namespace {
@@ -232,13 +233,19 @@ class Closer {
     return true;
   }
 
-  // Builds the QP of the current contacts (eq. 1-7), in the generator form of the friction cone.
-  QpProblem BuildQp() const {
-    const int k = scene_.contact.friction_edges;
-    // Palm contacts have no joint row; with palm_contacts "ignored" they leave the QP entirely.
+  // The contacts that enter the QP: palm contacts have no joint row; with palm_contacts "ignored"
+  // they leave the QP entirely.
+  std::vector<QsContact> QpContacts() const {
     std::vector<QsContact> qp_contacts;
     for (const QsContact& c : state_.contacts)
       if (model_.palm_in_qp || !hand_.JointsToRoot(c.link).empty()) qp_contacts.push_back(c);
+    return qp_contacts;
+  }
+
+  // Builds the QP of the current contacts (eq. 1-7), in the generator form of the friction cone.
+  QpProblem BuildQp() const {
+    const int k = scene_.contact.friction_edges;
+    const std::vector<QsContact> qp_contacts = QpContacts();
     const int n = k * static_cast<int>(qp_contacts.size());
     const Vec3 com = scene_.object.mass_properties.com;
     const double rho = scene_.object.rho;
@@ -296,7 +303,10 @@ class Closer {
       event->unbalanced_torque = qr.wrench.tail<3>().norm() * scene_.object.rho;
       event->unbalanced = qr.wrench.norm();
     }
-    if (stage == QsStage::kFinal) result_->final_accuracy = qr.accuracy;
+    if (stage == QsStage::kFinal) {
+      result_->final_accuracy = qr.accuracy;
+      final_beta_ = qr.beta;
+    }
     if (!options_.dump_qp_dir.empty()) {
       const std::string name = "qp_c" + std::to_string(candidate_id_) + "_e" +
                                std::to_string(result_->events.size()) + "_" + StageName(stage) + ".json";
@@ -357,9 +367,48 @@ class Closer {
       End(QsOutcome::kTooFewContacts, too_few);
     } else if (g.epsilon < scene_.quasistatic.epsilon_min) {
       End(QsOutcome::kLowEpsilon, "GWS epsilon " + std::to_string(g.epsilon) + " below epsilon_min");
+    } else if (model_.weight_hold && !HoldsWeight()) {
+      End(QsOutcome::kDropsWeight, weight_message_);
     } else {
       End(QsOutcome::kStable, "stable throughout");
     }
+  }
+
+  // The weight stage (weight_hold.h) at the final contacts with the final QP's forces as preload;
+  // fills the result's weight figures and returns whether the grasp holds its weight.
+  bool HoldsWeight() {
+    const Clock::time_point t0 = Clock::now();
+    const int k = scene_.contact.friction_edges;
+    const std::vector<QsContact> qp_contacts = QpContacts();
+    const std::vector<Pose>& poses = ws_->world()->LinkPoses();
+    WeightProblem p;
+    for (size_t i = 0; i < qp_contacts.size(); ++i) {
+      const QsContact& c = qp_contacts[i];
+      WeightContact wc;
+      wc.point = c.point;
+      wc.normal = c.normal;
+      wc.mu = c.mu;
+      wc.preload = FrictionEdges(c.normal, c.mu, k) * final_beta_.segment(static_cast<int>(i) * k, k);
+      wc.jacobian = PointJacobian(hand_, poses, c.link, c.point);
+      p.contacts.push_back(wc);
+    }
+    p.stiffness = act_.stiffness;
+    p.compliant.assign(hand_.NumJoints(), false);
+    for (int j = 0; j < hand_.NumJoints(); ++j) p.compliant[j] = state_.blocked[j] && state_.limit[j] == 0;
+    p.com = scene_.object.mass_properties.com;
+    // Gravity along world -z, in the object frame: the hand stays where it closed.
+    p.weight = scene_.object.pose.linear().transpose() * Vec3(0.0, 0.0, -scene_.object.mass * kGravity);
+    p.friction_edges = k;
+    p.contact_stiffness = scene_.quasistatic.weight_contact_stiffness;
+    const WeightResult w = AnalyzeWeightHold(p);
+    result_->weight_margin = w.margin;
+    result_->weight_translation = w.at_weight.translation;
+    result_->weight_rotation = w.at_weight.rotation;
+    result_->weight_open = static_cast<int>(std::count(w.at_weight.modes.begin(), w.at_weight.modes.end(), ContactMode::kOpen));
+    result_->weight_slide = static_cast<int>(std::count(w.at_weight.modes.begin(), w.at_weight.modes.end(), ContactMode::kSlide));
+    result_->weight_seconds = SecondsSince(t0);
+    weight_message_ = "does not hold its weight (margin " + std::to_string(w.margin) + "): " + w.at_weight.reason;
+    return w.at_weight.held;
   }
 
   const Scene& scene_;
@@ -375,6 +424,8 @@ class Closer {
   double threshold_;  // N, the closing QPs' push-away threshold on |o_f|
   double tol_{1e-4};
   ClosingState state_;
+  VecX final_beta_;             // the final QP's edge forces, QpContacts() order
+  std::string weight_message_;  // why the grasp does not hold its weight
 };
 
 }  // namespace
@@ -389,6 +440,7 @@ const char* OutcomeName(QsOutcome outcome) {
     case QsOutcome::kTooFewContacts: return "too_few_contacts";
     case QsOutcome::kLowEpsilon: return "low_epsilon";
     case QsOutcome::kSolverError: return "solver_error";
+    case QsOutcome::kDropsWeight: return "drops_weight";
   }
   return "?";
 }

@@ -39,6 +39,8 @@ enum class QsOutcome {
                     // model decides this before the final QP, the paper model after it)
   kLowEpsilon,      // the final grasp's GWS epsilon is below epsilon_min
   kSolverError,     // the QP solver failed (not a verdict on the grasp)
+  kDropsWeight,     // stable without the weight, but it does not hold its weight through the
+                    // hand's compliance (quasistatic.weight: on; weight_hold.h)
 };
 const char* OutcomeName(QsOutcome outcome);
 
@@ -84,6 +86,13 @@ struct QsResult {
   // Beyond Algorithm 1 (docs/design.md section 14), each negative when not computed:
   double weight_margin{-1.0};       // largest multiple of the weight held through the compliance
   double robustness{-1.0};          // share of perturbed palm poses that stay stable, in [0, 1]
+  // The weight stage's settled state at the weight (when weight_margin >= 0): the com's
+  // translation (m), the rotation vector (rad), and how many contacts open or slide.
+  Vec3 weight_translation{Vec3::Zero()};
+  Vec3 weight_rotation{Vec3::Zero()};
+  int weight_open{0};
+  int weight_slide{0};
+  double weight_seconds{0.0};       // time of the weight stage (s)
   Vec3 com{Vec3::Zero()};
   double rho{0.0};
   int num_qps{0};

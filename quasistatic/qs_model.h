@@ -13,6 +13,7 @@ struct QsModel {
   Threshold threshold{Threshold::kFixed};
   bool palm_in_qp{true};              // palm contacts enter the contact-force QP
   bool block_on_opposing{false};      // a contact blocks its finger only when it opposes the motion
+  bool weight_hold{false};            // a stable grasp must also hold its weight (weight_hold.h)
 };
 
 // The switches of `params` (values checked by the scene reader).

@@ -41,7 +41,7 @@ json QsJson(const Scene& scene, const QsResult& r) {
   json contacts = json::array();
   for (const QsContact& c : r.contacts)
     contacts.push_back({{"link", c.link_name}, {"point", ToJson(c.point)}, {"normal", ToJson(c.normal)}, {"mu", c.mu}});
-  return {{"outcome", OutcomeName(r.outcome)}, {"message", r.message}, {"palm", ToJson(r.palm)},
+  json out = {{"outcome", OutcomeName(r.outcome)}, {"message", r.message}, {"palm", ToJson(r.palm)},
           {"final_q", ToJson(r.final_q)}, {"quality", r.quality}, {"epsilon", r.epsilon},
           {"max_unbalanced", r.max_unbalanced}, {"final_unbalanced", r.final_unbalanced},
           {"final_unbalanced_force", r.final_unbalanced_force},
@@ -49,6 +49,12 @@ json QsJson(const Scene& scene, const QsResult& r) {
           {"rho", r.rho}, {"num_qps", r.num_qps}, {"num_distance_queries", r.num_distance_queries},
           {"events", events}, {"contacts", contacts},
           {"timing", {{"seconds", r.seconds}, {"qp_seconds", r.qp_seconds}}}};
+  // The weight stage (quasistatic.weight: on), only where it ran.
+  if (r.weight_margin >= 0.0)
+    out["weight"] = {{"margin", r.weight_margin}, {"translation", ToJson(r.weight_translation)},
+                     {"rotation", ToJson(r.weight_rotation)}, {"open_contacts", r.weight_open},
+                     {"sliding_contacts", r.weight_slide}, {"seconds", r.weight_seconds}};
+  return out;
 }
 
 json DynJson(const Scene& scene, const DynamicResult& d) {
