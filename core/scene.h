@@ -38,6 +38,7 @@ struct QuasistaticParams {
   // holds its weight; "model" is off under both models.
   std::string weight{"model"};             // "off" | "on"
   double weight_contact_stiffness{1e4};    // contact spring of the weight stage (N/m)
+  std::string weight_residual{"load"};     // the final QP's unbalanced wrench: "load" (part of the load) | "supported"
 };
 
 struct PlannerParams {

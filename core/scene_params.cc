@@ -111,7 +111,10 @@ std::vector<ParamSection> MakeSections() {
                                            "a stable grasp must also hold its weight through the hand's compliance",
                                            OneOf({"model", "off", "on"})),
         Field<&S::quasistatic, &Q::weight_contact_stiffness>(
-            "weight_contact_stiffness", "N/m", "contact spring stiffness of the weight stage", Positive())}},
+            "weight_contact_stiffness", "N/m", "contact spring stiffness of the weight stage", Positive()),
+        Field<&S::quasistatic, &Q::weight_residual>(
+            "weight_residual", "", "the final unbalanced wrench in the weight stage: part of the load, or supported",
+            OneOf({"load", "supported"}))}},
       {"planner",
        {Field<&S::planner, &P::spacing>("spacing", "m", "grid spacing over a bounding-box face", Positive()),
         Field<&S::planner, &P::rolls_deg>("rolls_deg", "deg", "hand rolls about the approach direction",

@@ -400,6 +400,7 @@ class Closer {
     p.weight = scene_.object.pose.linear().transpose() * Vec3(0.0, 0.0, -scene_.object.mass * kGravity);
     p.friction_edges = k;
     p.contact_stiffness = scene_.quasistatic.weight_contact_stiffness;
+    p.residual_supported = scene_.quasistatic.weight_residual == "supported";
     const WeightResult w = AnalyzeWeightHold(p);
     result_->weight_margin = w.margin;
     result_->weight_translation = w.at_weight.translation;

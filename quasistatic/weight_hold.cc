@@ -97,6 +97,11 @@ WeightState SettleUnderLoad(const WeightProblem& p, double load) {
   // J^T c0 (the tendon and springs balanced by the final QP's forces; fixed while alpha is).
   VecX constant = VecX::Zero(n);
   constant.head<3>() = load * p.weight;
+  if (p.residual_supported)
+    for (const WeightContact& c : p.contacts) {
+      constant.head<3>() -= c.preload;
+      constant.segment<3>(3) -= (c.point - p.com).cross(c.preload);
+    }
   for (int i = 0; i < nc; ++i) constant.tail(n - 6) += b[i].rightCols(n - 6).transpose() * p.contacts[i].preload;
 
   std::vector<Mode> modes(nc);

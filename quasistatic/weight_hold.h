@@ -45,6 +45,10 @@ struct WeightProblem {
   Vec3 weight{Vec3::Zero()};     // the object's weight m g as a force in the object frame (N)
   int friction_edges{8};         // k of the linearised cone
   double contact_stiffness{1e4}; // k_c (N/m)
+  // The preload's unbalanced wrench (the final QP's residual o): false, it is part of the load (the
+  // support that carried it while closing is gone); true, a fixed support keeps carrying it and
+  // only the weight is new.
+  bool residual_supported{false};
   double max_translation{0.02};  // largest settled com translation still held (m)
   double max_rotation{0.349};    // largest settled rotation still held (rad)
   double margin_cap{10.0};       // the margin's upper end (multiples of the weight)

@@ -47,7 +47,7 @@ TEST(SceneParamsTest, TheTablesDescribeExactlyTheKeysOfEverySection) {
       {"quasistatic",
        {"tendon_force", "unbalanced_threshold", "epsilon_min", "contact_tolerance", "model", "ranking_keys",
         "outcome_order", "closing_threshold", "threshold_weight_fraction", "palm_contacts", "blocking",
-        "weight", "weight_contact_stiffness"}},
+        "weight", "weight_contact_stiffness", "weight_residual"}},
       {"planner", {"spacing", "rolls_deg", "faces", "top", "standoff"}},
       {"dynamics", {"timestep", "close_time", "hold_time", "support", "solver_iterations", "joint_damping", "engine"}},
       {"render", {"width", "height"}}};
@@ -97,6 +97,7 @@ TEST(SceneParamsTest, EveryKeyReadsIntoItsFieldAndRoundTrips) {
   EXPECT_EQ(scene.quasistatic.blocking, "opposing");
   EXPECT_EQ(scene.quasistatic.weight, "on");
   EXPECT_DOUBLE_EQ(scene.quasistatic.weight_contact_stiffness, 2e4);
+  EXPECT_EQ(scene.quasistatic.weight_residual, "supported");
   EXPECT_DOUBLE_EQ(scene.planner.spacing, 0.03);
   EXPECT_EQ(scene.planner.rolls_deg, (std::vector<double>{0.0, 45.0, 90.0}));
   EXPECT_EQ(scene.planner.faces, (std::vector<std::string>{"+x", "-z"}));

@@ -77,6 +77,41 @@ TEST(WeightHoldTest, APinchLoadedTowardAFaceOfTheConeHoldsLess) {
   EXPECT_FALSE(SettleUnderLoad(Pinch(force, mu, 1.001 * boundary * down), 1.0).held);
 }
 
+TEST(WeightHoldTest, AnUnbalancedPreloadIsLoadOrSupported) {
+  // The pinch with unequal preloads F1 = 2 N (finger at +w, pushing -x) and F2 = 1.5 N: the final
+  // QP's residual is 0.5 N along -x. As part of the load (`load`) the box moves along -x until both
+  // fingers press alike: each finger is its joint spring k / L^2 = 0.25 / 0.08^2 = 39.06 N/m in
+  // series with the contact's 1e4 N/m, k_f = 1 / (1e-4 + 0.0256) = 38.91 N/m, and the 0.5 N
+  // difference closes at d = (F1 - F2) / (2 k_f) = 6.425 mm. Supported (`supported`), the box
+  // does not move along x.
+  const double f1 = 2.0, f2 = 1.5, mu = 0.5, weight = 1.0;
+  WeightProblem p = Pinch(f1, mu, Vec3(0, 0, -weight));
+  p.contacts[1].preload = f2 * Vec3::UnitX();
+  const double kf = 1.0 / (1.0 / 1e4 + 0.08 * 0.08 / 0.25);
+  const WeightState load = SettleUnderLoad(p, 1.0);
+  ASSERT_TRUE(load.held) << load.reason;
+  EXPECT_NEAR(load.translation.x(), -(f1 - f2) / (2 * kf), 1e-9);
+  EXPECT_NEAR(load.forces[0].x(), -(f1 + f2) / 2, 1e-9);
+  EXPECT_NEAR(load.forces[1].x(), (f1 + f2) / 2, 1e-9);
+  p.residual_supported = true;
+  const WeightState supported = SettleUnderLoad(p, 1.0);
+  ASSERT_TRUE(supported.held) << supported.reason;
+  EXPECT_NEAR(supported.translation.x(), 0.0, 1e-12);
+  EXPECT_NEAR(supported.forces[0].x(), -f1, 1e-9);
+  // Supported, the weaker finger reaches its limit first: mu F2 = 0.75 N < W / 2 once W > 1.5 N,
+  // it slides carrying 0.75 N and the other carries the rest, up to mu F1 = 1 N: held exactly
+  // while W <= mu (F1 + F2) = 1.75 N.
+  p.weight = Vec3(0, 0, -0.999 * mu * (f1 + f2));
+  const WeightState below = SettleUnderLoad(p, 1.0);
+  ASSERT_TRUE(below.held) << below.reason;
+  EXPECT_EQ(below.modes[0], ContactMode::kStick);
+  EXPECT_EQ(below.modes[1], ContactMode::kSlide);
+  EXPECT_NEAR(below.forces[1].z(), mu * f2, 1e-9);
+  EXPECT_NEAR(below.forces[0].z(), 0.999 * mu * (f1 + f2) - mu * f2, 1e-9);
+  p.weight = Vec3(0, 0, -1.001 * mu * (f1 + f2));
+  EXPECT_FALSE(SettleUnderLoad(p, 1.0).held);
+}
+
 TEST(WeightHoldTest, AOneJointFingerSettlesByItsSpring) {
   // A box resting on a one-joint finger: joint at the origin, axis -y (a point (x, 0, 0) moves by
   // (0, 0, x) per radian), four contacts at (xc +- a, +-a, 0) with normals +z (into the box), no
