@@ -98,16 +98,24 @@ TEST(WeightHoldTest, AnUnbalancedPreloadIsLoadOrSupported) {
   ASSERT_TRUE(supported.held) << supported.reason;
   EXPECT_NEAR(supported.translation.x(), 0.0, 1e-12);
   EXPECT_NEAR(supported.forces[0].x(), -f1, 1e-9);
-  // Supported, the weaker finger reaches its limit first: mu F2 = 0.75 N < W / 2 once W > 1.5 N,
-  // it slides carrying 0.75 N and the other carries the rest, up to mu F1 = 1 N: held exactly
-  // while W <= mu (F1 + F2) = 1.75 N.
-  p.weight = Vec3(0, 0, -0.999 * mu * (f1 + f2));
+  // Supported, each finger carries W / 2 while both stick; the weaker one reaches its limit first,
+  // mu F2 = 0.75 N at W = 2 mu F2 = 1.5 N. Beyond it, it slides and the box pivots about the other
+  // point contact (no torsion at a point: the weight's moment about it, W w, is met only by
+  // 2 w mu F2): it falls. As load the forces even out first, (F1 + F2) / 2 each, and both reach the
+  // limit together at W = mu (F1 + F2) = 1.75 N.
+  p.weight = Vec3(0, 0, -0.999 * 2 * mu * f2);
   const WeightState below = SettleUnderLoad(p, 1.0);
   ASSERT_TRUE(below.held) << below.reason;
   EXPECT_EQ(below.modes[0], ContactMode::kStick);
-  EXPECT_EQ(below.modes[1], ContactMode::kSlide);
-  EXPECT_NEAR(below.forces[1].z(), mu * f2, 1e-9);
-  EXPECT_NEAR(below.forces[0].z(), 0.999 * mu * (f1 + f2) - mu * f2, 1e-9);
+  EXPECT_EQ(below.modes[1], ContactMode::kStick);
+  EXPECT_NEAR(below.forces[1].z(), 0.999 * mu * f2, 1e-9);
+  p.weight = Vec3(0, 0, -1.001 * 2 * mu * f2);
+  const WeightState above = SettleUnderLoad(p, 1.0);
+  EXPECT_FALSE(above.held);
+  p.residual_supported = false;
+  EXPECT_TRUE(SettleUnderLoad(p, 1.0).held);  // as load, 1.5 N is well inside
+  p.weight = Vec3(0, 0, -0.999 * mu * (f1 + f2));
+  EXPECT_TRUE(SettleUnderLoad(p, 1.0).held);
   p.weight = Vec3(0, 0, -1.001 * mu * (f1 + f2));
   EXPECT_FALSE(SettleUnderLoad(p, 1.0).held);
 }
