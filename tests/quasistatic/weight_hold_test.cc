@@ -120,6 +120,38 @@ TEST(WeightHoldTest, AnUnbalancedPreloadIsLoadOrSupported) {
   EXPECT_FALSE(SettleUnderLoad(p, 1.0).held);
 }
 
+TEST(WeightHoldTest, ABoxOnThePalmHeldWithHalfItsContactsSliding) {
+  // A box on a fixed palm, four contacts at (+-a, +-a, -h) (normals +z, no preload), the weight
+  // W = (0.2, 0, -0.98) N at the com (the origin), mu 0.5 under x = +a and 0.1 under x = -a. Along +-x
+  // the 8-gon has an edge (t0 = z x x = y), so the capacity there is mu N. By hand (statics, the
+  // normal forces are determined): sum N = 0.98 and the moment about y, -h sum T_x + a (N- - N+) = 0
+  // with sum T_x = -0.2 and h = a, gives N+ = 0.295, N- = 0.195 per contact. Stuck, each contact
+  // would take 0.05 N of shear (all four at the same height): above 0.1 * 0.195 = 0.0195 under -a,
+  // so those slide with 0.0195 N each, and the +a pair carries (0.2 - 0.039) / 2 = 0.0805 N each,
+  // inside 0.5 * 0.295; held until mu+ N+ = 0.0805, mu+ = 0.2729.
+  const double a = 0.02, h = 0.02;
+  auto problem = [&](double mu_plus) {
+    WeightProblem p;
+    for (double sx : {-1.0, 1.0})
+      for (double sy : {-1.0, 1.0})
+        p.contacts.push_back(Contact(Vec3(sx * a, sy * a, -h), Vec3::UnitZ(), sx > 0 ? mu_plus : 0.1, Vec3::Zero(), 0));
+    p.stiffness = VecX::Zero(0);
+    p.weight = Vec3(0.2, 0, -0.98);
+    return p;
+  };
+  const WeightState s = SettleUnderLoad(problem(0.5), 1.0);
+  ASSERT_TRUE(s.held) << s.reason;
+  for (int i = 0; i < 4; ++i) {
+    const bool plus = i >= 2;  // contacts 0, 1 under -a; 2, 3 under +a
+    EXPECT_EQ(s.modes[i], plus ? ContactMode::kStick : ContactMode::kSlide) << i;
+    EXPECT_NEAR(s.forces[i].z(), plus ? 0.295 : 0.195, 1e-9) << i;
+    EXPECT_NEAR(s.forces[i].x(), plus ? -0.0805 : -0.0195, 1e-9) << i;
+    EXPECT_NEAR(s.forces[i].y(), 0.0, 1e-9) << i;
+  }
+  EXPECT_TRUE(SettleUnderLoad(problem(0.275), 1.0).held);
+  EXPECT_FALSE(SettleUnderLoad(problem(0.27), 1.0).held);
+}
+
 TEST(WeightHoldTest, AOneJointFingerSettlesByItsSpring) {
   // A box resting on a one-joint finger: joint at the origin, axis -y (a point (x, 0, 0) moves by
   // (0, 0, x) per radian), four contacts at (xc +- a, +-a, 0) with normals +z (into the box), no
