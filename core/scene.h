@@ -48,6 +48,9 @@ enum class Support { kVirtual, kTable };
 // The physics engine(s) of the dynamic check (docs/design.md section 7a); kBoth runs both and
 // calls a grasp held only when both hold it.
 enum class DynamicsEngine { kBullet, kMujoco, kBoth };
+// The hold of the dynamic check (docs/design.md section 7): gravity along world -z, or that and
+// then gravity along each of the six hand axes, each hold from the end of the same closing.
+enum class HoldTest { kGravity, kDirections };
 
 struct DynamicsParams {
   double timestep{0.001};      // s
@@ -57,6 +60,8 @@ struct DynamicsParams {
   int solver_iterations{50};
   double joint_damping{0.002}; // N m s / rad
   DynamicsEngine engine{DynamicsEngine::kBullet};
+  bool early_end{true};        // end the hold once the verdict is settled
+  HoldTest hold_test{HoldTest::kGravity};
 };
 
 struct RenderParams {

@@ -64,6 +64,20 @@ void SetEngine(Scene* scene, const ParamValue& value) {
   ParseDynamicsEngine(std::get<std::string>(value), &scene->dynamics.engine);
 }
 
+ParamValue GetEarlyEnd(const Scene& scene) { return std::string(scene.dynamics.early_end ? "true" : "false"); }
+
+void SetEarlyEnd(Scene* scene, const ParamValue& value) {
+  scene->dynamics.early_end = std::get<std::string>(value) == "true";
+}
+
+ParamValue GetHoldTest(const Scene& scene) {
+  return std::string(scene.dynamics.hold_test == HoldTest::kDirections ? "directions" : "gravity");
+}
+
+void SetHoldTest(Scene* scene, const ParamValue& value) {
+  scene->dynamics.hold_test = std::get<std::string>(value) == "directions" ? HoldTest::kDirections : HoldTest::kGravity;
+}
+
 std::vector<ParamSection> MakeSections() {
   using S = Scene;
   using C = ContactParams;
@@ -125,7 +139,11 @@ std::vector<ParamSection> MakeSections() {
         Field<&S::dynamics, &D::joint_damping>("joint_damping", "N m s/rad", "damping of every hand joint",
                                                NonNegative()),
         {"engine", "", "physics engine of the dynamic check (both: held only when both agree)",
-         OneOf({"bullet", "mujoco", "both"}), &GetEngine, &SetEngine}}},
+         OneOf({"bullet", "mujoco", "both"}), &GetEngine, &SetEngine},
+        {"early_end", "", "end the hold once the object has settled and the verdict cannot change",
+         OneOf({"true", "false"}), &GetEarlyEnd, &SetEarlyEnd},
+        {"hold_test", "", "hold against gravity, or also with gravity along each of the six hand axes",
+         OneOf({"gravity", "directions"}), &GetHoldTest, &SetHoldTest}}},
       {"render",
        {Field<&S::render, &R::width>("width", "pixels", "image width", IntegerWithin(16, 8192, "image size")),
         Field<&S::render, &R::height>("height", "pixels", "image height", IntegerWithin(16, 8192, "image size"))}},

@@ -50,7 +50,7 @@ class BulletWorld final : public EngineWorld {
   btRigidBody& object() { return *object_; }
   const Pose& palm_world() const override { return palm_world_; }
 
-  void SetGravity(double g) override { world_.setGravity(btVector3(0, 0, -g)); }
+  void SetGravityVector(const Vec3& g) override { world_.setGravity(btVector3(g.x(), g.y(), g.z())); }
   void RemoveTable() override;
   void JointState(VecX* q, VecX* qd) const override;
   // Adds tau_j - damping_j qd_j to each joint (Bullet clears applied torques after a step).

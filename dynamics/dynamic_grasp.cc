@@ -20,6 +20,12 @@ bool DynamicsOptions::IsValid(std::string* error) const {
   if (!(support_travel > 0.0)) return fail("support_travel must be > 0");
   if (!(table_friction >= 0.0)) return fail("table_friction must be >= 0");
   if (!(solver_residual >= 0.0)) return fail("solver_residual must be >= 0");
+  if (!(settle_window > 0.0)) return fail("settle_window must be > 0");
+  if (!(settle_speed >= 0.0) || !(settle_speed_change >= 0.0) || !(settle_angular_speed >= 0.0) ||
+      !(settle_angular_change >= 0.0))
+    return fail("settle speeds must be >= 0");
+  if (!(settle_margin > 0.0 && settle_margin <= 1.0)) return fail("settle_margin must be in (0, 1]");
+  if (!(settle_outside >= 1.0)) return fail("settle_outside must be >= 1");
   return true;
 }
 

@@ -92,6 +92,15 @@ class GraspSimulator {
   std::unique_ptr<Engine> engine_;
 };
 
+// The directions of dynamics.hold_test directions, in the hand frame (+z = the approach, from the
+// palm toward the object), in the order they are tried after the hold along world -z: pulling
+// the object out of the hand first, pressing it into the palm last.
+struct HoldDirection {
+  const char* name;  // "+approach", "+x", "-x", "+y", "-y", "-approach"
+  Vec3 axis;         // unit, hand frame
+};
+const std::vector<HoldDirection>& HoldDirections();
+
 // Engine both: kHeld only when both engines hold; kUncertain when one holds and the other does
 // not; two different ways of not holding keep Bullet's verdict. The figures are Bullet's, the
 // message names both verdicts, `engines` keeps each result (Bullet first), the time is the sum.

@@ -26,6 +26,14 @@ struct DynamicsOptions {
   double solver_residual{0.0};       // Bullet's least-squares residual to stop iterating early
                                      // (squared impulse, (N s)^2); 0: always solver_iterations
   bool early_exit{true};             // stop once ejected or dropped
+  // Early end of a settled hold (scene key dynamics.early_end; docs/design.md section 7).
+  double settle_window{0.1};         // s, window over which the object must rest
+  double settle_speed{0.001};        // m/s, com speed relative to the palm in each half-window
+  double settle_speed_change{0.0005};// m/s, change of that speed between the halves
+  double settle_angular_speed{0.0175};   // rad/s (1 deg/s), the same for the rotation
+  double settle_angular_change{0.00873}; // rad/s (0.5 deg/s)
+  double settle_margin{0.5};         // extrapolated motion must stay below this share of the held limits
+  double settle_outside{1.2};        // ... or the motion less its extrapolation above this multiple of them
 
   bool IsValid(std::string* error) const;
 };
@@ -47,6 +55,7 @@ struct DynamicResult {
   double cpu_seconds{0.0};       // the same in this thread's CPU time
   Pose final_object_in_palm{Pose::Identity()};  // object frame in the palm frame, at the end
   VecX final_q;                  // joint angles at the end (rad)
+  std::string hold_direction;    // hold_test directions: the hand axis whose hold failed ("" if none)
   std::string engine;            // "bullet", "mujoco", or "both" (then `engines` holds each run)
   std::vector<DynamicResult> engines;  // engine both: each engine's own result, Bullet first
 };

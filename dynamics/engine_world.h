@@ -33,7 +33,9 @@ class EngineWorld {
   // The palm frame in the world (fixed for the run).
   virtual const Pose& palm_world() const = 0;
   // Gravity along world -z (m/s^2).
-  virtual void SetGravity(double g) = 0;
+  void SetGravity(double g) { SetGravityVector(Vec3(0.0, 0.0, -g)); }
+  // Gravity as a vector in the world (m/s^2).
+  virtual void SetGravityVector(const Vec3& g) = 0;
   // Takes the table away (no-op without one).
   virtual void RemoveTable() = 0;
   // Joint angles (rad) and rates (rad/s), Hand order.

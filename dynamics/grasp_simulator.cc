@@ -3,6 +3,7 @@
 // recorded and judged by dynamics/hold_verdict.h.
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -51,9 +52,10 @@ void ApplySupport(const VirtualSupport& support, EngineWorld* world) {
   world->ApplyObjectWrench(force, torque);
 }
 
-// The protocol on one engine's world: closing, then the hold, recorded step by step.
+// The protocol on one engine's world: closing, then the hold with gravity `hold_gravity` (world,
+// m/s^2), recorded step by step.
 HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const DynamicsOptions& opt,
-                           const Actuation& actuation, bool table) {
+                           const Actuation& actuation, bool table, const Vec3& hold_gravity) {
   const Scene& scene = geometry.scene();
   const DynamicsParams& dp = scene.dynamics;
   const int n = scene.hand.NumJoints();
@@ -69,7 +71,11 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
   run.dt = dt;
   run.close_steps = std::max(0, static_cast<int>(std::lround(dp.close_time / dt)));
   const int hold_steps = std::max(0, static_cast<int>(std::lround(dp.hold_time / dt)));
+  run.hold_steps = hold_steps;
+  run.early_end = dp.early_end;
   run.com.reserve(run.close_steps + hold_steps + 1);
+  run.rotation.reserve(run.close_steps + hold_steps + 1);
+  run.links.reserve(run.close_steps + hold_steps + 1);
   auto com_in_palm = [&]() { return Vec3(palm_inv * w->ObjectBody().com); };
   auto object_in_palm = [&]() { return Pose(palm_inv * w->ObjectWorld()); };
 
@@ -85,7 +91,7 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
     if (step == run.close_steps) {
       // Hold: support off, gravity on.
       w->RemoveTable();
-      w->SetGravity(opt.gravity);
+      w->SetGravityVector(hold_gravity);
       run.hold_start_pose = object_in_palm();
       run.hold_start_com = com_in_palm();
       run.hold_start_step = step;
@@ -110,7 +116,10 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
       run.sim_error = msg.str();
       break;
     }
+    const Pose in_palm = object_in_palm();
     run.com.push_back(com_in_palm());
+    run.rotation.emplace_back(in_palm.linear());
+    run.links.push_back(static_cast<int>(std::count_if(touching.begin(), touching.end(), [](char c) { return c != 0; })));
     if (opt.early_exit && HoldShouldStop(run, opt)) break;
   }
   VecX qd_end;
@@ -123,6 +132,13 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
 }
 
 }  // namespace
+
+const std::vector<HoldDirection>& HoldDirections() {
+  static const std::vector<HoldDirection> directions = {
+      {"+approach", Vec3(0, 0, 1)}, {"+x", Vec3(1, 0, 0)}, {"-x", Vec3(-1, 0, 0)},
+      {"+y", Vec3(0, 1, 0)},        {"-y", Vec3(0, -1, 0)}, {"-approach", Vec3(0, 0, -1)}};
+  return directions;
+}
 
 DynamicResult CombineEngines(const DynamicResult& bullet, const DynamicResult& mujoco) {
   using Verdict = DynamicResult::Verdict;
@@ -203,14 +219,46 @@ DynamicResult GraspSimulator::Simulate(const Pose& palm_in_object) {
 
 DynamicResult GraspSimulator::SimulateWith(DynamicsEngine engine, const Placement& placement,
                                            const Actuation& actuation) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double cpu_start = ThreadCpuSeconds();
-  const bool table = scene_.dynamics.support == Support::kTable;
-  const std::unique_ptr<EngineWorld> world = engine_->worlds.Make(engine, placement.palm, placement.q, table);
-  DynamicResult result = JudgeHold(RunProtocol(world.get(), *geometry_, options_, actuation, table), options_);
-  result.engine = DynamicsEngineName(engine);
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  result.cpu_seconds = ThreadCpuSeconds() - cpu_start;
+  // One run: a fresh world, the closing, the hold with gravity `g` along `direction` (in the
+  // hand frame; `in_hand` false: along world -z).
+  auto run = [&](const Vec3& direction, bool in_hand) {
+    const auto wall_start = std::chrono::steady_clock::now();
+    const double cpu_start = ThreadCpuSeconds();
+    const bool table = scene_.dynamics.support == Support::kTable;
+    const std::unique_ptr<EngineWorld> world = engine_->worlds.Make(engine, placement.palm, placement.q, table);
+    const Vec3 g = options_.gravity * (in_hand ? Vec3(world->palm_world().linear() * direction) : direction);
+    DynamicResult result = JudgeHold(RunProtocol(world.get(), *geometry_, options_, actuation, table, g), options_);
+    result.engine = DynamicsEngineName(engine);
+    result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    result.cpu_seconds = ThreadCpuSeconds() - cpu_start;
+    return result;
+  };
+  DynamicResult result = run(Vec3(0.0, 0.0, -1.0), false);
+  if (scene_.dynamics.hold_test != HoldTest::kDirections || result.verdict != DynamicResult::Verdict::kHeld)
+    return result;
+
+  // hold_test directions (docs/design.md section 7): the same closing (runs are repeatable, so
+  // each hold starts from the same state), then gravity along each hand axis; held only when
+  // every hold holds. The first that does not ends the test.
+  for (const HoldDirection& d : HoldDirections()) {
+    DynamicResult r = run(d.axis, true);
+    result.steps += r.steps;
+    result.wall_seconds += r.wall_seconds;
+    result.cpu_seconds += r.cpu_seconds;
+    if (r.verdict != DynamicResult::Verdict::kHeld) {
+      r.steps = result.steps;
+      r.wall_seconds = result.wall_seconds;
+      r.cpu_seconds = result.cpu_seconds;
+      r.hold_direction = d.name;
+      r.message = std::string("gravity along ") + d.name + ": " + r.message;
+      return r;
+    }
+    result.displacement = std::max(result.displacement, r.displacement);
+    result.rotation_deg = std::max(result.rotation_deg, r.rotation_deg);
+    result.slip_speed = std::max(result.slip_speed, r.slip_speed);
+    result.max_penetration = std::max(result.max_penetration, r.max_penetration);
+  }
+  result.message += "; held along every hand axis too";
   return result;
 }
 

@@ -6,11 +6,45 @@
 
 namespace graspsim {
 
+Settled HoldSettled(const HoldTrajectory& t, const DynamicsOptions& opt) {
+  if (!t.early_end || t.com.empty() || t.rotation.size() != t.com.size() || t.links.size() != t.com.size())
+    return Settled::kNo;
+  const int i = static_cast<int>(t.com.size()) - 1;  // the last sample
+  const int half = std::max(1, static_cast<int>(std::lround(0.5 * opt.settle_window / t.dt)));
+  const int a = i - 2 * half, m = i - half;          // window a..i; a = close_steps - 1 is the hold start
+  const int last = t.close_steps + t.hold_steps - 1;  // the hold's last sample
+  if (a < t.close_steps - 1 || a < 0 || i >= last) return Settled::kNo;
+
+  const double th = half * t.dt;
+  const double v1 = (t.com[m] - t.com[a]).norm() / th, v2 = (t.com[i] - t.com[m]).norm() / th;
+  const double w1 = t.rotation[a].angularDistance(t.rotation[m]) / th;
+  const double w2 = t.rotation[m].angularDistance(t.rotation[i]) / th;
+  if (std::max(v1, v2) > opt.settle_speed || std::abs(v2 - v1) > opt.settle_speed_change) return Settled::kNo;
+  if (std::max(w1, w2) > opt.settle_angular_speed || std::abs(w2 - w1) > opt.settle_angular_change)
+    return Settled::kNo;
+
+  // What the rest of the hold can add at the current rate (the larger half's).
+  const double remaining = (last - i) * t.dt;
+  const double moved = (t.com[i] - t.hold_start_com).norm();
+  const double turned = Rad2Deg(Eigen::Quaterniond(t.hold_start_pose.linear()).angularDistance(t.rotation[i]));
+  const double dmove = std::max(v1, v2) * remaining, dturn = Rad2Deg(std::max(w1, w2) * remaining);
+  if (moved - dmove > opt.settle_outside * opt.held_displacement ||
+      turned - dturn > opt.settle_outside * opt.held_rotation_deg)
+    return Settled::kOutside;
+  if (moved + dmove >= opt.settle_margin * opt.held_displacement ||
+      turned + dturn >= opt.settle_margin * opt.held_rotation_deg)
+    return Settled::kNo;
+  for (int s = a; s <= i; ++s)
+    if (t.links[s] < opt.held_min_links) return Settled::kNo;
+  return Settled::kHeld;
+}
+
 bool HoldShouldStop(const HoldTrajectory& t, const DynamicsOptions& options) {
   if (t.com.empty()) return false;
   const int i = static_cast<int>(t.com.size()) - 1;
   if (i < t.close_steps) return (t.com[i] - t.com0).norm() > options.eject_displacement;
-  return (t.com[i] - t.hold_start_com).norm() > options.drop_displacement;
+  if ((t.com[i] - t.hold_start_com).norm() > options.drop_displacement) return true;
+  return HoldSettled(t, options) != Settled::kNo;
 }
 
 DynamicResult JudgeHold(const HoldTrajectory& t, const DynamicsOptions& opt) {
@@ -73,6 +107,8 @@ DynamicResult JudgeHold(const HoldTrajectory& t, const DynamicsOptions& opt) {
       std::ostringstream msg;
       msg << "moved " << result.displacement * 1e3 << " mm, " << result.rotation_deg << " deg; "
           << result.links_touching << " links touching; slip " << result.slip_speed * 1e3 << " mm/s";
+      if (t.steps < t.close_steps + t.hold_steps && HoldSettled(t, opt) != Settled::kNo)
+        msg << "; settled, hold ended after " << (t.steps - t.close_steps) * t.dt << " s";
       const bool held = result.displacement < opt.held_displacement &&
                         result.rotation_deg < opt.held_rotation_deg &&
                         result.links_touching >= opt.held_min_links;

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "core/types.h"
 #include "dynamics/dynamics_options.h"
 
@@ -17,6 +19,11 @@ struct HoldTrajectory {
   int steps{0};                     // steps taken (a step that failed counts, with no sample)
   Vec3 com0{Vec3::Zero()};          // com in the palm frame before the first step (m)
   std::vector<Vec3> com;            // com in the palm frame after each step (m)
+  std::vector<Eigen::Quaterniond> rotation;  // object orientation in the palm frame after each step
+                                             // (may be empty: then no settling is judged)
+  std::vector<int> links;           // hand links touching after each step (with `rotation`)
+  int hold_steps{0};                // steps the hold takes in full
+  bool early_end{false};            // end the hold once settled (dynamics.early_end)
   Vec3 hold_start_com{Vec3::Zero()};          // com when the hold began (com0 if it never did)
   Pose hold_start_pose{Pose::Identity()};     // object in the palm frame when the hold began
   int hold_start_step{0};                     // the step at which the hold began (0 if never)
@@ -27,8 +34,20 @@ struct HoldTrajectory {
   std::vector<int> touching_links;  // hand links touching at the end, ascending
 };
 
+// Whether the hold has settled at its last sample (docs/design.md section 7, "Early end"):
+// kHeld when the object rests relative to the palm (over the last settle_window the com speed
+// and angular speed of each half-window are below settle_speed and settle_angular_speed, and
+// change by less than settle_speed_change and settle_angular_change between the halves), at
+// least held_min_links links touched at every step of the window, and the displacement and
+// rotation so far plus the current rate times the hold's remaining time stay within
+// settle_margin of the held limits; kOutside when it rests and the displacement or rotation
+// less that extrapolation exceeds settle_outside times the held limit; kNo otherwise, and
+// always without `early_end`, before a full window of the hold, or at the hold's last step.
+enum class Settled { kNo, kHeld, kOutside };
+Settled HoldSettled(const HoldTrajectory& trajectory, const DynamicsOptions& options);
+
 // True when the last sample ends the run early: pushed beyond eject_displacement while closing,
-// or moved beyond drop_displacement since the hold began.
+// moved beyond drop_displacement since the hold began, or (early_end) the hold has settled.
 bool HoldShouldStop(const HoldTrajectory& trajectory, const DynamicsOptions& options);
 
 // The verdict and figures of a run (every DynamicResult field but wall_seconds): kSimError when

@@ -265,8 +265,8 @@ MujocoWorld::MujocoWorld(MujocoModel* model, const Pose& palm_in_object, const V
 MujocoWorld::~MujocoWorld() = default;
 
 // A change of the model takes effect in the next step: mj_step1 runs again first.
-void MujocoWorld::SetGravity(double g) {
-  model_->opt.gravity[2] = -g;
+void MujocoWorld::SetGravityVector(const Vec3& g) {
+  for (int k = 0; k < 3; ++k) model_->opt.gravity[k] = g[k];
   stale_ = true;
 }
 

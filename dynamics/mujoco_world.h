@@ -74,7 +74,7 @@ class MujocoWorld final : public EngineWorld {
   MujocoWorld& operator=(const MujocoWorld&) = delete;
 
   const Pose& palm_world() const override { return palm_world_; }
-  void SetGravity(double g) override;
+  void SetGravityVector(const Vec3& g) override;
   void RemoveTable() override;
   void JointState(VecX* q, VecX* qd) const override;
   // qfrc_applied = tau; the damping is the model's dof damping (set here, implicit in Euler).

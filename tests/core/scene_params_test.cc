@@ -48,7 +48,8 @@ TEST(SceneParamsTest, TheTablesDescribeExactlyTheKeysOfEverySection) {
        {"tendon_force", "unbalanced_threshold", "epsilon_min", "contact_tolerance", "model", "ranking_keys",
         "outcome_order", "closing_threshold", "threshold_weight_fraction", "palm_contacts", "blocking"}},
       {"planner", {"spacing", "rolls_deg", "faces", "top", "standoff"}},
-      {"dynamics", {"timestep", "close_time", "hold_time", "support", "solver_iterations", "joint_damping", "engine"}},
+      {"dynamics", {"timestep", "close_time", "hold_time", "support", "solver_iterations", "joint_damping", "engine",
+                    "early_end", "hold_test"}},
       {"render", {"width", "height"}}};
   std::map<std::string, std::set<std::string>> described;
   std::set<std::string> all;
@@ -105,6 +106,8 @@ TEST(SceneParamsTest, EveryKeyReadsIntoItsFieldAndRoundTrips) {
   EXPECT_EQ(scene.dynamics.support, Support::kTable);
   EXPECT_EQ(scene.dynamics.solver_iterations, 20);
   EXPECT_DOUBLE_EQ(scene.dynamics.joint_damping, 0.004);
+  EXPECT_FALSE(scene.dynamics.early_end);
+  EXPECT_EQ(scene.dynamics.hold_test, HoldTest::kDirections);
   EXPECT_EQ(scene.render.width, 320);
   EXPECT_EQ(scene.render.height, 240);
 

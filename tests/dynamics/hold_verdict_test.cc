@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -123,6 +124,132 @@ TEST(HoldVerdictTest, EngineFailuresAreSimErrors) {
   r = JudgeHold(t, DynamicsOptions{});
   EXPECT_EQ(r.verdict, Verdict::kSimError);
   EXPECT_EQ(r.message, "non-finite joint state");
+}
+
+// The early end of a settled hold (docs/design.md section 7). A run of `close` closing steps and
+// a hold of `hold` steps of 1 ms, recorded as the protocol does (com, orientation, links
+// touching after every step), early_end on; `com(s)` and `turn(s)` (deg about x) give step s.
+template <typename Com, typename Turn>
+HoldTrajectory MakeSettlingRun(int close, int hold, Com com, Turn turn, int links = 2) {
+  HoldTrajectory t = MakeRun(close, hold, com);
+  t.hold_steps = hold;
+  t.early_end = true;
+  for (int s = 0; s < close + hold; ++s) {
+    t.rotation.emplace_back(Eigen::AngleAxisd(Deg2Rad(turn(s)), Vec3::UnitX()));
+    t.links.push_back(links);
+  }
+  t.touching_links.resize(links);
+  return t;
+}
+
+// Feeds the samples of `full` one by one and stops where the protocol would (HoldShouldStop).
+HoldTrajectory Replay(const HoldTrajectory& full, const DynamicsOptions& options) {
+  HoldTrajectory cut = full;
+  cut.com.clear();
+  cut.rotation.clear();
+  cut.links.clear();
+  for (size_t s = 0; s < full.com.size(); ++s) {
+    cut.com.push_back(full.com[s]);
+    cut.rotation.push_back(full.rotation[s]);
+    cut.links.push_back(full.links[s]);
+    if (HoldShouldStop(cut, options)) break;
+  }
+  cut.steps = static_cast<int>(cut.com.size());
+  cut.final_object_in_palm.linear() = cut.rotation.back().toRotationMatrix();
+  return cut;
+}
+
+TEST(HoldEarlyEndTest, SettledHoldEndsEarlyAsHeld) {
+  // The com sags 2 mm along -z over the first 20 hold steps (100 mm/s), then rests. The first
+  // 100-step window whose halves both move less than 1 mm/s starts after the sag (one starting
+  // at hold sample 19 moves 0.1 mm in its first 50 ms: 2 mm/s): hold samples 20..120, so the
+  // hold ends after 120 of its 1500 steps. Moved 2 mm + 0 x 1.38 s < 10 mm (half of 20 mm), no
+  // rotation, 2 links touching throughout: held.
+  const HoldTrajectory full = MakeSettlingRun(
+      100, 1500, [](int s) { return Vec3(0, 0, -2e-3 * std::clamp(s - 99, 0, 20) / 20.0); }, [](int) { return 0.0; });
+  const DynamicsOptions options;
+  const HoldTrajectory cut = Replay(full, options);
+  EXPECT_EQ(cut.steps, 100 + 120);
+  EXPECT_EQ(HoldSettled(cut, options), Settled::kHeld);
+  const DynamicResult r = JudgeHold(cut, options);
+  EXPECT_EQ(r.verdict, Verdict::kHeld) << r.message;
+  EXPECT_EQ(r.steps, 220);
+  EXPECT_NEAR(r.displacement, 2e-3, 1e-12);
+  EXPECT_NE(r.message.find("settled, hold ended after 0.12 s"), std::string::npos) << r.message;
+  // The whole run gives the same verdict; without early_end nothing ends it before its end.
+  EXPECT_EQ(JudgeHold(full, options).verdict, Verdict::kHeld);
+  HoldTrajectory off = full;
+  off.early_end = false;
+  EXPECT_EQ(Replay(off, options).steps, 1600);
+}
+
+TEST(HoldEarlyEndTest, SlowCreepEndsEarlyOnlyWhenItsExtrapolationStaysWithinTheLimit) {
+  // Creep of 0.9 mm/s along -z from the hold's start, below settle_speed (1 mm/s), steady.
+  auto creep = [](int s) { return Vec3(0, 0, -0.9e-3 * 1e-3 * std::max(0, s - 99)); };
+  auto still = [](int) { return 0.0; };
+  const DynamicsOptions options;
+  // A 1.5 s hold: after the first window (100 steps, 0.09 mm) the extrapolation is
+  // 0.09 + 0.9 x 1.4 = 1.35 mm < 10 mm: ends there, held.
+  const HoldTrajectory short_run = Replay(MakeSettlingRun(100, 1500, creep, still), options);
+  EXPECT_EQ(short_run.steps, 200);
+  EXPECT_EQ(JudgeHold(short_run, options).verdict, Verdict::kHeld);
+  // A 30 s hold: moved + rate x remaining = 0.9 mm/s x 30 s = 27 mm > 10 mm at every step, so
+  // it never ends early as held. It ends as dropped once moved - rate x remaining =
+  // 0.9 (2 t - 30) mm exceeds 1.2 x 20 mm, i.e. t > 28.333 s: at hold step 28334, 25.5 mm moved.
+  const HoldTrajectory long_run = Replay(MakeSettlingRun(100, 30000, creep, still), options);
+  EXPECT_EQ(long_run.steps, 100 + 28334);
+  EXPECT_EQ(HoldSettled(long_run, options), Settled::kOutside);
+  const DynamicResult r = JudgeHold(long_run, options);
+  EXPECT_EQ(r.verdict, Verdict::kDropped) << r.message;
+  EXPECT_NEAR(r.displacement, 0.9e-3 * 28.334, 1e-9);
+  // The whole 30 s hold is dropped too: 27 mm > 20 mm (never 50 mm away).
+  EXPECT_EQ(JudgeHold(MakeSettlingRun(100, 30000, creep, still), options).verdict, Verdict::kDropped);
+}
+
+TEST(HoldEarlyEndTest, FallingEndsDropped) {
+  // Free fall from the hold's start: z = -g (k dt)^2 / 2 at hold sample k; 50 mm is passed at
+  // k = 101 (50.04 mm; k = 100: 49.05 mm), long before any window could settle.
+  const HoldTrajectory full = MakeSettlingRun(
+      100, 1500,
+      [](int s) {
+        const double t = 1e-3 * std::max(0, s - 99);
+        return Vec3(0, 0, -0.5 * 9.81 * t * t);
+      },
+      [](int) { return 0.0; }, 0);
+  const DynamicsOptions options;
+  const HoldTrajectory cut = Replay(full, options);
+  EXPECT_EQ(cut.steps, 100 + 101);
+  const DynamicResult r = JudgeHold(cut, options);
+  EXPECT_EQ(r.verdict, Verdict::kDropped);
+  EXPECT_EQ(r.message, "fell out of the hand during the hold");
+}
+
+TEST(HoldEarlyEndTest, SettledTurnedFarBeyondTheLimitEndsDropped) {
+  // Turns 25 deg about x over the first 10 hold steps, then rests: 25 deg > 1.2 x 20 deg, so the
+  // first settled window (hold samples 10..110) ends the hold: dropped, at 110 hold steps.
+  const HoldTrajectory full = MakeSettlingRun(
+      100, 1500, [](int) { return Vec3::Zero(); }, [](int s) { return 2.5 * std::clamp(s - 99, 0, 10); });
+  const DynamicsOptions options;
+  const HoldTrajectory cut = Replay(full, options);
+  EXPECT_EQ(cut.steps, 100 + 110);
+  EXPECT_EQ(HoldSettled(cut, options), Settled::kOutside);
+  const DynamicResult r = JudgeHold(cut, options);
+  EXPECT_EQ(r.verdict, Verdict::kDropped) << r.message;
+  EXPECT_NEAR(r.rotation_deg, 25.0, 1e-9);
+  // 22 deg is within 1.2 x 20 deg: the run goes on to its end (and is dropped there).
+  const HoldTrajectory near = MakeSettlingRun(
+      100, 1500, [](int) { return Vec3::Zero(); }, [](int s) { return 2.2 * std::clamp(s - 99, 0, 10); });
+  EXPECT_EQ(Replay(near, options).steps, 1600);
+}
+
+TEST(HoldEarlyEndTest, FewerThanTwoLinksTouchingNeverEndsEarlyAsHeld) {
+  // At rest from the start, but one link touching: the held end needs 2 links over the window.
+  const HoldTrajectory full =
+      MakeSettlingRun(100, 1500, [](int) { return Vec3::Zero(); }, [](int) { return 0.0; }, 1);
+  const DynamicsOptions options;
+  const HoldTrajectory cut = Replay(full, options);
+  EXPECT_EQ(cut.steps, 1600);
+  EXPECT_EQ(JudgeHold(cut, options).verdict, Verdict::kDropped);
 }
 
 TEST(VirtualSupportTest, SpringWithinTheClampAndTheClampBeyond) {

@@ -4,6 +4,7 @@
 #include <map>
 #include <sstream>
 
+#include "tools/lib/face_table.h"
 #include "tools/lib/results_io.h"
 
 namespace graspsim {
@@ -105,6 +106,22 @@ std::string EnginesHtml(const std::vector<ReportScene>& scenes) {
   return s.str();
 }
 
+// The held share per approach face of each scene.
+std::string FacesHtml(const std::vector<ReportScene>& scenes) {
+  std::ostringstream s;
+  s << "<table><tr><th>object</th>";
+  for (const std::string& f : BoxFaces()) s << "<th>" << f << "</th>";
+  s << "</tr>\n";
+  for (const ReportScene& rs : scenes) {
+    s << "<tr><td>" << Escape(rs.run->name) << "</td>";
+    for (const std::string& f : BoxFaces()) s << "<td>" << FaceCell(*rs.run, f) << "</td>";
+    s << "</tr>\n";
+  }
+  s << "</table><p class=\"paper\">Held / checked per bounding-box face approached (world z up: from -z the "
+       "object rests on the palm).</p>\n";
+  return s.str();
+}
+
 std::string OutcomesHtml(const SceneRun& run) {
   std::map<std::string, int> outcomes, verdicts;
   for (const CandidateRecord& r : run.records) {
@@ -134,6 +151,7 @@ std::string SceneReportHtml(const ReportScene& rs, bool dynamics_all) {
     << "<a href=\"candidates.csv\">candidates.csv</a>, <a href=\"table2.md\">table2.md</a>.</p>\n";
   s << "<h2>Table II</h2>\n" << Table2Html({rs}, dynamics_all, "");
   s << "<h2>Quasistatic verdict against the dynamic one</h2>\n" << ConfusionHtml({rs});
+  s << "<h2>Held per approach face</h2>\n" << FacesHtml({rs});
   s << EnginesHtml({rs});
   if (run.engines.checked > 0 && !run.engines.uncertain.empty())
     s << "<p><img src=\"uncertain_sheet.png\" alt=\"disagreements\"></p>\n";
@@ -162,6 +180,7 @@ std::string CombinedReportHtml(const std::vector<ReportScene>& scenes, bool dyna
   s << "<p>Data: <a href=\"table2.md\">table2.md</a>; each object's page holds its pictures and files.</p>\n";
   s << "<h2>Table II</h2>\n" << Table2Html(scenes, dynamics_all, "./");
   s << "<h2>Quasistatic verdict against the dynamic one</h2>\n" << ConfusionHtml(scenes);
+  s << "<h2>Held per approach face</h2>\n" << FacesHtml(scenes);
   s << EnginesHtml(scenes);
   s << "<h2>Objects</h2>\n";
   for (const ReportScene& rs : scenes) {

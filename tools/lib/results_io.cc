@@ -1,5 +1,7 @@
 #include "tools/lib/results_io.h"
 
+#include "tools/lib/face_table.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -60,6 +62,7 @@ json DynJson(const Scene& scene, const DynamicResult& d) {
           {"touching_links", links}, {"max_penetration", d.max_penetration}, {"steps", d.steps},
           {"final_object_in_palm", ToJson(d.final_object_in_palm)}, {"final_q", ToJson(d.final_q)},
           {"timing", {{"seconds", d.wall_seconds}, {"cpu_seconds", d.cpu_seconds}}}};
+  if (!d.hold_direction.empty()) out["hold_direction"] = d.hold_direction;  // hold_test directions: the failed one
   // Engine both: each engine's own verdict and motion.
   if (!d.engines.empty()) {
     json engines = json::object();
@@ -240,6 +243,16 @@ std::string Table2Markdown(const std::vector<const SceneRun*>& runs, bool dynami
       << total.unstable_dropped << " | " << Fixed(total.Precision(), 2) << " | " << Fixed(total.Recall(), 2) << " |\n";
   s << "\nStable: quasistatic outcome `stable` (no slip, no push-away, final QP feasible, epsilon >= "
        "epsilon_min). Held: the Bullet check's verdict `held`.\n";
+  s << "\n## Held per approach face (held / checked)\n\n| object |";
+  for (const std::string& f : BoxFaces()) s << " " << f << " |";
+  s << "\n|---|---|---|---|---|---|---|\n";
+  for (const SceneRun* r : runs) {
+    s << "| " << r->name << " |";
+    for (const std::string& f : BoxFaces()) s << " " << FaceCell(*r, f) << " |";
+    s << "\n";
+  }
+  s << "\nFace: the bounding-box face a candidate approaches (its approach is the face's inward normal; "
+       "world z is up, so from -z the object rests on the palm).\n";
   bool any_both = false;
   for (const SceneRun* r : runs) any_both = any_both || r->engines.checked > 0;
   if (any_both) {
