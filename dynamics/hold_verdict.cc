@@ -6,7 +6,7 @@
 
 namespace graspsim {
 
-Settled HoldSettled(const HoldTrajectory& t, const DynamicsOptions& opt) {
+Settled HoldSettled(const HoldTrajectory& t, const DynamicsOptions& opt, double* creep) {
   if (!t.early_end || t.com.empty() || t.rotation.size() != t.com.size() || t.links.size() != t.com.size())
     return Settled::kNo;
   const int i = static_cast<int>(t.com.size()) - 1;  // the last sample
@@ -22,6 +22,7 @@ Settled HoldSettled(const HoldTrajectory& t, const DynamicsOptions& opt) {
   if (std::max(v1, v2) > opt.settle_speed || std::abs(v2 - v1) > opt.settle_speed_change) return Settled::kNo;
   if (std::max(w1, w2) > opt.settle_angular_speed || std::abs(w2 - w1) > opt.settle_angular_change)
     return Settled::kNo;
+  if (creep) *creep = std::max(v1, v2);
 
   // What the rest of the hold can add at the current rate (the larger half's).
   const double remaining = (last - i) * t.dt;
@@ -104,11 +105,13 @@ DynamicResult JudgeHold(const HoldTrajectory& t, const DynamicsOptions& opt) {
     if (result.close_displacement > opt.eject_displacement) {
       finish(Verdict::kEjected, result.message);
     } else {
+      double creep = 0.0;
+      const bool settled = t.steps < t.close_steps + t.hold_steps && HoldSettled(t, opt, &creep) != Settled::kNo;
+      if (settled) result.slip_speed = creep;
       std::ostringstream msg;
       msg << "moved " << result.displacement * 1e3 << " mm, " << result.rotation_deg << " deg; "
           << result.links_touching << " links touching; slip " << result.slip_speed * 1e3 << " mm/s";
-      if (t.steps < t.close_steps + t.hold_steps && HoldSettled(t, opt) != Settled::kNo)
-        msg << "; settled, hold ended after " << (t.steps - t.close_steps) * t.dt << " s";
+      if (settled) msg << "; settled, hold ended after " << (t.steps - t.close_steps) * t.dt << " s";
       const bool held = result.displacement < opt.held_displacement &&
                         result.rotation_deg < opt.held_rotation_deg &&
                         result.links_touching >= opt.held_min_links;

@@ -43,8 +43,9 @@ struct HoldTrajectory {
 // settle_margin of the held limits; kOutside when it rests and the displacement or rotation
 // less that extrapolation exceeds settle_outside times the held limit; kNo otherwise, and
 // always without `early_end`, before a full window of the hold, or at the hold's last step.
+// `creep` (optional) receives the com speed extrapolated (m/s) when the window was judged.
 enum class Settled { kNo, kHeld, kOutside };
-Settled HoldSettled(const HoldTrajectory& trajectory, const DynamicsOptions& options);
+Settled HoldSettled(const HoldTrajectory& trajectory, const DynamicsOptions& options, double* creep = nullptr);
 
 // True when the last sample ends the run early: pushed beyond eject_displacement while closing,
 // moved beyond drop_displacement since the hold began, or (early_end) the hold has settled.
@@ -54,7 +55,7 @@ bool HoldShouldStop(const HoldTrajectory& trajectory, const DynamicsOptions& opt
 // the engine failed or a joint angle is not finite; kEjected when the com moved more than
 // eject_displacement relative to the palm while closing; kHeld when over the hold it moved less
 // than held_displacement and held_rotation_deg and touches held_min_links links or more;
-// kDropped otherwise.
+// kDropped otherwise. The slip speed of a hold that ended settled is the settled creep rate.
 DynamicResult JudgeHold(const HoldTrajectory& trajectory, const DynamicsOptions& options);
 
 }  // namespace graspsim

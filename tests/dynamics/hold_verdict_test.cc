@@ -175,6 +175,7 @@ TEST(HoldEarlyEndTest, SettledHoldEndsEarlyAsHeld) {
   EXPECT_EQ(r.verdict, Verdict::kHeld) << r.message;
   EXPECT_EQ(r.steps, 220);
   EXPECT_NEAR(r.displacement, 2e-3, 1e-12);
+  EXPECT_EQ(r.slip_speed, 0.0);  // the settled window's rate, not the sag's
   EXPECT_NE(r.message.find("settled, hold ended after 0.12 s"), std::string::npos) << r.message;
   // The whole run gives the same verdict; without early_end nothing ends it before its end.
   EXPECT_EQ(JudgeHold(full, options).verdict, Verdict::kHeld);
@@ -192,7 +193,9 @@ TEST(HoldEarlyEndTest, SlowCreepEndsEarlyOnlyWhenItsExtrapolationStaysWithinTheL
   // 0.09 + 0.9 x 1.4 = 1.35 mm < 10 mm: ends there, held.
   const HoldTrajectory short_run = Replay(MakeSettlingRun(100, 1500, creep, still), options);
   EXPECT_EQ(short_run.steps, 200);
-  EXPECT_EQ(JudgeHold(short_run, options).verdict, Verdict::kHeld);
+  const DynamicResult held = JudgeHold(short_run, options);
+  EXPECT_EQ(held.verdict, Verdict::kHeld) << held.message;
+  EXPECT_NEAR(held.slip_speed, 0.9e-3, 1e-9);
   // A 30 s hold: moved + rate x remaining = 0.9 mm/s x 30 s = 27 mm > 10 mm at every step, so
   // it never ends early as held. It ends as dropped once moved - rate x remaining =
   // 0.9 (2 t - 30) mm exceeds 1.2 x 20 mm, i.e. t > 28.333 s: at hold step 28334, 25.5 mm moved.
