@@ -166,6 +166,31 @@ TEST_P(AnalyticTest, BoxInPalmHeldWithoutFriction) {
   EXPECT_EQ(r.touching_links.front(), 0) << "the palm carries the box";
 }
 
+// The strict test (dynamics.hold_test directions) on that box: held against gravity, but with
+// gravity along the hand's +approach (world +z here, away from the palm) the frictionless pads,
+// touching vertical faces, push only horizontally, so nothing bears the 0.2 kg x g along z: the
+// first direction tried drops it.
+TEST_P(AnalyticTest, BoxInPalmFailsTheDirectionsTest) {
+  const Vec3 size(kPinchBox.x(), 0.04, 0.12);
+  Scene scene = BoxScene(MakePadHand(2, true), size, 0.2, 0.0, GetParam());
+  scene.quasistatic.tendon_force = TendonFor(1.0);
+  scene.dynamics.hold_test = HoldTest::kDirections;
+  GraspSimulator sim(scene);
+  const Pose palm = PalmPose(Vec3::UnitZ(), Vec3::UnitX(), Vec3(0, 0, -0.5 * size.z()));
+  const DynamicResult r = sim.Simulate(At(scene, palm), SceneActuation(scene));
+  std::printf("[%s] box in the palm, directions: %s, %s (%d steps)\n", engine(), VerdictName(r.verdict),
+              r.message.c_str(), r.steps);
+  EXPECT_EQ(r.verdict, Verdict::kDropped) << r.message;
+  EXPECT_EQ(r.hold_direction, "+approach");
+  EXPECT_EQ(r.message.rfind("gravity along +approach: ", 0), 0u) << r.message;
+  // The steps of both runs: each closes for 1000 steps; the second hold ends once 5 cm away.
+  scene.dynamics.hold_test = HoldTest::kGravity;
+  GraspSimulator plain(scene);
+  const DynamicResult g = plain.Simulate(At(scene, palm), SceneActuation(scene));
+  EXPECT_EQ(g.verdict, Verdict::kHeld) << g.message;
+  EXPECT_GT(r.steps, g.steps + 1000);
+}
+
 // One lever pushes a 1 kg box resting on the table (table friction 0.5: it does not slide);
 // the pad is frictionless, so its force is normal, through the sphere centres, and is r alpha / L.
 // (With friction on the pad, the tangential force the box's settling leaves is indeterminate,

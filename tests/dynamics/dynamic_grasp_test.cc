@@ -56,6 +56,13 @@ TEST(DynamicGraspTest, OptionsValidate) {
   EXPECT_NE(error.find("held_displacement"), std::string::npos);
   const Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   EXPECT_THROW(GraspSimulator(scene, options), std::invalid_argument);
+  options = DynamicsOptions{};
+  options.settle_margin = 1.5;  // the extrapolated motion could pass the held limit
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("settle_margin"), std::string::npos);
+  options = DynamicsOptions{};
+  options.settle_outside = 0.9;
+  EXPECT_FALSE(options.IsValid(&error));
   GeometryOptions geometry;
   EXPECT_TRUE(geometry.IsValid(&error)) << error;
   geometry.dynamics_margin = 0.0;
@@ -157,6 +164,26 @@ TEST(DynamicGraspTest, PinchedCubeHeldWithFrictionDroppedWithout) {
   const DynamicResult slip = SimulateGrasp(scene, SidePinchPose());
   Print("mu 0.05", slip);
   EXPECT_EQ(slip.verdict, Verdict::kDropped) << slip.message;
+}
+
+// The side pinch settles early in the hold: with dynamics.early_end the run stops after the
+// 1000 closing steps and at least one 100-step window of the hold, instead of all 2500 steps,
+// and the verdict is the full hold's.
+TEST(DynamicGraspTest, SettledPinchEndsEarlyWithTheFullHoldsVerdict) {
+  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  scene.dynamics.early_end = false;
+  const DynamicResult full = SimulateGrasp(scene, SidePinchPose());
+  scene.dynamics.early_end = true;
+  const DynamicResult early = SimulateGrasp(scene, SidePinchPose());
+  Print("full hold", full);
+  Print("early end", early);
+  EXPECT_EQ(full.verdict, Verdict::kHeld) << full.message;
+  EXPECT_EQ(early.verdict, Verdict::kHeld) << early.message;
+  EXPECT_EQ(full.steps, 2500);
+  EXPECT_GE(early.steps, 1100);
+  EXPECT_LT(early.steps, 2500);
+  EXPECT_NE(early.message.find("settled"), std::string::npos) << early.message;
+  EXPECT_LT(early.displacement, 0.5 * 0.02);  // the end's extrapolation stays within 1 cm
 }
 
 // Bullet's creep of a friction-held object is a solver-convergence effect: it shrinks as the
