@@ -6,10 +6,12 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -72,6 +74,28 @@ TEST(SimulateTest, EndToEndFilesExistParseAndAgree) {
   ASSERT_TRUE(std::regex_search(table, m, row)) << table;
   EXPECT_EQ(std::stoi(m[1]), summary["G"].get<int>());
   EXPECT_EQ(std::stoi(m[2]), summary["QS"].get<int>());
+  // The per-face table counts each face's checked and held candidates of results.json.
+  std::map<std::string, std::pair<int, int>> faces;  // face -> held, checked
+  for (const json& c : results["candidates"])
+    if (!c["dynamics"].is_null()) {
+      auto& f = faces[c["face"].get<std::string>()];
+      f.first += c["dynamics"]["verdict"] == "held";
+      f.second++;
+    }
+  const size_t face_table = table.find("## Held per approach face");
+  ASSERT_NE(face_table, std::string::npos) << table;
+  std::string expected_row = "| box |";
+  for (const char* face : {"+x", "-x", "+y", "-y", "+z", "-z"}) {
+    if (!faces.count(face)) {
+      expected_row += " - |";
+      continue;
+    }
+    const auto [h, c] = faces[face];
+    char cell[64];
+    std::snprintf(cell, sizeof(cell), " %d/%d (%.0f%%) |", h, c, 100.0 * h / c);
+    expected_row += cell;
+  }
+  EXPECT_NE(table.find(expected_row + "\n", face_table), std::string::npos) << expected_row << "\n" << table;
   // The CSV has a header and one row per candidate.
   std::istringstream csv(ReadFile(dir + "/candidates.csv"));
   int lines = 0;
