@@ -26,7 +26,8 @@ struct QuasistaticParams {
   double contact_tolerance{1e-4};    // distance at which a link touches the object (m)
   // The analysis model (docs/design.md section 14, "The review model"): "paper" is the analysis
   // as the tree first shipped it; "review" settles what a review against the paper and GraspIt!
-  // found. Each switch below is "model" (follow `model`) or one explicit choice, for ablations.
+  // found; "robust" is the review's switches with pose samples and the robust ranking. Each switch
+  // below is "model" (follow `model`) or one explicit choice, for ablations.
   std::string model{"paper"};
   std::string ranking_keys{"model"};       // "quality" (|o|, ties 1e-9) | "force" (|o_f| then epsilon, ties at the QP's accuracy)
   std::string outcome_order{"model"};      // "final_qp_first" | "links_first"
@@ -34,6 +35,10 @@ struct QuasistaticParams {
   double threshold_weight_fraction{1.0};   // closing threshold per weight m g when closing_threshold is "weight" (-)
   std::string palm_contacts{"model"};      // "in_qp" | "ignored" (left out of the QP, kept for epsilon and the link count)
   std::string blocking{"model"};           // "any_touch" | "opposing" (a contact blocks only when it opposes the motion)
+  // Pose-error robustness of the stable grasps (docs/design.md section 14, "Pose error"):
+  int pose_samples{-1};                    // perturbed palm poses per stable grasp; 0 off; -1 the model's (robust 16, else 0)
+  double pose_error_mm{5.0};               // bound of each palm translation component (mm, as written in the file)
+  double pose_error_deg{5.0};              // bound of each palm rotation-vector component (deg, as written in the file)
 };
 
 struct PlannerParams {
@@ -42,6 +47,7 @@ struct PlannerParams {
   std::vector<std::string> faces{"+x", "-x", "+y", "-y", "+z", "-z"};  // box faces to approach
   int top{10};                                    // number of best grasps kept
   double standoff{0.02};                          // start distance outside the box (m)
+  std::string ranking{"model"};                   // "paper" | "robust" (margin, robustness, epsilon first); "model": robust under quasistatic.model robust
 };
 
 enum class Support { kVirtual, kTable };

@@ -15,7 +15,7 @@ std::string Pick(const std::string& value, bool review, const char* paper_value,
 }  // namespace
 
 QsModel ResolveModel(const QuasistaticParams& p) {
-  const bool review = p.model == "review";
+  const bool review = p.model == "review" || p.model == "robust";
   QsModel m;
   m.rank_by_force = Pick(p.ranking_keys, review, "quality", "force") == "force";
   m.links_before_final_qp = Pick(p.outcome_order, review, "final_qp_first", "links_first") == "links_first";
@@ -24,7 +24,13 @@ QsModel ResolveModel(const QuasistaticParams& p) {
                                    : (threshold == "weight" ? QsModel::Threshold::kWeight : QsModel::Threshold::kFixed);
   m.palm_in_qp = Pick(p.palm_contacts, review, "in_qp", "in_qp") == "in_qp";
   m.block_on_opposing = Pick(p.blocking, review, "any_touch", "any_touch") == "opposing";
+  m.pose_samples = p.pose_samples >= 0 ? p.pose_samples : (p.model == "robust" ? kRobustPoseSamples : 0);
   return m;
+}
+
+bool UsesRobustRanking(const Scene& scene) {
+  if (scene.planner.ranking != "model") return scene.planner.ranking == "robust";
+  return scene.quasistatic.model == "robust";
 }
 
 double ClosingThreshold(const Scene& scene, const QsModel& model) {

@@ -13,10 +13,19 @@ struct QsModel {
   Threshold threshold{Threshold::kFixed};
   bool palm_in_qp{true};              // palm contacts enter the contact-force QP
   bool block_on_opposing{false};      // a contact blocks its finger only when it opposes the motion
+  int pose_samples{0};                // perturbed palm poses per stable grasp (0: no robustness)
 };
 
-// The switches of `params` (values checked by the scene reader).
+// The pose samples of the robust model when quasistatic.pose_samples follows the model.
+inline constexpr int kRobustPoseSamples = 16;
+
+// The switches of `params` (values checked by the scene reader). The robust model has the
+// review model's switches, and pose samples.
 QsModel ResolveModel(const QuasistaticParams& params);
+
+// planner.ranking resolved: true for the robust ranking (weight margin, robustness, epsilon
+// before the model's keys; tools/lib/ranking.h), the default under quasistatic.model robust.
+bool UsesRobustRanking(const Scene& scene);
 
 // The push-away threshold on the closing QPs' |o_f| (N): unbalanced_threshold, +infinity (off),
 // or threshold_weight_fraction times the object's weight m g.

@@ -1,19 +1,24 @@
 // bench_quasistatic: time per candidate and per QP of the quasistatic analysis (approach +
-// Algorithm 1 + GWS epsilon) over a scene's candidates, on one thread. Prints figures only.
+// Algorithm 1 + GWS epsilon, and the pose samples of the stable grasps when the model has them)
+// over a scene's candidates, on one thread. Prints figures only.
 //
-//   bench_quasistatic [--scene scenes/mug.yaml] [--repeat 1]
+//   bench_quasistatic [--scene scenes/mug.yaml] [--repeat 1] [--model paper --model robust]
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <map>
 #include <numeric>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/candidates.h"
 #include "core/scene.h"
 #include "quasistatic/grasp_analysis.h"
+#include "quasistatic/pose_robustness.h"
 #include "tools/lib/cli.h"
 
 namespace graspsim {
@@ -32,8 +37,9 @@ double Percentile(std::vector<double> v, double p) {
   return v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))];
 }
 
-// Analyses every candidate of `scene` `repeat` times on one thread and prints the figures.
-void Bench(const Scene& scene, int repeat) {
+// Analyses every candidate of `scene` `repeat` times on one thread and prints the figures; returns
+// the median and the mean processor time per candidate (s).
+std::pair<double, double> Bench(const Scene& scene, int repeat) {
   const std::vector<Candidate> candidates = GenerateCandidates(scene);
   QsWorkspace ws(scene);
   std::vector<double> per_candidate, per_candidate_cpu, per_qp, qps, stable_times;
@@ -42,7 +48,11 @@ void Bench(const Scene& scene, int repeat) {
   for (int pass = 0; pass < repeat; ++pass)
     for (const Candidate& c : candidates) {
       const double cpu0 = ThreadSeconds();
-      const QsResult r = AnalyzeCandidate(scene, c, &ws);
+      const auto t0 = std::chrono::steady_clock::now();
+      const Placement placement = Place(scene, c, ws.world());
+      QsResult r = Analyze(scene, placement, SceneActuation(scene), &ws, {}, c.id);
+      AddPoseRobustness(scene, c, placement, SceneActuation(scene), &ws, &r);
+      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       per_candidate_cpu.push_back(ThreadSeconds() - cpu0);
       per_candidate.push_back(r.seconds);
       qps.push_back(r.num_qps);
@@ -53,7 +63,8 @@ void Bench(const Scene& scene, int repeat) {
       if (r.outcome == QsOutcome::kStable) stable_times.push_back(r.seconds);
       if (pass == 0) outcomes[OutcomeName(r.outcome)]++;
     }
-  std::printf("scene %s (%s, %d triangles): %zu candidates x %d pass(es), one thread\n", scene.name.c_str(),
+  std::printf("scene %s, model %s (%s, %d triangles): %zu candidates x %d pass(es), one thread\n",
+              scene.name.c_str(), scene.quasistatic.model.c_str(),
               scene.object.convex_parts ? "convex parts" : "one surface", scene.object.mesh.NumTriangles(),
               candidates.size(), repeat);
   std::printf("per candidate: median %.2f ms, p90 %.2f ms, mean %.2f ms, max %.2f ms\n",
@@ -71,6 +82,8 @@ void Bench(const Scene& scene, int repeat) {
   std::printf("outcomes:");
   for (const auto& [k, v] : outcomes) std::printf(" %s %d", k.c_str(), v);
   std::printf("\n");
+  return {Percentile(per_candidate_cpu, 0.5),
+          std::accumulate(per_candidate_cpu.begin(), per_candidate_cpu.end(), 0.0) / per_candidate_cpu.size()};
 }
 
 int Main(int argc, char** argv) {
@@ -79,13 +92,29 @@ int Main(int argc, char** argv) {
   int repeat = 1;
   app.add_option("--scene", scene_paths, "scene YAML file(s), benchmarked one after the other (default: the shipped mug)");
   app.add_option("--repeat", repeat, "passes over the candidates")->check(CLI::PositiveNumber);
+  std::vector<std::string> models;
+  app.add_option("--model", models, "quasistatic.model to run each scene with, in turn (default: the scene's own)")
+      ->check(CLI::IsMember({"paper", "review", "robust"}));
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   if (scene_paths.empty()) scene_paths.push_back(ShippedScene(FindScenesDir(""), "mug"));
   std::vector<Scene> scenes;
   for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path, StderrWarnings("bench_quasistatic")));
+  if (models.empty()) models.push_back("");
   for (size_t i = 0; i < scenes.size(); ++i) {
     if (i > 0) std::printf("\n");
-    Bench(scenes[i], repeat);
+    std::vector<std::pair<double, double>> times;
+    for (const std::string& model : models) {
+      Scene scene = scenes[i];
+      if (!model.empty()) scene.quasistatic.model = model;
+      times.push_back(Bench(scene, repeat));
+    }
+    for (size_t m = 1; m < models.size(); ++m)
+      std::printf("%s: processor time per candidate, %s / %s: median %.2f / %.2f ms = %.2fx, mean %.2f / %.2f ms = "
+                  "%.2fx\n",
+                  scenes[i].name.c_str(), models[m].c_str(), models[0].c_str(), 1e3 * times[m].first,
+                  1e3 * times[0].first, times[0].first > 0.0 ? times[m].first / times[0].first : 0.0,
+                  1e3 * times[m].second, 1e3 * times[0].second,
+                  times[0].second > 0.0 ? times[m].second / times[0].second : 0.0);
   }
   return 0;
 }

@@ -29,6 +29,7 @@
 #include "core/scene_params.h"
 #include "tools/lib/grasp_pictures.h"
 #include "core/atomic_file.h"
+#include "tools/lib/fidelity.h"
 #include "tools/lib/pipeline.h"
 #include "tools/lib/report.h"
 #include "tools/lib/results_io.h"
@@ -141,6 +142,7 @@ int Main(int argc, char** argv) {
   options.quiet = quiet;
   options.dump_qp_dir = dump_qp;
   options.cache_dir = cache;
+  options.variants = true;
   options.dynamics = no_dynamics || dynamics == "none" ? PipelineOptions::DynamicsMode::kNone
                      : dynamics == "top"               ? PipelineOptions::DynamicsMode::kTop
                                                        : PipelineOptions::DynamicsMode::kAll;
@@ -169,6 +171,7 @@ int Main(int argc, char** argv) {
   std::vector<const SceneRun*> pointers;
   for (const SceneRun& r : runs) pointers.push_back(&r);
   const std::string table = Table2Markdown(pointers, dynamics_all);
+  WriteFileAtomic(out_dir + "/fidelity.md", FidelityMarkdown(pointers));
   if (runs.size() > 1) {
     WriteFileAtomic(out_dir + "/table2.md", table);
     if (!no_render) WriteFileAtomic(out_dir + "/report.html", CombinedReportHtml(reports, dynamics_all));

@@ -46,8 +46,9 @@ TEST(SceneParamsTest, TheTablesDescribeExactlyTheKeysOfEverySection) {
       {"contact", {"friction", "friction_edges"}},
       {"quasistatic",
        {"tendon_force", "unbalanced_threshold", "epsilon_min", "contact_tolerance", "model", "ranking_keys",
-        "outcome_order", "closing_threshold", "threshold_weight_fraction", "palm_contacts", "blocking"}},
-      {"planner", {"spacing", "rolls_deg", "faces", "top", "standoff"}},
+        "outcome_order", "closing_threshold", "threshold_weight_fraction", "palm_contacts", "blocking", "pose_samples", "pose_error_mm",
+        "pose_error_deg"}},
+      {"planner", {"spacing", "rolls_deg", "faces", "top", "standoff", "ranking"}},
       {"dynamics", {"timestep", "close_time", "hold_time", "support", "solver_iterations", "joint_damping", "engine"}},
       {"render", {"width", "height"}}};
   std::map<std::string, std::set<std::string>> described;
@@ -68,7 +69,7 @@ TEST(SceneParamsTest, TheTablesDescribeExactlyTheKeysOfEverySection) {
 TEST(SceneParamsTest, UnitsOfTheDimensionedParameters) {
   const std::map<std::string, std::string> units = {
       {"friction", ""},           {"tendon_force", "N"},        {"unbalanced_threshold", "N"},
-      {"contact_tolerance", "m"}, {"spacing", "m"},             {"rolls_deg", "deg"},
+      {"contact_tolerance", "m"}, {"spacing", "m"},             {"pose_error_mm", "mm"}, {"pose_error_deg", "deg"},             {"rolls_deg", "deg"},
       {"standoff", "m"},          {"timestep", "s"},            {"close_time", "s"},
       {"hold_time", "s"},         {"joint_damping", "N m s/rad"}, {"width", "pixels"}};
   for (const ParamSection& section : SceneParamSections())
@@ -94,11 +95,15 @@ TEST(SceneParamsTest, EveryKeyReadsIntoItsFieldAndRoundTrips) {
   EXPECT_DOUBLE_EQ(scene.quasistatic.threshold_weight_fraction, 0.5);
   EXPECT_EQ(scene.quasistatic.palm_contacts, "ignored");
   EXPECT_EQ(scene.quasistatic.blocking, "opposing");
+  EXPECT_EQ(scene.quasistatic.pose_samples, 8);
+  EXPECT_DOUBLE_EQ(scene.quasistatic.pose_error_mm, 3.0);
+  EXPECT_DOUBLE_EQ(scene.quasistatic.pose_error_deg, 2.0);
   EXPECT_DOUBLE_EQ(scene.planner.spacing, 0.03);
   EXPECT_EQ(scene.planner.rolls_deg, (std::vector<double>{0.0, 45.0, 90.0}));
   EXPECT_EQ(scene.planner.faces, (std::vector<std::string>{"+x", "-z"}));
   EXPECT_EQ(scene.planner.top, 3);
   EXPECT_DOUBLE_EQ(scene.planner.standoff, 0.03);
+  EXPECT_EQ(scene.planner.ranking, "robust");
   EXPECT_DOUBLE_EQ(scene.dynamics.timestep, 0.002);
   EXPECT_DOUBLE_EQ(scene.dynamics.close_time, 0.8);
   EXPECT_DOUBLE_EQ(scene.dynamics.hold_time, 1.0);
@@ -126,7 +131,7 @@ TEST(SceneParamsTest, EveryKeyReadsIntoItsFieldAndRoundTrips) {
 
 TEST(SceneParamsTest, AnUndescribedKeyIsRejectedWithTheDescribedOnesListed) {
   ExpectError("planner: {spacing: 0.02, stand_off: 0.1}\n",
-              "unknown key 'stand_off' in 'planner' \\(allowed: faces, rolls_deg, spacing, standoff, top\\)");
+              "unknown key 'stand_off' in 'planner' \\(allowed: faces, ranking, rolls_deg, spacing, standoff, top\\)");
   ExpectError("physics: {gravity: 9.81}\n", "unknown key 'physics'");
 }
 

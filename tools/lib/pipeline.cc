@@ -12,7 +12,8 @@
 #include <thread>
 
 #include "core/error.h"
-#include "quasistatic/qs_model.h"
+#include "quasistatic/pose_robustness.h"
+#include "tools/lib/fidelity.h"
 #include "tools/lib/progress.h"
 #include "tools/lib/ranking.h"
 
@@ -39,6 +40,7 @@ void AnalyzeAll(const Scene& scene, const std::shared_ptr<const SceneGeometry>& 
     const auto t0 = std::chrono::steady_clock::now();
     r.placement = Place(scene, r.candidate, ws->world());
     r.qs = Analyze(scene, r.placement, actuation, ws.get(), qs_options, r.candidate.id);
+    AddPoseRobustness(scene, r.candidate, r.placement, actuation, ws.get(), &r.qs);
     r.qs.seconds = Since(t0);
     progress.Tick();
   });
@@ -112,25 +114,19 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
   const Actuation actuation = SceneActuation(scene);
   auto t0 = std::chrono::steady_clock::now();
   AnalyzeAll(scene, geometry, actuation, options, &run.records);
-  // Sort by quality (final unbalanced wrench, smaller is better).
-  std::vector<int> stable;
-  for (size_t i = 0; i < run.records.size(); ++i) {
-    const CandidateRecord& r = run.records[i];
+  for (const CandidateRecord& r : run.records) {
     run.qs_cpu_seconds += r.qs.seconds;
     if (Touches(r)) run.num_touching++;
-    if (IsStable(r.qs)) stable.push_back(static_cast<int>(i));
+    if (IsStable(r.qs)) run.num_stable++;
   }
-  run.num_stable = static_cast<int>(stable.size());
   // The paper model: by quality, ties (|o| = 0 is common once the palm touches) to the larger
   // epsilon, then to the smaller maximum closing unbalanced force; the review model: by |o_f|,
-  // ties at the QP's accuracy, then epsilon (ranking.h).
+  // ties at the QP's accuracy, then epsilon; the robust ranking puts the weight margin, the
+  // robustness and epsilon first (ranking.h).
   std::vector<const QsResult*> results;
   for (const CandidateRecord& r : run.records) results.push_back(&r.qs);
-  RankStable(results, ResolveModel(scene.quasistatic).rank_by_force, &stable);
-  for (int i = 0; i < std::min<int>(scene.planner.top, stable.size()); ++i) {
-    run.top.push_back(stable[i]);
-    run.records[stable[i]].rank = i + 1;
-  }
+  run.top = TopStable(scene, results);
+  for (size_t i = 0; i < run.top.size(); ++i) run.records[run.top[i]].rank = static_cast<int>(i) + 1;
   run.qs_seconds = Since(t0);
 
   std::vector<int> to_simulate;
@@ -165,6 +161,8 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
     if (stable_qs) (held ? run.confusion.stable_held : run.confusion.stable_dropped)++;
     else (held ? run.confusion.unstable_held : run.confusion.unstable_dropped)++;
   }
+  if (options.variants && options.dynamics == PipelineOptions::DynamicsMode::kAll)
+    run.variants = ScoreVariants(scene, geometry, run.records);
   return run;
 }
 

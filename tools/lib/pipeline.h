@@ -23,6 +23,8 @@ struct PipelineOptions {
   bool quiet{false};                          // no progress on stderr
   std::string cache_dir;                      // where surface objects' decompositions are cached
                                               // (empty: computed every run)
+  bool variants{false};                       // with dynamics kAll: score the model variants of
+                                              // tools/lib/fidelity.h against the dynamic verdicts
 };
 
 struct CandidateRecord {
@@ -42,6 +44,24 @@ struct ConfusionMatrix {
   double Precision() const;
   double Recall() const;
   int Total() const { return stable_held + stable_dropped + unstable_held + unstable_dropped; }
+};
+
+// A model variant's quasistatic verdicts on the run's candidates against the run's dynamic
+// verdicts (tools/lib/fidelity.h).
+struct VariantScore {
+  std::string name;
+  int stable{0};               // candidates the variant calls stable
+  ConfusionMatrix confusion;   // over the candidates with a dynamic verdict
+  int top{0};                  // the variant's own top grasps (its ranking)
+  int top_held{0};             // of those, held in the dynamic check
+  int robust_stable{0};        // stable with robustness computed and equal to 1
+  int robust_stable_held{0};   // of those, held
+  double qs_cpu_seconds{0.0};  // summed per-candidate time of the variant's analysis
+  double median_seconds{0.0};  // median per-candidate time of the variant's analysis
+  bool reused{false};          // the run's own analysis (same parameters), not run again
+  double Accuracy() const {
+    return confusion.Total() > 0 ? double(confusion.stable_held + confusion.unstable_dropped) / confusion.Total() : 0.0;
+  }
 };
 
 // Engine both: each engine's own verdicts over the candidates with a dynamic verdict.
@@ -75,6 +95,7 @@ struct SceneRun {
   double decomposition_deviation{0.0};   // m, largest mesh-vertex distance to their union's surface
   bool decomposition_from_cache{false};
   double decomposition_seconds{0.0};     // compute or cache-load time
+  std::vector<VariantScore> variants;    // options.variants with dynamics kAll (else empty)
   double GSuccess() const;               // %G-S as a fraction
   double QsSuccess() const;              // %QS-S as a fraction
 };

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "quasistatic/qs_model.h"
+
 namespace graspsim {
 namespace {
 
@@ -53,6 +55,33 @@ void RankStable(const std::vector<const QsResult*>& results, bool by_force, std:
   } else {
     RankByQuality(results, stable);
   }
+}
+
+void RankStableRobust(const std::vector<const QsResult*>& results, bool by_force, std::vector<int>* stable) {
+  RankStable(results, by_force, stable);
+  // Not computed (negative) sorts as one value below every computed one.
+  auto key = [](double v) { return v < 0.0 ? -1.0 : v; };
+  std::stable_sort(stable->begin(), stable->end(), [&](int a, int b) {
+    const QsResult& qa = *results[a];
+    const QsResult& qb = *results[b];
+    if (key(qa.weight_margin) != key(qb.weight_margin)) return key(qa.weight_margin) > key(qb.weight_margin);
+    if (key(qa.robustness) != key(qb.robustness)) return key(qa.robustness) > key(qb.robustness);
+    return qa.epsilon > qb.epsilon;
+  });
+}
+
+std::vector<int> TopStable(const Scene& scene, const std::vector<const QsResult*>& results) {
+  std::vector<int> stable;
+  for (size_t i = 0; i < results.size(); ++i)
+    if (IsStable(*results[i])) stable.push_back(static_cast<int>(i));
+  const bool by_force = ResolveModel(scene.quasistatic).rank_by_force;
+  if (UsesRobustRanking(scene)) {
+    RankStableRobust(results, by_force, &stable);
+  } else {
+    RankStable(results, by_force, &stable);
+  }
+  if (static_cast<int>(stable.size()) > scene.planner.top) stable.resize(scene.planner.top);
+  return stable;
 }
 
 }  // namespace graspsim

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "core/scene.h"
 #include "quasistatic/grasp_analysis.h"
 
 namespace graspsim {
@@ -16,5 +17,15 @@ namespace graspsim {
 //    the two, ~1e-5 F); inside a group the larger epsilon comes first, then the smaller |o|, then
 //    the smaller closing maximum |o_f|, then the index.
 void RankStable(const std::vector<const QsResult*>& results, bool by_force, std::vector<int>* stable);
+
+// The robust ranking (planner.ranking robust): by the larger weight margin (every negative margin,
+// not computed, counts as the same, so the key drops out when none is computed), then the larger
+// robustness (likewise), then the larger epsilon, each compared exactly; equal keys keep the
+// order of RankStable(results, by_force).
+void RankStableRobust(const std::vector<const QsResult*>& results, bool by_force, std::vector<int>* stable);
+
+// The scene's top grasps: the indices of the stable results (IsStable) in the order the scene's
+// model and planner.ranking give, at most planner.top of them.
+std::vector<int> TopStable(const Scene& scene, const std::vector<const QsResult*>& results);
 
 }  // namespace graspsim

@@ -4,6 +4,7 @@
 #include <map>
 #include <sstream>
 
+#include "tools/lib/fidelity.h"
 #include "tools/lib/results_io.h"
 
 namespace graspsim {
@@ -135,6 +136,7 @@ std::string SceneReportHtml(const ReportScene& rs, bool dynamics_all) {
   s << "<h2>Table II</h2>\n" << Table2Html({rs}, dynamics_all, "");
   s << "<h2>Quasistatic verdict against the dynamic one</h2>\n" << ConfusionHtml({rs});
   s << EnginesHtml({rs});
+  s << FidelityHtml({&run});
   if (run.engines.checked > 0 && !run.engines.uncertain.empty())
     s << "<p><img src=\"uncertain_sheet.png\" alt=\"disagreements\"></p>\n";
   s << "<h2>Outcomes</h2>\n" << OutcomesHtml(run);
@@ -159,10 +161,13 @@ std::string SceneReportHtml(const ReportScene& rs, bool dynamics_all) {
 std::string CombinedReportHtml(const std::vector<ReportScene>& scenes, bool dynamics_all) {
   std::ostringstream s;
   s << Header("graspsim: Table II");
-  s << "<p>Data: <a href=\"table2.md\">table2.md</a>; each object's page holds its pictures and files.</p>\n";
+  s << "<p>Data: <a href=\"table2.md\">table2.md</a>, <a href=\"fidelity.md\">fidelity.md</a>; each object's page holds its pictures and files.</p>\n";
   s << "<h2>Table II</h2>\n" << Table2Html(scenes, dynamics_all, "./");
   s << "<h2>Quasistatic verdict against the dynamic one</h2>\n" << ConfusionHtml(scenes);
   s << EnginesHtml(scenes);
+  std::vector<const SceneRun*> runs;
+  for (const ReportScene& rs : scenes) runs.push_back(rs.run);
+  s << FidelityHtml(runs);
   s << "<h2>Objects</h2>\n";
   for (const ReportScene& rs : scenes) {
     const std::string n = rs.run->name;

@@ -41,7 +41,7 @@ json QsJson(const Scene& scene, const QsResult& r) {
   json contacts = json::array();
   for (const QsContact& c : r.contacts)
     contacts.push_back({{"link", c.link_name}, {"point", ToJson(c.point)}, {"normal", ToJson(c.normal)}, {"mu", c.mu}});
-  return {{"outcome", OutcomeName(r.outcome)}, {"message", r.message}, {"palm", ToJson(r.palm)},
+  json out = {{"outcome", OutcomeName(r.outcome)}, {"message", r.message}, {"palm", ToJson(r.palm)},
           {"final_q", ToJson(r.final_q)}, {"quality", r.quality}, {"epsilon", r.epsilon},
           {"max_unbalanced", r.max_unbalanced}, {"final_unbalanced", r.final_unbalanced},
           {"final_unbalanced_force", r.final_unbalanced_force},
@@ -49,6 +49,10 @@ json QsJson(const Scene& scene, const QsResult& r) {
           {"rho", r.rho}, {"num_qps", r.num_qps}, {"num_distance_queries", r.num_distance_queries},
           {"events", events}, {"contacts", contacts},
           {"timing", {{"seconds", r.seconds}, {"qp_seconds", r.qp_seconds}}}};
+  // Written only when computed (stable grasps under a model with pose samples), so the models
+  // without them keep their results as they were.
+  if (r.robustness >= 0.0) out["robustness"] = r.robustness;
+  return out;
 }
 
 json DynJson(const Scene& scene, const DynamicResult& d) {

@@ -1,0 +1,327 @@
+#include "tools/lib/fidelity.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/actuation.h"
+#include "core/scene_params.h"
+#include "quasistatic/pose_robustness.h"
+#include "quasistatic/qs_model.h"
+#include "tools/lib/ranking.h"
+
+namespace graspsim {
+namespace {
+
+using Kind = ParamCheck::Kind;
+
+// The value text of `key` in the type its check gives, or std::logic_error.
+ParamValue ParseOverride(const SceneParam& p, const std::string& text) {
+  const std::string what = "model variant: " + p.key + ": " + text;
+  const ParamCheck& c = p.check;
+  try {
+    switch (c.kind) {
+      case Kind::kOneOf:
+        if (std::find(c.choices.begin(), c.choices.end(), text) == c.choices.end()) break;
+        return text;
+      case Kind::kPositive:
+      case Kind::kNonNegative: {
+        const double v = std::stod(text);
+        if (c.kind == Kind::kPositive ? v <= 0.0 : v < 0.0) break;
+        return v;
+      }
+      case Kind::kIntegerAtLeast: {
+        const int v = std::stoi(text);
+        if (v < c.min) break;
+        return v;
+      }
+      default: break;
+    }
+  } catch (const std::exception&) {
+  }
+  throw std::logic_error(what);
+}
+
+// Whether two scenes analyse every candidate alike: the same resolved model switches and the same
+// numbers of the quasistatic section (the ranking may differ).
+bool SameAnalysis(const Scene& a, const Scene& b) {
+  const QsModel ma = ResolveModel(a.quasistatic), mb = ResolveModel(b.quasistatic);
+  if (ma.rank_by_force != mb.rank_by_force || ma.links_before_final_qp != mb.links_before_final_qp ||
+      ma.threshold != mb.threshold || ma.palm_in_qp != mb.palm_in_qp || ma.block_on_opposing != mb.block_on_opposing ||
+      ma.pose_samples != mb.pose_samples)
+    return false;
+  for (const ParamSection& section : SceneParamSections())
+    if (section.name == "quasistatic")
+      for (const SceneParam& p : section.params)
+        if (p.check.kind != Kind::kOneOf && p.key != "pose_samples" && p.get(a) != p.get(b)) return false;
+  return true;
+}
+
+bool Held(const CandidateRecord& r) { return r.has_dynamics && r.dyn.verdict == DynamicResult::Verdict::kHeld; }
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+VariantScore Score(const std::string& name, const std::vector<const QsResult*>& results,
+                   const std::vector<CandidateRecord>& records, const std::vector<int>& top) {
+  VariantScore s;
+  s.name = name;
+  std::vector<double> seconds;
+  for (size_t i = 0; i < records.size(); ++i) {
+    const QsResult& q = *results[i];
+    const CandidateRecord& r = records[i];
+    const bool stable = IsStable(q);
+    s.stable += stable;
+    s.qs_cpu_seconds += q.seconds;
+    seconds.push_back(q.seconds);
+    if (stable && q.robustness >= 1.0) {
+      s.robust_stable++;
+      s.robust_stable_held += Held(r);
+    }
+    if (!r.has_dynamics) continue;
+    ConfusionMatrix& c = s.confusion;
+    if (stable) (Held(r) ? c.stable_held : c.stable_dropped)++;
+    else (Held(r) ? c.unstable_held : c.unstable_dropped)++;
+  }
+  s.median_seconds = Median(seconds);
+  s.top = static_cast<int>(top.size());
+  for (int i : top) s.top_held += Held(records[i]);
+  return s;
+}
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
+}
+
+std::string Percent(int part, int whole) {
+  if (whole == 0) return "-";
+  return Fixed(100.0 * part / whole, 0) + "% (" + std::to_string(part) + "/" + std::to_string(whole) + ")";
+}
+
+std::string Overrides(const ModelVariant& v) {
+  std::string out;
+  for (const auto& [key, value] : v.overrides) out += (out.empty() ? "" : ", ") + key + ": " + value;
+  return out;
+}
+
+// One row of the scores table: the cells after the variant's and object's names.
+std::vector<std::string> Cells(const VariantScore& s) {
+  const ConfusionMatrix& c = s.confusion;
+  return {std::to_string(s.stable),
+          std::to_string(c.stable_held) + " / " + std::to_string(c.stable_dropped) + " / " +
+              std::to_string(c.unstable_held) + " / " + std::to_string(c.unstable_dropped),
+          Fixed(c.Precision(), 2),
+          Fixed(c.Recall(), 2),
+          Fixed(s.Accuracy(), 2),
+          Percent(s.top_held, s.top),
+          s.robust_stable > 0 ? Percent(s.robust_stable_held, s.robust_stable) : "-",
+          Fixed(1e3 * s.median_seconds, 1) + " ms" + (s.reused ? "*" : ""),
+          Fixed(s.qs_cpu_seconds, 1) + " s" + (s.reused ? "*" : "")};
+}
+
+const char* kColumns[] = {"variant", "object", "stable", "TP / FP / FN / TN", "precision", "recall", "accuracy",
+                          "%QS-S", "held of robustness 1", "median/candidate", "QS CPU"};
+
+// The per-variant totals over all runs.
+VariantScore Total(const std::vector<const SceneRun*>& runs, size_t v) {
+  VariantScore t;
+  t.name = runs.front()->variants[v].name;
+  std::vector<double> medians;
+  for (const SceneRun* r : runs) {
+    const VariantScore& s = r->variants[v];
+    t.stable += s.stable;
+    t.confusion.stable_held += s.confusion.stable_held;
+    t.confusion.stable_dropped += s.confusion.stable_dropped;
+    t.confusion.unstable_held += s.confusion.unstable_held;
+    t.confusion.unstable_dropped += s.confusion.unstable_dropped;
+    t.top += s.top;
+    t.top_held += s.top_held;
+    t.robust_stable += s.robust_stable;
+    t.robust_stable_held += s.robust_stable_held;
+    t.qs_cpu_seconds += s.qs_cpu_seconds;
+    t.reused = t.reused || s.reused;
+    medians.push_back(s.median_seconds);
+  }
+  t.median_seconds = Median(medians);
+  return t;
+}
+
+bool HaveVariants(const std::vector<const SceneRun*>& runs) {
+  if (runs.empty()) return false;
+  for (const SceneRun* r : runs)
+    if (r->variants.size() != ModelVariants().size()) return false;
+  return true;
+}
+
+// The rows of the scores table: per variant, each run and (with several) all of them.
+std::vector<std::vector<std::string>> Rows(const std::vector<const SceneRun*>& runs) {
+  std::vector<std::vector<std::string>> rows;
+  for (size_t v = 0; v < ModelVariants().size(); ++v) {
+    for (const SceneRun* r : runs) {
+      std::vector<std::string> row = {ModelVariants()[v].name, r->name};
+      for (std::string& c : Cells(r->variants[v])) row.push_back(std::move(c));
+      rows.push_back(row);
+    }
+    if (runs.size() > 1) {
+      std::vector<std::string> row = {ModelVariants()[v].name, "all"};
+      for (std::string& c : Cells(Total(runs, v))) row.push_back(std::move(c));
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+const char kNeedsAll[] =
+    "The fidelity report needs the dynamic check of every candidate (`--dynamics all`, the default, "
+    "as in `simulate --all`); this run did not check them all, so no variant was scored.";
+
+const char kLegend[] =
+    "Stable: the variant's quasistatic outcome `stable`; held: the run's dynamic verdict (one dynamic check, "
+    "shared by every variant: each variant is analysed on the same candidates and placements). TP / FP / FN / TN: "
+    "stable and held / stable, not held / not stable, held / neither, over the candidates with a dynamic verdict. "
+    "%QS-S: share of the variant's own top grasps (its ranking, planner.top) held, as in Table II. "
+    "Held of robustness 1: stable grasps whose every pose sample stayed stable, and how many of them are held "
+    "(variants with pose samples only). Median/candidate and QS CPU: per-candidate time of the variant's "
+    "analysis (pose samples included), its median and its sum; * the run's own analysis, placement included; "
+    "the others reuse its placements.";
+
+}  // namespace
+
+const std::vector<ModelVariant>& ModelVariants() {
+  static const std::vector<ModelVariant> variants = {
+      {"paper", {{"model", "paper"}}},
+      {"review", {{"model", "review"}}},
+      {"+pose", {{"model", "review"}, {"pose_samples", "16"}}},
+      {"robust", {{"model", "robust"}}},
+  };
+  return variants;
+}
+
+Scene VariantScene(const Scene& scene, const ModelVariant& variant) {
+  Scene out = scene;
+  for (const auto& [key, value] : variant.overrides) {
+    const SceneParam* found = nullptr;
+    for (const ParamSection& section : SceneParamSections())
+      for (const SceneParam& p : section.params)
+        if (p.key == key && ((section.name == "quasistatic" && key != "contact_tolerance") || key == "ranking"))
+          found = &p;
+    if (!found) throw std::logic_error("model variant " + variant.name + ": key " + key + " cannot be overridden");
+    found->set(&out, ParseOverride(*found, value));
+  }
+  return out;
+}
+
+std::vector<VariantScore> ScoreVariants(const Scene& scene, const std::shared_ptr<const SceneGeometry>& geometry,
+                                        const std::vector<CandidateRecord>& records) {
+  // Analyses done so far: the run's own first, then every variant that analyses differently.
+  struct Analysed {
+    Scene scene;
+    std::vector<QsResult> results;  // empty for the run's own (the records hold it)
+    std::vector<const QsResult*> pointers;
+  };
+  std::deque<Analysed> done(1);
+  done[0].scene = scene;
+  for (const CandidateRecord& r : records) done[0].pointers.push_back(&r.qs);
+  std::vector<VariantScore> scores;
+  for (const ModelVariant& variant : ModelVariants()) {
+    const Scene vs = VariantScene(scene, variant);
+    auto same = std::find_if(done.begin(), done.end(), [&](const Analysed& a) { return SameAnalysis(a.scene, vs); });
+    if (same == done.end()) {
+      Analysed& a = done.emplace_back();
+      a.scene = vs;
+      a.results.resize(records.size());
+      const Actuation actuation = SceneActuation(a.scene);
+      tbb::enumerable_thread_specific<std::unique_ptr<QsWorkspace>> workspaces;
+      tbb::parallel_for(size_t{0}, records.size(), [&](size_t i) {
+        std::unique_ptr<QsWorkspace>& ws = workspaces.local();
+        if (!ws) ws = std::make_unique<QsWorkspace>(a.scene, geometry);
+        const CandidateRecord& r = records[i];
+        const auto t0 = std::chrono::steady_clock::now();
+        QsResult& q = a.results[i];
+        q = Analyze(a.scene, r.placement, actuation, ws.get(), QsOptions{}, r.candidate.id);
+        AddPoseRobustness(a.scene, r.candidate, r.placement, actuation, ws.get(), &q);
+        q.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      });
+      for (const QsResult& q : a.results) a.pointers.push_back(&q);
+      same = done.end() - 1;
+    }
+    scores.push_back(Score(variant.name, same->pointers, records, TopStable(vs, same->pointers)));
+    scores.back().reused = same == done.begin();
+  }
+  return scores;
+}
+
+std::string FidelityMarkdown(const std::vector<const SceneRun*>& runs) {
+  std::ostringstream s;
+  s << "# Fidelity of the quasistatic verdict against the dynamic check\n\n";
+  if (!HaveVariants(runs)) {
+    s << kNeedsAll << "\n";
+    return s.str();
+  }
+  s << "Variants (`quasistatic:` overrides of each scene):\n\n";
+  for (const ModelVariant& v : ModelVariants()) s << "- **" << v.name << "**: " << Overrides(v) << "\n";
+  s << "\n|";
+  for (const char* c : kColumns) s << " " << c << " |";
+  s << "\n|";
+  for (size_t i = 0; i < std::size(kColumns); ++i) s << "---|";
+  s << "\n";
+  for (const std::vector<std::string>& row : Rows(runs)) {
+    s << "|";
+    for (const std::string& c : row) s << " " << c << " |";
+    s << "\n";
+  }
+  // Table II's %QS-S of each variant's ranking, side by side.
+  s << "\n## %QS-S by variant (Table II)\n\n| variant |";
+  for (const SceneRun* r : runs) s << " " << r->name << " |";
+  s << "\n|---|";
+  for (size_t i = 0; i < runs.size(); ++i) s << "---|";
+  s << "\n";
+  for (size_t v = 0; v < ModelVariants().size(); ++v) {
+    s << "| " << ModelVariants()[v].name << " |";
+    for (const SceneRun* r : runs) s << " " << Percent(r->variants[v].top_held, r->variants[v].top) << " |";
+    s << "\n";
+  }
+  s << "\n" << kLegend << "\n";
+  return s.str();
+}
+
+std::string FidelityHtml(const std::vector<const SceneRun*>& runs) {
+  std::ostringstream s;
+  s << "<h2>Fidelity of the quasistatic verdict (model variants)</h2>\n";
+  if (!HaveVariants(runs)) {
+    s << "<p>" << kNeedsAll << "</p>\n";
+    return s.str();
+  }
+  auto escape = [](const std::string& text) {
+    std::string out;
+    for (char c : text) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+    return out;
+  };
+  s << "<ul>";
+  for (const ModelVariant& v : ModelVariants()) s << "<li><b>" << escape(v.name) << "</b>: " << escape(Overrides(v)) << "</li>";
+  s << "</ul>\n<table><tr>";
+  for (const char* c : kColumns) s << "<th>" << c << "</th>";
+  s << "</tr>\n";
+  for (const std::vector<std::string>& row : Rows(runs)) {
+    s << "<tr>";
+    for (const std::string& c : row) s << "<td>" << escape(c) << "</td>";
+    s << "</tr>\n";
+  }
+  s << "</table>\n<p>" << escape(kLegend) << "</p>\n";
+  return s.str();
+}
+
+}  // namespace graspsim

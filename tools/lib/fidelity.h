@@ -1,0 +1,45 @@
+// The fidelity report (docs/design.md section 8): named model variants, each a set of
+// `quasistatic:` overrides (and planner.ranking), analysed on the run's own candidates and
+// placements and scored against the run's one dynamic check: precision, recall, accuracy of
+// `stable` against `held`, and %QS-S of the variant's own top grasps. out/fidelity.md and a
+// section of report.html.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/collision.h"
+#include "core/scene.h"
+#include "tools/lib/pipeline.h"
+
+namespace graspsim {
+
+struct ModelVariant {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> overrides;  // scene key -> value, as in a YAML file
+};
+
+// The variants of the report, in its order: the one table to extend.
+const std::vector<ModelVariant>& ModelVariants();
+
+// The scene with the variant's overrides applied through the scene parameter tables. Only
+// quasistatic keys other than contact_tolerance (which moves the placement) and planner.ranking
+// may be overridden; anything else, or a value the key's check refuses, throws std::logic_error.
+Scene VariantScene(const Scene& scene, const ModelVariant& variant);
+
+// Every variant of ModelVariants() on `records` (their placements and dynamic verdicts), one
+// workspace per thread, each ranked by its own scene. A variant that analyses like the scene (the
+// same resolved switches and numbers) or like an earlier variant reuses that analysis and only
+// ranks it again.
+std::vector<VariantScore> ScoreVariants(const Scene& scene, const std::shared_ptr<const SceneGeometry>& geometry,
+                                        const std::vector<CandidateRecord>& records);
+
+// out/fidelity.md over the runs; without variants (the dynamics did not cover every candidate)
+// it says that the report needs them.
+std::string FidelityMarkdown(const std::vector<const SceneRun*>& runs);
+// The same tables as an HTML section.
+std::string FidelityHtml(const std::vector<const SceneRun*>& runs);
+
+}  // namespace graspsim
