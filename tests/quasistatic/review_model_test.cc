@@ -37,6 +37,17 @@ TEST(ReviewModelTest, TheModelSetsEverySwitchAndASwitchOverridesIt) {
   EXPECT_EQ(m.threshold, QsModel::Threshold::kOff);  // as GraspIt!, chosen by measurement
   EXPECT_TRUE(m.palm_in_qp);  // the better physics stays
   EXPECT_FALSE(m.block_on_opposing);
+  EXPECT_EQ(m.pose_samples, 0);
+  // The robust model: the review's switches and 16 pose samples.
+  p.model = "robust";
+  m = ResolveModel(p);
+  EXPECT_TRUE(m.rank_by_force);
+  EXPECT_TRUE(m.links_before_final_qp);
+  EXPECT_EQ(m.threshold, QsModel::Threshold::kOff);
+  EXPECT_TRUE(m.palm_in_qp);
+  EXPECT_FALSE(m.block_on_opposing);
+  EXPECT_EQ(m.pose_samples, 16);
+  p.model = "review";
   p.outcome_order = "final_qp_first";
   p.palm_contacts = "ignored";
   p.closing_threshold = "weight";

@@ -77,6 +77,32 @@ TEST(SimulateTest, EndToEndFilesExistParseAndAgree) {
   int lines = 0;
   for (std::string line; std::getline(csv, line);) lines++;
   EXPECT_EQ(lines, 17);
+  // fidelity.md: the paper variant is the run's own model (box.yaml: paper), so its counts are the
+  // run's confusion matrix; every variant has a row.
+  const std::string fidelity = ReadFile(out + "/fidelity.md");
+  const json& c = summary["confusion"];
+  const std::string paper_row = "| paper | box | " + std::to_string(summary["stable"].get<int>()) + " | " +
+                                std::to_string(c["stable_held"].get<int>()) + " / " +
+                                std::to_string(c["stable_not_held"].get<int>()) + " / " +
+                                std::to_string(c["unstable_held"].get<int>()) + " / " +
+                                std::to_string(c["unstable_not_held"].get<int>()) + " |";
+  EXPECT_NE(fidelity.find(paper_row), std::string::npos) << paper_row << "\n" << fidelity;
+  for (const char* variant : {"| review | box |", "| +pose | box |", "| robust | box |"})
+    EXPECT_NE(fidelity.find(variant), std::string::npos) << variant;
+  EXPECT_NE(ReadFile(dir + "/report.html").find("Fidelity of the quasistatic verdict"), std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST(SimulateTest, FidelityNeedsTheDynamicsOfEveryCandidate) {
+  const std::string out = test::MakeTempDir("graspsim_sim");
+  std::string log;
+  ASSERT_EQ(RunSimulate("--scene " + kBoxScene + " --limit 3 --threads 2 --quiet --no-render --dynamics top --out " + out,
+                        &log),
+            0)
+      << log;
+  const std::string fidelity = ReadFile(out + "/fidelity.md");
+  EXPECT_NE(fidelity.find("needs the dynamic check of every candidate"), std::string::npos) << fidelity;
+  EXPECT_EQ(fidelity.find("| paper |"), std::string::npos) << fidelity;
   fs::remove_all(out);
 }
 

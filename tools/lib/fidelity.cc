@@ -33,13 +33,15 @@ ParamValue ParseOverride(const SceneParam& p, const std::string& text) {
         return text;
       case Kind::kPositive:
       case Kind::kNonNegative: {
-        const double v = std::stod(text);
-        if (c.kind == Kind::kPositive ? v <= 0.0 : v < 0.0) break;
+        size_t end = 0;
+        const double v = std::stod(text, &end);
+        if (end != text.size() || (c.kind == Kind::kPositive ? v <= 0.0 : v < 0.0)) break;
         return v;
       }
       case Kind::kIntegerAtLeast: {
-        const int v = std::stoi(text);
-        if (v < c.min) break;
+        size_t end = 0;
+        const int v = std::stoi(text, &end);
+        if (end != text.size() || v < c.min) break;
         return v;
       }
       default: break;
