@@ -56,6 +56,9 @@ json QsJson(const Scene& scene, const QsResult& r) {
     out["weight"] = {{"margin", r.weight_margin}, {"translation", ToJson(r.weight_translation)},
                      {"rotation", ToJson(r.weight_rotation)}, {"open_contacts", r.weight_open},
                      {"sliding_contacts", r.weight_slide}, {"seconds", r.weight_seconds}};
+  // Written only when computed (stable grasps under a model with pose samples), so the models
+  // without them keep their results as they were.
+  if (r.robustness >= 0.0) out["robustness"] = r.robustness;
   return out;
 }
 
