@@ -206,13 +206,15 @@ TEST_F(MeshIoTest, LoadsAsciiPly) {
   EXPECT_NEAR(Volume(loaded.parts[0]), 1.0, 1e-12);  // positive: the file's winding kept
 }
 
-void ExpectInputErrorNaming(const std::string& path) {
+// LoadMesh(path) throws an InputError naming `path` (and saying `message`, when given).
+void ExpectInputErrorNaming(const std::string& path, const std::string& message = "") {
   try {
     LoadMesh(path);
     FAIL() << "expected InputError for " << path;
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), path);
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
   }
 }
 
@@ -238,15 +240,8 @@ TEST_F(MeshIoTest, GarbageFilesAreErrors) {
 TEST_F(MeshIoTest, PlyWithASecondVertexOrFaceElementIsRefused) {
   std::string two_vertex = kCubePly;
   two_vertex.insert(two_vertex.find("end_header"), "element vertex 4\nproperty float x\n");
-  const std::string path = Write("two_vertex.ply", two_vertex);
-  try {
-    LoadMesh(path);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), path);
-    EXPECT_NE(std::string(e.what()).find("line 9 declares a second 'vertex' element (the first is on line 3)"),
-              std::string::npos) << e.what();
-  }
+  ExpectInputErrorNaming(Write("two_vertex.ply", two_vertex),
+                         "line 9 declares a second 'vertex' element (the first is on line 3)");
   std::string strips = kCubePly;
   strips.replace(strips.find("end_header"), 0, "element tristrips 1\rproperty list int int vertex_indices\n");
   ExpectInputErrorNaming(Write("face_and_strips.ply", strips));
@@ -262,14 +257,7 @@ TEST_F(MeshIoTest, PlyHeaderOutsideTheGrammarIsRefused) {
   auto expect = [&](const std::string& from, const std::string& to, const std::string& message) {
     std::string text = kCubePly;
     text.replace(text.find(from), from.size(), to);
-    const std::string path = Write("bad.ply", text);
-    try {
-      LoadMesh(path);
-      FAIL() << "expected InputError for " << to;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.file(), path);
-      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-    }
+    ExpectInputErrorNaming(Write("bad.ply", text), message);
   };
   expect("format ascii 1.0", "format binary_little_end\xff\xffian 1.0",
          "line 2: a character that is not printable ASCII outside a comment");
