@@ -30,11 +30,7 @@ const std::string kBin = std::string(GRASPSIM_BINARY_DIR) + "/tools/";
 const std::string kData = std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/scenes/";
 
 int Tool(const std::string& tool, const std::string& args, std::string* output = nullptr) {
-  const std::string log = fs::temp_directory_path() / ("graspsim_corpus_log_" + std::to_string(getpid()));
-  const int status = std::system((kBin + tool + " " + args + " > " + log + " 2>&1").c_str());
-  if (output) *output = ReadFile(log);
-  fs::remove(log);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::RunCommand(kBin + tool + " " + args, output);
 }
 
 // A corpus folder: the test box, two random objects and one mesh that does not load.

@@ -20,13 +20,7 @@ using nlohmann::json;
 const std::string kSimulate = std::string(GRASPSIM_BINARY_DIR) + "/tools/simulate";
 const std::string kData = std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/graspit";
 
-int RunSimulate(const std::string& args, std::string* output) {
-  const std::string log = fs::temp_directory_path() / ("graspsim_graspit_log_" + std::to_string(getpid()));
-  const int status = std::system((kSimulate + " " + args + " > " + log + " 2>&1").c_str());
-  *output = test::ReadFile(log);
-  fs::remove(log);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int RunSimulate(const std::string& args, std::string* output) { return test::RunCommand(kSimulate + " " + args, output); }
 
 TEST(GraspitSimulateTest, RobotAndObjectXmlRunThroughSimulate) {
   const std::string out = test::MakeTempDir("graspsim_graspit");

@@ -79,13 +79,7 @@ std::string Write(const MeshPart& m, const std::string& format) {
   return s;
 }
 
-int RunSimulate(const std::string& args, std::string* output) {
-  const std::string log = fs::temp_directory_path() / ("graspsim_formats_log_" + std::to_string(getpid()));
-  const int status = std::system((kSimulate + " " + args + " > " + log + " 2>&1").c_str());
-  *output = test::ReadFile(log);
-  fs::remove(log);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int RunSimulate(const std::string& args, std::string* output) { return test::RunCommand(kSimulate + " " + args, output); }
 
 TEST(MeshFormatsTest, SimulateRunsToTheEndOnEachFormat) {
   const std::string dir = test::MakeTempDir("graspsim_formats");

@@ -32,11 +32,7 @@ std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
 // Runs `command` through the shell in `dir`; returns its exit code, stdout+stderr in *output.
 int RunIn(const std::string& dir, const std::string& command, std::string* output) {
-  const std::string log = (fs::temp_directory_path() / ("graspsim_lookup_log_" + std::to_string(getpid()))).string();
-  const int status = std::system(("cd " + Quote(dir) + " && " + command + " > " + Quote(log) + " 2>&1").c_str());
-  *output = ReadFile(log);
-  fs::remove(log);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::RunCommand("cd " + Quote(dir) + " && " + command, output);
 }
 
 // A copy of the shipped scenes in `dir`, with the mug scene renamed `mug_name`.

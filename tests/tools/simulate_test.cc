@@ -30,11 +30,7 @@ const std::string kBoxScene = std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/sc
 
 // Runs a shell command; returns its exit code, stdout+stderr in *output.
 int RunSimulate(const std::string& args, std::string* output = nullptr) {
-  const std::string log = fs::temp_directory_path() / ("graspsim_sim_log_" + std::to_string(getpid()));
-  const int status = std::system((kSimulate + " " + args + " > " + log + " 2>&1").c_str());
-  if (output) *output = ReadFile(log);
-  fs::remove(log);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::RunCommand(kSimulate + " " + args, output);
 }
 
 // Removes every "timing" member (wall times differ from run to run).
