@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "core/scene.h"
 #include "quasistatic/grasp_analysis.h"
@@ -30,23 +32,18 @@ TEST(ReviewModelTest, TheModelSetsEverySwitchAndASwitchOverridesIt) {
   EXPECT_EQ(m.threshold, QsModel::Threshold::kFixed);
   EXPECT_TRUE(m.palm_in_qp);
   EXPECT_FALSE(m.block_on_opposing);
-  p.model = "review";
-  m = ResolveModel(p);
-  EXPECT_TRUE(m.rank_by_force);
-  EXPECT_TRUE(m.links_before_final_qp);
-  EXPECT_EQ(m.threshold, QsModel::Threshold::kOff);  // as GraspIt!, chosen by measurement
-  EXPECT_TRUE(m.palm_in_qp);  // the better physics stays
-  EXPECT_FALSE(m.block_on_opposing);
-  EXPECT_EQ(m.pose_samples, 0);
-  // The robust model: the review's switches and 16 pose samples.
-  p.model = "robust";
-  m = ResolveModel(p);
-  EXPECT_TRUE(m.rank_by_force);
-  EXPECT_TRUE(m.links_before_final_qp);
-  EXPECT_EQ(m.threshold, QsModel::Threshold::kOff);
-  EXPECT_TRUE(m.palm_in_qp);
-  EXPECT_FALSE(m.block_on_opposing);
-  EXPECT_EQ(m.pose_samples, 16);
+  // The review model, and the robust model: the review's switches and 16 pose samples.
+  for (const auto& [model, pose_samples] : {std::pair<std::string, int>{"review", 0}, {"robust", 16}}) {
+    p.model = model;
+    m = ResolveModel(p);
+    EXPECT_TRUE(m.rank_by_force) << model;
+    EXPECT_TRUE(m.links_before_final_qp) << model;
+    EXPECT_EQ(m.threshold, QsModel::Threshold::kOff) << model;  // as GraspIt!, chosen by measurement
+    EXPECT_TRUE(m.palm_in_qp) << model;                           // the better physics stays
+    EXPECT_FALSE(m.block_on_opposing) << model;
+    EXPECT_FALSE(m.weight_hold) << model;
+    EXPECT_EQ(m.pose_samples, pose_samples) << model;
+  }
   p.model = "review";
   p.outcome_order = "final_qp_first";
   p.palm_contacts = "ignored";
