@@ -3,6 +3,7 @@
 #include "core/actuation.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace graspsim {
 
@@ -36,14 +37,19 @@ VecX Hand::Clamp(const VecX& q) const {
   return out;
 }
 
-VecX Hand::RestPosture() const { return graspsim::RestPosture(*this, HandActuation(*this, 0.0)); }
+namespace {
+// The one-tendon form has no maximum of its own here: its tendon pulls alpha.
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+}  // namespace
+
+VecX Hand::RestPosture() const { return graspsim::RestPosture(*this, HandActuation(*this, kUnbounded)); }
 
 VecX Hand::FreePosture(double alpha) const {
-  return graspsim::FreePosture(*this, HandActuation(*this, 0.0), alpha);
+  return graspsim::FreePosture(*this, HandActuation(*this, kUnbounded), alpha);
 }
 
 VecX Hand::ActuationTorque(double alpha, const VecX& q) const {
-  return graspsim::ActuationTorque(HandActuation(*this, 0.0), alpha, q);
+  return graspsim::ActuationTorque(HandActuation(*this, kUnbounded), alpha, q);
 }
 
 std::vector<int> Hand::JointsToRoot(int link) const {
@@ -62,9 +68,10 @@ void Hand::ApplyDesignRatios(double new_torque_ratio, double new_stiffness_ratio
   torque_ratio = a.torque_ratio;
   stiffness_ratio = a.stiffness_ratio;
   for (int j = 0; j < NumJoints(); ++j) {
-    joints[j].moment_arm = a.moment_arm[j];
+    if (tendons.empty()) joints[j].moment_arm = a.moment_arms(j, 0);
     joints[j].stiffness = a.stiffness[j];
   }
+  for (size_t t = 0; t < tendons.size(); ++t) tendons[t].moment_arm = a.moment_arms.col(static_cast<int>(t));
 }
 
 void ForwardKinematics(const Hand& hand, const Pose& palm_pose, const VecX& q,

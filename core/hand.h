@@ -1,5 +1,5 @@
 // The hand: a kinematic tree of rigid links joined by revolute joints, rooted at the palm,
-// with the tendon/spring actuation of docs/design.md section 3.
+// with the tendon/spring actuation of docs/design.md section 3 (one tendon, or several).
 //
 // Frames: the palm link's frame is the hand frame (origin on the palm face, +z the approach
 // direction, +x the closing axis of the finger rows). Joint angle 0 = link along the hand's +z;
@@ -49,7 +49,7 @@ struct Joint {
   double upper{0.0};               // rad
   int finger{-1};
   // Actuation (docs/design.md section 3): tau = r alpha - k (theta - theta0).
-  double moment_arm{0.0};          // r (m)
+  double moment_arm{0.0};          // r (m) of the one-tendon form; 0 when the hand has `tendons`
   double stiffness{0.0};           // k (N m / rad)
   double rest{0.0};                // theta0 (rad)
   double damping{0.0};             // N m s / rad, dynamics only
@@ -62,13 +62,24 @@ struct Finger {
   std::vector<int> links;
 };
 
+// One tendon of a hand with several (docs/design.md section 4, `tendons:`): its force alpha_t
+// gives joint j the torque moment_arm[j] alpha_t.
+struct Tendon {
+  std::string name;
+  double max_force{0.0};  // N, > 0
+  VecX moment_arm;        // r_jt per joint (m), 0 at joints the tendon does not pass
+};
+
 struct Hand {
   std::string name;
   std::string urdf_path;       // the URDF, or the GraspIt! robot XML
   std::vector<Link> links;     // links[0] is the palm
   std::vector<Joint> joints;   // topological order: a parent joint before its children
   std::vector<Finger> fingers;
-  double max_force{0.0};       // maximum tendon force (N)
+  double max_force{0.0};       // maximum tendon force (N); with `tendons`, the largest of theirs
+  // Empty: one tendon over every joint with the arms Joint::moment_arm and the scene's
+  // quasistatic.tendon_force; else the hand file's tendons (columns of A in A alpha).
+  std::vector<Tendon> tendons;
   double torque_ratio{0.0};    // r_distal / r_proximal (0 when not set by the design)
   double stiffness_ratio{0.0}; // k_distal / k_proximal (0 when not set by the design)
 
@@ -78,10 +89,11 @@ struct Hand {
   int JointIndex(const std::string& name) const;  // -1 if absent
 
   VecX Clamp(const VecX& q) const;               // each joint clamped to its limits
-  // The hand file's actuation (core/actuation.h has the forms that take an Actuation value):
+  // The hand file's actuation (core/actuation.h has the forms that take an Actuation value);
+  // `alpha` is the common ramp force: each tendon pulls min(alpha, its max_force).
   VecX RestPosture() const;                      // theta0, clamped to limits
-  VecX FreePosture(double alpha) const;          // clamp(theta0 + r alpha / k)
-  VecX ActuationTorque(double alpha, const VecX& q) const;  // r alpha - k (q - theta0)
+  VecX FreePosture(double alpha) const;          // clamp(theta0 + R alpha / k)
+  VecX ActuationTorque(double alpha, const VecX& q) const;  // R alpha - k (q - theta0)
   // Joints from the finger's root to `link` inclusive of the link's own joint (GraspIt!'s
   // blocking rule: a contact on the link blocks these).
   std::vector<int> JointsToRoot(int link) const;

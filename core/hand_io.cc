@@ -2,6 +2,7 @@
 // by core/graspit_io) and adds or completes the actuation.
 #include "core/hand_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -18,18 +19,59 @@ namespace fs = std::filesystem;
 
 // `from_file`: the joint already holds the model file's actuation (a GraspIt! robot), which
 // each key present overrides; otherwise (a URDF) moment_arm and stiffness are required.
-void ReadJointActuation(const YamlReader& r, bool derived_by_design, bool from_file, Joint* jt) {
+// `tendons`: the hand has `tendons:`, which give the moment arms (a joint's own is refused).
+void ReadJointActuation(const YamlReader& r, bool derived_by_design, bool from_file, bool tendons, Joint* jt) {
   r.AllowOnly({"moment_arm", "stiffness", "rest_deg", "damping"});
+  if (tendons && r.Has("moment_arm"))
+    r.Fail("moment_arm", "is given under 'tendons' (each tendon's moment_arms) when the hand has tendons; "
+                         "give it in one form only");
   if (derived_by_design && (r.Has("moment_arm") || r.Has("stiffness")))
-    r.Fail("moment_arm", "is set by design.torque_ratio/stiffness_ratio for a non-root joint; "
-                         "remove it or remove 'design'");
+    r.Fail(r.Has("moment_arm") ? "moment_arm" : "stiffness",
+           "is set by design.torque_ratio/stiffness_ratio for a non-root joint; remove it or remove 'design'");
   if (!derived_by_design) {
-    jt->moment_arm = from_file ? r.Number("moment_arm", jt->moment_arm) : r.Number("moment_arm");
+    if (!tendons) jt->moment_arm = from_file ? r.Number("moment_arm", jt->moment_arm) : r.Number("moment_arm");
     jt->stiffness = from_file ? r.Number("stiffness", jt->stiffness) : r.Number("stiffness");
     if (!(jt->stiffness > 0.0) && (!from_file || r.Has("stiffness"))) r.Fail("stiffness", "must be positive");
   }
+  if (tendons) jt->moment_arm = 0.0;
   jt->rest = from_file ? Deg2Rad(r.Number("rest_deg", Rad2Deg(jt->rest))) : Deg2Rad(r.Number("rest_deg", 0.0));
   jt->damping = r.NonNegative("damping", 0.0);
+}
+
+// The hand YAML's `tendons:` list: each {name, max_force, moment_arms: {joint: r}}; joints not
+// listed get 0. Under `design`, only finger root joints may be listed (the ratios set the rest).
+std::vector<Tendon> ReadTendons(const YamlReader& r, const Hand& hand, const std::set<int>& derived_by_design) {
+  const YAML::Node& list = r.node();
+  if (!list.IsSequence()) r.Fail("", "must be a list of tendons, each {name, max_force, moment_arms}");
+  if (list.size() == 0) r.Fail("", "lists no tendon; give at least one, or leave 'tendons' out for the one-tendon form");
+  std::vector<Tendon> tendons;
+  std::set<std::string> names;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const YamlReader t(list[i], r.File(), "tendons[" + std::to_string(i) + "]");
+    t.RequireMap();
+    t.AllowOnly({"name", "max_force", "moment_arms"});
+    Tendon tendon;
+    tendon.name = t.String("name", "tendon" + std::to_string(i));
+    if (tendon.name.empty()) t.Fail("name", "must not be empty");
+    if (!names.insert(tendon.name).second) t.Fail("name", "'" + tendon.name + "' names two tendons; tendon names must differ");
+    tendon.max_force = t.Positive("max_force", 40.0);
+    const YamlReader arms = t.Child("moment_arms");
+    arms.RequireMap();
+    if (arms.node().size() == 0) arms.Fail("", "lists no joint; a tendon passes at least one joint");
+    tendon.moment_arm = VecX::Zero(hand.NumJoints());
+    for (const auto& kv : arms.node()) {
+      if (!kv.first.IsScalar())
+        throw InputError(r.File(), "a joint name must be a plain name", kv.first.Mark().line + 1);
+      const std::string name = kv.first.as<std::string>();
+      const int j = hand.JointIndex(name);
+      if (j < 0) arms.Fail(name, "'" + name + "' is not a revolute joint of the hand");
+      if (derived_by_design.count(j))
+        arms.Fail(name, "is set by design.torque_ratio from its finger's root joint; remove it or remove 'design'");
+      tendon.moment_arm[j] = arms.Number(name);
+    }
+    tendons.push_back(std::move(tendon));
+  }
+  return tendons;
 }
 
 }  // namespace
@@ -38,7 +80,7 @@ Hand LoadHand(const std::string& yaml_path, std::vector<std::string>* files_read
   const YAML::Node root_node = LoadYamlFile(yaml_path);
   if (files_read) files_read->push_back(yaml_path);
   const YamlReader r(root_node, yaml_path, "");
-  r.AllowOnly({"name", "urdf", "graspit", "palm", "max_force", "design", "joints"});
+  r.AllowOnly({"name", "urdf", "graspit", "palm", "max_force", "design", "joints", "tendons"});
   const fs::path dir = fs::path(yaml_path).parent_path();
   const bool graspit = r.Has("graspit");
   if (graspit == r.Has("urdf")) r.Fail(graspit ? "graspit" : "urdf", "give one of 'urdf' and 'graspit'");
@@ -49,6 +91,9 @@ Hand LoadHand(const std::string& yaml_path, std::vector<std::string>* files_read
                                         : (dir / r.String("urdf")).string();
   Hand hand = graspit ? LoadGraspitRobot(urdf_path, files_read, warn) : LoadUrdf(urdf_path, r.String("palm", ""), files_read);
   hand.name = r.String("name", hand.name);
+  const bool has_tendons = r.Has("tendons");
+  if (has_tendons && r.Has("max_force"))
+    r.Fail("max_force", "is given per tendon (tendons[i].max_force) when the hand has tendons; remove it");
   hand.max_force = r.Positive("max_force", graspit ? hand.max_force : 40.0);
 
   bool has_design = r.Has("design");
@@ -61,6 +106,15 @@ Hand LoadHand(const std::string& yaml_path, std::vector<std::string>* files_read
   }
   std::set<int> is_root_joint;
   for (const Finger& f : hand.fingers) is_root_joint.insert(f.joints.front());
+  std::set<int> derived_joints;
+  if (has_design)
+    for (int j = 0; j < hand.NumJoints(); ++j)
+      if (!is_root_joint.count(j)) derived_joints.insert(j);
+  if (has_tendons) {
+    hand.tendons = ReadTendons(r.Child("tendons"), hand, derived_joints);
+    hand.max_force = 0.0;
+    for (const Tendon& t : hand.tendons) hand.max_force = std::max(hand.max_force, t.max_force);
+  }
 
   const YamlReader joints = graspit && !r.Has("joints") ? YamlReader(YAML::Node(YAML::NodeType::Map), yaml_path, "joints")
                                                        : r.Child("joints");
@@ -77,8 +131,10 @@ Hand LoadHand(const std::string& yaml_path, std::vector<std::string>* files_read
                        kv.first.Mark().line + 1);
     seen.insert(name);
     const bool derived = has_design && !is_root_joint.count(j);
-    ReadJointActuation(YamlReader(kv.second, yaml_path, "joints." + name), derived, graspit, &hand.joints[j]);
+    ReadJointActuation(YamlReader(kv.second, yaml_path, "joints." + name), derived, graspit, has_tendons, &hand.joints[j]);
   }
+  if (has_tendons)  // a GraspIt! robot's joints without an entry drop the file's one-tendon arms
+    for (Joint& jt : hand.joints) jt.moment_arm = 0.0;
   for (const Joint& jt : hand.joints)
     if (!graspit && !seen.count(jt.name))
       throw InputError(yaml_path, "joint '" + jt.name + "' of the URDF has no entry under 'joints'",

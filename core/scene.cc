@@ -380,6 +380,12 @@ Scene LoadScene(const std::string& path, const WarningSink& warn) {
   ReadObject(r.Child("object"), dir, keep, &scene);
   for (const ParamSection& section : SceneParamSections())
     if (r.Has(section.name)) ReadSection(r.Child(section.name), section, &scene);
+  if (!scene.hand.tendons.empty()) {
+    // Each tendon has its own max_force; the ramp ends at the largest (docs/design.md section 4).
+    if (r.Has("quasistatic") && r.Child("quasistatic").Has("tendon_force"))
+      r.Child("quasistatic").Fail("tendon_force", "is set by the hand's tendons (each its own max_force); remove it");
+    scene.quasistatic.tendon_force = scene.hand.max_force;
+  }
   if (scene.quasistatic.tendon_force > scene.hand.max_force + 1e-9)
     r.Fail("quasistatic", "tendon_force exceeds the hand's max_force (" +
                               std::to_string(scene.hand.max_force) + " N)");

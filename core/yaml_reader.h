@@ -28,6 +28,7 @@ class YamlReader {
   YamlReader Child(const std::string& key) const;  // throws if absent
   const YAML::Node& node() const { return node_; }
   int Line() const { return node_.Mark().line + 1; }
+  const std::string& File() const { return file_; }
   int LineOf(const std::string& key) const;
 
   std::string String(const std::string& key) const;  // required

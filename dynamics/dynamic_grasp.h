@@ -10,15 +10,16 @@
 // where it closed.
 //
 // Protocol:
-//   closing (close_time, then alpha held): joint torque r_j alpha(t) - k_j (theta_j - theta0_j)
-//     - c_j theta_dot_j, alpha ramped linearly from 0 to quasistatic.tendon_force.
+//   closing (close_time, then alpha held): joint torque sum_t r_jt alpha_t(t) - k_j (theta_j -
+//     theta0_j) - c_j theta_dot_j, the ramp force s ramped linearly from 0 to the largest tendon
+//     maximum (one tendon: quasistatic.tendon_force) and tendon t pulling min(s, max_t).
 //     support kVirtual: gravity off; the object is held toward its start pose by a spring-damper
 //       whose force is clamped to quasistatic.unbalanced_threshold (N) and whose torque is
 //       clamped to threshold * rho (N m): the environment's friction in the paper's argument, so
 //       an unbalanced hand pushes the object away.
 //     support kTable: gravity on; a static plane under the object (at its lowest point), which
 //       touches the object only (the hand may be placed below the table's level).
-//   hold (hold_time): the support removed, gravity on, alpha = tendon_force.
+//   hold (hold_time): the support removed, gravity on, every tendon at its maximum.
 // Verdicts: kEjected when, while closing, the object moved more than eject_displacement relative
 // to the palm; kHeld when at the end it moved less than held_displacement and held_rotation_deg
 // relative to the palm since the hold began and touches held_min_links hand links or more;

@@ -60,7 +60,7 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
   const DynamicsParams& dp = scene.dynamics;
   const int n = scene.hand.NumJoints();
   const double dt = dp.timestep;
-  const double tendon = actuation.tendon_force;
+  const double tendon = actuation.RampEnd();  // every tendon at its maximum
   const Pose palm_inv = w->palm_world().inverse();
 
   VirtualSupport support;
@@ -99,7 +99,8 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
     const double t = step * dt;
     const double alpha = dp.close_time > 0.0 ? tendon * Clamp(t / dp.close_time, 0.0, 1.0) : tendon;
     w->JointState(&q, &qd);
-    w->SetJointTorques(ActuationTorque(actuation, alpha, q), actuation.damping);  // r alpha - k (q - theta0)
+    // R alpha - k (q - theta0), tendon t pulling min(alpha, max_t) of the common ramp.
+    w->SetJointTorques(ActuationTorque(actuation, alpha, q), actuation.damping);
     if (closing && !table) ApplySupport(support, w);
 
     const bool finite = w->Step();

@@ -281,7 +281,8 @@ PYBIND11_MODULE(graspsim, m) {
   py::class_<QsEvent>(m, "QsEvent", "One contact-force QP solved during the closing (or the final one).")
       .def_property_readonly("stage", [](const QsEvent& e) { return std::string(StageName(e.stage)); },
                              "'closing' (a new contact) or 'final' (alpha = tendon_force).")
-      .def_readonly("alpha", &QsEvent::alpha, "Tendon force at the event (N).")
+      .def_readonly("alpha", &QsEvent::alpha,
+                    "Tendon (ramp) force at the event (N); with several tendons each pulls min(alpha, its max).")
       .def_readonly("new_links", &QsEvent::new_links, "Links that touched at this event.")
       .def_property_readonly("qp_status", [](const QsEvent& e) { return std::string(QpStatusName(e.qp_status)); },
                              "'optimal', 'infeasible' or 'error'.")
@@ -303,6 +304,8 @@ PYBIND11_MODULE(graspsim, m) {
                              "Palm pose in the object frame after the placement, 4 x 4.")
       .def_property_readonly("final_q", [](const QsResult& r) -> VecX { return r.final_q; },
                              "Joint angles at the end of the closing (rad).")
+      .def_property_readonly("tendon_forces", [](const QsResult& r) -> VecX { return r.tendon_forces; },
+                             "Each tendon's force where the analysis ended (N): its maximum after the final QP.")
       .def_property_readonly("contacts", [](const QsResult& r) { return Contacts{r.contacts}; },
                              "The final contacts (graspsim.Contacts: points, normals, links...).")
       .def_readonly("events", &QsResult::events, "Every QP solved, in order (graspsim.QsEvent).")

@@ -55,6 +55,7 @@ std::shared_ptr<SceneHandle> SceneHandle::FromFiles(const std::string& hand_path
     throw InputError(mesh_path, "the scene name must be non-empty and without '/'");
   scene.path = mesh_path;
   scene.hand = LoadHand(hand_path, &scene.files_read);
+  if (!scene.hand.tendons.empty()) scene.quasistatic.tendon_force = scene.hand.max_force;  // the ramp's end
   if (scene.quasistatic.tendon_force > scene.hand.max_force + 1e-9)
     throw InputError(hand_path, "the default tendon_force (" + std::to_string(scene.quasistatic.tendon_force) +
                                     " N) exceeds the hand's max_force (" + std::to_string(scene.hand.max_force) +

@@ -25,7 +25,7 @@ double SecondsSince(Clock::time_point start) {
 
 // Joint-by-joint state of the closing hand.
 struct ClosingState {
-  double alpha{0.0};
+  double alpha{0.0};           // the ramp force s (N): tendon t pulls min(s, max_t)
   VecX q;
   std::vector<bool> blocked;   // frozen by a contact on a link at or below the joint
   std::vector<int> limit;      // -1 at lower limit, +1 at upper limit, 0 inside
@@ -53,11 +53,35 @@ std::vector<std::vector<double>> ReachBounds(const Hand& hand) {
   return reach;
 }
 
-// The free angle of joint j at tendon force alpha, and which limit (if any) clamps it.
-double FreeAngle(const Joint& jt, const Actuation& act, int j, double alpha, int* limit) {
-  const double raw = act.rest[j] + act.moment_arm[j] * alpha / act.stiffness[j];
+// Joint j's unclamped free angle at ramp force s: theta0 + sum_t r_jt min(s, max_t) / k.
+double RawAngle(const Actuation& act, int j, double s) {
+  return act.rest[j] + act.TendonTorque(j, act.TendonForces(s)) / act.stiffness[j];
+}
+
+// The free angle of joint j at ramp force s, and which limit (if any) clamps it.
+double FreeAngle(const Joint& jt, const Actuation& act, int j, double s, int* limit) {
+  const double raw = RawAngle(act, j, s);
   *limit = raw >= jt.upper ? 1 : (raw <= jt.lower ? -1 : 0);
   return std::clamp(raw, jt.lower, jt.upper);
+}
+
+// d(tendon torque of joint j)/ds at ramp force s: the arms of the tendons still below their
+// maximum (N m per N). Tendon torque = Saturated + s Rate between two tendon events.
+double TorqueRate(const Actuation& act, int j, double s) {
+  double rate = 0.0;
+  bool first = true;
+  for (int t = 0; t < act.NumTendons(); ++t)
+    if (s < act.max_forces[t]) {
+      rate = first ? act.moment_arms(j, t) : rate + act.moment_arms(j, t);
+      first = false;
+    }
+  return rate;
+}
+double SaturatedTorque(const Actuation& act, int j, double s) {
+  double torque = 0.0;
+  for (int t = 0; t < act.NumTendons(); ++t)
+    if (!(s < act.max_forces[t])) torque += act.moment_arms(j, t) * act.max_forces[t];
+  return torque;
 }
 
 class Closer {
@@ -78,7 +102,7 @@ class Closer {
 
   // Runs Algorithm 1; fills the result's outcome and figures.
   void Run() {
-    const double alpha_max = act_.tendon_force;
+    const double alpha_max = act_.RampEnd();
     ws_->world()->SetHandState(palm_, state_.q);
     if (!HandleNewContacts()) return;
     while (state_.alpha < alpha_max && AnyLinkMoving()) {
@@ -94,8 +118,8 @@ class Closer {
   bool JointMoving(int j) const {
     if (state_.blocked[j]) return false;
     const Joint& jt = hand_.joints[j];
-    const double r = act_.moment_arm[j];
-    const double raw = act_.rest[j] + r * state_.alpha / act_.stiffness[j];
+    const double r = TorqueRate(act_, j, state_.alpha);
+    const double raw = RawAngle(act_, j, state_.alpha);
     if (r > 0.0) return raw < jt.upper && raw >= jt.lower;
     if (r < 0.0) return raw > jt.lower && raw <= jt.upper;
     return false;
@@ -105,7 +129,7 @@ class Closer {
   double LinkSpeedBound(int l) const {
     double v = 0.0;
     for (int j : hand_.JointsToRoot(l))
-      if (JointMoving(j)) v += std::abs(act_.moment_arm[j] / act_.stiffness[j]) * reach_[l][j];
+      if (JointMoving(j)) v += std::abs(TorqueRate(act_, j, state_.alpha) / act_.stiffness[j]) * reach_[l][j];
     return v;
   }
 
@@ -121,25 +145,37 @@ class Closer {
     ws_->world()->SetHandState(palm_, state_.q);
   }
 
-  // The tendon force at which a moving joint next reaches a limit (infinity if none).
+  // The ramp force at which joint j's free angle reaches `target` while the tendons below their
+  // maximum now keep rising: ((target - theta0) k - saturated torque) / rate.
+  double AlphaAtAngle(int j, double target) const {
+    const double r = TorqueRate(act_, j, state_.alpha);
+    return ((target - act_.rest[j]) * act_.stiffness[j] - SaturatedTorque(act_, j, state_.alpha)) / r;
+  }
+
+  // The ramp force at which a moving joint next reaches a limit (infinity if none).
   double NextLimitAlpha() const {
     double next = std::numeric_limits<double>::infinity();
     for (int j = 0; j < hand_.NumJoints(); ++j) {
       if (!JointMoving(j)) continue;
       const Joint& jt = hand_.joints[j];
-      const double r = act_.moment_arm[j];
-      const double target = r > 0.0 ? jt.upper : jt.lower;
-      next = std::min(next, (target - act_.rest[j]) * act_.stiffness[j] / r);
+      next = std::min(next, AlphaAtAngle(j, TorqueRate(act_, j, state_.alpha) > 0.0 ? jt.upper : jt.lower));
     }
     // A joint clamped at the limit it moves away from starts moving when its free angle crosses it.
     for (int j = 0; j < hand_.NumJoints(); ++j) {
       const Joint& jt = hand_.joints[j];
-      const double r = act_.moment_arm[j];
+      const double r = TorqueRate(act_, j, state_.alpha);
       if (state_.blocked[j] || JointMoving(j) || r == 0.0) continue;
-      const double target = r > 0.0 ? jt.lower : jt.upper;
-      const double at = (target - act_.rest[j]) * act_.stiffness[j] / r;
+      const double at = AlphaAtAngle(j, r > 0.0 ? jt.lower : jt.upper);
       if (at > state_.alpha) next = std::min(next, at);
     }
+    return next;
+  }
+
+  // The next ramp force at which a tendon reaches its maximum and stops rising (infinity if none).
+  double NextTendonMax() const {
+    double next = std::numeric_limits<double>::infinity();
+    for (int t = 0; t < act_.NumTendons(); ++t)
+      if (act_.max_forces[t] > state_.alpha) next = std::min(next, act_.max_forces[t]);
     return next;
   }
 
@@ -172,11 +208,12 @@ class Closer {
         dalpha = std::min(dalpha, last_step[l]);
       }
       const double limit_alpha = NextLimitAlpha();
-      double next = std::min({state_.alpha + dalpha, limit_alpha, alpha_max});
+      const double tendon_alpha = NextTendonMax();
+      double next = std::min({state_.alpha + dalpha, limit_alpha, tendon_alpha, alpha_max});
       if (!(next > state_.alpha)) next = std::min(alpha_max, state_.alpha + 1e-9);
       state_.alpha = next;
       SetFreeJoints(next);
-      if (next >= alpha_max || next >= limit_alpha || !AnyLinkMoving()) return true;
+      if (next >= alpha_max || next >= limit_alpha || next >= tendon_alpha || !AnyLinkMoving()) return true;
     }
     return true;  // many small steps: the outer loop continues from here
   }
@@ -186,7 +223,7 @@ class Closer {
     const Mat3X jac = PointJacobian(hand_, ws_->world()->LinkPoses(), l, point);
     Vec3 v = Vec3::Zero();
     for (int j : hand_.JointsToRoot(l))
-      if (JointMoving(j)) v += jac.col(j) * (act_.moment_arm[j] / act_.stiffness[j]);
+      if (JointMoving(j)) v += jac.col(j) * (TorqueRate(act_, j, state_.alpha) / act_.stiffness[j]);
     return v;
   }
 
@@ -329,6 +366,7 @@ class Closer {
 
   void End(QsOutcome outcome, const std::string& message) {
     result_->outcome = outcome;
+    result_->tendon_forces = act_.TendonForces(state_.alpha);
     result_->message = message;
     result_->final_q = state_.q;
     result_->contacts = state_.contacts;
@@ -470,6 +508,7 @@ QsResult Analyze(const Scene& scene, const Placement& placement, const Actuation
     result.outcome = QsOutcome::kNoContact;
     result.message = "the hand never touched the object along the approach";
     result.final_q = placement.q;
+    result.tendon_forces = actuation.TendonForces(0.0);
     result.seconds = SecondsSince(t0);
     return result;
   }

@@ -2,14 +2,15 @@
 // event, solve the contact-force QP (section III-B) at every new contact, and label the grasp.
 //
 // The hand is placed by core's Place (rest posture advanced to first contact). Then the
-// tendon force alpha rises from 0; a free joint follows clamp(theta0 + r alpha / k). The next
-// event is the smallest alpha at which a moving link touches the object (conservative
-// advancement on distance queries, to within QuasistaticParams::contact_tolerance) or a free
-// joint reaches a limit. A contact on link L blocks every joint from the finger's root to L
+// ramp force alpha rises from 0, each tendon pulling min(alpha, its max_force) (one tendon: its
+// force); a free joint follows clamp(theta0 + R alpha / k). The next event is the smallest alpha
+// at which a moving link touches the object (conservative advancement on distance queries, to
+// within QuasistaticParams::contact_tolerance), a free joint reaches a limit or a tendon reaches
+// its maximum. A contact on link L blocks every joint from the finger's root to L
 // (GraspIt!'s rule; under blocking "opposing" only a contact the link moves into blocks). Each
 // new contact solves the QP: infeasible -> slip; |o_f| above the closing threshold (qs_model.h)
-// -> pushed. When every finger is stopped or alpha reaches tendon_force,
-// alpha = tendon_force and the QP is solved once more (infeasible -> final_slip); then the GWS
+// -> pushed. When every finger is stopped or alpha reaches the largest max_force (tendon_force),
+// every tendon is set to its maximum and the QP is solved once more (infeasible -> final_slip); then the GWS
 // epsilon (Ferrari-Canny L1) prunes weak grasps.
 #pragma once
 
@@ -59,7 +60,7 @@ struct QsContact {
 // One QP solved during the analysis.
 struct QsEvent {
   QsStage stage{QsStage::kClosing};
-  double alpha{0.0};            // tendon force (N)
+  double alpha{0.0};            // ramp force (N): tendon t pulled min(alpha, max_t)
   std::vector<int> new_links;   // links that touched at this event (empty for kFinal)
   QpStatus qp_status{QpStatus::kError};
   double unbalanced_force{0.0}; // |o_f| (N)
@@ -73,6 +74,8 @@ struct QsResult {
   std::string message;
   Pose palm{Pose::Identity()};  // palm frame in the object frame after the placement
   VecX final_q;                 // joint angles at the end of the closing (rad)
+  VecX tendon_forces;           // each tendon's force where the analysis ended (N): its maximum
+                                // after the final QP, else at the event that ended the closing
   std::vector<QsEvent> events;
   std::vector<QsContact> contacts;  // final contacts, object frame
   double max_unbalanced{0.0};       // max |o_f| over the closing QPs (N)

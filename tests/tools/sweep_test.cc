@@ -50,16 +50,44 @@ TEST(SweepTest, DesignRatiosSetTheDistalJointsExactly) {
   const Actuation a = WithDesignRatios(scene.hand, SceneActuation(scene), 0.8, 0.3);
   for (const Finger& f : scene.hand.fingers) {
     const int p = f.joints[0], d = f.joints[1];
-    EXPECT_DOUBLE_EQ(a.moment_arm[p], 0.010);
+    EXPECT_DOUBLE_EQ(a.moment_arms(p, 0), 0.010);
     EXPECT_DOUBLE_EQ(a.stiffness[p], 0.25);
-    EXPECT_DOUBLE_EQ(a.moment_arm[d], 0.8 * 0.010);
+    EXPECT_DOUBLE_EQ(a.moment_arms(d, 0), 0.8 * 0.010);
     EXPECT_DOUBLE_EQ(a.stiffness[d], 0.3 * 0.25);
     EXPECT_DOUBLE_EQ(a.rest[d], scene.hand.joints[d].rest);
   }
   EXPECT_DOUBLE_EQ(a.torque_ratio, 0.8);
   EXPECT_DOUBLE_EQ(a.stiffness_ratio, 0.3);
   // The scene itself is not changed.
-  EXPECT_DOUBLE_EQ(SceneActuation(scene).moment_arm[scene.hand.fingers[0].joints[1]], 0.006);
+  EXPECT_DOUBLE_EQ(SceneActuation(scene).moment_arms(scene.hand.fingers[0].joints[1], 0), 0.006);
+}
+
+// A hand of one tendon per finger (scenes/mug_tendons.yaml): the ratios apply within each finger
+// and per tendon, r_distal,t = ratio r_root,t, and a cell counts what the one-tendon mug's does
+// (both hands' tendons pull 40 N through the same arms).
+TEST(SweepTest, SeveralTendonHandTakesTheRatiosPerTendon) {
+  const Scene one = LoadScene(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug.yaml");
+  const Scene four = LoadScene(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug_tendons.yaml");
+  const Actuation a = WithDesignRatios(four.hand, SceneActuation(four), 0.4, 0.3);
+  ASSERT_EQ(a.NumTendons(), 4);
+  for (size_t f = 0; f < four.hand.fingers.size(); ++f) {
+    const int p = four.hand.fingers[f].joints[0], d = four.hand.fingers[f].joints[1];
+    for (int t = 0; t < 4; ++t) {
+      EXPECT_DOUBLE_EQ(a.moment_arms(p, t), t == static_cast<int>(f) ? 0.010 : 0.0);
+      EXPECT_DOUBLE_EQ(a.moment_arms(d, t), t == static_cast<int>(f) ? 0.4 * 0.010 : 0.0);
+    }
+    EXPECT_DOUBLE_EQ(a.stiffness[d], 0.3 * 0.25);
+  }
+  SweepOptions o = SmallSweep("");
+  o.candidates = 16;
+  const std::vector<std::pair<double, double>> cells = {{0.4, 0.3}, {1.0, 0.6}};
+  const std::vector<SweepCell> x = RunCells(one, o, cells), y = RunCells(four, o, cells);
+  ASSERT_EQ(x.size(), 2u);
+  ASSERT_EQ(y.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(x[i].stable, y[i].stable);
+    EXPECT_EQ(x[i].candidates, y[i].candidates);
+  }
 }
 
 TEST(SweepTest, CandidatesAreAFixedEvenlySpacedChoice) {

@@ -24,6 +24,7 @@ CorpusTemplate LoadCorpusTemplate(const std::string& hand_path, const std::strin
   }
   t.path = hand_path;
   t.scene.hand = LoadHand(hand_path, &t.scene.files_read);
+  if (!t.scene.hand.tendons.empty()) t.scene.quasistatic.tendon_force = t.scene.hand.max_force;  // the ramp's end
   if (t.scene.quasistatic.tendon_force > t.scene.hand.max_force + 1e-9) {
     char message[160];
     std::snprintf(message, sizeof(message), "the default tendon_force (%g N) exceeds the hand's max_force (%g N)",

@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/actuation.h"
 #include "core/atomic_file.h"
 #include "core/scene_params.h"
 
@@ -59,6 +60,9 @@ json QsJson(const Scene& scene, const QsResult& r) {
   // Written only when computed (stable grasps under a model with pose samples), so the models
   // without them keep their results as they were.
   if (r.robustness >= 0.0) out["robustness"] = r.robustness;
+  // A hand with `tendons:`: each tendon's force where the analysis ended, in the order of
+  // parameters.tendons (the one-tendon form's is the last event's alpha).
+  if (!scene.hand.tendons.empty()) out["tendon_forces"] = ToJson(r.tendon_forces);
   return out;
 }
 
@@ -91,6 +95,12 @@ json ParametersJson(const Scene& scene, const PipelineOptions& options, const ch
               {"dynamics", mode}, {"limit", options.limit}};
   for (const ParamSection& section : SceneParamSections())
     for (const SceneParam& p : section.params) out[p.key] = ToJson(p.get(scene));
+  // The actuators of A alpha: the hand's tendons, or the one tendon at quasistatic.tendon_force.
+  const Actuation actuation = SceneActuation(scene);
+  json tendons = json::array();
+  for (int t = 0; t < actuation.NumTendons(); ++t)
+    tendons.push_back({{"name", actuation.tendon_names[t]}, {"max_force", actuation.max_forces[t]}});
+  out["tendons"] = tendons;
   return out;
 }
 

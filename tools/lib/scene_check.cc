@@ -45,6 +45,14 @@ void PrintSceneCheck(const Scene& scene, std::ostream& out, const Decomposition*
   }
   out << Format("  (free@alpha: the unobstructed posture at the tendon force %.1f N)\n",
                 scene.quasistatic.tendon_force);
+  for (const Tendon& t : hand.tendons) {
+    std::string arms;
+    for (int j = 0; j < hand.NumJoints(); ++j)
+      if (t.moment_arm[j] != 0.0) arms += Format(" %s %.2f mm", hand.joints[j].name.c_str(), t.moment_arm[j] * 1e3);
+    out << Format("  tendon %s: max force %.1f N, moment arms%s\n", t.name.c_str(), t.max_force, arms.c_str());
+  }
+  if (!hand.tendons.empty())
+    out << "  (the joints' moment_arm column is the one-tendon form's; each tendon pulls min(alpha, its max force))\n";
   const Vec3 size = obj.bbox.Size() * 1e3;
   const Vec3 com = obj.mass_properties.com * 1e3;
   out << Format("object %s: %zu parts, %d vertices, %d triangles\n", obj.mesh_path.c_str(),
