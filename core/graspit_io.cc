@@ -374,10 +374,11 @@ Hand LoadGraspitRobot(const std::string& xml_path, std::vector<std::string>* fil
   hand.urdf_path = xml_path;
   hand.max_force = 40.0;
 
-  // DOFs: all of them map onto the one tendon (docs/design.md section 19).
+  // DOFs: one maps onto the one tendon, several onto one tendon each (docs/design.md section 19).
   const std::vector<const TiXmlElement*> dofs = Children(root, "dof");
   if (dofs.empty()) xml.Fail(root, "no <dof>: a GraspIt! robot has at least one degree of freedom");
   double max_effort = 0.0;
+  std::vector<double> dof_effort(dofs.size(), 0.0);
   for (size_t n = 0; n < dofs.size(); ++n) {
     const TiXmlElement& dof = *dofs[n];
     const char* type = dof.Attribute("type");
@@ -391,11 +392,15 @@ Hand LoadGraspitRobot(const std::string& xml_path, std::vector<std::string>* fil
       const double f = xml.Number(*e, "force in GraspIt! units, 1e-6 N");
       if (!(f > 0.0)) xml.Fail(*e, "<maxEffort> must be positive");
       max_effort = std::max(max_effort, f * kGraspitNewton);
+      dof_effort[n] = f * kGraspitNewton;
     }
   }
-  if (dofs.size() > 1 && warn)
-    warn(xml_path + ": " + std::to_string(dofs.size()) + " DOFs; all joints are driven by the one tendon");
   if (max_effort > 0.0) hand.max_force = max_effort;
+  // Several DOFs: tendon "dof<n>" of max force the DOF's <maxEffort> (else 40 N) drives its joints.
+  if (dofs.size() > 1)
+    for (size_t n = 0; n < dofs.size(); ++n)
+      hand.tendons.push_back(Tendon{"dof" + std::to_string(n), dof_effort[n] > 0.0 ? dof_effort[n] : 40.0, VecX()});
+  for (const Tendon& t : hand.tendons) hand.max_force = t.max_force > hand.max_force ? t.max_force : hand.max_force;
 
   Pose hand_in_palm = Pose::Identity();
   if (const TiXmlElement* approach = Child(root, "approachDirection")) hand_in_palm = ApproachFrame(xml, *approach);
@@ -478,6 +483,12 @@ Hand LoadGraspitRobot(const std::string& xml_path, std::vector<std::string>* fil
       jt.upper = Deg2Rad(upper);
       jt.finger = finger;
       jt.moment_arm = kGraspitMomentArm * theta.ratio;
+      if (!hand.tendons.empty()) {  // the DOF's own tendon
+        for (Tendon& tendon : hand.tendons) tendon.moment_arm.conservativeResize(hand.NumJoints() + 1);
+        for (Tendon& tendon : hand.tendons) tendon.moment_arm[hand.NumJoints()] = 0.0;
+        hand.tendons[theta.dof].moment_arm[hand.NumJoints()] = jt.moment_arm;
+        jt.moment_arm = 0.0;
+      }
       jt.stiffness = k * kGraspitStiffness;
       jt.rest = rest;
       const Pose after = Translation(Vec3(a * kGraspitMetre, 0, 0)) * Rotation(Deg2Rad(alpha), Vec3::UnitX());

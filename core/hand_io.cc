@@ -92,8 +92,11 @@ Hand LoadHand(const std::string& yaml_path, std::vector<std::string>* files_read
   Hand hand = graspit ? LoadGraspitRobot(urdf_path, files_read, warn) : LoadUrdf(urdf_path, r.String("palm", ""), files_read);
   hand.name = r.String("name", hand.name);
   const bool has_tendons = r.Has("tendons");
-  if (has_tendons && r.Has("max_force"))
-    r.Fail("max_force", "is given per tendon (tendons[i].max_force) when the hand has tendons; remove it");
+  // A GraspIt! robot of several DOFs comes with one tendon per DOF; `tendons:` may replace them.
+  const bool file_tendons = !hand.tendons.empty() && !has_tendons;
+  if ((has_tendons || file_tendons) && r.Has("max_force"))
+    r.Fail("max_force", std::string("is given per tendon (tendons[i].max_force) when the hand has tendons") +
+                            (file_tendons ? " (the robot's DOFs, one each); give 'tendons' to change them" : "; remove it"));
   hand.max_force = r.Positive("max_force", graspit ? hand.max_force : 40.0);
 
   bool has_design = r.Has("design");
@@ -131,7 +134,8 @@ Hand LoadHand(const std::string& yaml_path, std::vector<std::string>* files_read
                        kv.first.Mark().line + 1);
     seen.insert(name);
     const bool derived = has_design && !is_root_joint.count(j);
-    ReadJointActuation(YamlReader(kv.second, yaml_path, "joints." + name), derived, graspit, has_tendons, &hand.joints[j]);
+    ReadJointActuation(YamlReader(kv.second, yaml_path, "joints." + name), derived, graspit, has_tendons || file_tendons,
+                       &hand.joints[j]);
   }
   if (has_tendons)  // a GraspIt! robot's joints without an entry drop the file's one-tendon arms
     for (Joint& jt : hand.joints) jt.moment_arm = 0.0;

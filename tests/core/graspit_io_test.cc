@@ -339,6 +339,63 @@ TEST_F(GraspitRobotTest, ApproachDirectionSetsTheHandFrame) {
   EXPECT_LT((hand.links[0].com - Vec3(0, 0.010, 0)).norm(), 1e-12);
 }
 
+// A robot of two DOFs (chain 0 on d0, chain 1 on d1) gets one tendon per DOF, "dof0" and
+// "dof1", of max force the DOF's <maxEffort> (5e7 and 2e7 x 1e-6 N = 50 N and 20 N) and arms
+// 40 mm x the coupling ratio at its own joints only (40, 24 mm; 0 at the other chain's). The
+// hand YAML may not set a joint's moment_arm or max_force then, and its `tendons:` replace the file's.
+TEST_F(GraspitRobotTest, SeveralDofsGiveOneTendonEach) {
+  test::TempDir dir;
+  fs::copy(kData + "/two_finger", dir.path() + "/two_finger", fs::copy_options::recursive);
+  std::string xml = ReadText(kData + "/two_finger/two_finger.xml");
+  const std::string dof_end = "</dof>";
+  xml.replace(xml.find(dof_end), dof_end.size(), "</dof>\n    <dof type=\"c\"><maxEffort>2.0e+7</maxEffort></dof>");
+  // Chain 1 (from the second <chain>) on d1.
+  const size_t chain1 = xml.find("<chain>", xml.find("<chain>") + 1);
+  for (size_t at = xml.find("<theta>d0", chain1); at != std::string::npos; at = xml.find("<theta>d0", at))
+    xml.replace(at, 9, "<theta>d1");
+  const std::string robot = dir.Write("two_finger/two_dofs.xml", xml);
+  const Hand hand = LoadGraspitRobot(robot);
+  ASSERT_EQ(hand.tendons.size(), 2u);
+  EXPECT_EQ(hand.tendons[0].name, "dof0");
+  EXPECT_EQ(hand.tendons[1].name, "dof1");
+  EXPECT_NEAR(hand.tendons[0].max_force, 50.0, 1e-9);
+  EXPECT_NEAR(hand.tendons[1].max_force, 20.0, 1e-9);
+  EXPECT_NEAR(hand.max_force, 50.0, 1e-9);
+  const VecX& a0 = hand.tendons[0].moment_arm;
+  const VecX& a1 = hand.tendons[1].moment_arm;
+  ASSERT_EQ(a0.size(), 4);
+  ASSERT_EQ(a1.size(), 4);
+  EXPECT_NEAR(a0[0], 0.040, 1e-15);
+  EXPECT_NEAR(a0[1], 0.024, 1e-15);
+  EXPECT_EQ(a0[2], 0.0);
+  EXPECT_EQ(a0[3], 0.0);
+  EXPECT_EQ(a1[0], 0.0);
+  EXPECT_EQ(a1[1], 0.0);
+  EXPECT_NEAR(a1[2], 0.040, 1e-15);
+  EXPECT_NEAR(a1[3], 0.024, 1e-15);
+  for (const Joint& jt : hand.joints) EXPECT_EQ(jt.moment_arm, 0.0);
+
+  // Through a hand YAML: the file's tendons stand; a joint moment_arm or max_force is refused.
+  const Hand from_yaml = LoadHand(dir.Write("ok.yaml", "graspit: " + robot + "\n"));
+  EXPECT_EQ(from_yaml.tendons.size(), 2u);
+  for (const char* bad : {"joints:\n  chain1_joint0: {moment_arm: 0.01}\n", "max_force: 30\n"}) {
+    try {
+      LoadHand(dir.Write("bad.yaml", "graspit: " + robot + "\n" + bad));
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("tendons"), std::string::npos) << e.what();
+    }
+  }
+  // `tendons:` replaces them: one tendon over both chains' root joints.
+  const Hand one = LoadHand(dir.Write("one.yaml", "graspit: " + robot +
+                                                      "\ntendons:\n  - {name: all, max_force: 30, moment_arms: "
+                                                      "{chain0_joint0: 0.01, chain1_joint0: 0.01}}\n"));
+  ASSERT_EQ(one.tendons.size(), 1u);
+  EXPECT_DOUBLE_EQ(one.tendons[0].moment_arm[2], 0.01);
+  EXPECT_EQ(one.tendons[0].moment_arm[1], 0.0);
+}
+
 // The hand YAML completes or overrides the file's actuation; two_finger.yaml sets the moment arms
 // to 10 and 6 mm and damping, keeping the file's springs and rest angles.
 TEST_F(GraspitRobotTest, HandYamlOverridesTheActuation) {
