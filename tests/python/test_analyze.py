@@ -90,3 +90,16 @@ def test_threads_and_gil(mug):
     assert [r.outcome for r in both] == [r.outcome for r in one]
     with pytest.raises(ValueError, match="threads"):
         graspsim.analyze_all(mug, ids, threads=-1)
+
+
+def test_several_tendons_at_one_force_equal_the_one_tendon_mug(mug):
+    """scenes/mug_tendons.yaml: one tendon per finger, each at 40 N with the one-tendon arms, so
+    each tendon pulls what the one tendon pulls and the analysis is the mug's own."""
+    four = graspsim.load_scene(os.path.join(os.path.dirname(MUG), "mug_tendons.yaml"))
+    for c in (10, 12):
+        a, b = graspsim.analyze(mug, c), graspsim.analyze(four, c)
+        assert b.outcome == a.outcome
+        assert b.quality == a.quality
+        assert b.final_q.tolist() == a.final_q.tolist()
+        assert a.tendon_forces.tolist() == [40.0]
+        assert b.tendon_forces.tolist() == [40.0] * 4
