@@ -21,6 +21,12 @@ double Actuation::TendonTorque(int j, const VecX& alpha) const {
   return tau;
 }
 
+double Actuation::RampTorque(int j, double s) const {
+  double tau = moment_arms(j, 0) * std::min(s, max_forces[0]);
+  for (int t = 1; t < NumTendons(); ++t) tau += moment_arms(j, t) * std::min(s, max_forces[t]);
+  return tau;
+}
+
 Actuation HandActuation(const Hand& hand, double tendon_force, double default_damping) {
   const int n = hand.NumJoints();
   Actuation a;

@@ -36,6 +36,8 @@ struct Actuation {
   VecX TendonForces(double s) const;
   // sum_t r_jt alpha_t: joint j's tendon torque (N m).
   double TendonTorque(int j, const VecX& alpha) const;
+  // The same at ramp force s, alpha = TendonForces(s) (no allocation; the same sum to the bit).
+  double RampTorque(int j, double s) const;
 };
 
 // The hand file's actuation; damping = each joint's own, else `default_damping`. A hand without

@@ -55,7 +55,7 @@ std::vector<std::vector<double>> ReachBounds(const Hand& hand) {
 
 // Joint j's unclamped free angle at ramp force s: theta0 + sum_t r_jt min(s, max_t) / k.
 double RawAngle(const Actuation& act, int j, double s) {
-  return act.rest[j] + act.TendonTorque(j, act.TendonForces(s)) / act.stiffness[j];
+  return act.rest[j] + act.RampTorque(j, s) / act.stiffness[j];
 }
 
 // The free angle of joint j at ramp force s, and which limit (if any) clamps it.
