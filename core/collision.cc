@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "core/internal/bullet_geometry.h"
+#include "core/internal/contact_patch.h"
 #include "core/internal/surface_proximity.h"
 
 namespace graspsim {
@@ -23,6 +24,26 @@ using internal::ToBt;
 
 // Contacts of one patch closer than this to each other are one contact (m).
 constexpr double kPatchSpacing = 0.002;
+
+// At most this many patch corners per (link shape, object part) pair.
+constexpr int kPatchMaxPoints = 8;
+
+// The points of a posed link shape that can lie flat against a plane of normal `normal` (object
+// frame): its corners, and for a cylinder the two ends of the generator that reaches farthest
+// along the normal (a side lying on a face is that line). None for a sphere.
+std::vector<Vec3> PatchPoints(const internal::ProximityShape& ls, const Pose& shape_pose, const Vec3& normal) {
+  std::vector<Vec3> out;
+  out.reserve(ls.corners.size() + 2);
+  for (const Vec3& c : ls.corners) out.push_back(shape_pose * c);
+  if (ls.cylinder_radius > 0.0) {
+    const Vec3 m = shape_pose.linear().transpose() * normal;
+    const double radial = std::hypot(m.x(), m.y());
+    if (radial > 1e-12)
+      for (double z : {-ls.cylinder_half_length, ls.cylinder_half_length})
+        out.push_back(shape_pose * Vec3(ls.cylinder_radius * m.x() / radial, ls.cylinder_radius * m.y() / radial, z));
+  }
+  return out;
+}
 
 // Lower bound of the distance between two axis-aligned boxes (0 when they overlap).
 double AabbGap(const btVector3& amin, const btVector3& amax, const btVector3& bmin, const btVector3& bmax) {
@@ -72,7 +93,7 @@ void CollisionWorld::SetHandState(const Pose& palm_in_object, const VecX& q) {
 }
 
 void CollisionWorld::VisitPairs(int link, const std::function<double()>& bound,
-                                const std::function<void(const ContactPoint&)>& visit) const {
+                                const std::function<void(const ContactPoint&, int shape)>& visit) const {
   const std::vector<internal::ProximityPart>& parts = geometry_->parts();
   const internal::SurfaceProximity* surface = geometry_->surface();
   for (int s : geometry_->shapes_of_link(link)) {
@@ -88,7 +109,7 @@ void CollisionWorld::VisitPairs(int link, const std::function<double()>& bound,
       ++num_queries_;
       if (surface->Closest(s, shape_pose, &cp, bound())) {
         cp.link = link;
-        visit(cp);
+        visit(cp, s);
       }
       continue;
     }
@@ -96,7 +117,7 @@ void CollisionWorld::VisitPairs(int link, const std::function<double()>& bound,
       if (AabbGap(smin, smax, parts[p].aabb_min, parts[p].aabb_max) > bound()) continue;
       ContactPoint cp;
       ++num_queries_;
-      if (Closest(ls, tf, parts[p], static_cast<int>(p), &cp)) visit(cp);
+      if (Closest(ls, tf, parts[p], static_cast<int>(p), &cp)) visit(cp, s);
     }
   }
 }
@@ -104,7 +125,7 @@ void CollisionWorld::VisitPairs(int link, const std::function<double()>& bound,
 double CollisionWorld::LinkDistance(int link, ContactPoint* closest, double max_distance) const {
   double best = std::numeric_limits<double>::infinity();
   VisitPairs(link, [&] { return std::min(best, max_distance); },
-             [&](const ContactPoint& cp) {
+             [&](const ContactPoint& cp, int) {
                if (cp.distance < best) {
                  best = cp.distance;
                  if (closest) *closest = cp;
@@ -125,7 +146,7 @@ double CollisionWorld::HandDistance(int* closest_link) const {
   return best;
 }
 
-std::vector<ContactPoint> CollisionWorld::LinkContacts(int link, double tolerance) const {
+std::vector<ContactPoint> CollisionWorld::LinkContacts(int link, double tolerance, bool patches) const {
   std::vector<ContactPoint> out;
   if (const internal::SurfaceProximity* surface = geometry_->surface()) {
     // One surface: the closest pair of each touching link shape, and the patch around it.
@@ -147,9 +168,19 @@ std::vector<ContactPoint> CollisionWorld::LinkContacts(int link, double toleranc
     }
     return out;
   }
+  const internal::PatchOptions patch_options{tolerance, kPatchSpacing, kPatchMaxPoints};
   VisitPairs(link, [&] { return tolerance; },
-             [&](const ContactPoint& cp) {
-               if (cp.distance <= tolerance) out.push_back(cp);
+             [&](const ContactPoint& cp, int s) {
+               if (cp.distance > tolerance) return;
+               if (!patches) {
+                 out.push_back(cp);
+                 return;
+               }
+               const internal::ProximityShape& ls = geometry_->link_shapes()[s];
+               const std::vector<Vec3> link_points = PatchPoints(ls, link_poses_[link] * ls.origin, cp.normal);
+               for (const ContactPoint& c :
+                    internal::ContactPatch(link_points, geometry_->parts()[cp.part].vertices, cp, patch_options))
+                 out.push_back(c);
              });
   return out;
 }

@@ -44,16 +44,19 @@ class CollisionWorld {
   // Min of LinkDistance over all links (the palm included).
   double HandDistance(int* closest_link = nullptr) const;
   // Contact points of `link` with the object within `tolerance` (m): for convex-part objects one
-  // per (link shape, object part) pair; for a surface object the closest point of each link
-  // shape and the patch around it (the shape's corners within the tolerance, 2 mm apart at least).
-  std::vector<ContactPoint> LinkContacts(int link, double tolerance) const;
+  // per (link shape, object part) pair, or with `patches` the corners of each pair's contact
+  // polygon (docs/design.md section 5, at most 8 per pair, 2 mm apart; a pair touching at a
+  // vertex stays one point); for a surface object the closest point of each link shape and the
+  // patch around it (the shape's corners within the tolerance, 2 mm apart at least).
+  std::vector<ContactPoint> LinkContacts(int link, double tolerance, bool patches = false) const;
 
   int NumQueries() const { return num_queries_; }
 
  private:
   // Closest pairs of every (link shape, object part) whose bounding boxes are within bound().
+  // `visit` gets the pair's closest points and its link shape's index.
   void VisitPairs(int link, const std::function<double()>& bound,
-                  const std::function<void(const ContactPoint&)>& visit) const;
+                  const std::function<void(const ContactPoint&, int shape)>& visit) const;
 
   std::shared_ptr<const SceneGeometry> geometry_;
   std::vector<Pose> link_poses_;

@@ -36,6 +36,7 @@ struct QuasistaticParams {
   double threshold_weight_fraction{1.0};   // closing threshold per weight m g when closing_threshold is "weight" (-)
   std::string palm_contacts{"model"};      // "in_qp" | "ignored" (left out of the QP, kept for epsilon and the link count)
   std::string blocking{"model"};           // "any_touch" | "opposing" (a contact blocks only when it opposes the motion)
+  std::string patches{"model"};            // "off" (one point per link shape and object part) | "on" (the contact polygon's corners)
   // The weight through the compliance (section 14): "on" makes a grasp stable only when it also
   // holds its weight; "model" is off under both models.
   std::string weight{"model"};             // "off" | "on"

@@ -121,6 +121,9 @@ std::vector<ParamSection> MakeSections() {
         Field<&S::quasistatic, &Q::blocking>(
             "blocking", "", "a contact blocks its finger on any touch, or only when it opposes the link's motion",
             OneOf({"model", "any_touch", "opposing"})),
+        Field<&S::quasistatic, &Q::patches>(
+            "patches", "", "convex-part contacts: one point per link shape and part, or the contact polygon's corners",
+            OneOf({"model", "off", "on"})),
         Field<&S::quasistatic, &Q::weight>("weight", "",
                                            "a stable grasp must also hold its weight through the hand's compliance",
                                            OneOf({"model", "off", "on"})),

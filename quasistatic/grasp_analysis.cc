@@ -163,7 +163,7 @@ class Closer {
         const double bound = std::min(1.0, std::max(2.0 * tol_, dalpha * v + tol_));
         const double d = ws_->world()->LinkDistance(l, nullptr, bound);
         if (d <= tol_) {
-          if (!model_.block_on_opposing || Blocks(l, ws_->world()->LinkContacts(l, tol_))) return HandleNewContacts();
+          if (!model_.block_on_opposing || Blocks(l, ws_->world()->LinkContacts(l, tol_, model_.patches))) return HandleNewContacts();
           last_step[l] = 0.5 * tol_ / v;  // touching without opposing the motion: keeps closing
           dalpha = std::min(dalpha, last_step[l]);
           continue;
@@ -213,7 +213,7 @@ class Closer {
     std::vector<int> new_links;
     for (int l = 0; l < hand_.NumLinks(); ++l) {
       if (state_.link_touching[l]) continue;
-      const std::vector<ContactPoint> points = ws_->world()->LinkContacts(l, tol_);
+      const std::vector<ContactPoint> points = ws_->world()->LinkContacts(l, tol_, model_.patches);
       if (!Blocks(l, points)) continue;
       new_links.push_back(l);
       state_.link_touching[l] = true;

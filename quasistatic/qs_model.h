@@ -13,6 +13,7 @@ struct QsModel {
   Threshold threshold{Threshold::kFixed};
   bool palm_in_qp{true};              // palm contacts enter the contact-force QP
   bool block_on_opposing{false};      // a contact blocks its finger only when it opposes the motion
+  bool patches{false};                // convex-part contacts are their contact polygons' corners
   bool weight_hold{false};            // a stable grasp must also hold its weight (weight_hold.h)
   int pose_samples{0};                // perturbed palm poses per stable grasp (0: no robustness)
 };

@@ -88,6 +88,27 @@ std::unique_ptr<btConvexShape> ProximityPrimitive(const Shape& s) {
   return shape;
 }
 
+// Points of a primitive link shape for contact patches (shape frame): a box's 8 corners, 16
+// points on each cylinder rim; a sphere touches at one point and has none.
+void SetPatchPoints(const Shape& s, ProximityShape* out) {
+  switch (s.type) {
+    case Shape::Type::kBox:
+      for (int i = 0; i < 8; ++i)
+        out->corners.emplace_back((i & 1 ? 0.5 : -0.5) * s.box_size.x(), (i & 2 ? 0.5 : -0.5) * s.box_size.y(),
+                                  (i & 4 ? 0.5 : -0.5) * s.box_size.z());
+      break;
+    case Shape::Type::kCylinder:
+      out->cylinder_radius = s.radius;
+      out->cylinder_half_length = 0.5 * s.length;
+      for (int k = 0; k < 16; ++k)
+        for (double z : {-0.5 * s.length, 0.5 * s.length})
+          out->corners.emplace_back(s.radius * std::cos(k * kPi / 8), s.radius * std::sin(k * kPi / 8), z);
+      break;
+    case Shape::Type::kSphere:
+    case Shape::Type::kMesh: break;
+  }
+}
+
 // The compound's only child when it sits at the body frame (a compound costs a level of
 // midphase per pair), else the compound.
 btCollisionShape* Simplify(btCompoundShape* compound) {
@@ -131,12 +152,22 @@ void SceneGeometry::BuildProximity() {
         // A link mesh is used through its convex hull, one hull per part.
         for (const MeshPart& part : s.mesh.parts) {
           shapes_of_link_[l].push_back(static_cast<int>(link_shapes_.size()));
-          link_shapes_.push_back({l, s.origin, ProximityHull(part.vertices)});
+          ProximityShape shape;
+          shape.link = l;
+          shape.origin = s.origin;
+          shape.shape = ProximityHull(part.vertices);
+          shape.corners = part.vertices;
+          link_shapes_.push_back(std::move(shape));
         }
         continue;
       }
       shapes_of_link_[l].push_back(static_cast<int>(link_shapes_.size()));
-      link_shapes_.push_back({l, s.origin, ProximityPrimitive(s)});
+      ProximityShape shape;
+      shape.link = l;
+      shape.origin = s.origin;
+      shape.shape = ProximityPrimitive(s);
+      SetPatchPoints(s, &shape);
+      link_shapes_.push_back(std::move(shape));
     }
   }
   if (!scene_.object.convex_parts) {
@@ -161,6 +192,7 @@ void SceneGeometry::BuildProximity() {
   for (const MeshPart& part : scene_.object.mesh.parts) {
     ProximityPart p;
     p.shape = ProximityHull(part.vertices);
+    p.vertices = part.vertices;
     btTransform id;
     id.setIdentity();
     p.shape->getAabb(id, p.aabb_min, p.aabb_max);

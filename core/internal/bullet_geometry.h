@@ -43,12 +43,18 @@ struct ProximityShape {
   int link{-1};
   Pose origin{Pose::Identity()};  // shape frame in the link frame
   std::unique_ptr<btConvexShape> shape;
+  // For contact patches (shape frame): a box's corners, a hull's vertices, a cylinder's rim
+  // points; a cylinder's radius and half length (0 for the other shapes); a sphere has none.
+  std::vector<Vec3> corners;
+  double cylinder_radius{0.0};
+  double cylinder_half_length{0.0};
 };
 
 // Proximity role: one convex object part (its hull, margin 0), object frame.
 struct ProximityPart {
   std::unique_ptr<btConvexHullShape> shape;
   btVector3 aabb_min, aabb_max;  // object frame
+  std::vector<Vec3> vertices;    // object frame, for contact patches
 };
 
 class SurfaceProximity;  // core/internal/surface_proximity.h

@@ -13,7 +13,8 @@ namespace {
 TEST(FidelityTest, TheVariantsAndWhatTheirScenesResolveTo) {
   std::vector<std::string> names;
   for (const ModelVariant& v : ModelVariants()) names.push_back(v.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"paper", "review", "+pose", "+weight", "robust"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"paper", "review", "+pose", "+weight", "robust",
+                                                       "review+patches", "robust+patches"}));
   Scene scene;  // the defaults: the paper model
   scene.quasistatic.tendon_force = 30.0;
   const Scene paper = VariantScene(scene, ModelVariants()[0]);
@@ -21,6 +22,16 @@ TEST(FidelityTest, TheVariantsAndWhatTheirScenesResolveTo) {
   const Scene pose = VariantScene(scene, ModelVariants()[2]);
   const Scene weight = VariantScene(scene, ModelVariants()[3]);
   const Scene robust = VariantScene(scene, ModelVariants()[4]);
+  const Scene review_patches = VariantScene(scene, ModelVariants()[5]);
+  const Scene robust_patches = VariantScene(scene, ModelVariants()[6]);
+  EXPECT_FALSE(ResolveModel(review.quasistatic).patches);
+  EXPECT_FALSE(ResolveModel(robust.quasistatic).patches);
+  EXPECT_TRUE(ResolveModel(review_patches.quasistatic).patches);
+  EXPECT_TRUE(ResolveModel(review_patches.quasistatic).rank_by_force);
+  EXPECT_EQ(ResolveModel(review_patches.quasistatic).pose_samples, 0);
+  EXPECT_TRUE(ResolveModel(robust_patches.quasistatic).patches);
+  EXPECT_EQ(ResolveModel(robust_patches.quasistatic).pose_samples, 16);
+  EXPECT_TRUE(UsesRobustRanking(robust_patches));
   EXPECT_TRUE(ResolveModel(weight.quasistatic).weight_hold);  // review + the weight stage
   EXPECT_TRUE(ResolveModel(weight.quasistatic).rank_by_force);
   EXPECT_FALSE(ResolveModel(review.quasistatic).weight_hold);

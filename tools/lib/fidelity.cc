@@ -56,7 +56,7 @@ ParamValue ParseOverride(const SceneParam& p, const std::string& text) {
 bool SameAnalysis(const Scene& a, const Scene& b) {
   const QsModel ma = ResolveModel(a.quasistatic), mb = ResolveModel(b.quasistatic);
   if (ma.rank_by_force != mb.rank_by_force || ma.links_before_final_qp != mb.links_before_final_qp ||
-      ma.threshold != mb.threshold || ma.palm_in_qp != mb.palm_in_qp || ma.block_on_opposing != mb.block_on_opposing ||
+      ma.threshold != mb.threshold || ma.palm_in_qp != mb.palm_in_qp || ma.block_on_opposing != mb.block_on_opposing || ma.patches != mb.patches ||
       ma.pose_samples != mb.pose_samples || ma.weight_hold != mb.weight_hold ||
       (ma.weight_hold && a.quasistatic.weight_residual != b.quasistatic.weight_residual))
     return false;
@@ -210,6 +210,8 @@ const std::vector<ModelVariant>& ModelVariants() {
       {"+pose", {{"model", "review"}, {"pose_samples", "16"}}},
       {"+weight", {{"model", "review"}, {"weight", "on"}}},
       {"robust", {{"model", "robust"}}},
+      {"review+patches", {{"model", "review"}, {"patches", "on"}}},
+      {"robust+patches", {{"model", "robust"}, {"patches", "on"}}},
   };
   return variants;
 }
