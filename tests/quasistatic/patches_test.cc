@@ -1,6 +1,7 @@
-// Contact patches in the contact-force QP and in GWS epsilon: a flat pad on a flat face resists a
-// twist about the normal up to the torque worked out by hand, which one point contact cannot, and
-// two pads pinching a cube span the six wrench dimensions that two points do not.
+// Contact patches in the contact-force QP, GWS epsilon and Algorithm 1: a flat pad on a flat face
+// resists a twist about the normal up to the torque worked out by hand, which one point contact
+// cannot; two pads pinching a cube span the six wrench dimensions that two points do not; and a
+// finger closing onto a wall stops where it did, with its line contact as two points.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +10,9 @@
 #include "core/scene.h"
 #include "quasistatic/contact_qp.h"
 #include "quasistatic/friction.h"
+#include "quasistatic/grasp_analysis.h"
 #include "quasistatic/gws.h"
+#include "tests/quasistatic/finger_scene.h"
 
 namespace graspsim {
 namespace {
@@ -72,7 +75,7 @@ QpStatus Twist(const std::vector<ContactPoint>& contacts, double n_total, double
   return solver.Solve(qp).status;
 }
 
-TEST(PatchTorsionTest, APadOnAFaceResistsATwistUpToMuNTimesItsCornerRadius) {
+TEST(PatchesTest, APadOnAFaceResistsATwistUpToMuNTimesItsCornerRadius) {
   // A 20 x 20 mm pad flat on the top face, centred: the patch is its corners (+-10, +-10) mm, each
   // r = 10 sqrt(2) mm from the middle. A corner's friction force f_t <= mu f_n (the 8-gon's corners
   // lie on the circle, and with the normal -z the first cone edge is -y, so the edges point every
@@ -99,7 +102,7 @@ TEST(PatchTorsionTest, APadOnAFaceResistsATwistUpToMuNTimesItsCornerRadius) {
   EXPECT_EQ(Twist(point, n_total, 0.01 * t_max), QpStatus::kInfeasible);
 }
 
-TEST(PatchTorsionTest, TwoPadsPinchingACubeSpanEveryWrench) {
+TEST(PatchesTest, TwoPadsPinchingACubeSpanEveryWrench) {
   // Two 20 x 20 mm pads flat on the -x and +x faces. Two point contacts have no moment about the
   // line through them, so their wrenches span at most 5 dimensions and epsilon is 0; the two
   // patches (4 corners each, friction on every corner) span all 6 with the origin inside.
@@ -115,6 +118,38 @@ TEST(PatchTorsionTest, TwoPadsPinchingACubeSpanEveryWrench) {
   };
   EXPECT_EQ(epsilon(false), 0.0);
   EXPECT_GT(epsilon(true), 0.0);
+}
+
+TEST(PatchesTest, AFingerClosingOntoAWallStopsWhereItDidWithItsLineContactAsTwoPoints) {
+  // The one-joint finger (a 10 x 10 x 100 mm link turning about -y at the origin, toward -x) before
+  // a wall x <= -50 mm: its tip's -x edge, along y and so parallel to the wall's face, meets it when
+  // 5 mm cos(theta) + 100 mm sin(theta) = 50 mm - gap, the gap within the 0.1 mm tolerance:
+  // theta from 0.4718 (gap 0.1 mm) to 0.4729 rad (touching; the free angle at 8 N is r alpha / k =
+  // 0.8 rad): a line contact 10 mm long, y = -5 to 5 mm.
+  // Patches only add points to a link that touches, so the events, their alpha and the final
+  // angle are those of one point; the contacts are the line's two ends.
+  Scene scene = test::FingerScene(false, Vec3(-0.2, -0.05, -0.05), Vec3(-0.05, 0.05, 0.3), 8.0);
+  auto close = [&](const char* patches) {
+    scene.quasistatic.patches = patches;
+    QsWorkspace ws(scene);
+    return Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  };
+  const QsResult off = close("off"), on = close("on");
+  ASSERT_EQ(off.events.size(), on.events.size());
+  for (size_t i = 0; i < off.events.size(); ++i) EXPECT_EQ(off.events[i].alpha, on.events[i].alpha) << i;
+  EXPECT_EQ(off.final_q, on.final_q);
+  EXPECT_GE(off.final_q[0], 0.4717);
+  EXPECT_LE(off.final_q[0], 0.4730);
+  EXPECT_EQ(off.outcome, on.outcome);
+  ASSERT_EQ(off.contacts.size(), 1u);
+  ASSERT_EQ(on.contacts.size(), 2u);
+  for (const QsContact& c : on.contacts) {
+    EXPECT_NEAR(c.point.x(), -0.05, 1e-9);
+    EXPECT_NEAR(std::abs(c.point.y()), 0.005, 1e-7);
+    EXPECT_NEAR(c.point.z(), off.contacts[0].point.z(), 1e-6);
+    EXPECT_TRUE(c.normal.isApprox(Vec3(-1, 0, 0), 1e-6)) << c.normal.transpose();
+  }
+  EXPECT_LT(on.contacts[0].point.y() * on.contacts[1].point.y(), 0.0);  // one at each end
 }
 
 }  // namespace
