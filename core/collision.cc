@@ -1,6 +1,7 @@
 // Collision queries: GJK/EPA closest points between the posed convex link shapes and the
 // object's convex parts, the proximity role of the scene's geometry. No collision world is
-// built; shapes are posed per query.
+// built; shapes are posed per query. With patches, a touching pair becomes the corners of its
+// contact polygon (internal/contact_patch.h).
 #include "core/collision.h"
 
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
