@@ -42,6 +42,9 @@ struct QuasistaticParams {
   double weight_contact_stiffness{1e4};    // contact spring of the weight stage (N/m)
   std::string weight_residual{"load"};     // the final QP's unbalanced wrench: "load" (part of the load) | "supported"
   // Pose-error robustness of the stable grasps (docs/design.md section 14, "Pose error"):
+  // Slip that settles (section 14): "settle" lets a finger that slips move until it balances
+  // again or leaves the object; "reject" ends the analysis at the slip (the paper's rule).
+  std::string slip{"model"};               // "reject" | "settle"
   int pose_samples{-1};                    // perturbed palm poses per stable grasp; 0 off; -1 the model's (robust 16, else 0)
   double pose_error_mm{5.0};               // bound of each palm translation component (mm, as written in the file)
   double pose_error_deg{5.0};              // bound of each palm rotation-vector component (deg, as written in the file)

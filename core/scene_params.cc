@@ -129,6 +129,9 @@ std::vector<ParamSection> MakeSections() {
         Field<&S::quasistatic, &Q::weight_residual>(
             "weight_residual", "", "the final unbalanced wrench in the weight stage: part of the load, or supported",
             OneOf({"load", "supported"})),
+        Field<&S::quasistatic, &Q::slip>("slip", "",
+                                         "a slipping finger ends the analysis, or slides until it balances again",
+                                         OneOf({"model", "reject", "settle"})),
         Field<&S::quasistatic, &Q::pose_samples>(
             "pose_samples", "", "perturbed palm poses per stable grasp for its robustness (0 off, -1 the model's)",
             IntegerAtLeast(-1)),

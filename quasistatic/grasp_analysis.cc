@@ -12,6 +12,7 @@
 #include "quasistatic/friction.h"
 #include "quasistatic/gws.h"
 #include "quasistatic/qs_model.h"
+#include "quasistatic/slip_settle.h"
 #include "quasistatic/weight_hold.h"
 
 namespace graspsim {
@@ -288,11 +289,12 @@ class Closer {
 
   // Solves the QP of the current contacts; false when the analysis ends (infeasible, error).
   bool SolveQp(QsStage stage, const std::vector<int>& new_links, QsEvent* event) {
-    const QpProblem qp = BuildQp();
-    const Clock::time_point t0 = Clock::now();
-    const QpResult qr = ws_->solver()->Solve(qp);
-    result_->qp_seconds += SecondsSince(t0);
-    result_->num_qps++;
+    QpProblem qp = BuildQp();
+    QpResult qr = Solve(qp);
+    if (qr.status == QpStatus::kInfeasible && model_.slip_settles) {
+      qr = Slide(std::move(qr));
+      qp = BuildQp();
+    }
     event->stage = stage;
     event->alpha = state_.alpha;
     event->new_links = new_links;
@@ -327,6 +329,164 @@ class Closer {
     return true;
   }
 
+  QpResult Solve(const QpProblem& qp) {
+    const Clock::time_point t0 = Clock::now();
+    QpResult qr = ws_->solver()->Solve(qp);
+    result_->qp_seconds += SecondsSince(t0);
+    result_->num_qps++;
+    return qr;
+  }
+
+  // The joint torques J^T c of the QP's edge forces `beta` (QpContacts() order).
+  VecX ContactTorque(const VecX& beta) const {
+    const int k = scene_.contact.friction_edges;
+    const std::vector<QsContact> qp_contacts = QpContacts();
+    const std::vector<Pose>& poses = ws_->world()->LinkPoses();
+    VecX torque = VecX::Zero(hand_.NumJoints());
+    if (beta.size() != k * static_cast<int>(qp_contacts.size())) return torque;
+    for (size_t i = 0; i < qp_contacts.size(); ++i) {
+      const QsContact& c = qp_contacts[i];
+      const Vec3 force = FrictionEdges(c.normal, c.mu, k) * beta.segment(static_cast<int>(i) * k, k);
+      torque += PointJacobian(hand_, poses, c.link, c.point).transpose() * force;
+    }
+    return torque;
+  }
+
+  // Slip that settles (slip_settle.h): from an infeasible QP `qr`, the fingers it leaves
+  // unbalanced slide, step by step, until the QP of their new contacts is feasible (its result is
+  // returned) or the slide ends without balance (an infeasible result, with the reason).
+  QpResult Slide(QpResult qr) {
+    const VecX tau0 = ActuationTorque(act_, state_.alpha, state_.q);
+    const double floor = 1e-6 * std::max(tau0.cwiseAbs().maxCoeff(), 1e-9);
+    const VecX r0 = tau0 - ContactTorque(qr.beta);
+    std::vector<int> fingers;
+    for (int f = 0; f < static_cast<int>(hand_.fingers.size()); ++f)
+      for (int j : hand_.fingers[f].joints)
+        if (state_.blocked[j] && std::abs(r0[j]) > floor) {
+          fingers.push_back(f);
+          break;
+        }
+    if (fingers.empty()) return qr;
+    result_->slides++;
+    std::vector<int> links;  // the sliding fingers' links
+    for (int f : fingers) links.insert(links.end(), hand_.fingers[f].links.begin(), hand_.fingers[f].links.end());
+    for (int step = 0; step < kSlideMaxSteps; ++step) {
+      result_->slide_steps++;
+      const VecX r = ActuationTorque(act_, state_.alpha, state_.q) - ContactTorque(qr.beta);
+      std::vector<int> moving;
+      for (int f : fingers)
+        for (int j : hand_.fingers[f].joints)
+          if (state_.blocked[j]) moving.push_back(j);
+      const VecX dq = SlideMotion(moving, r, links);
+      if (dq.cwiseAbs().maxCoeff() < kSlideStuck) {
+        qr.message = "the slipping finger stopped without balance";
+        return qr;
+      }
+      TakeSlideStep(dq, links);
+      qr = Solve(BuildQp());
+      if (qr.status == QpStatus::kError) return qr;
+      if (qr.status == QpStatus::kOptimal) {
+        ReleaseUntouchedJoints(fingers);
+        return qr;
+      }
+    }
+    qr.message = "still slipping after " + std::to_string(kSlideMaxSteps) + " slide steps";
+    return qr;
+  }
+
+  // The projected slide of the `moving` joints under the unbalanced torque r (all joints), as a
+  // full joint vector.
+  VecX SlideMotion(const std::vector<int>& moving, const VecX& r, const std::vector<int>& links) const {
+    const int n = static_cast<int>(moving.size());
+    SlideProblem sp;
+    sp.residual.resize(n);
+    sp.stiffness.resize(n);
+    for (int i = 0; i < n; ++i) {
+      sp.residual[i] = r[moving[i]];
+      sp.stiffness[i] = act_.stiffness[moving[i]];
+    }
+    std::vector<VecX> rows;
+    const std::vector<Pose>& poses = ws_->world()->LinkPoses();
+    for (const QsContact& c : state_.contacts) {
+      if (std::find(links.begin(), links.end(), c.link) == links.end()) continue;
+      const VecX full = PointJacobian(hand_, poses, c.link, c.point).transpose() * c.normal;
+      VecX row(n);
+      for (int i = 0; i < n; ++i) row[i] = full[moving[i]];
+      rows.push_back(row);
+    }
+    for (int i = 0; i < n; ++i)
+      if (state_.limit[moving[i]] != 0) {
+        VecX row = VecX::Zero(n);
+        row[i] = state_.limit[moving[i]] > 0 ? 1.0 : -1.0;
+        rows.push_back(row);
+      }
+    sp.constraints.resize(static_cast<int>(rows.size()), n);
+    for (size_t i = 0; i < rows.size(); ++i) sp.constraints.row(static_cast<int>(i)) = rows[i].transpose();
+    const SlideDirection dir = ProjectSlide(sp);
+    VecX dq = VecX::Zero(hand_.NumJoints());
+    for (int i = 0; i < n; ++i) dq[moving[i]] = dir.dq[i];
+    return dq;
+  }
+
+  // Moves the sliding fingers by s dq with s <= 1 chosen as in the closing's conservative
+  // advancement: a touching link's points move at most kSlideStep, an untouched link's no farther
+  // than its distance allows, no joint more than kSlideMaxJointStep; the step is halved while a
+  // link would sink deeper than the tolerance. Then the fingers' contacts, blocks and stops are
+  // found again.
+  void TakeSlideStep(const VecX& dq, const std::vector<int>& links) {
+    double s = std::min(1.0, kSlideMaxJointStep / dq.cwiseAbs().maxCoeff());
+    for (int l : links) {
+      double v = 0.0;
+      for (int j : hand_.JointsToRoot(l)) v += std::abs(dq[j]) * reach_[l][j];
+      if (v <= 0.0) continue;
+      if (state_.link_touching[l]) {
+        s = std::min(s, kSlideStep / v);
+      } else {
+        const double d = ws_->world()->LinkDistance(l, nullptr, std::max(2.0 * tol_, s * v + tol_));
+        s = std::min(s, std::max(d - 0.5 * tol_, 0.5 * tol_) / v);
+      }
+    }
+    const VecX q0 = state_.q;
+    for (int halving = 0; halving < 12; ++halving, s *= 0.5) {
+      state_.q = hand_.Clamp(q0 + s * dq);
+      ws_->world()->SetHandState(palm_, state_.q);
+      double deepest = std::numeric_limits<double>::infinity();
+      for (int l : links) deepest = std::min(deepest, ws_->world()->LinkDistance(l, nullptr, 2.0 * tol_));
+      if (deepest >= -tol_) break;
+    }
+    for (int j = 0; j < hand_.NumJoints(); ++j) {
+      if (dq[j] == 0.0) continue;
+      const Joint& jt = hand_.joints[j];
+      state_.limit[j] = state_.q[j] >= jt.upper ? 1 : (state_.q[j] <= jt.lower ? -1 : 0);
+    }
+    std::vector<QsContact> kept;
+    for (const QsContact& c : state_.contacts)
+      if (std::find(links.begin(), links.end(), c.link) == links.end()) kept.push_back(c);
+    state_.contacts = std::move(kept);
+    for (int l : links) {
+      const std::vector<ContactPoint> points = ws_->world()->LinkContacts(l, tol_);
+      state_.link_touching[l] = !points.empty();
+      for (const ContactPoint& cp : points)
+        state_.contacts.push_back({l, hand_.links[l].name, cp.point, cp.normal, scene_.contact.friction});
+      if (!points.empty())
+        for (int j : hand_.JointsToRoot(l)) state_.blocked[j] = true;
+    }
+  }
+
+  // After a slide has settled: a joint of the fingers with no touching link below it is free
+  // again (the feasible QP has put it at its free angle: its row was 0 = tau).
+  void ReleaseUntouchedJoints(const std::vector<int>& fingers) {
+    for (int f : fingers) {
+      std::vector<bool> needed(hand_.NumJoints(), false);
+      for (int l : hand_.fingers[f].links)
+        if (state_.link_touching[l])
+          for (int j : hand_.JointsToRoot(l)) needed[j] = true;
+      for (int j : hand_.fingers[f].joints)
+        if (state_.blocked[j] && !needed[j]) state_.blocked[j] = false;
+    }
+    SetFreeJoints(state_.alpha);
+  }
+
   void End(QsOutcome outcome, const std::string& message) {
     result_->outcome = outcome;
     result_->message = message;
@@ -354,6 +514,7 @@ class Closer {
     }
     QsEvent event;
     if (!SolveQp(QsStage::kFinal, {}, &event)) return;
+    const std::set<int> final_links = TouchingLinks();  // a slide may have changed them
     result_->final_unbalanced = event.unbalanced;
     result_->final_unbalanced_force = event.unbalanced_force;
     result_->final_unbalanced_torque = event.unbalanced_torque;
@@ -363,8 +524,8 @@ class Closer {
     const GwsResult g = ComputeGwsEpsilon(gws, scene_.object.mass_properties.com, scene_.object.rho,
                                           scene_.contact.friction_edges);
     result_->epsilon = g.epsilon;
-    if (links.size() < 2) {
-      End(QsOutcome::kTooFewContacts, too_few);
+    if (final_links.size() < 2) {
+      End(QsOutcome::kTooFewContacts, "the final grasp touches the object with " + std::to_string(final_links.size()) + " link(s)");
     } else if (g.epsilon < scene_.quasistatic.epsilon_min) {
       End(QsOutcome::kLowEpsilon, "GWS epsilon " + std::to_string(g.epsilon) + " below epsilon_min");
     } else if (model_.weight_hold && !HoldsWeight()) {

@@ -93,6 +93,9 @@ struct QsResult {
   int weight_open{0};
   int weight_slide{0};
   double weight_seconds{0.0};       // time of the weight stage (s)
+  // Slip that settles (quasistatic.slip: settle): slips that slid, and the slide steps taken.
+  int slides{0};
+  int slide_steps{0};
   Vec3 com{Vec3::Zero()};
   double rho{0.0};
   int num_qps{0};

@@ -14,6 +14,7 @@ struct QsModel {
   bool palm_in_qp{true};              // palm contacts enter the contact-force QP
   bool block_on_opposing{false};      // a contact blocks its finger only when it opposes the motion
   bool weight_hold{false};            // a stable grasp must also hold its weight (weight_hold.h)
+  bool slip_settles{false};           // a slipping finger slides until it balances (slip_settle.h)
   int pose_samples{0};                // perturbed palm poses per stable grasp (0: no robustness)
 };
 

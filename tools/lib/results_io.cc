@@ -59,6 +59,8 @@ json QsJson(const Scene& scene, const QsResult& r) {
   // Written only when computed (stable grasps under a model with pose samples), so the models
   // without them keep their results as they were.
   if (r.robustness >= 0.0) out["robustness"] = r.robustness;
+  // Slip that settles (quasistatic.slip: settle), only where a finger slid.
+  if (r.slides > 0) out["slide"] = {{"slides", r.slides}, {"steps", r.slide_steps}};
   return out;
 }
 
