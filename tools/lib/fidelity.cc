@@ -209,7 +209,6 @@ const std::vector<ModelVariant>& ModelVariants() {
       {"review", {{"model", "review"}}},
       {"+pose", {{"model", "review"}, {"pose_samples", "16"}}},
       {"+weight", {{"model", "review"}, {"weight", "on"}}},
-      {"+slip", {{"model", "review"}, {"slip", "settle"}}},
       {"robust", {{"model", "robust"}}},
   };
   return variants;
