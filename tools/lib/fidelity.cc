@@ -15,6 +15,7 @@
 #include "core/scene_params.h"
 #include "quasistatic/pose_robustness.h"
 #include "quasistatic/qs_model.h"
+#include "tools/lib/held_bins.h"
 #include "tools/lib/ranking.h"
 
 namespace graspsim {
@@ -93,6 +94,8 @@ VariantScore Score(const std::string& name, const std::vector<const QsResult*>& 
       s.robust_stable_held += Held(r);
     }
     if (!r.has_dynamics) continue;
+    if (q.weight_margin >= 0.0) s.margin_held.emplace_back(q.weight_margin, Held(r));
+    if (q.robustness >= 0.0) s.robustness_held.emplace_back(q.robustness, Held(r));
     ConfusionMatrix& c = s.confusion;
     if (stable) (Held(r) ? c.stable_held : c.stable_dropped)++;
     else (Held(r) ? c.unstable_held : c.unstable_dropped)++;
@@ -156,6 +159,8 @@ VariantScore Total(const std::vector<const SceneRun*>& runs, size_t v) {
     t.robust_stable_held += s.robust_stable_held;
     t.qs_cpu_seconds += s.qs_cpu_seconds;
     t.reused = t.reused || s.reused;
+    t.margin_held.insert(t.margin_held.end(), s.margin_held.begin(), s.margin_held.end());
+    t.robustness_held.insert(t.robustness_held.end(), s.robustness_held.begin(), s.robustness_held.end());
     medians.push_back(s.median_seconds);
   }
   t.median_seconds = Median(medians);
@@ -186,6 +191,40 @@ std::vector<std::vector<std::string>> Rows(const std::vector<const SceneRun*>& r
   }
   return rows;
 }
+
+// The bins of the held-fraction charts: the weight margin (a multiple of the weight, capped at
+// 10 by the weight stage) and the robustness (a share of 16 samples).
+const std::vector<double> kMarginEdges = {0.0, 0.5, 1.0, 2.0, 4.0, 10.0};
+const std::vector<double> kRobustnessEdges = {0.0, 0.25, 0.5, 0.75, 0.999, 1.0};
+
+// Per variant whose analysis computed the figure (the first such variant of each analysis), the
+// held fraction binned over all runs: (variant name, figure name, bins).
+struct HeldChart {
+  std::string variant;
+  std::string figure;
+  std::vector<HeldBin> bins;
+};
+std::vector<HeldChart> HeldCharts(const std::vector<const SceneRun*>& runs) {
+  std::vector<HeldChart> charts;
+  bool margin_done = false, robustness_done = false;
+  for (size_t v = 0; v < ModelVariants().size(); ++v) {
+    const VariantScore t = Total(runs, v);
+    if (!t.margin_held.empty() && !margin_done) {
+      charts.push_back({t.name, "weight margin (multiples of the weight)", BinHeld(t.margin_held, kMarginEdges)});
+      margin_done = true;
+    }
+    if (!t.robustness_held.empty() && !robustness_done) {
+      charts.push_back({t.name, "robustness (share of pose samples stable)", BinHeld(t.robustness_held, kRobustnessEdges)});
+      robustness_done = true;
+    }
+  }
+  return charts;
+}
+
+const char kChartsLegend[] =
+    "Over all objects, the candidates where the figure was computed (the weight margin on the grasps that pass "
+    "every other test of the variant, the robustness on its stable grasps) and that have a dynamic verdict; the "
+    "last robustness bin holds the grasps whose every sample stayed stable.";
 
 const char kNeedsAll[] =
     "The fidelity report needs the dynamic check of every candidate (`--dynamics all`, the default, "
@@ -299,6 +338,12 @@ std::string FidelityMarkdown(const std::vector<const SceneRun*>& runs) {
     s << "\n";
   }
   s << "\n" << kLegend << "\n";
+  const std::vector<HeldChart> charts = HeldCharts(runs);
+  if (!charts.empty()) {
+    s << "\n## Held fraction against the continuous figures\n\n" << kChartsLegend << "\n";
+    for (const HeldChart& c : charts)
+      s << "\n" << c.variant << ":\n\n" << HeldBinsMarkdown(c.figure, c.bins);
+  }
   return s.str();
 }
 
@@ -325,6 +370,12 @@ std::string FidelityHtml(const std::vector<const SceneRun*>& runs) {
     s << "</tr>\n";
   }
   s << "</table>\n<p>" << escape(kLegend) << "</p>\n";
+  const std::vector<HeldChart> charts = HeldCharts(runs);
+  if (!charts.empty()) {
+    s << "<h3>Held fraction against the continuous figures</h3>\n<p>" << escape(kChartsLegend) << "</p>\n<p>";
+    for (const HeldChart& c : charts) s << HeldBinsSvg(c.variant, c.figure, c.bins);
+    s << "</p>\n";
+  }
   return s.str();
 }
 

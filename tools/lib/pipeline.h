@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/candidates.h"
@@ -59,6 +60,10 @@ struct VariantScore {
   double qs_cpu_seconds{0.0};  // summed per-candidate time of the variant's analysis
   double median_seconds{0.0};  // median per-candidate time of the variant's analysis
   bool reused{false};          // the run's own analysis (same parameters), not run again
+  // (figure, held) of the candidates with a dynamic verdict where the figure was computed: the
+  // weight margin (the weight stage's variants), the pose robustness (those with pose samples).
+  std::vector<std::pair<double, bool>> margin_held;
+  std::vector<std::pair<double, bool>> robustness_held;
   double Accuracy() const {
     return confusion.Total() > 0 ? double(confusion.stable_held + confusion.unstable_dropped) / confusion.Total() : 0.0;
   }
