@@ -26,6 +26,7 @@ QsModel ResolveModel(const QuasistaticParams& p) {
   m.block_on_opposing = Pick(p.blocking, review, "any_touch", "any_touch") == "opposing";
   m.patches = Pick(p.patches, review, "off", "off") == "on";
   m.weight_hold = Pick(p.weight, review, "off", "off") == "on";
+  m.slip_settles = Pick(p.slip, review, "reject", "reject") == "settle";
   m.pose_samples = p.pose_samples >= 0 ? p.pose_samples : (p.model == "robust" ? kRobustPoseSamples : 0);
   return m;
 }

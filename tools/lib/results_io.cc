@@ -63,6 +63,8 @@ json QsJson(const Scene& scene, const QsResult& r) {
   // A hand with `tendons:`: each tendon's force where the analysis ended, in the order of
   // parameters.tendons (the one-tendon form's is the last event's alpha).
   if (!scene.hand.tendons.empty()) out["tendon_forces"] = ToJson(r.tendon_forces);
+  // Slip that settles (quasistatic.slip: settle), only where a finger slid.
+  if (r.slides > 0) out["slide"] = {{"slides", r.slides}, {"steps", r.slide_steps}};
   return out;
 }
 
