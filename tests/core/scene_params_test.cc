@@ -46,7 +46,7 @@ TEST(SceneParamsTest, TheTablesDescribeExactlyTheKeysOfEverySection) {
       {"contact", {"friction", "friction_edges"}},
       {"quasistatic",
        {"tendon_force", "unbalanced_threshold", "epsilon_min", "contact_tolerance", "model", "ranking_keys",
-        "outcome_order", "closing_threshold", "threshold_weight_fraction", "palm_contacts", "blocking", "patches",
+        "outcome_order", "closing_threshold", "threshold_weight_fraction", "palm_contacts", "blocking", "patches", "slip",
         "weight", "weight_contact_stiffness", "weight_residual", "pose_samples", "pose_error_mm", "pose_error_deg"}},
       {"planner", {"spacing", "rolls_deg", "faces", "top", "standoff", "ranking"}},
       {"dynamics", {"timestep", "close_time", "hold_time", "support", "solver_iterations", "joint_damping", "engine",
@@ -97,6 +97,7 @@ TEST(SceneParamsTest, EveryKeyReadsIntoItsFieldAndRoundTrips) {
   EXPECT_EQ(scene.quasistatic.palm_contacts, "ignored");
   EXPECT_EQ(scene.quasistatic.blocking, "opposing");
   EXPECT_EQ(scene.quasistatic.patches, "on");
+  EXPECT_EQ(scene.quasistatic.slip, "settle");
   EXPECT_EQ(scene.quasistatic.weight, "on");
   EXPECT_DOUBLE_EQ(scene.quasistatic.weight_contact_stiffness, 2e4);
   EXPECT_EQ(scene.quasistatic.weight_residual, "supported");
