@@ -66,13 +66,15 @@ enum class HoldTest { kGravity, kDirections };
 
 struct DynamicsParams {
   double timestep{0.001};      // s
-  double close_time{1.0};      // s, tendon ramp 0 -> tendon_force
+  double close_time{1.0};      // s, the closing (at most, with early_end_closing)
+  double ramp_time{1.0};       // s, tendon ramp 0 -> tendon_force (capped at close_time)
   double hold_time{1.5};       // s, gravity on, support off
   Support support{Support::kVirtual};
   int solver_iterations{50};
   double joint_damping{0.002}; // N m s / rad
   DynamicsEngine engine{DynamicsEngine::kBullet};
   bool early_end{true};        // end the hold once the verdict is settled
+  bool early_end_closing{true};  // end the closing once the ramp is over and the grasp has settled
   HoldTest hold_test{HoldTest::kGravity};
 };
 

@@ -70,6 +70,14 @@ void SetEarlyEnd(Scene* scene, const ParamValue& value) {
   scene->dynamics.early_end = std::get<std::string>(value) == "true";
 }
 
+ParamValue GetEarlyEndClosing(const Scene& scene) {
+  return std::string(scene.dynamics.early_end_closing ? "true" : "false");
+}
+
+void SetEarlyEndClosing(Scene* scene, const ParamValue& value) {
+  scene->dynamics.early_end_closing = std::get<std::string>(value) == "true";
+}
+
 ParamValue GetHoldTest(const Scene& scene) {
   return std::string(scene.dynamics.hold_test == HoldTest::kDirections ? "directions" : "gravity");
 }
@@ -150,7 +158,10 @@ std::vector<ParamSection> MakeSections() {
             OneOf({"model", "paper", "robust"}))}},
       {"dynamics",
        {Field<&S::dynamics, &D::timestep>("timestep", "s", "dynamics time step", Positive()),
-        Field<&S::dynamics, &D::close_time>("close_time", "s", "tendon ramp from 0 to tendon_force", Positive()),
+        Field<&S::dynamics, &D::close_time>("close_time", "s", "the closing (its longest with early_end_closing)",
+                                            Positive()),
+        Field<&S::dynamics, &D::ramp_time>("ramp_time", "s", "tendon ramp from 0 to tendon_force (at most close_time)",
+                                           Positive()),
         Field<&S::dynamics, &D::hold_time>("hold_time", "s", "hold with gravity on and the support off", Positive()),
         {"support", "", "what holds the object while the hand closes", OneOf({"virtual", "table"}), &GetSupport,
          &SetSupport},
@@ -162,6 +173,8 @@ std::vector<ParamSection> MakeSections() {
          OneOf({"bullet", "mujoco", "both"}), &GetEngine, &SetEngine},
         {"early_end", "", "end the hold once the object has settled and the verdict cannot change",
          OneOf({"true", "false"}), &GetEarlyEnd, &SetEarlyEnd},
+        {"early_end_closing", "", "end the closing once the ramp is over and the hand and object have settled",
+         OneOf({"true", "false"}), &GetEarlyEndClosing, &SetEarlyEndClosing},
         {"hold_test", "", "hold against gravity, or also with gravity along each of the six hand axes",
          OneOf({"gravity", "directions"}), &GetHoldTest, &SetHoldTest}}},
       {"render",

@@ -26,6 +26,7 @@ bool DynamicsOptions::IsValid(std::string* error) const {
     return fail("settle speeds must be >= 0");
   if (!(settle_margin > 0.0 && settle_margin <= 1.0)) return fail("settle_margin must be in (0, 1]");
   if (!(settle_outside >= 1.0)) return fail("settle_outside must be >= 1");
+  if (!(close_joint_speed >= 0.0)) return fail("close_joint_speed must be >= 0");
   return true;
 }
 

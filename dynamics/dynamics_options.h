@@ -34,6 +34,11 @@ struct DynamicsOptions {
   double settle_angular_change{0.00873}; // rad/s (0.5 deg/s)
   double settle_margin{0.5};         // extrapolated motion must stay below this share of the held limits
   double settle_outside{1.2};        // ... or the motion less its extrapolation above this multiple of them
+  // Early end of a settled closing (scene key dynamics.early_end_closing; docs/design.md section 7):
+  // over the last settle_window with the tendon at its full force, the object rests as in the hold
+  // (settle_speed, settle_angular_speed and their changes), every joint turns slower than
+  // close_joint_speed over each half-window and the set of touching links does not change.
+  double close_joint_speed{0.1};     // rad/s (5.7 deg/s), every joint's mean rate over each half-window
 
   bool IsValid(std::string* error) const;
 };
@@ -51,6 +56,7 @@ struct DynamicResult {
   std::vector<int> touching_links;  // their Hand link indices, ascending
   double max_penetration{0.0};   // m, deepest hand-object contact over the run
   int steps{0};                  // time steps taken
+  int close_steps{0};            // of which closing (fewer than close_time / timestep once it settled)
   double wall_seconds{0.0};      // world construction and stepping
   double cpu_seconds{0.0};       // the same in this thread's CPU time
   Pose final_object_in_palm{Pose::Identity()};  // object frame in the palm frame, at the end

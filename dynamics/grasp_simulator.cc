@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <mutex>
 #include <sstream>
@@ -73,9 +74,15 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
   const int hold_steps = std::max(0, static_cast<int>(std::lround(dp.hold_time / dt)));
   run.hold_steps = hold_steps;
   run.early_end = dp.early_end;
+  run.early_end_closing = dp.early_end_closing;
+  // The ramp ends at ramp_time, at the latest with the closing.
+  const double ramp_time = std::min(dp.ramp_time, dp.close_time);
+  run.ramp_steps = std::min(run.close_steps, static_cast<int>(std::ceil(ramp_time / dt - 1e-9)));
   run.com.reserve(run.close_steps + hold_steps + 1);
   run.rotation.reserve(run.close_steps + hold_steps + 1);
   run.links.reserve(run.close_steps + hold_steps + 1);
+  run.link_set.reserve(run.close_steps + 1);
+  run.joint_q.reserve(run.close_steps + 1);
   auto com_in_palm = [&]() { return Vec3(palm_inv * w->ObjectBody().com); };
   auto object_in_palm = [&]() { return Pose(palm_inv * w->ObjectWorld()); };
 
@@ -85,8 +92,8 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
   run.hold_start_com = run.com0;
   VecX q(n), qd(n);
 
-  const int total_steps = run.close_steps + hold_steps;
-  for (int step = 0; step < total_steps; ++step) {
+  // run.close_steps drops to the steps taken when the closing settles early.
+  for (int step = 0; step < run.close_steps + hold_steps; ++step) {
     const bool closing = step < run.close_steps;
     if (step == run.close_steps) {
       // Hold: support off, gravity on.
@@ -97,7 +104,7 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
       run.hold_start_step = step;
     }
     const double t = step * dt;
-    const double alpha = dp.close_time > 0.0 ? tendon * Clamp(t / dp.close_time, 0.0, 1.0) : tendon;
+    const double alpha = ramp_time > 0.0 ? tendon * Clamp(t / ramp_time, 0.0, 1.0) : tendon;
     w->JointState(&q, &qd);
     w->SetJointTorques(ActuationTorque(actuation, alpha, q), actuation.damping);  // r alpha - k (q - theta0)
     if (closing && !table) ApplySupport(support, w);
@@ -121,6 +128,15 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
     run.rotation.emplace_back(in_palm.linear());
     run.links.push_back(static_cast<int>(std::count_if(touching.begin(), touching.end(), [](char c) { return c != 0; })));
     if (opt.early_exit && HoldShouldStop(run, opt)) break;
+    if (closing && run.early_end_closing) {
+      std::uint64_t set = 0;
+      for (size_t l = 0; l < touching.size(); ++l)
+        if (touching[l]) set |= std::uint64_t{1} << std::min<size_t>(l, 63);
+      w->JointState(&q, &qd);
+      run.link_set.push_back(set);
+      run.joint_q.push_back(q);
+      if (ClosingSettled(run, opt)) run.close_steps = step + 1;  // the hold starts with the next step
+    }
   }
   VecX qd_end;
   w->JointState(&run.final_q, &qd_end);
@@ -243,10 +259,12 @@ DynamicResult GraspSimulator::SimulateWith(DynamicsEngine engine, const Placemen
   for (const HoldDirection& d : HoldDirections()) {
     DynamicResult r = run(d.axis, true);
     result.steps += r.steps;
+    result.close_steps += r.close_steps;
     result.wall_seconds += r.wall_seconds;
     result.cpu_seconds += r.cpu_seconds;
     if (r.verdict != DynamicResult::Verdict::kHeld) {
       r.steps = result.steps;
+      r.close_steps = result.close_steps;
       r.wall_seconds = result.wall_seconds;
       r.cpu_seconds = result.cpu_seconds;
       r.hold_direction = d.name;

@@ -5,30 +5,79 @@
 #include <sstream>
 
 namespace graspsim {
+namespace {
+
+// Samples of the last settle_window: a..i, split at m.
+struct Window {
+  int a{0}, m{0}, i{0};
+  double half_seconds{0.0};
+};
+
+Window LastWindow(const HoldTrajectory& t, const DynamicsOptions& opt) {
+  Window w;
+  const int half = std::max(1, static_cast<int>(std::lround(0.5 * opt.settle_window / t.dt)));
+  w.i = static_cast<int>(t.com.size()) - 1;
+  w.m = w.i - half;
+  w.a = w.i - 2 * half;
+  w.half_seconds = half * t.dt;
+  return w;
+}
+
+// Whether the object rests over the window (each half's com and angular speed below the settle
+// speeds, changing by less than the settle changes); `v` and `w` receive the larger half's rates.
+bool ObjectRests(const HoldTrajectory& t, const DynamicsOptions& opt, const Window& win, double* v, double* w) {
+  const double th = win.half_seconds;
+  const double v1 = (t.com[win.m] - t.com[win.a]).norm() / th, v2 = (t.com[win.i] - t.com[win.m]).norm() / th;
+  const double w1 = t.rotation[win.a].angularDistance(t.rotation[win.m]) / th;
+  const double w2 = t.rotation[win.m].angularDistance(t.rotation[win.i]) / th;
+  if (std::max(v1, v2) > opt.settle_speed || std::abs(v2 - v1) > opt.settle_speed_change) return false;
+  if (std::max(w1, w2) > opt.settle_angular_speed || std::abs(w2 - w1) > opt.settle_angular_change) return false;
+  *v = std::max(v1, v2);
+  *w = std::max(w1, w2);
+  return true;
+}
+
+}  // namespace
+
+bool ClosingSettled(const HoldTrajectory& t, const DynamicsOptions& opt) {
+  if (!t.early_end_closing || t.com.empty() || t.rotation.size() != t.com.size() ||
+      t.link_set.size() != t.com.size() || t.joint_q.size() != t.com.size())
+    return false;
+  const Window win = LastWindow(t, opt);
+  // A closing sample before the last (which starts the hold anyway), the tendon at its full force
+  // through the window: step s runs at alpha(s dt), full from ramp_steps on, and the window's
+  // motion is that of steps a + 1 .. i.
+  if (win.i >= t.close_steps - 1 || win.a < 0 || win.a + 1 < t.ramp_steps) return false;
+  for (int s = win.a; s <= win.i; ++s)
+    if (t.link_set[s] != t.link_set[win.i]) return false;
+  const double turn = opt.close_joint_speed * win.half_seconds;  // rad per half-window
+  if (t.joint_q[win.i].size() > 0 &&
+      !((t.joint_q[win.m] - t.joint_q[win.a]).cwiseAbs().maxCoeff() < turn &&
+        (t.joint_q[win.i] - t.joint_q[win.m]).cwiseAbs().maxCoeff() < turn))
+    return false;
+  double v = 0.0, w = 0.0;
+  if (!ObjectRests(t, opt, win, &v, &w)) return false;
+  const double remaining = (t.close_steps - 1 - win.i) * t.dt;
+  return (t.com[win.i] - t.com0).norm() + v * remaining < opt.settle_margin * opt.eject_displacement;
+}
 
 Settled HoldSettled(const HoldTrajectory& t, const DynamicsOptions& opt, double* creep) {
   if (!t.early_end || t.com.empty() || t.rotation.size() != t.com.size() || t.links.size() != t.com.size())
     return Settled::kNo;
-  const int i = static_cast<int>(t.com.size()) - 1;  // the last sample
-  const int half = std::max(1, static_cast<int>(std::lround(0.5 * opt.settle_window / t.dt)));
-  const int a = i - 2 * half, m = i - half;          // window a..i; a = close_steps - 1 is the hold start
+  const Window win = LastWindow(t, opt);
+  const int a = win.a, i = win.i;                     // window a..i; a = close_steps - 1 is the hold start
   const int last = t.close_steps + t.hold_steps - 1;  // the hold's last sample
   if (a < t.close_steps - 1 || a < 0 || i >= last) return Settled::kNo;
 
-  const double th = half * t.dt;
-  const double v1 = (t.com[m] - t.com[a]).norm() / th, v2 = (t.com[i] - t.com[m]).norm() / th;
-  const double w1 = t.rotation[a].angularDistance(t.rotation[m]) / th;
-  const double w2 = t.rotation[m].angularDistance(t.rotation[i]) / th;
-  if (std::max(v1, v2) > opt.settle_speed || std::abs(v2 - v1) > opt.settle_speed_change) return Settled::kNo;
-  if (std::max(w1, w2) > opt.settle_angular_speed || std::abs(w2 - w1) > opt.settle_angular_change)
-    return Settled::kNo;
-  if (creep) *creep = std::max(v1, v2);
+  double v = 0.0, w = 0.0;
+  if (!ObjectRests(t, opt, win, &v, &w)) return Settled::kNo;
+  if (creep) *creep = v;
 
   // What the rest of the hold can add at the current rate (the larger half's).
   const double remaining = (last - i) * t.dt;
   const double moved = (t.com[i] - t.hold_start_com).norm();
   const double turned = Rad2Deg(Eigen::Quaterniond(t.hold_start_pose.linear()).angularDistance(t.rotation[i]));
-  const double dmove = std::max(v1, v2) * remaining, dturn = Rad2Deg(std::max(w1, w2) * remaining);
+  const double dmove = v * remaining, dturn = Rad2Deg(w * remaining);
   if (moved - dmove > opt.settle_outside * opt.held_displacement ||
       turned - dturn > opt.settle_outside * opt.held_rotation_deg)
     return Settled::kOutside;
@@ -52,6 +101,7 @@ DynamicResult JudgeHold(const HoldTrajectory& t, const DynamicsOptions& opt) {
   using Verdict = DynamicResult::Verdict;
   DynamicResult result;
   result.steps = t.steps;
+  result.close_steps = std::min(t.steps, t.close_steps);
   result.max_penetration = t.max_penetration;
   bool done = false;
   auto finish = [&](Verdict v, const std::string& message) {

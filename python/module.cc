@@ -338,6 +338,7 @@ PYBIND11_MODULE(graspsim, m) {
       .def_readonly("touching_links", &DynamicResult::touching_links, "Their link indices, ascending.")
       .def_readonly("max_penetration", &DynamicResult::max_penetration, "Deepest hand-object contact (m).")
       .def_readonly("steps", &DynamicResult::steps, "Time steps taken.")
+      .def_readonly("close_steps", &DynamicResult::close_steps, "Of the steps, those of the closing.")
       .def_readonly("hold_direction", &DynamicResult::hold_direction,
                     "hold_test directions: the hand axis whose hold failed (empty if none).")
       .def_readonly("wall_seconds", &DynamicResult::wall_seconds, "World construction and stepping (s).")

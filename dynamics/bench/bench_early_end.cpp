@@ -1,10 +1,18 @@
-// Benchmark of the hold's early end (docs/design.md section 7, "Early end"): every candidate of
-// the given scenes run with dynamics.early_end off and on, on each engine, from the same
-// placement; prints the share of verdicts unchanged, the candidates whose verdict changed, and
-// the steps and thread CPU seconds per candidate with the early end off and on.
+// Benchmark of the protocol's early ends (docs/design.md section 7, "Early end" and "Early end of
+// the closing"): every candidate of the given scenes run, from the same placement and on each
+// engine, under several protocols: the full-length protocol (the tendon ramped over the whole
+// closing, no early end: the reference), the hold's early end alone (also with half its settle
+// window, and with twice its settle speeds), the ramp of --ramp seconds alone, and with it the
+// closing's early end, with and without the hold's, and the ramp one time step shorter than the
+// closing (a change no verdict should depend on: the noise floor). Prints, per protocol,
+// the share of verdicts equal to the reference's (and of held / not held), the candidates whose
+// verdict changed, and the steps (closing steps) and thread CPU seconds per candidate.
 //
-//   bench_early_end [--engines bullet,mujoco] [--threads 2] [--stride 1] [--hold-test gravity|directions]
+//   bench_early_end [--engines bullet,mujoco] [--threads 2] [--stride 1] [--ramp 0.5]
+//                   [--protocols hold,ramp,closing,both,hold-w50,hold-v2,nudge]
+//                   [--hold-test gravity|directions]
 //                   [scenes/mug.yaml ...]   (default: the five Table II scenes)
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -27,41 +35,66 @@ namespace {
 
 using graspsim::DynamicResult;
 using graspsim::DynamicsEngine;
+using graspsim::Scene;
 
 void Usage() {
   std::fprintf(stderr,
-               "usage: bench_early_end [--engines bullet,mujoco] [--threads N] [--stride K]\n"
+               "usage: bench_early_end [--engines bullet,mujoco] [--threads N] [--stride K] [--ramp S]\n"
+               "                       [--protocols hold,ramp,closing,both,hold-w50,hold-v2,nudge]\n"
                "                       [--hold-test gravity|directions] [SCENE.yaml ...]\n");
 }
 
-// One candidate on one engine, early end off and on.
-struct Pair {
-  bool run{false};  // false: no contact
-  DynamicResult off, on;
+// A protocol: which early ends, the ramp (the whole closing, --ramp, or one step less than the
+// closing), and the hold's settle window and speeds relative to the defaults.
+enum class Ramp { kClosing, kShort, kNudge };
+struct Protocol {
+  const char* name;
+  bool early_end, early_end_closing;
+  Ramp ramp;
+  double window_factor, speed_factor;
 };
+const Protocol kProtocols[] = {{"full", false, false, Ramp::kClosing, 1.0, 1.0},
+                               {"hold", true, false, Ramp::kClosing, 1.0, 1.0},
+                               {"ramp", false, false, Ramp::kShort, 1.0, 1.0},
+                               {"closing", false, true, Ramp::kShort, 1.0, 1.0},
+                               {"both", true, true, Ramp::kShort, 1.0, 1.0},
+                               {"hold-w50", true, false, Ramp::kClosing, 0.5, 1.0},
+                               {"hold-v2", true, false, Ramp::kClosing, 1.0, 2.0},
+                               {"nudge", false, false, Ramp::kNudge, 1.0, 1.0}};
 
-struct Totals {
-  int runs{0}, unchanged{0}, held_off{0}, held_on{0};
-  long steps_off{0}, steps_on{0};
-  double cpu_off{0.0}, cpu_on{0.0};
-  void Add(const Pair& p) {
-    if (!p.run) return;
-    ++runs;
-    unchanged += p.off.verdict == p.on.verdict;
-    held_off += p.off.verdict == DynamicResult::Verdict::kHeld;
-    held_on += p.on.verdict == DynamicResult::Verdict::kHeld;
-    steps_off += p.off.steps;
-    steps_on += p.on.steps;
-    cpu_off += p.off.cpu_seconds;
-    cpu_on += p.on.cpu_seconds;
+std::vector<std::string> Split(const std::string& list) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t comma = std::min(list.find(',', start), list.size());
+    out.push_back(list.substr(start, comma - start));
+    start = comma + 1;
   }
-  void Print(const char* label) const {
+  return out;
+}
+
+bool Held(const DynamicResult& r) { return r.verdict == DynamicResult::Verdict::kHeld; }
+
+// One protocol's runs against the reference's.
+struct Totals {
+  int runs{0}, unchanged{0}, same_held{0}, held{0};
+  long steps{0}, close_steps{0};
+  double cpu{0.0};
+  void Add(const DynamicResult& ref, const DynamicResult& r) {
+    ++runs;
+    unchanged += ref.verdict == r.verdict;
+    same_held += Held(ref) == Held(r);
+    held += Held(r);
+    steps += r.steps;
+    close_steps += r.close_steps;
+    cpu += r.cpu_seconds;
+  }
+  void Print(const char* engine, const char* protocol, double ref_cpu) const {
     if (runs == 0) return;
-    std::printf("  %-8s %-7s runs %4d  unchanged %4d (%.2f%%)  held %3d -> %3d  steps/cand %6.0f -> %6.0f  "
-                "cpu/cand %.4f s -> %.4f s (x%.2f)\n",
-                label, "", runs, unchanged, 100.0 * unchanged / runs, held_off, held_on,
-                double(steps_off) / runs, double(steps_on) / runs, cpu_off / runs, cpu_on / runs,
-                cpu_on > 0 ? cpu_off / cpu_on : 0.0);
+    std::printf("  %-7s %-8s runs %4d  unchanged %4d (%6.2f%%)  held/not %4d (%6.2f%%)  held %3d  "
+                "steps/cand %5.0f (closing %4.0f)  cpu/cand %.4f s (x%.2f)\n",
+                engine, protocol, runs, unchanged, 100.0 * unchanged / runs, same_held, 100.0 * same_held / runs,
+                held, double(steps) / runs, double(close_steps) / runs, cpu / runs, cpu > 0 ? ref_cpu * runs / cpu : 0.0);
   }
 };
 
@@ -71,7 +104,9 @@ int main(int argc, char** argv) {
   using namespace graspsim;
   std::vector<std::string> scenes;
   std::vector<DynamicsEngine> engines = {DynamicsEngine::kBullet, DynamicsEngine::kMujoco};
+  std::vector<Protocol> protocols(std::begin(kProtocols), std::begin(kProtocols) + 5);
   int threads = 2, stride = 1;
+  double ramp = 0.5;
   HoldTest hold_test = HoldTest::kGravity;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -81,23 +116,27 @@ int main(int argc, char** argv) {
     };
     if (a == "--threads") threads = std::max(1, std::atoi(next()));
     else if (a == "--stride") stride = std::max(1, std::atoi(next()));
-    else if (a == "--hold-test") {
+    else if (a == "--ramp") {
+      ramp = std::atof(next());
+      if (!(ramp > 0.0)) { Usage(); return 2; }
+    } else if (a == "--hold-test") {
       const std::string t = next();
       if (t != "gravity" && t != "directions") { Usage(); return 2; }
       hold_test = t == "directions" ? HoldTest::kDirections : HoldTest::kGravity;
     } else if (a == "--engines") {
       engines.clear();
-      std::string list = next();
-      size_t start = 0;
-      while (start <= list.size()) {
-        const size_t comma = std::min(list.find(',', start), list.size());
+      for (const std::string& name : Split(next())) {
         DynamicsEngine e;
-        if (!ParseDynamicsEngine(list.substr(start, comma - start), &e) || e == DynamicsEngine::kBoth) {
-          Usage();
-          return 2;
-        }
+        if (!ParseDynamicsEngine(name, &e) || e == DynamicsEngine::kBoth) { Usage(); return 2; }
         engines.push_back(e);
-        start = comma + 1;
+      }
+    } else if (a == "--protocols") {
+      protocols = {kProtocols[0]};  // the reference always runs first
+      for (const std::string& name : Split(next())) {
+        const Protocol* p = std::find_if(std::begin(kProtocols), std::end(kProtocols),
+                                         [&](const Protocol& k) { return name == k.name; });
+        if (p == std::end(kProtocols)) { Usage(); return 2; }
+        if (p != &kProtocols[0]) protocols.push_back(*p);
       }
     } else if (!a.empty() && a[0] == '-') {
       Usage();
@@ -110,64 +149,85 @@ int main(int argc, char** argv) {
     for (const char* s : {"mug", "glass", "flask", "plane", "phone"})
       scenes.push_back(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/" + s + ".yaml");
 
-  std::vector<Totals> all(engines.size());
+  const size_t np = protocols.size();
+  std::vector<std::vector<Totals>> all(engines.size(), std::vector<Totals>(np));
   for (const std::string& path : scenes) {
-    Scene off_scene, on_scene;
+    Scene base;
     try {
-      off_scene = LoadScene(path, [](const std::string&) {});
+      base = LoadScene(path, [](const std::string&) {});
     } catch (const InputError& e) {
       std::fprintf(stderr, "bench_early_end: %s\n", e.what());
       return 2;
     }
-    off_scene.dynamics.early_end = false;
-    off_scene.dynamics.hold_test = hold_test;
-    on_scene = off_scene;
-    on_scene.dynamics.early_end = true;
-    const auto off_geometry = BuildSceneGeometry(off_scene);
-    const auto on_geometry = BuildSceneGeometry(on_scene);
-    const std::vector<Candidate> candidates = GenerateCandidates(on_scene);
+    base.dynamics.hold_test = hold_test;
+    std::vector<Scene> variant(np, base);
+    std::vector<std::shared_ptr<const SceneGeometry>> geometry(np);
+    std::vector<DynamicsOptions> options(np);
+    for (size_t p = 0; p < np; ++p) {
+      const Protocol& pr = protocols[p];
+      variant[p].dynamics.early_end = pr.early_end;
+      variant[p].dynamics.early_end_closing = pr.early_end_closing;
+      const double close = base.dynamics.close_time;
+      variant[p].dynamics.ramp_time = pr.ramp == Ramp::kShort   ? ramp
+                                      : pr.ramp == Ramp::kNudge ? close - base.dynamics.timestep
+                                                                : close;
+      options[p].settle_window *= pr.window_factor;
+      options[p].settle_speed *= pr.speed_factor;
+      options[p].settle_speed_change *= pr.speed_factor;
+      options[p].settle_angular_speed *= pr.speed_factor;
+      options[p].settle_angular_change *= pr.speed_factor;
+      geometry[p] = BuildSceneGeometry(variant[p]);
+    }
+    const std::vector<Candidate> candidates = GenerateCandidates(base);
     std::vector<size_t> picked;
     for (size_t c = 0; c < candidates.size(); c += stride) picked.push_back(c);
-    std::vector<std::vector<Pair>> pairs(engines.size(), std::vector<Pair>(picked.size()));
+    // results[e][k][p]: engine e, candidate k, protocol p; empty when the placement touched nothing.
+    std::vector<std::vector<std::vector<DynamicResult>>> results(engines.size(),
+                                                                 std::vector<std::vector<DynamicResult>>(picked.size()));
 
     std::atomic<size_t> next_index{0};
     auto worker = [&]() {
-      GraspSimulator off_sim(off_scene, off_geometry), on_sim(on_scene, on_geometry);
-      CollisionWorld collision(on_scene, on_geometry);
-      const Actuation actuation = SceneActuation(on_scene);
+      std::vector<std::unique_ptr<GraspSimulator>> sims;
+      for (size_t p = 0; p < np; ++p) sims.push_back(std::make_unique<GraspSimulator>(variant[p], geometry[p], options[p]));
+      CollisionWorld collision(variant[0], geometry[0]);
+      const Actuation actuation = SceneActuation(variant[0]);
       for (size_t k = next_index++; k < picked.size(); k = next_index++) {
-        const Placement placement = Place(on_scene, candidates[picked[k]], &collision);
+        const Placement placement = Place(variant[0], candidates[picked[k]], &collision);
         if (!placement.contact) continue;
-        for (size_t e = 0; e < engines.size(); ++e) {
-          Pair& p = pairs[e][k];
-          p.run = true;
-          p.off = off_sim.SimulateWith(engines[e], placement, actuation);
-          p.on = on_sim.SimulateWith(engines[e], placement, actuation);
-        }
+        for (size_t e = 0; e < engines.size(); ++e)
+          for (size_t p = 0; p < np; ++p) results[e][k].push_back(sims[p]->SimulateWith(engines[e], placement, actuation));
       }
     };
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
     for (std::thread& t : pool) t.join();
 
-    std::printf("%s: %zu candidates, %zu run (stride %d), hold_test %s\n", on_scene.name.c_str(), candidates.size(),
-                picked.size(), stride, hold_test == HoldTest::kDirections ? "directions" : "gravity");
+    std::printf("%s: %zu candidates, %zu run (stride %d), hold_test %s, short ramp %.3f s\n", base.name.c_str(),
+                candidates.size(), picked.size(), stride, hold_test == HoldTest::kDirections ? "directions" : "gravity",
+                ramp);
     for (size_t e = 0; e < engines.size(); ++e) {
-      Totals scene_totals;
-      for (const Pair& p : pairs[e]) scene_totals.Add(p), all[e].Add(p);
-      scene_totals.Print(DynamicsEngineName(engines[e]));
-      for (size_t k = 0; k < picked.size(); ++k) {
-        const Pair& p = pairs[e][k];
-        if (!p.run || p.off.verdict == p.on.verdict) continue;
-        std::printf("    changed #%d %s roll %.0f: off %s (%d steps; %s) -> on %s (%d steps; %s)\n",
-                    candidates[picked[k]].id, candidates[picked[k]].face.c_str(), candidates[picked[k]].roll_deg,
-                    VerdictName(p.off.verdict), p.off.steps, p.off.message.c_str(), VerdictName(p.on.verdict),
-                    p.on.steps, p.on.message.c_str());
-      }
+      std::vector<Totals> scene_totals(np);
+      for (const auto& r : results[e])
+        for (size_t p = 0; p < r.size(); ++p) scene_totals[p].Add(r[0], r[p]), all[e][p].Add(r[0], r[p]);
+      const double ref_cpu = scene_totals[0].runs ? scene_totals[0].cpu / scene_totals[0].runs : 0.0;
+      for (size_t p = 0; p < np; ++p) scene_totals[p].Print(DynamicsEngineName(engines[e]), protocols[p].name, ref_cpu);
+      for (size_t k = 0; k < picked.size(); ++k)
+        for (size_t p = 1; p < results[e][k].size(); ++p) {
+          const DynamicResult &ref = results[e][k][0], &r = results[e][k][p];
+          if (ref.verdict == r.verdict) continue;
+          std::printf("    changed %s %s #%d %s roll %.0f: full %s (%d steps; %s) -> %s (%d steps, closing %d; %s)\n",
+                      DynamicsEngineName(engines[e]), protocols[p].name, candidates[picked[k]].id,
+                      candidates[picked[k]].face.c_str(), candidates[picked[k]].roll_deg, VerdictName(ref.verdict),
+                      ref.steps, ref.message.c_str(), VerdictName(r.verdict), r.steps, r.close_steps,
+                      r.message.c_str());
+        }
     }
     std::fflush(stdout);
   }
   std::printf("all scenes:\n");
-  for (size_t e = 0; e < engines.size(); ++e) all[e].Print(DynamicsEngineName(engines[e]));
+  for (size_t e = 0; e < engines.size(); ++e) {
+    const double ref_cpu = all[e][0].runs ? all[e][0].cpu / all[e][0].runs : 0.0;
+    for (size_t p = 0; p < np; ++p) all[e][p].Print(DynamicsEngineName(engines[e]), protocols[p].name, ref_cpu);
+  }
   return 0;
 }

@@ -49,8 +49,8 @@ TEST(SceneParamsTest, TheTablesDescribeExactlyTheKeysOfEverySection) {
         "outcome_order", "closing_threshold", "threshold_weight_fraction", "palm_contacts", "blocking",
         "weight", "weight_contact_stiffness", "weight_residual", "pose_samples", "pose_error_mm", "pose_error_deg"}},
       {"planner", {"spacing", "rolls_deg", "faces", "top", "standoff", "ranking"}},
-      {"dynamics", {"timestep", "close_time", "hold_time", "support", "solver_iterations", "joint_damping", "engine",
-                    "early_end", "hold_test"}},
+      {"dynamics", {"timestep", "close_time", "ramp_time", "hold_time", "support", "solver_iterations",
+                    "joint_damping", "engine", "early_end", "early_end_closing", "hold_test"}},
       {"render", {"width", "height"}}};
   std::map<std::string, std::set<std::string>> described;
   std::set<std::string> all;
@@ -110,11 +110,13 @@ TEST(SceneParamsTest, EveryKeyReadsIntoItsFieldAndRoundTrips) {
   EXPECT_EQ(scene.planner.ranking, "robust");
   EXPECT_DOUBLE_EQ(scene.dynamics.timestep, 0.002);
   EXPECT_DOUBLE_EQ(scene.dynamics.close_time, 0.8);
+  EXPECT_DOUBLE_EQ(scene.dynamics.ramp_time, 0.3);
   EXPECT_DOUBLE_EQ(scene.dynamics.hold_time, 1.0);
   EXPECT_EQ(scene.dynamics.support, Support::kTable);
   EXPECT_EQ(scene.dynamics.solver_iterations, 20);
   EXPECT_DOUBLE_EQ(scene.dynamics.joint_damping, 0.004);
   EXPECT_FALSE(scene.dynamics.early_end);
+  EXPECT_FALSE(scene.dynamics.early_end_closing);
   EXPECT_EQ(scene.dynamics.hold_test, HoldTest::kDirections);
   EXPECT_EQ(scene.render.width, 320);
   EXPECT_EQ(scene.render.height, 240);

@@ -26,10 +26,10 @@ using Verdict = DynamicResult::Verdict;
 
 void Print(const char* what, const DynamicResult& r) {
   std::printf("[%s] %s: %s | disp %.2f mm rot %.2f deg slip %.3f mm/s close %.2f mm links %d "
-              "pen %.3f mm steps %d %.3f s\n",
+              "pen %.3f mm steps %d (closing %d) %.3f s\n",
               what, VerdictName(r.verdict), r.message.c_str(), r.displacement * 1e3, r.rotation_deg,
               r.slip_speed * 1e3, r.close_displacement * 1e3, r.links_touching,
-              r.max_penetration * 1e3, r.steps, r.wall_seconds);
+              r.max_penetration * 1e3, r.steps, r.close_steps, r.wall_seconds);
 }
 
 // A 60 mm, 200 g cube, the hand's joint axes vertical (hand +y = world +z), approaching the
@@ -184,6 +184,30 @@ TEST(DynamicGraspTest, SettledPinchEndsEarlyWithTheFullHoldsVerdict) {
   EXPECT_LT(early.steps, 2500);
   EXPECT_NE(early.message.find("settled"), std::string::npos) << early.message;
   EXPECT_LT(early.displacement, 0.5 * 0.02);  // the end's extrapolation stays within 1 cm
+}
+
+// The closing's early end (docs/design.md section 7): with the ramp over the whole closing (the
+// default) it never acts, so every run closes for 1000 steps; with the ramp over 0.5 s the
+// pinch has settled (fingers stopped on the cube, the cube at rest in the virtual support) one
+// 100-step window after the ramp at the soonest, so the closing takes 600 to 999 steps, and the
+// cube is held either way.
+TEST(DynamicGraspTest, SettledClosingEndsEarlyOnlyAfterAShorterRamp) {
+  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  ASSERT_TRUE(scene.dynamics.early_end_closing);
+  const DynamicResult full_ramp = SimulateGrasp(scene, SidePinchPose());
+  scene.dynamics.ramp_time = 0.5;
+  const DynamicResult short_ramp = SimulateGrasp(scene, SidePinchPose());
+  scene.dynamics.early_end_closing = false;
+  const DynamicResult short_ramp_full_closing = SimulateGrasp(scene, SidePinchPose());
+  Print("ramp 1 s", full_ramp);
+  Print("ramp 0.5 s, early end", short_ramp);
+  Print("ramp 0.5 s, whole closing", short_ramp_full_closing);
+  EXPECT_EQ(full_ramp.close_steps, 1000);
+  EXPECT_EQ(short_ramp_full_closing.close_steps, 1000);
+  EXPECT_GE(short_ramp.close_steps, 600);
+  EXPECT_LT(short_ramp.close_steps, 1000);
+  for (const DynamicResult* r : {&full_ramp, &short_ramp, &short_ramp_full_closing})
+    EXPECT_EQ(r->verdict, Verdict::kHeld) << r->message;
 }
 
 // Bullet's creep of a friction-held object is a solver-convergence effect: it shrinks as the

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "dynamics/virtual_support.h"
@@ -253,6 +254,103 @@ TEST(HoldEarlyEndTest, FewerThanTwoLinksTouchingNeverEndsEarlyAsHeld) {
   const HoldTrajectory cut = Replay(full, options);
   EXPECT_EQ(cut.steps, 1600);
   EXPECT_EQ(JudgeHold(cut, options).verdict, Verdict::kDropped);
+}
+
+// The early end of a settled closing (docs/design.md section 7). A closing of 1000 steps of 1 ms
+// whose ramp ends at step 500, recorded as the protocol does (com, orientation, touching links and
+// joint angles after every step), early_end_closing on; `com(s)`, `q(s)` (one joint) and
+// `links(s)` (the touching set) give step s.
+template <typename Com, typename Joint, typename Links>
+HoldTrajectory MakeClosingRun(Com com, Joint q, Links links) {
+  HoldTrajectory t;
+  t.dt = 0.001;
+  t.close_steps = 1000;
+  t.ramp_steps = 500;
+  t.hold_steps = 1500;
+  t.early_end_closing = true;
+  for (int s = 0; s < t.close_steps; ++s) {
+    t.com.push_back(com(s));
+    t.rotation.emplace_back(Eigen::Quaterniond::Identity());
+    t.links.push_back(2);
+    t.link_set.push_back(links(s));
+    t.joint_q.push_back(VecX::Constant(1, q(s)));
+  }
+  return t;
+}
+
+// The samples of `full` one by one, as the protocol records them: the number of closing steps
+// taken when ClosingSettled first holds (close_steps when it never does).
+int ClosingStepsTaken(const HoldTrajectory& full, const DynamicsOptions& options) {
+  HoldTrajectory cut = full;
+  cut.com.clear();
+  cut.rotation.clear();
+  cut.link_set.clear();
+  cut.joint_q.clear();
+  for (size_t s = 0; s < full.com.size(); ++s) {
+    cut.com.push_back(full.com[s]);
+    cut.rotation.push_back(full.rotation[s]);
+    cut.link_set.push_back(full.link_set[s]);
+    cut.joint_q.push_back(full.joint_q[s]);
+    if (ClosingSettled(cut, options)) return static_cast<int>(s) + 1;
+  }
+  return full.close_steps;
+}
+
+TEST(ClosingEarlyEndTest, EndsAtTheFirstQuietWindowAfterTheRamp) {
+  const DynamicsOptions options;  // window 100 steps (halves of 50), joints below 0.1 rad/s
+  auto still = [](int) { return Vec3::Zero(); };
+  auto same = [](int) { return std::uint64_t{0b1001}; };
+  // The joint turns at 2 rad/s (2 mrad a step) up to step 599, then stops. A half-window passes
+  // when its angle changes by less than 0.1 rad/s x 0.05 s = 5 mrad, i.e. fewer than 2.5 moving
+  // samples: the first window a..a+100 with 599 - a <= 2 starts at a = 597, so the closing ends
+  // after sample 697: 698 steps.
+  EXPECT_EQ(ClosingStepsTaken(MakeClosingRun(still, [](int s) { return 0.002 * std::min(s, 599); }, same), options),
+            698);
+  // Joints still from step 300 on: the window must begin once the tendon is full (sample
+  // a >= ramp_steps - 1 = 499), so the closing ends after sample 599: 600 steps.
+  EXPECT_EQ(ClosingStepsTaken(MakeClosingRun(still, [](int s) { return 0.002 * std::min(s, 300); }, same), options),
+            600);
+  // The touching set changes at sample 550 (a third link comes in): the windows ending at 599
+  // to 649 contain the change, the first that does not starts at 550 and ends at 650: 651 steps.
+  EXPECT_EQ(ClosingStepsTaken(MakeClosingRun(still, [](int) { return 0.0; },
+                                             [](int s) { return std::uint64_t{s < 550 ? 0b1001u : 0b1011u}; }),
+                              options),
+            651);
+}
+
+TEST(ClosingEarlyEndTest, AMovingObjectOrAnObjectNearEjectionRunsTheWholeClosing) {
+  const DynamicsOptions options;
+  auto still = [](int) { return 0.0; };
+  auto same = [](int) { return std::uint64_t{1}; };
+  // Pushed at 2 mm/s (> settle_speed 1 mm/s) throughout: never settled, 1000 steps.
+  EXPECT_EQ(ClosingStepsTaken(MakeClosingRun([](int s) { return Vec3(2e-6 * s, 0, 0); }, still, same), options), 1000);
+  // Creeping at 0.9 mm/s from the start: at sample 599 it has moved 0.54 mm, + 0.9 mm/s x 0.4 s
+  // still to close = 0.90 mm < 25 mm (half the 5 cm ejection): ends after 600 steps.
+  EXPECT_EQ(ClosingStepsTaken(MakeClosingRun([](int s) { return Vec3(0.9e-6 * s, 0, 0); }, still, same), options),
+            600);
+  // At rest 26 mm from its start (pushed there before step 100): 26 mm > 25 mm, 1000 steps.
+  EXPECT_EQ(ClosingStepsTaken(
+                MakeClosingRun([](int s) { return Vec3(0.026 * std::min(s, 100) / 100.0, 0, 0); }, still, same),
+                options),
+            1000);
+}
+
+TEST(ClosingEarlyEndTest, NeverWithoutTheSwitchOrWhileTheRampRuns) {
+  const DynamicsOptions options;
+  HoldTrajectory t = MakeClosingRun([](int) { return Vec3::Zero(); }, [](int) { return 0.0; },
+                                    [](int) { return std::uint64_t{1}; });
+  EXPECT_EQ(ClosingStepsTaken(t, options), 600);  // at rest from the start: the first full-force window
+  t.early_end_closing = false;
+  EXPECT_EQ(ClosingStepsTaken(t, options), 1000);
+  // The ramp over the whole closing (the full-length protocol): no full-force window before the
+  // closing's last sample, which starts the hold anyway.
+  t.early_end_closing = true;
+  t.ramp_steps = 1000;
+  EXPECT_EQ(ClosingStepsTaken(t, options), 1000);
+  // Without joint angles recorded the closing runs in full.
+  t.ramp_steps = 500;
+  t.joint_q.clear();
+  EXPECT_FALSE(ClosingSettled(t, options));
 }
 
 TEST(VirtualSupportTest, SpringWithinTheClampAndTheClampBeyond) {
