@@ -70,12 +70,8 @@ double FreeAngle(const Joint& jt, const Actuation& act, int j, double s, int* li
 // maximum (N m per N). Tendon torque = Saturated + s Rate between two tendon events.
 double TorqueRate(const Actuation& act, int j, double s) {
   double rate = 0.0;
-  bool first = true;
   for (int t = 0; t < act.NumTendons(); ++t)
-    if (s < act.max_forces[t]) {
-      rate = first ? act.moment_arms(j, t) : rate + act.moment_arms(j, t);
-      first = false;
-    }
+    if (s < act.max_forces[t]) rate += act.moment_arms(j, t);
   return rate;
 }
 double SaturatedTorque(const Actuation& act, int j, double s) {
@@ -246,6 +242,14 @@ class Closer {
     return !moving;
   }
 
+  // Link l touches at `points` (not empty): its contacts join the grasp and block its joints.
+  void AddLinkContacts(int l, const std::vector<ContactPoint>& points) {
+    state_.link_touching[l] = true;
+    for (const ContactPoint& cp : points)
+      state_.contacts.push_back({l, hand_.links[l].name, cp.point, cp.normal, scene_.contact.friction});
+    for (int j : hand_.JointsToRoot(l)) state_.blocked[j] = true;
+  }
+
   // Adds the contacts of every link now touching, blocks joints, solves the closing QP.
   bool HandleNewContacts() {
     std::vector<int> new_links;
@@ -254,10 +258,7 @@ class Closer {
       const std::vector<ContactPoint> points = ws_->world()->LinkContacts(l, tol_, model_.patches);
       if (!Blocks(l, points)) continue;
       new_links.push_back(l);
-      state_.link_touching[l] = true;
-      for (const ContactPoint& cp : points)
-        state_.contacts.push_back({l, hand_.links[l].name, cp.point, cp.normal, scene_.contact.friction});
-      for (int j : hand_.JointsToRoot(l)) state_.blocked[j] = true;
+      AddLinkContacts(l, points);
     }
     if (new_links.empty()) return true;
     QsEvent event;
@@ -395,11 +396,11 @@ class Closer {
   QpResult Slide(QpResult qr) {
     const VecX tau0 = ActuationTorque(act_, state_.alpha, state_.q);
     const double floor = 1e-6 * std::max(tau0.cwiseAbs().maxCoeff(), 1e-9);
-    const VecX r0 = tau0 - ContactTorque(qr.beta);
+    VecX r = tau0 - ContactTorque(qr.beta);  // the unbalanced torque of the current state
     std::vector<int> fingers;
     for (int f = 0; f < static_cast<int>(hand_.fingers.size()); ++f)
       for (int j : hand_.fingers[f].joints)
-        if (state_.blocked[j] && std::abs(r0[j]) > floor) {
+        if (state_.blocked[j] && std::abs(r[j]) > floor) {
           fingers.push_back(f);
           break;
         }
@@ -409,7 +410,6 @@ class Closer {
     for (int f : fingers) links.insert(links.end(), hand_.fingers[f].links.begin(), hand_.fingers[f].links.end());
     for (int step = 0; step < kSlideMaxSteps; ++step) {
       result_->slide_steps++;
-      const VecX r = ActuationTorque(act_, state_.alpha, state_.q) - ContactTorque(qr.beta);
       std::vector<int> moving;
       for (int f : fingers)
         for (int j : hand_.fingers[f].joints)
@@ -426,6 +426,7 @@ class Closer {
         ReleaseUntouchedJoints(fingers);
         return qr;
       }
+      r = ActuationTorque(act_, state_.alpha, state_.q) - ContactTorque(qr.beta);
     }
     qr.message = "still slipping after " + std::to_string(kSlideMaxSteps) + " slide steps";
     return qr;
@@ -502,11 +503,8 @@ class Closer {
     state_.contacts = std::move(kept);
     for (int l : links) {
       const std::vector<ContactPoint> points = ws_->world()->LinkContacts(l, tol_, model_.patches);
-      state_.link_touching[l] = !points.empty();
-      for (const ContactPoint& cp : points)
-        state_.contacts.push_back({l, hand_.links[l].name, cp.point, cp.normal, scene_.contact.friction});
-      if (!points.empty())
-        for (int j : hand_.JointsToRoot(l)) state_.blocked[j] = true;
+      state_.link_touching[l] = false;
+      if (!points.empty()) AddLinkContacts(l, points);
     }
   }
 
@@ -544,10 +542,12 @@ class Closer {
       End(QsOutcome::kTooFewContacts, "the hand closed without touching the object");
       return;
     }
+    const auto too_few = [](size_t links) {
+      return "the final grasp touches the object with " + std::to_string(links) + " link(s)";
+    };
     const std::set<int> links = TouchingLinks();
-    const std::string too_few = "the final grasp touches the object with " + std::to_string(links.size()) + " link(s)";
     if (model_.links_before_final_qp && links.size() < 2) {
-      End(QsOutcome::kTooFewContacts, too_few);
+      End(QsOutcome::kTooFewContacts, too_few(links.size()));
       return;
     }
     QsEvent event;
@@ -563,7 +563,7 @@ class Closer {
                                           scene_.contact.friction_edges);
     result_->epsilon = g.epsilon;
     if (final_links.size() < 2) {
-      End(QsOutcome::kTooFewContacts, "the final grasp touches the object with " + std::to_string(final_links.size()) + " link(s)");
+      End(QsOutcome::kTooFewContacts, too_few(final_links.size()));
     } else if (g.epsilon < scene_.quasistatic.epsilon_min) {
       End(QsOutcome::kLowEpsilon, "GWS epsilon " + std::to_string(g.epsilon) + " below epsilon_min");
     } else if (model_.weight_hold && !HoldsWeight()) {
