@@ -81,8 +81,13 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
   run.com.reserve(run.close_steps + hold_steps + 1);
   run.rotation.reserve(run.close_steps + hold_steps + 1);
   run.links.reserve(run.close_steps + hold_steps + 1);
-  run.link_set.reserve(run.close_steps + 1);
-  run.joint_q.reserve(run.close_steps + 1);
+  // The closing can end early only after the ramp (ClosingSettled): with the ramp filling the
+  // whole closing, as by default, its per-step record is not kept at all.
+  const bool closing_can_end = run.early_end_closing && run.ramp_steps < run.close_steps;
+  if (closing_can_end) {
+    run.link_set.reserve(run.close_steps + 1);
+    run.joint_q.reserve(run.close_steps + 1);
+  }
   auto com_in_palm = [&]() { return Vec3(palm_inv * w->ObjectBody().com); };
   auto object_in_palm = [&]() { return Pose(palm_inv * w->ObjectWorld()); };
 
@@ -129,7 +134,7 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
     run.rotation.emplace_back(in_palm.linear());
     run.links.push_back(static_cast<int>(std::count_if(touching.begin(), touching.end(), [](char c) { return c != 0; })));
     if (opt.early_exit && HoldShouldStop(run, opt)) break;
-    if (closing && run.early_end_closing) {
+    if (closing && closing_can_end) {
       std::uint64_t set = 0;
       for (size_t l = 0; l < touching.size(); ++l)
         if (touching[l]) set |= std::uint64_t{1} << std::min<size_t>(l, 63);
