@@ -110,6 +110,11 @@ TEST(SimulateTest, EndToEndFilesExistParseAndAgree) {
   for (const char* variant : {"| review | box |", "| +pose | box |", "| robust | box |"})
     EXPECT_NE(fidelity.find(variant), std::string::npos) << variant;
   EXPECT_NE(ReadFile(dir + "/report.html").find("Fidelity of the quasistatic verdict"), std::string::npos);
+  // The robust variant's misses: a row per miss, and misses_sheet.png exactly when there is one.
+  EXPECT_NE(fidelity.find("## Where the robust variant misses"), std::string::npos) << fidelity;
+  const bool misses = fidelity.find("| box | stable, not held |") != std::string::npos ||
+                      fidelity.find("| box | held, not stable |") != std::string::npos;
+  EXPECT_EQ(fs::exists(dir + "/misses_sheet.png"), misses);
   fs::remove_all(out);
 }
 

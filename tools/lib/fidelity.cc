@@ -106,6 +106,7 @@ VariantScore Score(const std::string& name, const std::vector<const QsResult*>& 
   return s;
 }
 
+
 std::string Fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
@@ -230,6 +231,44 @@ const char kNeedsAll[] =
     "The fidelity report needs the dynamic check of every candidate (`--dynamics all`, the default, "
     "as in `simulate --all`); this run did not check them all, so no variant was scored.";
 
+// The variant whose misses the report lists and draws: the model the verdict's targets concern.
+constexpr char kMissesVariant[] = "robust";
+
+int MissesVariantIndex() {
+  const std::vector<ModelVariant>& v = ModelVariants();
+  for (size_t i = 0; i < v.size(); ++i)
+    if (v[i].name == kMissesVariant) return static_cast<int>(i);
+  throw std::logic_error(std::string("no model variant ") + kMissesVariant);
+}
+
+const char* kMissColumns[] = {"object", "miss", "candidate", "face", "outcome", "epsilon", "final unbalanced force",
+                              "robustness", "links", "dynamic verdict", "moved in the hold"};
+
+// The misses table's rows of one run: its stable-but-dropped grasps, then its held-but-unstable ones.
+std::vector<std::vector<std::string>> MissRows(const SceneRun& run) {
+  const VariantScore& v = *MissesScore(run);
+  std::vector<std::vector<std::string>> rows;
+  auto add = [&](const VerdictMiss& m, const char* kind) {
+    const CandidateRecord& r = run.records[m.record];
+    rows.push_back({run.name, kind, std::to_string(r.candidate.id), r.candidate.face, OutcomeName(m.qs.outcome),
+                    Fixed(m.qs.epsilon, 3), Fixed(m.qs.final_unbalanced_force, 3) + " N",
+                    m.qs.robustness >= 0.0 ? Fixed(m.qs.robustness, 2) : "-", std::to_string(m.qs.num_links),
+                    VerdictName(r.dyn.verdict),
+                    Fixed(1e3 * r.dyn.displacement, 1) + " mm, " + Fixed(r.dyn.rotation_deg, 1) + " deg"});
+  };
+  for (const VerdictMiss& m : v.stable_dropped) add(m, "stable, not held");
+  for (const VerdictMiss& m : v.unstable_held) add(m, "held, not stable");
+  return rows;
+}
+
+const char kMissesLegend[] =
+    "The first grasps the variant's verdict gets wrong on each object: stable but not held in the variant's "
+    "ranking order (the ones that would enter its Table II first), then held but not stable from the firmest "
+    "hold on (the smallest com motion in the dynamic check). Outcome, epsilon, the final QP's unbalanced force, "
+    "robustness and touching links (palm included) are the variant's; the motion is the dynamic check's over the "
+    "hold. Each object's misses_sheet.png draws them: the variant's closed grasp (left) and the hand where the "
+    "dynamic check ended, relative to the object (right).";
+
 const char kLegend[] =
     "Stable: the variant's quasistatic outcome `stable`; held: the run's dynamic verdict (one dynamic check, "
     "shared by every variant: each variant is analysed on the same candidates and placements). TP / FP / FN / TN: "
@@ -305,8 +344,33 @@ std::vector<VariantScore> ScoreVariants(const Scene& scene, const std::shared_pt
     }
     scores.push_back(Score(variant.name, same->pointers, records, TopStable(vs, same->pointers)));
     scores.back().reused = same == done.begin();
+    Scene every = vs;
+    every.planner.top = static_cast<int>(records.size());
+    CollectVerdictMisses(same->pointers, records, TopStable(every, same->pointers), &scores.back());
   }
   return scores;
+}
+
+const VariantScore* MissesScore(const SceneRun& run) {
+  if (run.variants.size() != ModelVariants().size()) return nullptr;
+  return &run.variants[MissesVariantIndex()];
+}
+
+void CollectVerdictMisses(const std::vector<const QsResult*>& results, const std::vector<CandidateRecord>& records,
+                          const std::vector<int>& ranked, VariantScore* s) {
+  for (int i : ranked) {
+    if (static_cast<int>(s->stable_dropped.size()) >= VariantScore::kVerdictMisses) break;
+    if (records[i].has_dynamics && !Held(records[i])) s->stable_dropped.push_back({i, *results[i]});
+  }
+  std::vector<int> held;
+  for (size_t i = 0; i < records.size(); ++i)
+    if (Held(records[i]) && !IsStable(*results[i])) held.push_back(static_cast<int>(i));
+  std::stable_sort(held.begin(), held.end(),
+                   [&](int a, int b) { return records[a].dyn.displacement < records[b].dyn.displacement; });
+  for (int i : held) {
+    if (static_cast<int>(s->unstable_held.size()) >= VariantScore::kVerdictMisses) break;
+    s->unstable_held.push_back({i, *results[i]});
+  }
 }
 
 std::string FidelityMarkdown(const std::vector<const SceneRun*>& runs) {
@@ -346,6 +410,17 @@ std::string FidelityMarkdown(const std::vector<const SceneRun*>& runs) {
     for (const HeldChart& c : charts)
       s << "\n" << c.variant << ":\n\n" << HeldBinsMarkdown(c.figure, c.bins);
   }
+  s << "\n## Where the " << kMissesVariant << " variant misses\n\n" << kMissesLegend << "\n\n|";
+  for (const char* c : kMissColumns) s << " " << c << " |";
+  s << "\n|";
+  for (size_t i = 0; i < std::size(kMissColumns); ++i) s << "---|";
+  s << "\n";
+  for (const SceneRun* r : runs)
+    for (const std::vector<std::string>& row : MissRows(*r)) {
+      s << "|";
+      for (const std::string& c : row) s << " " << c << " |";
+      s << "\n";
+    }
   return s.str();
 }
 
@@ -378,6 +453,16 @@ std::string FidelityHtml(const std::vector<const SceneRun*>& runs) {
     for (const HeldChart& c : charts) s << HeldBinsSvg(c.variant, c.figure, c.bins);
     s << "</p>\n";
   }
+  s << "<h3>Where the " << kMissesVariant << " variant misses</h3>\n<p>" << escape(kMissesLegend) << "</p>\n<table><tr>";
+  for (const char* c : kMissColumns) s << "<th>" << escape(c) << "</th>";
+  s << "</tr>\n";
+  for (const SceneRun* r : runs)
+    for (const std::vector<std::string>& row : MissRows(*r)) {
+      s << "<tr>";
+      for (const std::string& c : row) s << "<td>" << escape(c) << "</td>";
+      s << "</tr>\n";
+    }
+  s << "</table>\n";
   return s.str();
 }
 

@@ -36,6 +36,18 @@ Scene VariantScene(const Scene& scene, const ModelVariant& variant);
 std::vector<VariantScore> ScoreVariants(const Scene& scene, const std::shared_ptr<const SceneGeometry>& geometry,
                                         const std::vector<CandidateRecord>& records);
 
+// Fills s->stable_dropped and s->unstable_held (at most VariantScore::kVerdictMisses each):
+// `ranked` holds every stable result (indices into `results` and `records`) in the variant's order,
+// the first dropped ones of it are taken; the held results that are not stable are taken in
+// increasing order of the dynamic check's com motion (the firmest holds first; ties keep the
+// candidates' order).
+void CollectVerdictMisses(const std::vector<const QsResult*>& results, const std::vector<CandidateRecord>& records,
+                          const std::vector<int>& ranked, VariantScore* s);
+
+// The score of the variant whose misses the report lists and draws (robust) in `run`; nullptr
+// when the run scored no variants.
+const VariantScore* MissesScore(const SceneRun& run);
+
 // out/fidelity.md over the runs; without variants (the dynamics did not cover every candidate)
 // it says that the report needs them.
 std::string FidelityMarkdown(const std::vector<const SceneRun*>& runs);

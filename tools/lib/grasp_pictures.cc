@@ -7,6 +7,7 @@
 
 #include "render/contact_sheet.h"
 #include "render/png.h"
+#include "tools/lib/fidelity.h"
 
 namespace graspsim {
 namespace {
@@ -189,6 +190,36 @@ PictureTimes WriteRunPictures(const Scene& scene, const SceneRun& run, const std
     cs.columns = 2;
     cs.title = scene.name + ": where Bullet (left) and MuJoCo (right) disagree, at the end of the hold";
     WritePng(ContactSheet(pairs, pair_captions, cs), dir + "/uncertain_sheet.png");
+  }
+  // The report's misses: the variant's closed grasp beside the hand where the dynamic check ended.
+  if (const VariantScore* misses = MissesScore(run)) {
+    std::vector<Image> tiles_m;
+    std::vector<std::string> captions_m;
+    auto draw = [&](const VerdictMiss& m, const char* kind) {
+      const CandidateRecord& r = run.records[m.record];
+      GraspPictureOptions o;
+      o.view = "approach";
+      o.label = "#" + std::to_string(r.candidate.id) + " " + misses->name + ": " + OutcomeName(m.qs.outcome);
+      timed([&] { tiles_m.push_back(RenderGrasp(&renderer, scene, m.qs.palm, m.qs.final_q, m.qs.contacts, o)); });
+      captions_m.push_back("#" + std::to_string(r.candidate.id) + " " + kind + Fmt(": epsilon %.3f, |o_f| %.2f N", m.qs.epsilon, m.qs.final_unbalanced_force));
+      GraspPictureOptions d;
+      d.view = "approach";
+      d.contacts = false;
+      d.approach_arrow = false;
+      d.label = "#" + std::to_string(r.candidate.id) + " dynamics: " + VerdictName(r.dyn.verdict);
+      timed([&] { tiles_m.push_back(RenderGrasp(&renderer, scene, r.dyn.final_object_in_palm.inverse(), r.dyn.final_q, {}, d)); });
+      captions_m.push_back("#" + std::to_string(r.candidate.id) + " " + VerdictName(r.dyn.verdict) +
+                           Fmt(", moved %.1f mm, %.0f deg", r.dyn.displacement * 1e3, r.dyn.rotation_deg));
+    };
+    for (const VerdictMiss& m : misses->stable_dropped) draw(m, "stable, not held");
+    for (const VerdictMiss& m : misses->unstable_held) draw(m, "held, not stable");
+    if (!tiles_m.empty()) {
+      ContactSheetOptions cs;
+      cs.tile_width = 360;
+      cs.columns = 2;
+      cs.title = scene.name + ": where the " + misses->name + " verdict misses (its closed grasp | the end of the hold)";
+      WritePng(ContactSheet(tiles_m, captions_m, cs), dir + "/misses_sheet.png");
+    }
   }
   std::vector<Candidate> candidates;
   for (const CandidateRecord& r : run.records) candidates.push_back(r.candidate);

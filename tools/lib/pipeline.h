@@ -47,6 +47,13 @@ struct ConfusionMatrix {
   int Total() const { return stable_held + stable_dropped + unstable_held + unstable_dropped; }
 };
 
+// A candidate whose dynamic verdict a model variant's quasistatic verdict gets wrong, with the
+// variant's own analysis of it.
+struct VerdictMiss {
+  int record{-1};  // index into the run's records
+  QsResult qs;     // the variant's analysis
+};
+
 // A model variant's quasistatic verdicts on the run's candidates against the run's dynamic
 // verdicts (tools/lib/fidelity.h).
 struct VariantScore {
@@ -64,6 +71,11 @@ struct VariantScore {
   // weight margin (the weight stage's variants), the pose robustness (those with pose samples).
   std::vector<std::pair<double, bool>> margin_held;
   std::vector<std::pair<double, bool>> robustness_held;
+  // The first misses: stable but not held in the variant's ranking order, held but not stable
+  // from the firmest hold (the smallest motion in the dynamic check) on; at most kVerdictMisses each.
+  std::vector<VerdictMiss> stable_dropped;
+  std::vector<VerdictMiss> unstable_held;
+  static constexpr int kVerdictMisses = 3;
   double Accuracy() const {
     return confusion.Total() > 0 ? double(confusion.stable_held + confusion.unstable_dropped) / confusion.Total() : 0.0;
   }

@@ -155,6 +155,8 @@ std::string SceneReportHtml(const ReportScene& rs, bool dynamics_all) {
   s << "<h2>Held per approach face</h2>\n" << FacesHtml({rs});
   s << EnginesHtml({rs});
   s << FidelityHtml({&run});
+  if (const VariantScore* misses = MissesScore(run); misses && (!misses->stable_dropped.empty() || !misses->unstable_held.empty()))
+    s << "<p><img src=\"misses_sheet.png\" alt=\"verdict misses\"></p>\n";
   if (run.engines.checked > 0 && !run.engines.uncertain.empty())
     s << "<p><img src=\"uncertain_sheet.png\" alt=\"disagreements\"></p>\n";
   s << "<h2>Outcomes</h2>\n" << OutcomesHtml(run);
