@@ -12,7 +12,9 @@ top grasps, and the distinct touching links per outcome.
       --variant threshold_off closing_threshold=off
 
 A variant is NAME followed by quasistatic KEY=VALUE pairs (none: the scenes as shipped). With
---compare-only the variants' outputs in OUT are only read again.
+--compare-only the variants' outputs in OUT are only read again; --by-unbalanced adds, per variant,
+its grasps binned by the final QP's unbalanced force (held share, weight margin, and how far the
+dynamic check's closing moved the held ones).
 """
 import argparse
 import collections
@@ -148,6 +150,45 @@ def report(name, rows):
     return total
 
 
+UNBALANCED_EDGES = [0.0, 1e-3, 0.1, 1.0, 3.0, 10.0, float("inf")]
+
+
+def by_unbalanced(variant_dir, base_dir):
+    """The grasps that pass every test but the weight stage (outcome stable or drops_weight), binned by
+    the final QP's unbalanced force: how many are held, how many hold their weight (margin >= 1,
+    where the variant computed it) and of those held, and how far the dynamic check's closing moved
+    the com of the held ones (median)."""
+    bins = [dict(n=0, held=0, weight=0, weight_held=0, moved=[]) for _ in UNBALANCED_EDGES[:-1]]
+    for name in OBJECTS:
+        base = {c["id"]: c["dynamics"] for c in load(os.path.join(base_dir, name, "results.json"))["candidates"]
+                if c.get("dynamics")}
+        for c in load(os.path.join(variant_dir, name, "results.json"))["candidates"]:
+            qs = c["quasistatic"]
+            if c["id"] not in base or qs["outcome"] not in ("stable", "drops_weight"):
+                continue
+            f = qs["final_unbalanced_force"]
+            b = bins[max(i for i in range(len(bins)) if f >= UNBALANCED_EDGES[i])]
+            dyn = base[c["id"]]
+            held = dyn["verdict"] == "held"
+            holds_weight = qs.get("weight", {}).get("margin", -1.0) >= 1.0
+            b["n"] += 1
+            b["held"] += held
+            b["weight"] += holds_weight
+            b["weight_held"] += holds_weight and held
+            if held:
+                b["moved"].append(1e3 * dyn["close_displacement"])
+    print("| final unbalanced force (N) | grasps | held | margin >= 1 (held) | closing moved the held com (median) |")
+    print("|---|---|---|---|---|")
+    for i, b in enumerate(bins):
+        if not b["n"]:
+            continue
+        moved = sorted(b["moved"])
+        print("| [%g, %g) | %d | %d (%.0f%%) | %d (%d) | %s |" % (
+            UNBALANCED_EDGES[i], UNBALANCED_EDGES[i + 1], b["n"], b["held"], 100.0 * b["held"] / b["n"], b["weight"],
+            b["weight_held"], "%.1f mm" % moved[len(moved) // 2] if moved else "-"))
+    print()
+
+
 def main():
     variants, rest = parse_variants(sys.argv[1:])
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -158,6 +199,8 @@ def main():
     ap.add_argument("--threads", default="2")
     ap.add_argument("--compare-only", action="store_true", help="only read the variants' outputs again")
     ap.add_argument("--run-only", action="store_true", help="only run the variants (BASE may still be running)")
+    ap.add_argument("--by-unbalanced", action="store_true",
+                    help="also bin each variant's grasps by the final unbalanced force (held, weight, closing motion)")
     args = ap.parse_args(rest)
     if not variants:
         variants = [("base", {})]
@@ -172,6 +215,8 @@ def main():
             continue
         print("variant %s: %s" % (name, " ".join("%s=%s" % kv for kv in pairs.items()) or "(scenes as shipped)"))
         report(name, measure(os.path.join(vdir, "out"), args.base))
+        if args.by_unbalanced:
+            by_unbalanced(os.path.join(vdir, "out"), args.base)
 
 
 if __name__ == "__main__":
