@@ -16,6 +16,7 @@ PACKAGES=(
   libeigen3-dev          # Eigen: linear algebra
   libbullet-dev          # Bullet (double precision: bullet-float64): collision and multibody dynamics
   libmujoco-dev libgl-dev libopengl-dev   # MuJoCo 2.2.2: the dynamic check's second engine (its CMake config wants GL)
+  libdart-dev            # DART 6.12, measured beside the two engines by bench_dart (dynamics/bench/)
   libbullet-extras-dev   # HACD (libHACD-float64): convex decomposition of non-convex objects
   coinor-libipopt-dev    # Ipopt with MUMPS: the contact-force QP
   libassimp-dev          # assimp: OBJ/STL/PLY mesh loading
