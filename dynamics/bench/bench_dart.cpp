@@ -735,6 +735,16 @@ std::vector<Row> RunCases(const DartSetting& setting, bool sdm) {
       fig += mu < 0.3 ? "; " : "";
       pass = pass && (r.result.verdict == Verdict::kHeld) == (mu > 0.1);
     }
+    // Where it starts to hold: mu = 0.05 .. 0.14 in steps of 0.01 (Bullet holds from 0.10, MuJoCo from 0.08).
+    double holds_from = -1.0;
+    for (int k = 14; k >= 5; --k) {
+      Scene scene = testing_dyn::MakeBoxScene(testing_dyn::MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 0.01 * k);
+      const DartRun r = Simulate(scene, setting, PlacementAt(scene, testing_dyn::PalmPose(Vec3::UnitX(), Vec3::UnitY(),
+                                                                                          Vec3(-0.030, 0, 0))));
+      if (r.result.verdict != Verdict::kHeld) break;
+      holds_from = 0.01 * k;
+    }
+    fig += holds_from > 0.0 ? Fmt("; holds from %.2f", holds_from) : "; not held at 0.14";
     rows.push_back({"SDM hand, side pinch of a 200 g, 60 mm cube", "dropped at mu 0.04, held at 0.15 and 0.3", fig, pass});
   }
   return rows;
