@@ -35,9 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
-#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -70,12 +68,12 @@ double ThreadCpuSeconds() {
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-// What is varied: the collision detector and the friction pyramid's orientation.
+// What is varied: the collision detector, the joint damping and the friction pyramid's orientation.
 enum class Collider { kFclMesh, kFclPrimitive, kDart };
 struct DartSetting {
   Collider collider{Collider::kFclMesh};
   // The first friction direction in the world frame on every hand shape; zero: DART's default
-  // (the shape frame's z). The pyramid's two edges are the tangents derived from it.
+  // (derived from world z). The pyramid's two edges are the tangents derived from it.
   Vec3 friction_direction{Vec3::Zero()};
   // Joint damping as DART's damping coefficient (implicit, DART's way) or as an explicit torque
   // -c qd added to the joint force (the Bullet world's way).
@@ -793,10 +791,16 @@ int main(int argc, char** argv) {
     const auto world = dart::simulation::World::create();
     const auto* solver = dynamic_cast<const dart::constraint::BoxedLcpConstraintSolver*>(world->getConstraintSolver());
     const auto second = solver ? solver->getSecondaryBoxedLcpSolver() : nullptr;
-    std::printf("DART's default constraint solver: %s, boxed LCP solver %s, secondary %s; collision detector %s\n",
+    const auto detector = world->getConstraintSolver()->getCollisionDetector();
+    const auto* fcl = dynamic_cast<const dart::collision::FCLCollisionDetector*>(detector.get());
+    std::printf("DART's default constraint solver: %s, boxed LCP solver %s, secondary %s; collision detector %s%s\n",
                 solver ? "BoxedLcpConstraintSolver" : "other",
                 solver ? solver->getBoxedLcpSolver()->getType().c_str() : "-", second ? second->getType().c_str() : "none",
-                world->getConstraintSolver()->getCollisionDetector()->getType().c_str());
+                detector->getType().c_str(),
+                fcl ? (fcl->getPrimitiveShapeType() == dart::collision::FCLCollisionDetector::MESH
+                           ? " (primitives as meshes)"
+                           : " (analytic primitives)")
+                    : "");
   }
   std::printf("DART 6.12: contact ERP %g, CFM %g, "
               "error allowance %g m, max error-reduction velocity %g m/s (DART's defaults)\n",
