@@ -2,8 +2,8 @@
 // tests/dynamics/analytic_test.cc) run in DART 6.12, so that DART's figures stand beside Bullet's
 // and MuJoCo's. The hands, boxes, friction, forces and time step are those of the tests; a DART
 // world is built here with DART's own API (DART types stay in this file) behind the engine-neutral
-// EngineWorld, driven by the same closing and hold as the product's engines (a copy of
-// RunProtocol of dynamics/grasp_simulator.cc) and judged by the same JudgeHold.
+// EngineWorld, driven by the product's own closing and hold (dynamics/protocol.h) and judged by
+// the same JudgeHold.
 //
 //   bench_dart [--quick] [--no-sdm]
 // Prints the CPU per step of the pinch on Bullet and MuJoCo (through GraspSimulator), then, for
@@ -51,7 +51,7 @@
 #include "dynamics/dynamic_grasp.h"
 #include "dynamics/engine_world.h"
 #include "dynamics/hold_verdict.h"
-#include "dynamics/virtual_support.h"
+#include "dynamics/protocol.h"
 #include "tests/dynamics/test_hand.h"
 
 namespace graspsim {
@@ -370,98 +370,6 @@ class DartWorld : public EngineWorld {
   int steps_{0};
 };
 
-double Clamp(double x, double lo, double hi) { return std::min(std::max(x, lo), hi); }
-
-// The closing and the hold of dynamics/grasp_simulator.cc (RunProtocol), step for step, on a
-// DART world: the virtual support while closing, then support off and gravity on.
-HoldTrajectory RunProtocol(DartWorld* w, const Scene& scene, const Vec3& moments, const DynamicsOptions& opt,
-                           const Actuation& actuation, bool table, const Vec3& hold_gravity) {
-  const DynamicsParams& dp = scene.dynamics;
-  const int n = scene.hand.NumJoints();
-  const double dt = dp.timestep;
-  const double tendon = actuation.RampEnd();
-  const Pose palm_inv = w->palm_world().inverse();
-  VirtualSupport support;
-  if (table) {
-    w->SetGravity(opt.gravity);
-  } else {
-    const BodyState b = w->ObjectBody();
-    support = MakeVirtualSupport(b.com, b.rotation, scene.object.mass_properties.mass, moments,
-                                 scene.quasistatic.unbalanced_threshold, scene.object.rho, opt.support_travel, dt);
-  }
-  HoldTrajectory run;
-  run.dt = dt;
-  run.close_steps = std::max(0, static_cast<int>(std::lround(dp.close_time / dt)));
-  const int hold_steps = std::max(0, static_cast<int>(std::lround(dp.hold_time / dt)));
-  run.hold_steps = hold_steps;
-  run.early_end = dp.early_end;
-  run.early_end_closing = dp.early_end_closing;
-  const double ramp_time = std::min(dp.ramp_time, dp.close_time);
-  run.ramp_steps = std::min(run.close_steps, static_cast<int>(std::ceil(ramp_time / dt - 1e-9)));
-  const bool closing_can_end = run.early_end_closing && run.ramp_steps < run.close_steps;
-  auto com_in_palm = [&]() { return Vec3(palm_inv * w->ObjectBody().com); };
-  auto object_in_palm = [&]() { return Pose(palm_inv * w->ObjectWorld()); };
-  std::vector<char> touching;
-  run.com0 = com_in_palm();
-  run.hold_start_pose = object_in_palm();
-  run.hold_start_com = run.com0;
-  VecX q(n), qd(n);
-  for (int step = 0; step < run.close_steps + hold_steps; ++step) {
-    const bool closing = step < run.close_steps;
-    if (step == run.close_steps) {
-      w->RemoveTable();
-      w->SetGravityVector(hold_gravity);
-      run.hold_start_pose = object_in_palm();
-      run.hold_start_com = com_in_palm();
-      run.hold_start_step = step;
-    }
-    const double t = step * dt;
-    const double alpha = ramp_time > 0.0 ? tendon * Clamp(t / ramp_time, 0.0, 1.0) : tendon;
-    w->JointState(&q, &qd);
-    w->SetJointTorques(ActuationTorque(actuation, alpha, q), actuation.damping);
-    if (closing && !table) {
-      const BodyState b = w->ObjectBody();
-      Vec3 force, torque;
-      support.Wrench(b.com, b.velocity, b.rotation, b.angular_velocity, &force, &torque);
-      w->ApplyObjectWrench(force, torque);
-    }
-    const bool finite = w->Step();
-    run.steps = step + 1;
-    if (!finite) {
-      run.sim_error = w->StepError();
-      break;
-    }
-    const double pen = w->ScanContacts(opt.contact_distance, &touching);
-    run.max_penetration = std::max(run.max_penetration, pen);
-    if (pen > opt.max_penetration) {
-      std::ostringstream msg;
-      msg << "penetration " << pen * 1e3 << " mm at t = " << (step + 1) * dt << " s";
-      run.sim_error = msg.str();
-      break;
-    }
-    const Pose in_palm = object_in_palm();
-    run.com.push_back(com_in_palm());
-    run.rotation.emplace_back(in_palm.linear());
-    run.links.push_back(static_cast<int>(std::count_if(touching.begin(), touching.end(), [](char c) { return c != 0; })));
-    if (opt.early_exit && HoldShouldStop(run, opt)) break;
-    if (closing && closing_can_end) {
-      std::uint64_t set = 0;
-      for (size_t l = 0; l < touching.size(); ++l)
-        if (touching[l]) set |= std::uint64_t{1} << std::min<size_t>(l, 63);
-      w->JointState(&q, &qd);
-      run.link_set.push_back(set);
-      run.joint_q.push_back(q);
-      if (ClosingSettled(run, opt)) run.close_steps = step + 1;
-    }
-  }
-  VecX qd_end;
-  w->JointState(&run.final_q, &qd_end);
-  run.final_object_in_palm = object_in_palm();
-  w->ScanContacts(opt.contact_distance, &touching);
-  for (size_t l = 0; l < touching.size(); ++l)
-    if (touching[l]) run.touching_links.push_back(static_cast<int>(l));
-  return run;
-}
 
 struct DartRun {
   DynamicResult result;
@@ -475,12 +383,11 @@ DartRun Simulate(const Scene& scene, const DartSetting& setting, const Placement
   const DynamicsOptions opt;
   const bool table = scene.dynamics.support == Support::kTable;
   const double cpu0 = ThreadCpuSeconds();
+  const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene);
   DartWorld world(scene, opt, setting, placement.palm, placement.q, table);
-  Eigen::SelfAdjointEigenSolver<Mat3> eig(scene.object.mass_properties.inertia);
-  const Vec3 moments = eig.eigenvalues().cwiseMax(kMinInertia);
   DartRun r;
-  r.result = JudgeHold(RunProtocol(&world, scene, moments, opt, SceneActuation(scene), table,
-                                   Vec3(0, 0, -opt.gravity)),
+  r.result = JudgeHold(internal::RunProtocol(&world, *geometry, opt, SceneActuation(scene), table,
+                                             Vec3(0, 0, -opt.gravity)),
                        opt);
   r.result.engine = "dart";
   r.cpu_per_step = world.step_cpu() / std::max(1, world.steps());
