@@ -38,8 +38,9 @@ struct QuasistaticParams {
   std::string blocking{"model"};           // "any_touch" | "opposing" (a contact blocks only when it opposes the motion)
   std::string patches{"model"};            // "off" (one point per link shape and object part) | "on" (the contact polygon's corners)
   // The weight through the compliance (section 14): "on" makes a grasp stable only when it also
-  // holds its weight; "model" is off under both models.
-  std::string weight{"model"};             // "off" | "on"
+  // holds its weight; "balanced" judges only the grasps whose final QP balances the object within
+  // unbalanced_threshold (force, and torque over rho); "model" is off under every model.
+  std::string weight{"model"};             // "off" | "on" | "balanced"
   double weight_contact_stiffness{1e4};    // contact spring of the weight stage (N/m)
   std::string weight_residual{"load"};     // the final QP's unbalanced wrench: "load" (part of the load) | "supported"
   // Pose-error robustness of the stable grasps (docs/design.md section 14, "Pose error"):

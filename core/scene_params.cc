@@ -133,8 +133,8 @@ std::vector<ParamSection> MakeSections() {
             "patches", "", "convex-part contacts: one point per link shape and part, or the contact polygon's corners",
             OneOf({"model", "off", "on"})),
         Field<&S::quasistatic, &Q::weight>("weight", "",
-                                           "a stable grasp must also hold its weight through the hand's compliance",
-                                           OneOf({"model", "off", "on"})),
+                                           "a stable grasp must also hold its weight through the hand's compliance (balanced: judged only where the final grasp balances the object)",
+                                           OneOf({"model", "off", "on", "balanced"})),
         Field<&S::quasistatic, &Q::weight_contact_stiffness>(
             "weight_contact_stiffness", "N/m", "contact spring stiffness of the weight stage", Positive()),
         Field<&S::quasistatic, &Q::weight_residual>(

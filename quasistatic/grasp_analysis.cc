@@ -566,11 +566,21 @@ class Closer {
       End(QsOutcome::kTooFewContacts, too_few(final_links.size()));
     } else if (g.epsilon < scene_.quasistatic.epsilon_min) {
       End(QsOutcome::kLowEpsilon, "GWS epsilon " + std::to_string(g.epsilon) + " below epsilon_min");
-    } else if (model_.weight_hold && !HoldsWeight()) {
+    } else if (model_.weight_hold && WeightJudged() && !HoldsWeight()) {
       End(QsOutcome::kDropsWeight, weight_message_);
     } else {
       End(QsOutcome::kStable, "stable throughout");
     }
+  }
+
+  // Whether the weight stage judges this grasp: always under weight "on"; under "balanced" only
+  // when the final QP balances the object within the push threshold, force and torque over rho
+  // (the virtual support's clamps in the dynamic check's closing: such a closing leaves the
+  // object where the analysis has it, the stage's linearisation point).
+  bool WeightJudged() const {
+    if (!model_.weight_where_balanced) return true;
+    const double limit = scene_.quasistatic.unbalanced_threshold;
+    return result_->final_unbalanced_force <= limit && result_->final_unbalanced_torque <= limit * scene_.object.rho;
   }
 
   // The weight stage (weight_hold.h) at the final contacts with the final QP's forces as preload;

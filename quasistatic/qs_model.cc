@@ -25,7 +25,9 @@ QsModel ResolveModel(const QuasistaticParams& p) {
   m.palm_in_qp = Pick(p.palm_contacts, review, "in_qp", "in_qp") == "in_qp";
   m.block_on_opposing = Pick(p.blocking, review, "any_touch", "any_touch") == "opposing";
   m.patches = Pick(p.patches, review, "off", "off") == "on";
-  m.weight_hold = Pick(p.weight, review, "off", "off") == "on";
+  const std::string weight = Pick(p.weight, review, "off", "off");
+  m.weight_hold = weight == "on" || weight == "balanced";
+  m.weight_where_balanced = weight == "balanced";
   m.slip_settles = Pick(p.slip, review, "reject", "reject") == "settle";
   m.pose_samples = p.pose_samples >= 0 ? p.pose_samples : (p.model == "robust" ? kRobustPoseSamples : 0);
   return m;

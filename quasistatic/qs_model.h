@@ -15,6 +15,7 @@ struct QsModel {
   bool block_on_opposing{false};      // a contact blocks its finger only when it opposes the motion
   bool patches{false};                // convex-part contacts are their contact polygons' corners
   bool weight_hold{false};            // a stable grasp must also hold its weight (weight_hold.h)
+  bool weight_where_balanced{false};  // ... judged only where the final QP balances the object
   bool slip_settles{false};           // a slipping finger slides until it balances (slip_settle.h)
   int pose_samples{0};                // perturbed palm poses per stable grasp (0: no robustness)
 };

@@ -260,5 +260,46 @@ TEST(WeightHoldTest, TheSwitchKeepsEveryOtherOutcomeAndRejectsOnlyStableGraspsTh
   RecordProperty("drops_weight", dropped);
 }
 
+TEST(WeightHoldTest, BalancedJudgesOnlyTheGraspsWhoseFinalQpBalancesTheObject) {
+  // weight: balanced is weight: on for a grasp whose final QP leaves at most unbalanced_threshold
+  // of force (and threshold x rho of torque) on the object, and weight: off for every other.
+  QuasistaticParams params;
+  params.weight = "balanced";
+  EXPECT_TRUE(ResolveModel(params).weight_hold);
+  EXPECT_TRUE(ResolveModel(params).weight_where_balanced);
+
+  Scene off = LoadScene(test::SourcePath("scenes/mug.yaml"));
+  off.quasistatic.model = "review";  // no closing threshold: stable grasps that push the object too
+  Scene on = off, balanced = off;
+  on.quasistatic.weight = "on";
+  balanced.quasistatic.weight = "balanced";
+  QsWorkspace ws_off(off), ws_on(on), ws_balanced(balanced);
+  const std::vector<Candidate> candidates = GenerateCandidates(off);
+  const double limit = off.quasistatic.unbalanced_threshold;
+  int judged = 0, not_judged = 0;
+  for (size_t i = 0; i < candidates.size() && i < 80; ++i) {
+    const QsResult a = AnalyzeCandidate(off, candidates[i], &ws_off);
+    const QsResult b = AnalyzeCandidate(on, candidates[i], &ws_on);
+    const QsResult c = AnalyzeCandidate(balanced, candidates[i], &ws_balanced);
+    if (a.outcome != QsOutcome::kStable) {
+      EXPECT_EQ(c.outcome, a.outcome) << i;
+      continue;
+    }
+    if (a.final_unbalanced_force <= limit && a.final_unbalanced_torque <= limit * off.object.rho) {
+      ++judged;
+      EXPECT_EQ(c.outcome, b.outcome) << i;
+      EXPECT_EQ(c.weight_margin, b.weight_margin) << i;
+    } else {
+      ++not_judged;
+      EXPECT_EQ(c.outcome, QsOutcome::kStable) << i;
+      EXPECT_EQ(c.weight_margin, -1.0) << i;
+    }
+  }
+  EXPECT_GT(judged, 0);
+  EXPECT_GT(not_judged, 0);
+  RecordProperty("judged", judged);
+  RecordProperty("not_judged", not_judged);
+}
+
 }  // namespace
 }  // namespace graspsim

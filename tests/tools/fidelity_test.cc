@@ -14,17 +14,26 @@ namespace {
 TEST(FidelityTest, TheVariantsAndWhatTheirScenesResolveTo) {
   std::vector<std::string> names;
   for (const ModelVariant& v : ModelVariants()) names.push_back(v.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"paper", "review", "+pose", "+weight", "robust",
-                                                       "review+patches", "robust+patches"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"paper", "review", "+pose", "+weight", "+weight balanced", "robust",
+                                             "robust+weight balanced", "review+patches", "robust+patches"}));
   Scene scene;  // the defaults: the paper model
   scene.quasistatic.tendon_force = 30.0;
   const Scene paper = VariantScene(scene, ModelVariants()[0]);
   const Scene review = VariantScene(scene, ModelVariants()[1]);
   const Scene pose = VariantScene(scene, ModelVariants()[2]);
   const Scene weight = VariantScene(scene, ModelVariants()[3]);
-  const Scene robust = VariantScene(scene, ModelVariants()[4]);
-  const Scene review_patches = VariantScene(scene, ModelVariants()[5]);
-  const Scene robust_patches = VariantScene(scene, ModelVariants()[6]);
+  const Scene weight_balanced = VariantScene(scene, ModelVariants()[4]);
+  const Scene robust = VariantScene(scene, ModelVariants()[5]);
+  const Scene robust_weight_balanced = VariantScene(scene, ModelVariants()[6]);
+  const Scene review_patches = VariantScene(scene, ModelVariants()[7]);
+  const Scene robust_patches = VariantScene(scene, ModelVariants()[8]);
+  EXPECT_TRUE(ResolveModel(weight_balanced.quasistatic).weight_hold);
+  EXPECT_TRUE(ResolveModel(weight_balanced.quasistatic).weight_where_balanced);
+  EXPECT_FALSE(ResolveModel(weight.quasistatic).weight_where_balanced);
+  EXPECT_EQ(ResolveModel(weight_balanced.quasistatic).pose_samples, 0);
+  EXPECT_TRUE(ResolveModel(robust_weight_balanced.quasistatic).weight_where_balanced);
+  EXPECT_EQ(ResolveModel(robust_weight_balanced.quasistatic).pose_samples, 16);
+  EXPECT_TRUE(UsesRobustRanking(robust_weight_balanced));
   EXPECT_FALSE(ResolveModel(review.quasistatic).patches);
   EXPECT_FALSE(ResolveModel(robust.quasistatic).patches);
   EXPECT_TRUE(ResolveModel(review_patches.quasistatic).patches);
@@ -132,12 +141,12 @@ TEST(FidelityTest, TheReportListsTheRobustVariantsMisses) {
   low.epsilon = 0.009;
   low.robustness = -1.0;
   low.num_links = 2;
-  VariantScore& robust = run.variants[4];
+  VariantScore& robust = run.variants[5];
   ASSERT_EQ(robust.name, "robust");
   robust.stable_dropped.push_back({0, stable});
   robust.unstable_held.push_back({1, low});
   run.variants[1].stable_dropped.push_back({1, stable});  // the review variant's: not listed
-  ASSERT_EQ(MissesScore(run), &run.variants[4]);
+  ASSERT_EQ(MissesScore(run), &run.variants[5]);
   const std::string md = FidelityMarkdown({&run});
   EXPECT_NE(md.find("## Where the robust variant misses"), std::string::npos) << md;
   EXPECT_NE(md.find("| box | stable, not held | 41 | +z | stable | 0.172 | 1.375 N | 1.00 | 3 | dropped | 50.2 mm, 137.7 deg |"),

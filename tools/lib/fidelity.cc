@@ -58,7 +58,8 @@ bool SameAnalysis(const Scene& a, const Scene& b) {
   const QsModel ma = ResolveModel(a.quasistatic), mb = ResolveModel(b.quasistatic);
   if (ma.rank_by_force != mb.rank_by_force || ma.links_before_final_qp != mb.links_before_final_qp ||
       ma.threshold != mb.threshold || ma.palm_in_qp != mb.palm_in_qp || ma.block_on_opposing != mb.block_on_opposing || ma.patches != mb.patches ||
-      ma.pose_samples != mb.pose_samples || ma.weight_hold != mb.weight_hold || ma.slip_settles != mb.slip_settles ||
+      ma.pose_samples != mb.pose_samples || ma.weight_hold != mb.weight_hold ||
+      ma.weight_where_balanced != mb.weight_where_balanced || ma.slip_settles != mb.slip_settles ||
       (ma.weight_hold && a.quasistatic.weight_residual != b.quasistatic.weight_residual))
     return false;
   for (const ParamSection& section : SceneParamSections())
@@ -287,7 +288,9 @@ const std::vector<ModelVariant>& ModelVariants() {
       {"review", {{"model", "review"}}},
       {"+pose", {{"model", "review"}, {"pose_samples", "16"}}},
       {"+weight", {{"model", "review"}, {"weight", "on"}}},
+      {"+weight balanced", {{"model", "review"}, {"weight", "balanced"}}},
       {"robust", {{"model", "robust"}}},
+      {"robust+weight balanced", {{"model", "robust"}, {"weight", "balanced"}}},
       {"review+patches", {{"model", "review"}, {"patches", "on"}}},
       {"robust+patches", {{"model", "robust"}, {"patches", "on"}}},
   };
