@@ -15,7 +15,7 @@ TEST(FidelityTest, TheVariantsAndWhatTheirScenesResolveTo) {
   std::vector<std::string> names;
   for (const ModelVariant& v : ModelVariants()) names.push_back(v.name);
   EXPECT_EQ(names, (std::vector<std::string>{"paper", "review", "+pose", "+weight", "+weight balanced", "robust",
-                                             "robust+weight balanced", "review+patches", "robust+patches"}));
+                                             "review+patches", "robust+patches"}));
   Scene scene;  // the defaults: the paper model
   scene.quasistatic.tendon_force = 30.0;
   const Scene paper = VariantScene(scene, ModelVariants()[0]);
@@ -24,16 +24,12 @@ TEST(FidelityTest, TheVariantsAndWhatTheirScenesResolveTo) {
   const Scene weight = VariantScene(scene, ModelVariants()[3]);
   const Scene weight_balanced = VariantScene(scene, ModelVariants()[4]);
   const Scene robust = VariantScene(scene, ModelVariants()[5]);
-  const Scene robust_weight_balanced = VariantScene(scene, ModelVariants()[6]);
-  const Scene review_patches = VariantScene(scene, ModelVariants()[7]);
-  const Scene robust_patches = VariantScene(scene, ModelVariants()[8]);
+  const Scene review_patches = VariantScene(scene, ModelVariants()[6]);
+  const Scene robust_patches = VariantScene(scene, ModelVariants()[7]);
   EXPECT_TRUE(ResolveModel(weight_balanced.quasistatic).weight_hold);
   EXPECT_TRUE(ResolveModel(weight_balanced.quasistatic).weight_where_balanced);
   EXPECT_FALSE(ResolveModel(weight.quasistatic).weight_where_balanced);
   EXPECT_EQ(ResolveModel(weight_balanced.quasistatic).pose_samples, 0);
-  EXPECT_TRUE(ResolveModel(robust_weight_balanced.quasistatic).weight_where_balanced);
-  EXPECT_EQ(ResolveModel(robust_weight_balanced.quasistatic).pose_samples, 16);
-  EXPECT_TRUE(UsesRobustRanking(robust_weight_balanced));
   EXPECT_FALSE(ResolveModel(review.quasistatic).patches);
   EXPECT_FALSE(ResolveModel(robust.quasistatic).patches);
   EXPECT_TRUE(ResolveModel(review_patches.quasistatic).patches);

@@ -290,7 +290,6 @@ const std::vector<ModelVariant>& ModelVariants() {
       {"+weight", {{"model", "review"}, {"weight", "on"}}},
       {"+weight balanced", {{"model", "review"}, {"weight", "balanced"}}},
       {"robust", {{"model", "robust"}}},
-      {"robust+weight balanced", {{"model", "robust"}, {"weight", "balanced"}}},
       {"review+patches", {{"model", "review"}, {"patches", "on"}}},
       {"robust+patches", {{"model", "robust"}, {"patches", "on"}}},
   };
