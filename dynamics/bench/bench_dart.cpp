@@ -52,7 +52,7 @@
 #include "dynamics/engine_world.h"
 #include "dynamics/hold_verdict.h"
 #include "dynamics/protocol.h"
-#include "tests/dynamics/test_hand.h"
+#include "tests/dynamics/pad_hand.h"
 
 namespace graspsim {
 namespace {
@@ -396,72 +396,17 @@ DartRun Simulate(const Scene& scene, const DartSetting& setting, const Placement
   return r;
 }
 
-// The pad hand of analytic_test.cc: levers of length kLever on joints at x = +-kJointX about
-// -+y, each ending in a pad of two spheres whose centres lie at z = kLever.
+// The pad hand and the pinch of analytic_test.cc (tests/dynamics/pad_hand.h).
 constexpr double kG = 9.81;
-constexpr double kJointX = 0.04;
-constexpr double kLever = 0.08;
-constexpr double kPadRadius = 0.005;
-constexpr double kPadSpread = 0.01;
-constexpr double kMomentArm = 0.01;
-constexpr double kPinchMass = 0.1;
-
-Hand MakePadHand(int fingers, bool palm_shape) {
-  Hand hand;
-  hand.name = "pads";
-  hand.max_force = 100.0;
-  Link palm = testing_dyn::BoxLink("palm", Vec3(0.2, 0.1, 0.02), Vec3(0, 0, -0.01), 0.2);
-  if (!palm_shape) palm.shapes.clear();
-  hand.links.push_back(palm);
-  for (int f = 0; f < fingers; ++f) {
-    const double x = f == 0 ? kJointX : -kJointX;
-    Link link = testing_dyn::BoxLink("lever" + std::to_string(f), Vec3(0.01, 0.01, kLever), Vec3(0, 0, 0.5 * kLever),
-                                     0.02);
-    link.shapes.clear();
-    for (int s = 0; s < 2; ++s) {
-      Shape sphere;
-      sphere.type = Shape::Type::kSphere;
-      sphere.radius = kPadRadius;
-      sphere.origin.translation() = Vec3(0, s == 0 ? kPadSpread : -kPadSpread, kLever);
-      link.shapes.push_back(sphere);
-    }
-    link.finger = f;
-    link.parent_joint = f;
-    Joint joint;
-    joint.name = link.name;
-    joint.parent_link = 0;
-    joint.child_link = f + 1;
-    joint.origin.translation() = Vec3(x, 0, 0);
-    joint.axis = Vec3(0, x > 0 ? -1.0 : 1.0, 0);
-    joint.lower = -0.6;
-    joint.upper = 0.6;
-    joint.finger = f;
-    joint.moment_arm = kMomentArm;
-    joint.stiffness = 0.0;
-    joint.rest = 0.0;
-    joint.damping = 0.002;
-    hand.links[0].child_joints.push_back(f);
-    Finger finger;
-    finger.name = link.name;
-    finger.joints.push_back(f);
-    finger.links.push_back(f + 1);
-    hand.links.push_back(link);
-    hand.joints.push_back(joint);
-    hand.fingers.push_back(finger);
-  }
-  return hand;
-}
-
-Placement At(const Scene& scene, const Pose& palm) {
-  Placement p;
-  p.contact = true;
-  p.palm = palm;
-  p.q = VecX::Zero(scene.hand.NumJoints());
-  return p;
-}
-
-const Vec3 kPinchBox(2.0 * (kJointX - kPadRadius), 0.04, 0.04);
-double TendonFor(double force) { return force * kLever / kMomentArm; }
+using testing_dyn::kJointX;
+using testing_dyn::kLever;
+using testing_dyn::kPadRadius;
+using testing_dyn::kMomentArm;
+using testing_dyn::kPinchMass;
+using testing_dyn::MakePadHand;
+using testing_dyn::TendonFor;
+const Vec3 kPinchBox = testing_dyn::PinchBox();
+Placement At(const Scene& scene, const Pose& palm) { return testing_dyn::PadPlacement(scene, palm); }
 
 struct Row {
   std::string name, expected, figure;

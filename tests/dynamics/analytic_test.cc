@@ -18,103 +18,40 @@
 #include "core/scene_params.h"
 #include "dynamics/dynamic_grasp.h"
 #include "dynamics/engine_world.h"
-#include "tests/dynamics/test_hand.h"
+#include "tests/dynamics/pad_hand.h"
 
 namespace graspsim {
 namespace {
 
 using testing_dyn::BoxLink;
+using testing_dyn::kJointX;
+using testing_dyn::kLever;
+using testing_dyn::kMomentArm;
+using testing_dyn::kPadRadius;
+using testing_dyn::kPinchMass;
+using testing_dyn::MakePadHand;
 using testing_dyn::PalmPose;
+using testing_dyn::PinchBox;
+using testing_dyn::PinchPalm;
+using testing_dyn::TendonFor;
 using Verdict = DynamicResult::Verdict;
 
 constexpr double kG = 9.81;
-// The pad hand: levers of length kLever on joints at x = +-kJointX about -+y, each ending in a
-// pad of two spheres (radius kPadRadius, at y = +-kPadSpread in the link frame) whose centres
-// lie at z = kLever: a pad's normal force F along x gives the joint torque F kLever exactly, and
-// a force along y (the joint axis) gives none.
-constexpr double kJointX = 0.04;
-constexpr double kLever = 0.08;
-constexpr double kPadRadius = 0.005;
-constexpr double kPadSpread = 0.01;
-constexpr double kMomentArm = 0.01;
-
-Hand MakePadHand(int fingers, bool palm_shape) {
-  Hand hand;
-  hand.name = "pads";
-  hand.max_force = 100.0;
-  Link palm = BoxLink("palm", Vec3(0.2, 0.1, 0.02), Vec3(0, 0, -0.01), 0.2);
-  if (!palm_shape) palm.shapes.clear();
-  hand.links.push_back(palm);
-  for (int f = 0; f < fingers; ++f) {
-    const double x = f == 0 ? kJointX : -kJointX;
-    Link link = BoxLink("lever" + std::to_string(f), Vec3(0.01, 0.01, kLever), Vec3(0, 0, 0.5 * kLever), 0.02);
-    link.shapes.clear();
-    for (int s = 0; s < 2; ++s) {
-      Shape sphere;
-      sphere.type = Shape::Type::kSphere;
-      sphere.radius = kPadRadius;
-      sphere.origin.translation() = Vec3(0, s == 0 ? kPadSpread : -kPadSpread, kLever);
-      link.shapes.push_back(sphere);
-    }
-    link.finger = f;
-    link.parent_joint = f;
-    Joint joint;
-    joint.name = link.name;
-    joint.parent_link = 0;
-    joint.child_link = f + 1;
-    joint.origin.translation() = Vec3(x, 0, 0);
-    joint.axis = Vec3(0, x > 0 ? -1.0 : 1.0, 0);  // positive angles turn the pad toward x = 0
-    joint.lower = -0.6;
-    joint.upper = 0.6;
-    joint.finger = f;
-    joint.moment_arm = kMomentArm;
-    joint.stiffness = 0.0;
-    joint.rest = 0.0;
-    joint.damping = 0.002;
-    hand.links[0].child_joints.push_back(f);
-    Finger finger;
-    finger.name = link.name;
-    finger.joints.push_back(f);
-    finger.links.push_back(f + 1);
-    hand.links.push_back(link);
-    hand.joints.push_back(joint);
-    hand.fingers.push_back(finger);
-  }
-  return hand;
-}
-
 Scene BoxScene(const Hand& hand, const Vec3& size, double mass, double mu, DynamicsEngine engine) {
   Scene scene = testing_dyn::MakeBoxScene(hand, size, mass, mu);
   scene.dynamics.engine = engine;
   return scene;
 }
 
-Placement At(const Scene& scene, const Pose& palm) {
-  Placement p;
-  p.contact = true;
-  p.palm = palm;
-  p.q = VecX::Zero(scene.hand.NumJoints());
-  return p;
-}
-
-// The pinch: gravity along the joint axes, the box (mass kPinchMass) between the two pads,
-// which touch it at q = 0. Hand x = world x, hand y = world z, hand z = world -y.
-constexpr double kPinchMass = 0.1;
-const Vec3 kPinchBox(2.0 * (kJointX - kPadRadius), 0.04, 0.04);
-Pose PinchPalm() { return PalmPose(/*approach=*/-Vec3::UnitY(), /*closing=*/Vec3::UnitX(), Vec3(0, kLever, 0)); }
-
-// Tendon force giving each pad the normal force `force`.
-double TendonFor(double force) { return force * kLever / kMomentArm; }
-
 class AnalyticTest : public ::testing::TestWithParam<DynamicsEngine> {
  protected:
   const char* engine() const { return DynamicsEngineName(GetParam()); }
 
   DynamicResult Pinch(double mu, double pad_force) {
-    Scene scene = BoxScene(MakePadHand(2, false), kPinchBox, kPinchMass, mu, GetParam());
+    Scene scene = BoxScene(MakePadHand(2, false), PinchBox(), kPinchMass, mu, GetParam());
     scene.quasistatic.tendon_force = TendonFor(pad_force);
     GraspSimulator sim(scene);
-    const DynamicResult r = sim.Simulate(At(scene, PinchPalm()), SceneActuation(scene));
+    const DynamicResult r = sim.Simulate(testing_dyn::PadPlacement(scene, PinchPalm()), SceneActuation(scene));
     std::printf("[%s] pinch mu %.4f F %.2f N: %s, %s; pen %.3f mm\n", engine(), mu, pad_force, VerdictName(r.verdict),
                 r.message.c_str(), r.max_penetration * 1e3);
     return r;
@@ -154,12 +91,12 @@ TEST_P(AnalyticTest, HeldPinchCreepsBelowTenthMillimetrePerSecond) {
 
 // A box resting in the palm (approach from below) needs no friction.
 TEST_P(AnalyticTest, BoxInPalmHeldWithoutFriction) {
-  const Vec3 size(kPinchBox.x(), 0.04, 0.12);
+  const Vec3 size(PinchBox().x(), 0.04, 0.12);
   Scene scene = BoxScene(MakePadHand(2, true), size, 0.2, 0.0, GetParam());
   scene.quasistatic.tendon_force = TendonFor(1.0);
   GraspSimulator sim(scene);
   const Pose palm = PalmPose(Vec3::UnitZ(), Vec3::UnitX(), Vec3(0, 0, -0.5 * size.z()));
-  const DynamicResult r = sim.Simulate(At(scene, palm), SceneActuation(scene));
+  const DynamicResult r = sim.Simulate(testing_dyn::PadPlacement(scene, palm), SceneActuation(scene));
   std::printf("[%s] box in the palm at mu = 0: %s, %s\n", engine(), VerdictName(r.verdict), r.message.c_str());
   EXPECT_EQ(r.verdict, Verdict::kHeld) << r.message;
   ASSERT_FALSE(r.touching_links.empty());
@@ -171,13 +108,13 @@ TEST_P(AnalyticTest, BoxInPalmHeldWithoutFriction) {
 // touching vertical faces, push only horizontally, so nothing bears the 0.2 kg x g along z: the
 // first direction tried drops it.
 TEST_P(AnalyticTest, BoxInPalmFailsTheDirectionsTest) {
-  const Vec3 size(kPinchBox.x(), 0.04, 0.12);
+  const Vec3 size(PinchBox().x(), 0.04, 0.12);
   Scene scene = BoxScene(MakePadHand(2, true), size, 0.2, 0.0, GetParam());
   scene.quasistatic.tendon_force = TendonFor(1.0);
   scene.dynamics.hold_test = HoldTest::kDirections;
   GraspSimulator sim(scene);
   const Pose palm = PalmPose(Vec3::UnitZ(), Vec3::UnitX(), Vec3(0, 0, -0.5 * size.z()));
-  const DynamicResult r = sim.Simulate(At(scene, palm), SceneActuation(scene));
+  const DynamicResult r = sim.Simulate(testing_dyn::PadPlacement(scene, palm), SceneActuation(scene));
   std::printf("[%s] box in the palm, directions: %s, %s (%d steps)\n", engine(), VerdictName(r.verdict),
               r.message.c_str(), r.steps);
   EXPECT_EQ(r.verdict, Verdict::kDropped) << r.message;
@@ -186,7 +123,7 @@ TEST_P(AnalyticTest, BoxInPalmFailsTheDirectionsTest) {
   // The steps of both runs: each closes for 1000 steps; the second hold ends once 5 cm away.
   scene.dynamics.hold_test = HoldTest::kGravity;
   GraspSimulator plain(scene);
-  const DynamicResult g = plain.Simulate(At(scene, palm), SceneActuation(scene));
+  const DynamicResult g = plain.Simulate(testing_dyn::PadPlacement(scene, palm), SceneActuation(scene));
   EXPECT_EQ(g.verdict, Verdict::kHeld) << g.message;
   EXPECT_GT(r.steps, g.steps + 1000);
 }
