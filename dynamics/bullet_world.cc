@@ -19,6 +19,12 @@ constexpr int kTableTag = 3;
 // The mass Bullet gets for link l (kg).
 double LinkMass(const Hand& hand, int l) { return std::max(hand.links[l].mass, kMinMass); }
 
+// The contact processing threshold Bullet gets (it takes the smaller of a pair's two; its
+// default, BT_LARGE_FLOAT, stands for infinity).
+btScalar ProcessingThreshold(const DynamicsOptions& options) {
+  return std::min<double>(options.contact_processing_threshold, BT_LARGE_FLOAT);
+}
+
 }  // namespace
 
 BulletWorld::BulletWorld(const SceneGeometry& geometry, const DynamicsOptions& options,
@@ -160,6 +166,7 @@ void BulletWorld::SetupCollider(btMultiBodyLinkCollider* col, btCollisionShape* 
   col->setUserIndex(hand_link);
   col->setUserIndex2(kHandTag);
   col->setActivationState(DISABLE_DEACTIVATION);
+  col->setContactProcessingThreshold(ProcessingThreshold(options_));
 }
 
 void BulletWorld::BuildHand(const VecX& q) {
@@ -245,6 +252,7 @@ void BulletWorld::BuildObject() {
   ci.m_angularSleepingThreshold = 0.0;
   object_ = std::make_unique<btRigidBody>(ci);
   object_->setActivationState(DISABLE_DEACTIVATION);
+  object_->setContactProcessingThreshold(ProcessingThreshold(options_));
   object_->setUserIndex(-1);
   object_->setUserIndex2(kObjectTag);
   world_.addRigidBody(object_.get(), kObjectGroup, kHandGroup | kTableGroup);
@@ -264,6 +272,7 @@ void BulletWorld::BuildTable() {
   table_->setFriction(options_.table_friction);
   table_->setRestitution(0.0);
   table_->setUserIndex2(kTableTag);
+  table_->setContactProcessingThreshold(ProcessingThreshold(options_));
   world_.addCollisionObject(table_.get(), kTableGroup, kObjectGroup);
 }
 

@@ -20,6 +20,7 @@ bool DynamicsOptions::IsValid(std::string* error) const {
   if (!(support_travel > 0.0)) return fail("support_travel must be > 0");
   if (!(table_friction >= 0.0)) return fail("table_friction must be >= 0");
   if (!(solver_residual >= 0.0)) return fail("solver_residual must be >= 0");
+  if (!(contact_processing_threshold >= 0.0)) return fail("contact_processing_threshold must be >= 0");
   if (!(settle_window > 0.0)) return fail("settle_window must be > 0");
   if (!(settle_speed >= 0.0) || !(settle_speed_change >= 0.0) || !(settle_angular_speed >= 0.0) ||
       !(settle_angular_change >= 0.0))

@@ -3,6 +3,7 @@
 // margin and contact clipping belong to the scene's geometry (core/geometry.h).
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ struct DynamicsOptions {
   double table_friction{0.5};        // table-object Coulomb friction (kTable)
   double solver_residual{0.0};       // Bullet's least-squares residual to stop iterating early
                                      // (squared impulse, (N s)^2); 0: always solver_iterations
+  // m, a hand-object or table-object contact point farther apart than this is kept in its
+  // manifold (and counts for touching) but gives the solver no rows; infinity (Bullet's default):
+  // every point of the manifold, down to the contact breaking threshold (docs/design.md section 7).
+  double contact_processing_threshold{std::numeric_limits<double>::infinity()};
   bool early_exit{true};             // stop once ejected or dropped
   // Early end of a settled hold (scene key dynamics.early_end; docs/design.md section 7).
   double settle_window{0.1};         // s, window over which the object must rest

@@ -7,16 +7,25 @@
 // closing (a change no verdict should depend on: the noise floor). Prints, per protocol,
 // the share of verdicts equal to the reference's (and of held / not held), the candidates whose
 // verdict changed, and the steps (closing steps) and thread CPU seconds per candidate.
+// The collision levers (docs/design.md section 7, "The collision side") run with the hold's early
+// end, each alone: `gjk` (hulls and boxes without polyhedral features: GJK/EPA and Bullet's
+// persistent manifold instead of face clipping), `margin-half` and `margin-x2` (the shapes'
+// collision margin halved, doubled), `proc0` and `proc0.1` (contact processing threshold 0 and
+// 0.1 mm: points farther apart give the solver no rows); `hold-nudge` is `nudge` with the hold's
+// early end, the noise floor against `--reference hold` (the default protocol). Each scene's
+// line also gives its convex parts' vertex counts.
 //
 //   bench_early_end [--engines bullet,mujoco] [--threads 2] [--stride 1] [--ramp 0.5]
-//                   [--protocols hold,ramp,closing,both,hold-w50,hold-v2,nudge]
-//                   [--hold-test gravity|directions]
+//                   [--protocols hold,ramp,closing,both,hold-w50,hold-v2,nudge,hold-nudge,
+//                                gjk,margin-half,margin-x2,proc0,proc0.1]
+//                   [--reference full|hold] [--hold-test gravity|directions]
 //                   [scenes/mug.yaml ...]   (default: the five Table II scenes)
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <string>
 #include <thread>
@@ -40,18 +49,25 @@ using graspsim::Scene;
 void Usage() {
   std::fprintf(stderr,
                "usage: bench_early_end [--engines bullet,mujoco] [--threads N] [--stride K] [--ramp S]\n"
-               "                       [--protocols hold,ramp,closing,both,hold-w50,hold-v2,nudge]\n"
-               "                       [--hold-test gravity|directions] [SCENE.yaml ...]\n");
+               "                       [--protocols hold,ramp,closing,both,hold-w50,hold-v2,nudge,hold-nudge,\n"
+               "                                    gjk,margin-half,margin-x2,proc0,proc0.1]\n"
+               "                       [--reference full|hold] [--hold-test gravity|directions] [SCENE.yaml ...]\n");
 }
 
 // A protocol: which early ends, the ramp (the whole closing, --ramp, or one step less than the
-// closing), and the hold's settle window and speeds relative to the defaults.
+// closing), the hold's settle window and speeds relative to the defaults, and the collision
+// levers: polyhedral features, the margin relative to the default, the contact processing
+// threshold (m).
 enum class Ramp { kClosing, kShort, kNudge };
+constexpr double kAll = std::numeric_limits<double>::infinity();
 struct Protocol {
   const char* name;
   bool early_end, early_end_closing;
   Ramp ramp;
   double window_factor, speed_factor;
+  bool polyhedral{true};
+  double margin_factor{1.0};
+  double processing_threshold{kAll};
 };
 const Protocol kProtocols[] = {{"full", false, false, Ramp::kClosing, 1.0, 1.0},
                                {"hold", true, false, Ramp::kClosing, 1.0, 1.0},
@@ -60,7 +76,34 @@ const Protocol kProtocols[] = {{"full", false, false, Ramp::kClosing, 1.0, 1.0},
                                {"both", true, true, Ramp::kShort, 1.0, 1.0},
                                {"hold-w50", true, false, Ramp::kClosing, 0.5, 1.0},
                                {"hold-v2", true, false, Ramp::kClosing, 1.0, 2.0},
-                               {"nudge", false, false, Ramp::kNudge, 1.0, 1.0}};
+                               {"nudge", false, false, Ramp::kNudge, 1.0, 1.0},
+                               {"hold-nudge", true, false, Ramp::kNudge, 1.0, 1.0},
+                               {"gjk", true, false, Ramp::kClosing, 1.0, 1.0, false},
+                               {"margin-half", true, false, Ramp::kClosing, 1.0, 1.0, true, 0.5},
+                               {"margin-x2", true, false, Ramp::kClosing, 1.0, 1.0, true, 2.0},
+                               {"proc0", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, 0.0},
+                               {"proc0.1", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, 1e-4}};
+
+const Protocol* FindProtocol(const std::string& name) {
+  const Protocol* p = std::find_if(std::begin(kProtocols), std::end(kProtocols),
+                                   [&](const Protocol& k) { return name == k.name; });
+  return p == std::end(kProtocols) ? nullptr : p;
+}
+
+// "parts N, vertices per part min / median / 90th percentile / max" of the object's convex parts.
+std::string PartStats(const graspsim::Scene& scene) {
+  std::vector<size_t> n;
+  for (const auto& part : scene.object.mesh.parts) n.push_back(part.vertices.size());
+  if (n.empty()) return "one surface";
+  std::sort(n.begin(), n.end());
+  size_t total = 0;
+  for (size_t v : n) total += v;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%zu convex parts, %zu vertices, per part min %zu median %zu p90 %zu max %zu",
+                n.size(), total, n.front(), n[(n.size() - 1) / 2], n[std::min(n.size() - 1, n.size() * 9 / 10)],
+                n.back());
+  return buf;
+}
 
 std::vector<std::string> Split(const std::string& list) {
   std::vector<std::string> out;
@@ -105,6 +148,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> scenes;
   std::vector<DynamicsEngine> engines = {DynamicsEngine::kBullet, DynamicsEngine::kMujoco};
   std::vector<Protocol> protocols(std::begin(kProtocols), std::begin(kProtocols) + 5);
+  const Protocol* reference = &kProtocols[0];
   int threads = 2, stride = 1;
   double ramp = 0.5;
   HoldTest hold_test = HoldTest::kGravity;
@@ -131,13 +175,16 @@ int main(int argc, char** argv) {
         engines.push_back(e);
       }
     } else if (a == "--protocols") {
-      protocols = {kProtocols[0]};  // the reference always runs first
+      protocols.clear();
       for (const std::string& name : Split(next())) {
-        const Protocol* p = std::find_if(std::begin(kProtocols), std::end(kProtocols),
-                                         [&](const Protocol& k) { return name == k.name; });
-        if (p == std::end(kProtocols)) { Usage(); return 2; }
-        if (p != &kProtocols[0]) protocols.push_back(*p);
+        const Protocol* p = FindProtocol(name);
+        if (!p) { Usage(); return 2; }
+        protocols.push_back(*p);
       }
+    } else if (a == "--reference") {
+      const std::string name = next();
+      if (name != "full" && name != "hold") { Usage(); return 2; }
+      reference = FindProtocol(name);
     } else if (!a.empty() && a[0] == '-') {
       Usage();
       return 2;
@@ -145,6 +192,11 @@ int main(int argc, char** argv) {
       scenes.push_back(a);
     }
   }
+  // The reference always runs first, once.
+  protocols.erase(std::remove_if(protocols.begin(), protocols.end(),
+                                 [&](const Protocol& p) { return std::string(p.name) == reference->name; }),
+                  protocols.end());
+  protocols.insert(protocols.begin(), *reference);
   if (scenes.empty())
     for (const char* s : {"mug", "glass", "flask", "plane", "phone"})
       scenes.push_back(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/" + s + ".yaml");
@@ -176,7 +228,11 @@ int main(int argc, char** argv) {
       options[p].settle_speed_change *= pr.speed_factor;
       options[p].settle_angular_speed *= pr.speed_factor;
       options[p].settle_angular_change *= pr.speed_factor;
-      geometry[p] = BuildSceneGeometry(variant[p]);
+      options[p].contact_processing_threshold = pr.processing_threshold;
+      GeometryOptions shapes;
+      shapes.polyhedral_contacts = pr.polyhedral;
+      shapes.dynamics_margin *= pr.margin_factor;
+      geometry[p] = BuildSceneGeometry(variant[p], shapes);
     }
     const std::vector<Candidate> candidates = GenerateCandidates(base);
     std::vector<size_t> picked;
@@ -202,9 +258,9 @@ int main(int argc, char** argv) {
     for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
     for (std::thread& t : pool) t.join();
 
-    std::printf("%s: %zu candidates, %zu run (stride %d), hold_test %s, short ramp %.3f s\n", base.name.c_str(),
+    std::printf("%s: %zu candidates, %zu run (stride %d), hold_test %s, short ramp %.3f s; %s\n", base.name.c_str(),
                 candidates.size(), picked.size(), stride, hold_test == HoldTest::kDirections ? "directions" : "gravity",
-                ramp);
+                ramp, PartStats(base).c_str());
     for (size_t e = 0; e < engines.size(); ++e) {
       std::vector<Totals> scene_totals(np);
       for (const auto& r : results[e])
@@ -215,9 +271,10 @@ int main(int argc, char** argv) {
         for (size_t p = 1; p < results[e][k].size(); ++p) {
           const DynamicResult &ref = results[e][k][0], &r = results[e][k][p];
           if (ref.verdict == r.verdict) continue;
-          std::printf("    changed %s %s #%d %s roll %.0f: full %s (%d steps; %s) -> %s (%d steps, closing %d; %s)\n",
+          std::printf("    changed %s %s #%d %s roll %.0f: %s %s (%d steps; %s) -> %s (%d steps, closing %d; %s)\n",
                       DynamicsEngineName(engines[e]), protocols[p].name, candidates[picked[k]].id,
-                      candidates[picked[k]].face.c_str(), candidates[picked[k]].roll_deg, VerdictName(ref.verdict),
+                      candidates[picked[k]].face.c_str(), candidates[picked[k]].roll_deg, protocols[0].name,
+                      VerdictName(ref.verdict),
                       ref.steps, ref.message.c_str(), VerdictName(r.verdict), r.steps, r.close_steps,
                       r.message.c_str());
         }
