@@ -1,5 +1,10 @@
 #include "dynamics/bullet_world.h"
 
+#include <BulletCollision/CollisionDispatch/btCollisionCreateFunc.h>
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btConvexPolyhedron.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -25,7 +30,102 @@ btScalar ProcessingThreshold(const DynamicsOptions& options) {
   return std::min<double>(options.contact_processing_threshold, BT_LARGE_FLOAT);
 }
 
+// The box-hull pair's test before Bullet's convex-convex algorithm (DynamicsOptions::
+// separation_pretest). Bullet runs GJK for every box-hull pair whose bounding boxes overlap and
+// reports a point only when the margin-expanded shapes are closer than the two margins plus the
+// manifold's breaking threshold (and the result's closest-point threshold), i.e. when the distance
+// between the shapes' margin-free cores (the box less its margin, the hull's vertices), which GJK
+// bounds from above, is below twice the margins plus those thresholds. When the cores lie farther
+// apart than that along one of the box's axes or one of the hull's face normals (polyhedral
+// features), GJK cannot report a point: then the step only refreshes the pair's manifold, as
+// Bullet does after a GJK that found nothing, and the contacts are the same bit for bit. The
+// first call of a pair (which makes its manifold), and pairs whose manifold is not their own, go
+// to Bullet.
+class PretestAlgorithm final : public btCollisionAlgorithm {
+ public:
+  PretestAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, btCollisionAlgorithm* inner)
+      : btCollisionAlgorithm(ci), inner_(inner) {}
+  ~PretestAlgorithm() override {
+    inner_->~btCollisionAlgorithm();
+    m_dispatcher->freeCollisionAlgorithm(inner_);
+  }
+  void processCollision(const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1,
+                        const btDispatcherInfo& info, btManifoldResult* out) override {
+    btManifoldArray& own = own_;
+    own.resize(0);
+    inner_->getAllContactManifolds(own);
+    const bool box_first = w0->getCollisionShape()->getShapeType() == BOX_SHAPE_PROXYTYPE;
+    const btCollisionObjectWrapper* bw = box_first ? w0 : w1;
+    const btCollisionObjectWrapper* hw = box_first ? w1 : w0;
+    const auto* box = static_cast<const btBoxShape*>(bw->getCollisionShape());
+    const auto* hull = static_cast<const btConvexHullShape*>(hw->getCollisionShape());
+    if (own.size() == 1 &&
+        BoxHullCoresApart(*box, bw->getWorldTransform(), *hull, hw->getWorldTransform(),
+                          2 * (box->getMargin() + hull->getMargin()) + own[0]->getContactBreakingThreshold() +
+                              out->m_closestPointDistanceThreshold)) {
+      out->setPersistentManifold(own[0]);
+      out->refreshContactPoints();
+      return;
+    }
+    inner_->processCollision(w0, w1, info, out);
+  }
+  btScalar calculateTimeOfImpact(btCollisionObject* a, btCollisionObject* b, const btDispatcherInfo& info,
+                                 btManifoldResult* out) override {
+    return inner_->calculateTimeOfImpact(a, b, info, out);
+  }
+  void getAllContactManifolds(btManifoldArray& manifolds) override { inner_->getAllContactManifolds(manifolds); }
+
+ private:
+  btCollisionAlgorithm* inner_;
+  btManifoldArray own_;  // the inner algorithm's own manifold, reused between steps
+};
+
+// Makes Bullet's own algorithm for the pair and puts the test in front of it.
+class PretestCreateFunc final : public btCollisionAlgorithmCreateFunc {
+ public:
+  explicit PretestCreateFunc(btCollisionAlgorithmCreateFunc* bullet) : bullet_(bullet) {}
+  btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                 const btCollisionObjectWrapper* w0,
+                                                 const btCollisionObjectWrapper* w1) override {
+    btCollisionAlgorithm* inner = bullet_->CreateCollisionAlgorithm(ci, w0, w1);
+    void* mem = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(PretestAlgorithm));
+    return new (mem) PretestAlgorithm(ci, inner);
+  }
+
+ private:
+  btCollisionAlgorithmCreateFunc* bullet_;
+};
+
 }  // namespace
+
+bool BoxHullCoresApart(const btBoxShape& box, const btTransform& box_world, const btConvexHullShape& hull,
+                       const btTransform& hull_world, double gap) {
+  constexpr double kPlaneTolerance = 1e-9;  // m, the hull's face planes against its vertices
+  const btVector3 half = box.getHalfExtentsWithoutMargin();
+  const btTransform hull_in_box = box_world.inverseTimes(hull_world);
+  const btVector3& scale = hull.getLocalScaling();
+  btVector3 lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT), hi = -lo;
+  for (int i = 0; i < hull.getNumPoints(); ++i) {
+    const btVector3 v = hull_in_box(hull.getUnscaledPoints()[i] * scale);
+    lo.setMin(v);
+    hi.setMax(v);
+  }
+  for (int k = 0; k < 3; ++k)
+    if (lo[k] - half[k] > gap || -half[k] - hi[k] > gap) return true;
+  const btConvexPolyhedron* poly = hull.getConvexPolyhedron();
+  if (!poly || scale != btVector3(1, 1, 1)) return false;
+  // Face f: n.x + d <= 0 on the hull (n outward, unit); the box core's lowest point along n.
+  const btTransform box_in_hull = hull_in_box.inverse();
+  const btMatrix3x3& r = box_in_hull.getBasis();
+  for (int f = 0; f < poly->m_faces.size(); ++f) {
+    const btScalar* plane = poly->m_faces[f].m_plane;
+    const btVector3 n(plane[0], plane[1], plane[2]);
+    const double box_low = n.dot(box_in_hull.getOrigin()) - std::abs(n.dot(r.getColumn(0))) * half[0] -
+                           std::abs(n.dot(r.getColumn(1))) * half[1] - std::abs(n.dot(r.getColumn(2))) * half[2];
+    if (box_low + plane[3] > gap + kPlaneTolerance) return true;
+  }
+  return false;
+}
 
 BulletWorld::BulletWorld(const SceneGeometry& geometry, const DynamicsOptions& options,
                          btDefaultCollisionConfiguration* config, const Pose& palm_in_object,
@@ -40,6 +140,12 @@ BulletWorld::BulletWorld(const SceneGeometry& geometry, const DynamicsOptions& o
   info.m_numIterations = std::max(1, scene_.dynamics.solver_iterations);
   info.m_timeStep = scene_.dynamics.timestep;
   info.m_leastSquaresResidualThreshold = options.solver_residual;
+  if (options.separation_pretest) {
+    pretest_ = std::make_unique<PretestCreateFunc>(
+        config->getCollisionAlgorithmCreateFunc(BOX_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE));
+    dispatcher_.registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE, pretest_.get());
+    dispatcher_.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE, pretest_.get());
+  }
   palm_world_ = scene_.object.pose * palm_in_object;
   BuildHand(q);
   BuildObject();

@@ -10,6 +10,8 @@
 //   table carries DynamicsOptions::table_friction.
 // - Hand self-collision is off; the palm collides with the object; the table touches the object only.
 // - Bullet's own velocity damping is zero; joint damping is applied as a joint torque (explicit).
+// - Box-hull pairs that a box axis proves apart skip Bullet's GJK (DynamicsOptions::
+//   separation_pretest); the contacts are the same.
 #pragma once
 
 #include <btBulletDynamicsCommon.h>
@@ -34,6 +36,13 @@
 namespace graspsim::internal {
 
 constexpr double kMinMass = 1e-4;  // kg, floor for massless links (Featherstone needs mass)
+
+// True when the margin-free cores of `box` (its half extents less the margin) and `hull` (its
+// vertices) lie farther apart than `gap` (m) along one of the box's axes or one of the hull's face
+// normals (when it has polyhedral features): a lower bound of their distance, so never true for
+// shapes closer than `gap`. The test DynamicsOptions::separation_pretest puts before Bullet's GJK.
+bool BoxHullCoresApart(const btBoxShape& box, const btTransform& box_world, const btConvexHullShape& hull,
+                       const btTransform& hull_world, double gap);
 
 class BulletWorld final : public EngineWorld {
  public:
@@ -75,6 +84,7 @@ class BulletWorld final : public EngineWorld {
   const SceneGeometry& geometry_;
   const Scene& scene_;
   const DynamicsOptions& options_;
+  std::unique_ptr<btCollisionAlgorithmCreateFunc> pretest_;  // box-hull pairs (separation_pretest)
   btCollisionDispatcher dispatcher_;
   btDbvtBroadphase broadphase_;
   btMultiBodyConstraintSolver solver_;

@@ -30,6 +30,9 @@ struct DynamicsOptions {
   // manifold (and counts for touching) but gives the solver no rows; infinity (Bullet's default):
   // every point of the manifold, down to the contact breaking threshold (docs/design.md section 7).
   double contact_processing_threshold{std::numeric_limits<double>::infinity()};
+  // Box-hull pairs that one of the box's axes proves farther apart than Bullet would report skip
+  // its GJK for the step (docs/design.md section 7): the contacts, and so the run, are the same.
+  bool separation_pretest{true};
   bool early_exit{true};             // stop once ejected or dropped
   // Early end of a settled hold (scene key dynamics.early_end; docs/design.md section 7).
   double settle_window{0.1};         // s, window over which the object must rest

@@ -11,13 +11,14 @@
 // end, each alone: `gjk` (hulls and boxes without polyhedral features: GJK/EPA and Bullet's
 // persistent manifold instead of face clipping), `margin-half` and `margin-x2` (the shapes'
 // collision margin halved, doubled), `proc0` and `proc0.1` (contact processing threshold 0 and
-// 0.1 mm: points farther apart give the solver no rows); `hold-nudge` is `nudge` with the hold's
+// 0.1 mm: points farther apart give the solver no rows), `no-pretest` (every box-hull pair
+// through Bullet's GJK, no separation pretest); `hold-nudge` is `nudge` with the hold's
 // early end, the noise floor against `--reference hold` (the default protocol). Each scene's
 // line also gives its convex parts' vertex counts.
 //
 //   bench_early_end [--engines bullet,mujoco] [--threads 2] [--stride 1] [--ramp 0.5]
 //                   [--protocols hold,ramp,closing,both,hold-w50,hold-v2,nudge,hold-nudge,
-//                                gjk,margin-half,margin-x2,proc0,proc0.1]
+//                                gjk,margin-half,margin-x2,proc0,proc0.1,no-pretest]
 //                   [--reference full|hold] [--hold-test gravity|directions]
 //                   [scenes/mug.yaml ...]   (default: the five Table II scenes)
 #include <algorithm>
@@ -50,7 +51,7 @@ void Usage() {
   std::fprintf(stderr,
                "usage: bench_early_end [--engines bullet,mujoco] [--threads N] [--stride K] [--ramp S]\n"
                "                       [--protocols hold,ramp,closing,both,hold-w50,hold-v2,nudge,hold-nudge,\n"
-               "                                    gjk,margin-half,margin-x2,proc0,proc0.1]\n"
+               "                                    gjk,margin-half,margin-x2,proc0,proc0.1,no-pretest]\n"
                "                       [--reference full|hold] [--hold-test gravity|directions] [SCENE.yaml ...]\n");
 }
 
@@ -68,6 +69,7 @@ struct Protocol {
   bool polyhedral{true};
   double margin_factor{1.0};
   double processing_threshold{kAll};
+  bool pretest{true};
 };
 const Protocol kProtocols[] = {{"full", false, false, Ramp::kClosing, 1.0, 1.0},
                                {"hold", true, false, Ramp::kClosing, 1.0, 1.0},
@@ -82,7 +84,8 @@ const Protocol kProtocols[] = {{"full", false, false, Ramp::kClosing, 1.0, 1.0},
                                {"margin-half", true, false, Ramp::kClosing, 1.0, 1.0, true, 0.5},
                                {"margin-x2", true, false, Ramp::kClosing, 1.0, 1.0, true, 2.0},
                                {"proc0", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, 0.0},
-                               {"proc0.1", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, 1e-4}};
+                               {"proc0.1", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, 1e-4},
+                               {"no-pretest", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, kAll, false}};
 
 const Protocol* FindProtocol(const std::string& name) {
   const Protocol* p = std::find_if(std::begin(kProtocols), std::end(kProtocols),
@@ -229,6 +232,7 @@ int main(int argc, char** argv) {
       options[p].settle_angular_speed *= pr.speed_factor;
       options[p].settle_angular_change *= pr.speed_factor;
       options[p].contact_processing_threshold = pr.processing_threshold;
+      options[p].separation_pretest = pr.pretest;
       GeometryOptions shapes;
       shapes.polyhedral_contacts = pr.polyhedral;
       shapes.dynamics_margin *= pr.margin_factor;
