@@ -3,7 +3,6 @@
 // margin and contact clipping belong to the scene's geometry (core/geometry.h).
 #pragma once
 
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -28,8 +27,8 @@ struct DynamicsOptions {
                                      // (squared impulse, (N s)^2); 0: always solver_iterations
   // m, a hand-object or table-object contact point farther apart than this is kept in its
   // manifold (and counts for touching) but gives the solver no rows; infinity (Bullet's default):
-  // every point of the manifold, down to the contact breaking threshold (docs/design.md section 7).
-  double contact_processing_threshold{std::numeric_limits<double>::infinity()};
+  // every point of the manifold, out to the contact breaking threshold (docs/design.md section 7).
+  double contact_processing_threshold{1e-4};
   // Box-hull pairs that one of the box's axes proves farther apart than Bullet would report skip
   // its GJK for the step (docs/design.md section 7): the contacts, and so the run, are the same.
   bool separation_pretest{true};

@@ -8,18 +8,20 @@
 // the share of verdicts equal to the reference's (and of held / not held), the candidates whose
 // verdict changed, and the steps (closing steps) and thread CPU seconds per candidate.
 // The collision levers (docs/design.md section 7, "The collision side") run with the hold's early
-// end, each alone: `gjk` (hulls and boxes without polyhedral features: GJK/EPA and Bullet's
-// persistent manifold instead of face clipping), `margin-half` and `margin-x2` (the shapes'
-// collision margin halved, doubled), `proc0` and `proc0.1` (contact processing threshold 0 and
-// 0.1 mm: points farther apart give the solver no rows), `no-pretest` (every box-hull pair
-// through Bullet's GJK, no separation pretest); `hold-nudge` is `nudge` with the hold's
-// early end, the noise floor against `--reference hold` (the default protocol). Each scene's
-// line also gives its convex parts' vertex counts.
+// end, each changing one thing of the defaults: `gjk` (hulls and boxes without polyhedral
+// features: GJK/EPA and Bullet's persistent manifold instead of face clipping), `margin-half` and
+// `margin-x2` (the shapes' collision margin halved, doubled), `proc0`, `proc0.05`, `proc0.1`,
+// `proc0.2`, `proc-all` (contact processing threshold 0, 0.05, 0.1, 0.2 mm, infinite: points
+// farther apart give the solver no rows), `no-pretest` (every box-hull pair through Bullet's GJK),
+// `no-levers` (both of Bullet's own: infinite threshold, no pretest); `hold-nudge` is `nudge`
+// with the hold's early end, the noise floor against `--reference hold` (the default protocol).
+// Each scene's line also gives its convex parts' vertex counts.
 //
 //   bench_early_end [--engines bullet,mujoco] [--threads 2] [--stride 1] [--ramp 0.5]
 //                   [--protocols hold,ramp,closing,both,hold-w50,hold-v2,nudge,hold-nudge,
-//                                gjk,margin-half,margin-x2,proc0,proc0.1,no-pretest]
-//                   [--reference full|hold] [--hold-test gravity|directions]
+//                                gjk,margin-half,margin-x2,proc0,proc0.05,proc0.1,proc0.2,proc-all,
+//                                no-pretest,no-levers]
+//                   [--reference full|hold|no-levers] [--hold-test gravity|directions]
 //                   [scenes/mug.yaml ...]   (default: the five Table II scenes)
 #include <algorithm>
 #include <atomic>
@@ -51,16 +53,18 @@ void Usage() {
   std::fprintf(stderr,
                "usage: bench_early_end [--engines bullet,mujoco] [--threads N] [--stride K] [--ramp S]\n"
                "                       [--protocols hold,ramp,closing,both,hold-w50,hold-v2,nudge,hold-nudge,\n"
-               "                                    gjk,margin-half,margin-x2,proc0,proc0.1,no-pretest]\n"
-               "                       [--reference full|hold] [--hold-test gravity|directions] [SCENE.yaml ...]\n");
+               "                                    gjk,margin-half,margin-x2,proc0,proc0.05,proc0.1,proc0.2,\n"
+               "                                    proc-all,no-pretest,no-levers]\n"
+               "                       [--reference full|hold|no-levers] [--hold-test gravity|directions] [SCENE.yaml ...]\n");
 }
 
 // A protocol: which early ends, the ramp (the whole closing, --ramp, or one step less than the
 // closing), the hold's settle window and speeds relative to the defaults, and the collision
 // levers: polyhedral features, the margin relative to the default, the contact processing
-// threshold (m).
+// threshold (m; kKeep: DynamicsOptions' default) and the separation pretest (-1: the default).
 enum class Ramp { kClosing, kShort, kNudge };
 constexpr double kAll = std::numeric_limits<double>::infinity();
+constexpr double kKeep = -1.0;
 struct Protocol {
   const char* name;
   bool early_end, early_end_closing;
@@ -68,8 +72,8 @@ struct Protocol {
   double window_factor, speed_factor;
   bool polyhedral{true};
   double margin_factor{1.0};
-  double processing_threshold{kAll};
-  bool pretest{true};
+  double processing_threshold{kKeep};
+  int pretest{-1};
 };
 const Protocol kProtocols[] = {{"full", false, false, Ramp::kClosing, 1.0, 1.0},
                                {"hold", true, false, Ramp::kClosing, 1.0, 1.0},
@@ -84,8 +88,12 @@ const Protocol kProtocols[] = {{"full", false, false, Ramp::kClosing, 1.0, 1.0},
                                {"margin-half", true, false, Ramp::kClosing, 1.0, 1.0, true, 0.5},
                                {"margin-x2", true, false, Ramp::kClosing, 1.0, 1.0, true, 2.0},
                                {"proc0", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, 0.0},
+                               {"proc0.05", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, 5e-5},
                                {"proc0.1", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, 1e-4},
-                               {"no-pretest", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, kAll, false}};
+                               {"proc0.2", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, 2e-4},
+                               {"proc-all", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, kAll},
+                               {"no-pretest", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, kKeep, 0},
+                               {"no-levers", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, kAll, 0}};
 
 const Protocol* FindProtocol(const std::string& name) {
   const Protocol* p = std::find_if(std::begin(kProtocols), std::end(kProtocols),
@@ -186,7 +194,7 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--reference") {
       const std::string name = next();
-      if (name != "full" && name != "hold") { Usage(); return 2; }
+      if (name != "full" && name != "hold" && name != "no-levers") { Usage(); return 2; }
       reference = FindProtocol(name);
     } else if (!a.empty() && a[0] == '-') {
       Usage();
@@ -231,8 +239,8 @@ int main(int argc, char** argv) {
       options[p].settle_speed_change *= pr.speed_factor;
       options[p].settle_angular_speed *= pr.speed_factor;
       options[p].settle_angular_change *= pr.speed_factor;
-      options[p].contact_processing_threshold = pr.processing_threshold;
-      options[p].separation_pretest = pr.pretest;
+      if (pr.processing_threshold != kKeep) options[p].contact_processing_threshold = pr.processing_threshold;
+      if (pr.pretest >= 0) options[p].separation_pretest = pr.pretest == 1;
       GeometryOptions shapes;
       shapes.polyhedral_contacts = pr.polyhedral;
       shapes.dynamics_margin *= pr.margin_factor;
