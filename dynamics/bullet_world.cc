@@ -59,10 +59,15 @@ class PretestAlgorithm final : public btCollisionAlgorithm {
     const btCollisionObjectWrapper* hw = box_first ? w1 : w0;
     const auto* box = static_cast<const btBoxShape*>(bw->getCollisionShape());
     const auto* hull = static_cast<const btConvexHullShape*>(hw->getCollisionShape());
+    if (own.size() == 1 && !bounds_valid_) {
+      bounds_ = HullVertexBounds(*hull);  // a pair algorithm always sees the same two shapes
+      bounds_valid_ = true;
+    }
     if (own.size() == 1 &&
         BoxHullCoresApart(*box, bw->getWorldTransform(), *hull, hw->getWorldTransform(),
                           2 * (box->getMargin() + hull->getMargin()) + own[0]->getContactBreakingThreshold() +
-                              out->m_closestPointDistanceThreshold)) {
+                              out->m_closestPointDistanceThreshold,
+                          &bounds_)) {
       out->setPersistentManifold(own[0]);
       out->refreshContactPoints();
       return;
@@ -78,6 +83,8 @@ class PretestAlgorithm final : public btCollisionAlgorithm {
  private:
   btCollisionAlgorithm* inner_;
   btManifoldArray own_;  // the inner algorithm's own manifold, reused between steps
+  HullBounds bounds_;    // the hull's vertex box, from the pair's second step on
+  bool bounds_valid_{false};
 };
 
 // Makes Bullet's own algorithm for the pair and puts the test in front of it.
@@ -98,11 +105,35 @@ class PretestCreateFunc final : public btCollisionAlgorithmCreateFunc {
 
 }  // namespace
 
+HullBounds HullVertexBounds(const btConvexHullShape& hull) {
+  btVector3 lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT), hi = -lo;
+  for (int i = 0; i < hull.getNumPoints(); ++i) {
+    const btVector3 v = hull.getUnscaledPoints()[i] * hull.getLocalScaling();
+    lo.setMin(v);
+    hi.setMax(v);
+  }
+  return {0.5 * (lo + hi), 0.5 * (hi - lo)};
+}
+
 bool BoxHullCoresApart(const btBoxShape& box, const btTransform& box_world, const btConvexHullShape& hull,
-                       const btTransform& hull_world, double gap) {
+                       const btTransform& hull_world, double gap, const HullBounds* bounds) {
   constexpr double kPlaneTolerance = 1e-9;  // m, the hull's face planes against its vertices
   const btVector3 half = box.getHalfExtentsWithoutMargin();
   const btTransform hull_in_box = box_world.inverseTimes(hull_world);
+  if (bounds) {
+    // The hull lies in its vertex box: the two boxes' face axes (six) bound the distance too.
+    const btMatrix3x3& r = hull_in_box.getBasis();  // hull axes in the box frame (columns)
+    const btVector3 t = hull_in_box(bounds->center);  // the vertex box's centre, box frame
+    btMatrix3x3 a;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) a[i][j] = std::abs(r[i][j]);
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(t[k]) - half[k] - a[k].dot(bounds->half) > gap) return true;
+    const btVector3 u = t * r;  // the same centre offset along the hull's axes (r^T t)
+    for (int j = 0; j < 3; ++j)
+      if (std::abs(u[j]) - bounds->half[j] - (a[0][j] * half[0] + a[1][j] * half[1] + a[2][j] * half[2]) > gap)
+        return true;
+  }
   const btVector3& scale = hull.getLocalScaling();
   btVector3 lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT), hi = -lo;
   for (int i = 0; i < hull.getNumPoints(); ++i) {

@@ -37,12 +37,20 @@ namespace graspsim::internal {
 
 constexpr double kMinMass = 1e-4;  // kg, floor for massless links (Featherstone needs mass)
 
+// A hull's vertex box in the hull's frame (centre, half extents).
+struct HullBounds {
+  btVector3 center{0, 0, 0};
+  btVector3 half{0, 0, 0};
+};
+HullBounds HullVertexBounds(const btConvexHullShape& hull);
+
 // True when the margin-free cores of `box` (its half extents less the margin) and `hull` (its
 // vertices) lie farther apart than `gap` (m) along one of the box's axes or one of the hull's face
-// normals (when it has polyhedral features): a lower bound of their distance, so never true for
-// shapes closer than `gap`. The test DynamicsOptions::separation_pretest puts before Bullet's GJK.
+// normals (when it has polyhedral features), or, given the hull's vertex box `bounds`, along one
+// of that box's axes: each a lower bound of their distance, so never true for shapes closer than
+// `gap`. The test DynamicsOptions::separation_pretest puts before Bullet's GJK.
 bool BoxHullCoresApart(const btBoxShape& box, const btTransform& box_world, const btConvexHullShape& hull,
-                       const btTransform& hull_world, double gap);
+                       const btTransform& hull_world, double gap, const HullBounds* bounds = nullptr);
 
 class BulletWorld final : public EngineWorld {
  public:

@@ -62,6 +62,15 @@ TEST(CollisionPretestTest, HullFaceNormalBoundsTheDistance) {
   EXPECT_TRUE(BoxHullCoresApart(box, turned, *MakeCube(0.020, true), id, 0.003));
   // At x0 = 16 mm the face is 16 - 13.435 = 2.565 mm away: within the gap.
   EXPECT_FALSE(BoxHullCoresApart(box, turned, *MakeCube(0.016, true), id, 0.003));
+  // The cube's vertex box is the cube (centre x0 + 10 mm, half extents 10 mm): along its x axis
+  // the same 6.565 and 2.565 mm, without polyhedral features.
+  const auto far = MakeCube(0.020, false), near = MakeCube(0.016, false);
+  const internal::HullBounds far_box = internal::HullVertexBounds(*far), near_box = internal::HullVertexBounds(*near);
+  EXPECT_NEAR(far_box.center.x(), 0.030, 1e-15);
+  EXPECT_NEAR(far_box.half.x(), 0.010, 1e-15);
+  EXPECT_TRUE(BoxHullCoresApart(box, turned, *far, id, 0.003, &far_box));
+  EXPECT_FALSE(BoxHullCoresApart(box, turned, *near, id, 0.003, &near_box));
+  EXPECT_TRUE(BoxHullCoresApart(box, turned, *near, id, 0.0025, &near_box));
 }
 
 // The pretest skips only GJK calls that cannot report a contact, so the runs are identical: the
