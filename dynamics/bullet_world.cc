@@ -36,8 +36,9 @@ btScalar ProcessingThreshold(const DynamicsOptions& options) {
 // manifold's breaking threshold (and the result's closest-point threshold), i.e. when the distance
 // between the shapes' margin-free cores (the box less its margin, the hull's vertices), which GJK
 // bounds from above, is below twice the margins plus those thresholds. When the cores lie farther
-// apart than that along one of the box's axes or one of the hull's face normals (polyhedral
-// features), GJK cannot report a point: then the step only refreshes the pair's manifold, as
+// apart than that along one of the axes of the box or of the hull's vertex box, one of the box's
+// axes against the vertices themselves, or one of the hull's face normals (polyhedral features),
+// GJK cannot report a point: then the step only refreshes the pair's manifold, as
 // Bullet does after a GJK that found nothing, and the contacts are the same bit for bit. The
 // first call of a pair (which makes its manifold), and pairs whose manifold is not their own, go
 // to Bullet.

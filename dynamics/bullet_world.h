@@ -10,8 +10,10 @@
 //   table carries DynamicsOptions::table_friction.
 // - Hand self-collision is off; the palm collides with the object; the table touches the object only.
 // - Bullet's own velocity damping is zero; joint damping is applied as a joint torque (explicit).
-// - Box-hull pairs that a box axis proves apart skip Bullet's GJK (DynamicsOptions::
-//   separation_pretest); the contacts are the same.
+// - Box-hull pairs that a separating axis proves apart skip Bullet's GJK for the step
+//   (DynamicsOptions::separation_pretest, BoxHullCoresApart); the contacts are the same.
+// - Manifold points farther apart than DynamicsOptions::contact_processing_threshold give the
+//   solver no rows (every collider's contact processing threshold).
 #pragma once
 
 #include <btBulletDynamicsCommon.h>

@@ -25,12 +25,13 @@ struct DynamicsOptions {
   double table_friction{0.5};        // table-object Coulomb friction (kTable)
   double solver_residual{0.0};       // Bullet's least-squares residual to stop iterating early
                                      // (squared impulse, (N s)^2); 0: always solver_iterations
-  // m, a hand-object or table-object contact point farther apart than this is kept in its
-  // manifold (and counts for touching) but gives the solver no rows; infinity (Bullet's default):
-  // every point of the manifold, out to the contact breaking threshold (docs/design.md section 7).
+  // Bullet only (docs/design.md section 7, "The collision side"). m, a hand-object or
+  // table-object contact point farther apart than this is kept in its manifold (and counts for
+  // touching) but gives the solver no rows; infinity (Bullet's default): every point of the
+  // manifold, out to the contact breaking threshold.
   double contact_processing_threshold{1e-4};
-  // Box-hull pairs that one of the box's axes proves farther apart than Bullet would report skip
-  // its GJK for the step (docs/design.md section 7): the contacts, and so the run, are the same.
+  // Bullet only: box-hull pairs that a separating axis proves farther apart than Bullet would
+  // report a contact skip its GJK for the step; the contacts, and so the run, are the same.
   bool separation_pretest{true};
   bool early_exit{true};             // stop once ejected or dropped
   // Early end of a settled hold (scene key dynamics.early_end; docs/design.md section 7).
