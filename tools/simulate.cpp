@@ -70,7 +70,7 @@ void PrintSummary(const SceneRun& run, std::ostream& out) {
 int Main(int argc, char** argv) {
   CLI::App app{"graspsim simulate: quasistatic grasp analysis checked against Bullet dynamics"};
   std::vector<std::string> scene_paths;
-  bool all = false, check = false, no_dynamics = false, quiet = false, no_render = false;
+  bool all = false, check = false, no_dynamics = false, quiet = false, no_render = false, no_fidelity = false;
   std::string out_dir = "out", dynamics = "all", dump_qp, cache_dir, engine;
   int threads = 0, limit = -1;
   std::string scenes_dir;
@@ -92,6 +92,7 @@ int Main(int argc, char** argv) {
   app.add_option("--dump-qp", dump_qp, "write every QP solved as JSON into this folder");
   app.add_flag("--quiet", quiet, "no progress on stderr");
   app.add_flag("--no-render", no_render, "no pictures and no report.html");
+  app.add_flag("--no-fidelity", no_fidelity, "no model variants: fidelity.md says the run scored none");
   app.add_option("--cache", cache_dir, "where surface objects' convex decompositions are cached (default: OUT/cache)");
   CorpusFlags corpus;
   AddCorpusOptions(&app, &corpus);
@@ -142,7 +143,7 @@ int Main(int argc, char** argv) {
   options.quiet = quiet;
   options.dump_qp_dir = dump_qp;
   options.cache_dir = cache;
-  options.variants = true;
+  options.variants = !no_fidelity;
   options.dynamics = no_dynamics || dynamics == "none" ? PipelineOptions::DynamicsMode::kNone
                      : dynamics == "top"               ? PipelineOptions::DynamicsMode::kTop
                                                        : PipelineOptions::DynamicsMode::kAll;

@@ -128,6 +128,14 @@ TEST(SimulateTest, FidelityNeedsTheDynamicsOfEveryCandidate) {
   const std::string fidelity = ReadFile(out + "/fidelity.md");
   EXPECT_NE(fidelity.find("needs the dynamic check of every candidate"), std::string::npos) << fidelity;
   EXPECT_EQ(fidelity.find("| paper |"), std::string::npos) << fidelity;
+  // --no-fidelity: every candidate checked, no variant scored, the file says so.
+  ASSERT_EQ(RunSimulate("--scene " + kBoxScene + " --limit 3 --threads 2 --quiet --no-render --no-fidelity --out " + out,
+                        &log),
+            0)
+      << log;
+  const std::string none = ReadFile(out + "/fidelity.md");
+  EXPECT_NE(none.find("not `--no-fidelity`"), std::string::npos) << none;
+  EXPECT_EQ(none.find("| paper |"), std::string::npos) << none;
   fs::remove_all(out);
 }
 

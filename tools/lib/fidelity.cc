@@ -230,7 +230,8 @@ const char kChartsLegend[] =
 
 const char kNeedsAll[] =
     "The fidelity report needs the dynamic check of every candidate (`--dynamics all`, the default, "
-    "as in `simulate --all`); this run did not check them all, so no variant was scored.";
+    "as in `simulate --all`) and its model variants (not `--no-fidelity`); this run had not both, so no "
+    "variant was scored.";
 
 // The variant whose misses the report lists and draws: the model the verdict's targets concern.
 constexpr char kMissesVariant[] = "robust";
