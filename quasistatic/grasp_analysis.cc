@@ -281,6 +281,18 @@ class Closer {
     return qp_contacts;
   }
 
+  // Calls visit(i, contact, edges, jacobian) for each contact i of `qp_contacts` (QpContacts()):
+  // its k friction-cone edges (3 x k, eq. 2 and 5) and its point's Jacobian J_c.
+  template <typename Visit>
+  void ForEachQpContact(const std::vector<QsContact>& qp_contacts, Visit&& visit) const {
+    const int k = scene_.contact.friction_edges;
+    const std::vector<Pose>& poses = ws_->world()->LinkPoses();
+    for (size_t i = 0; i < qp_contacts.size(); ++i) {
+      const QsContact& c = qp_contacts[i];
+      visit(static_cast<int>(i), c, FrictionEdges(c.normal, c.mu, k), PointJacobian(hand_, poses, c.link, c.point));
+    }
+  }
+
   // Builds the QP of the current contacts (eq. 1-7), in the generator form of the friction cone.
   QpProblem BuildQp() const {
     const int k = scene_.contact.friction_edges;
@@ -290,22 +302,18 @@ class Closer {
     const double rho = scene_.object.rho;
     QpProblem qp;
     qp.G.setZero(6, n);
-    std::vector<int> eq_rows, in_rows;
-    for (int j = 0; j < hand_.NumJoints(); ++j)
-      if (state_.blocked[j]) (state_.limit[j] == 0 ? eq_rows : in_rows).push_back(j);
     MatX torque_rows = MatX::Zero(hand_.NumJoints(), n);  // J^T D: joint torque per unit beta
-    const std::vector<Pose>& poses = ws_->world()->LinkPoses();
-    for (size_t i = 0; i < qp_contacts.size(); ++i) {
-      const QsContact& c = qp_contacts[i];
-      const Mat3X edges = FrictionEdges(c.normal, c.mu, k);                    // eq. (2), (5)
-      const Mat3X jac = PointJacobian(hand_, poses, c.link, c.point);          // J_c
+    ForEachQpContact(qp_contacts, [&](int i, const QsContact& c, const Mat3X& edges, const Mat3X& jac) {
       for (int e = 0; e < k; ++e) {
-        const int col = static_cast<int>(i) * k + e;
+        const int col = i * k + e;
         qp.G.col(col).head<3>() = edges.col(e);                                // eq. (7): G = S R D
         qp.G.col(col).tail<3>() = (c.point - com).cross(Vec3(edges.col(e))) / rho;
         torque_rows.col(col) = jac.transpose() * edges.col(e);
       }
-    }
+    });
+    std::vector<int> eq_rows, in_rows;
+    for (int j = 0; j < hand_.NumJoints(); ++j)
+      if (state_.blocked[j]) (state_.limit[j] == 0 ? eq_rows : in_rows).push_back(j);
     const VecX tau = ActuationTorque(act_, state_.alpha, state_.q);           // A alpha - K (q - q0)
     qp.Aeq.resize(eq_rows.size(), n);
     qp.beq.resize(eq_rows.size());
@@ -375,18 +383,16 @@ class Closer {
     return qr;
   }
 
-  // The joint torques J^T c of the QP's edge forces `beta` (QpContacts() order).
+  // The joint torques J^T c of the QP's edge forces `beta` (QpContacts() order); zero when beta
+  // does not fit the current contacts.
   VecX ContactTorque(const VecX& beta) const {
     const int k = scene_.contact.friction_edges;
     const std::vector<QsContact> qp_contacts = QpContacts();
-    const std::vector<Pose>& poses = ws_->world()->LinkPoses();
     VecX torque = VecX::Zero(hand_.NumJoints());
     if (beta.size() != k * static_cast<int>(qp_contacts.size())) return torque;
-    for (size_t i = 0; i < qp_contacts.size(); ++i) {
-      const QsContact& c = qp_contacts[i];
-      const Vec3 force = FrictionEdges(c.normal, c.mu, k) * beta.segment(static_cast<int>(i) * k, k);
-      torque += PointJacobian(hand_, poses, c.link, c.point).transpose() * force;
-    }
+    ForEachQpContact(qp_contacts, [&](int i, const QsContact&, const Mat3X& edges, const Mat3X& jac) {
+      torque += jac.transpose() * (edges * beta.segment(i * k, k));
+    });
     return torque;
   }
 
@@ -588,19 +594,16 @@ class Closer {
   bool HoldsWeight() {
     const Clock::time_point t0 = Clock::now();
     const int k = scene_.contact.friction_edges;
-    const std::vector<QsContact> qp_contacts = QpContacts();
-    const std::vector<Pose>& poses = ws_->world()->LinkPoses();
     WeightProblem p;
-    for (size_t i = 0; i < qp_contacts.size(); ++i) {
-      const QsContact& c = qp_contacts[i];
+    ForEachQpContact(QpContacts(), [&](int i, const QsContact& c, const Mat3X& edges, const Mat3X& jac) {
       WeightContact wc;
       wc.point = c.point;
       wc.normal = c.normal;
       wc.mu = c.mu;
-      wc.preload = FrictionEdges(c.normal, c.mu, k) * final_beta_.segment(static_cast<int>(i) * k, k);
-      wc.jacobian = PointJacobian(hand_, poses, c.link, c.point);
+      wc.preload = edges * final_beta_.segment(i * k, k);
+      wc.jacobian = jac;
       p.contacts.push_back(wc);
-    }
+    });
     p.stiffness = act_.stiffness;
     p.compliant.assign(hand_.NumJoints(), false);
     for (int j = 0; j < hand_.NumJoints(); ++j) p.compliant[j] = state_.blocked[j] && state_.limit[j] == 0;
