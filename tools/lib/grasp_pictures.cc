@@ -120,6 +120,17 @@ Image RenderCandidateSet(Renderer* renderer, const Scene& scene, const std::vect
 
 namespace {
 constexpr int kUncertainPictures = 4;  // disagreements drawn (engine both)
+
+// The hand where the dynamic run `d` ended, relative to the object (no contacts, no arrow).
+Image RenderEndState(Renderer* renderer, const Scene& scene, const DynamicResult& d, const std::string& view,
+                     const std::string& label) {
+  GraspPictureOptions o;
+  o.view = view;
+  o.contacts = false;
+  o.approach_arrow = false;
+  o.label = label;
+  return RenderGrasp(renderer, scene, d.final_object_in_palm.inverse(), d.final_q, {}, o);
+}
 }  // namespace
 
 PictureTimes WriteRunPictures(const Scene& scene, const SceneRun& run, const std::string& dir) {
@@ -171,17 +182,11 @@ PictureTimes WriteRunPictures(const Scene& scene, const SceneRun& run, const std
     if (!r.has_dynamics || r.dyn.verdict != DynamicResult::Verdict::kUncertain || r.dyn.engines.size() != 2) continue;
     ++shown;
     for (const DynamicResult& e : r.dyn.engines) {
-      GraspPictureOptions o;
-      o.contacts = false;
-      o.approach_arrow = false;
-      o.label = "#" + std::to_string(r.candidate.id) + " " + e.engine + ": " + VerdictName(e.verdict);
+      const std::string id = "#" + std::to_string(r.candidate.id) + " " + e.engine;
       timed([&] {
-        pairs.push_back(RenderGrasp(&renderer, scene, e.final_object_in_palm.inverse(), e.final_q, {}, o));
+        pairs.push_back(RenderEndState(&renderer, scene, e, "three_quarter", id + ": " + VerdictName(e.verdict)));
       });
-      char caption[96];
-      std::snprintf(caption, sizeof(caption), "#%d %s %s, %.1f mm %.0f deg", r.candidate.id, e.engine.c_str(),
-                    VerdictName(e.verdict), e.displacement * 1e3, e.rotation_deg);
-      pair_captions.push_back(caption);
+      pair_captions.push_back(id + " " + VerdictName(e.verdict) + Fmt(", %.1f mm %.0f deg", e.displacement * 1e3, e.rotation_deg));
     }
   }
   if (!pairs.empty()) {
@@ -202,13 +207,11 @@ PictureTimes WriteRunPictures(const Scene& scene, const SceneRun& run, const std
       o.label = "#" + std::to_string(r.candidate.id) + " " + misses->name + ": " + OutcomeName(m.qs.outcome);
       timed([&] { tiles_m.push_back(RenderGrasp(&renderer, scene, m.qs.palm, m.qs.final_q, m.qs.contacts, o)); });
       captions_m.push_back("#" + std::to_string(r.candidate.id) + " " + kind + Fmt(": epsilon %.3f, |o_f| %.2f N", m.qs.epsilon, m.qs.final_unbalanced_force));
-      GraspPictureOptions d;
-      d.view = "approach";
-      d.contacts = false;
-      d.approach_arrow = false;
-      d.label = "#" + std::to_string(r.candidate.id) + " dynamics: " + VerdictName(r.dyn.verdict);
-      timed([&] { tiles_m.push_back(RenderGrasp(&renderer, scene, r.dyn.final_object_in_palm.inverse(), r.dyn.final_q, {}, d)); });
-      captions_m.push_back("#" + std::to_string(r.candidate.id) + " " + VerdictName(r.dyn.verdict) +
+      const std::string id = "#" + std::to_string(r.candidate.id);
+      timed([&] {
+        tiles_m.push_back(RenderEndState(&renderer, scene, r.dyn, "approach", id + " dynamics: " + VerdictName(r.dyn.verdict)));
+      });
+      captions_m.push_back(id + " " + VerdictName(r.dyn.verdict) +
                            Fmt(", moved %.1f mm, %.0f deg", r.dyn.displacement * 1e3, r.dyn.rotation_deg));
     };
     for (const VerdictMiss& m : misses->stable_dropped) draw(m, "stable, not held");
