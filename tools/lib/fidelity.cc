@@ -16,6 +16,7 @@
 #include "quasistatic/pose_robustness.h"
 #include "quasistatic/qs_model.h"
 #include "tools/lib/held_bins.h"
+#include "tools/lib/html_escape.h"
 #include "tools/lib/ranking.h"
 
 namespace graspsim {
@@ -177,7 +178,7 @@ bool HaveVariants(const std::vector<const SceneRun*>& runs) {
 }
 
 // The rows of the scores table: per variant, each run and (with several) all of them.
-std::vector<std::vector<std::string>> Rows(const std::vector<const SceneRun*>& runs) {
+std::vector<std::vector<std::string>> ScoreRows(const std::vector<const SceneRun*>& runs) {
   std::vector<std::vector<std::string>> rows;
   for (size_t v = 0; v < ModelVariants().size(); ++v) {
     for (const SceneRun* r : runs) {
@@ -280,6 +281,47 @@ const char kLegend[] =
     "(variants with pose samples only). Median/candidate and QS CPU: per-candidate time of the variant's "
     "analysis (pose samples included), its median and its sum; * the run's own analysis, placement included; "
     "the others reuse its placements.";
+
+using Rows = std::vector<std::vector<std::string>>;
+
+// A table with one header row of `columns`, as Markdown and as HTML (cells escaped).
+template <typename Columns>
+std::string MarkdownTable(const Columns& columns, const Rows& rows) {
+  std::ostringstream s;
+  s << "|";
+  for (const auto& c : columns) s << " " << c << " |";
+  s << "\n|";
+  for (size_t i = 0; i < std::size(columns); ++i) s << "---|";
+  s << "\n";
+  for (const std::vector<std::string>& row : rows) {
+    s << "|";
+    for (const std::string& c : row) s << " " << c << " |";
+    s << "\n";
+  }
+  return s.str();
+}
+template <typename Columns>
+std::string HtmlTable(const Columns& columns, const Rows& rows) {
+  std::ostringstream s;
+  s << "<table><tr>";
+  for (const auto& c : columns) s << "<th>" << HtmlEscape(c) << "</th>";
+  s << "</tr>\n";
+  for (const std::vector<std::string>& row : rows) {
+    s << "<tr>";
+    for (const std::string& c : row) s << "<td>" << HtmlEscape(c) << "</td>";
+    s << "</tr>\n";
+  }
+  s << "</table>\n";
+  return s.str();
+}
+
+// The misses table's rows over every run.
+Rows AllMissRows(const std::vector<const SceneRun*>& runs) {
+  Rows rows;
+  for (const SceneRun* r : runs)
+    for (std::vector<std::string>& row : MissRows(*r)) rows.push_back(std::move(row));
+  return rows;
+}
 
 }  // namespace
 
@@ -385,16 +427,7 @@ std::string FidelityMarkdown(const std::vector<const SceneRun*>& runs) {
   }
   s << "Variants (`quasistatic:` overrides of each scene):\n\n";
   for (const ModelVariant& v : ModelVariants()) s << "- **" << v.name << "**: " << Overrides(v) << "\n";
-  s << "\n|";
-  for (const char* c : kColumns) s << " " << c << " |";
-  s << "\n|";
-  for (size_t i = 0; i < std::size(kColumns); ++i) s << "---|";
-  s << "\n";
-  for (const std::vector<std::string>& row : Rows(runs)) {
-    s << "|";
-    for (const std::string& c : row) s << " " << c << " |";
-    s << "\n";
-  }
+  s << "\n" << MarkdownTable(kColumns, ScoreRows(runs));
   // Table II's %QS-S of each variant's ranking, side by side.
   s << "\n## %QS-S by variant (Table II)\n\n| variant |";
   for (const SceneRun* r : runs) s << " " << r->name << " |";
@@ -413,17 +446,8 @@ std::string FidelityMarkdown(const std::vector<const SceneRun*>& runs) {
     for (const HeldChart& c : charts)
       s << "\n" << c.variant << ":\n\n" << HeldBinsMarkdown(c.figure, c.bins);
   }
-  s << "\n## Where the " << kMissesVariant << " variant misses\n\n" << kMissesLegend << "\n\n|";
-  for (const char* c : kMissColumns) s << " " << c << " |";
-  s << "\n|";
-  for (size_t i = 0; i < std::size(kMissColumns); ++i) s << "---|";
-  s << "\n";
-  for (const SceneRun* r : runs)
-    for (const std::vector<std::string>& row : MissRows(*r)) {
-      s << "|";
-      for (const std::string& c : row) s << " " << c << " |";
-      s << "\n";
-    }
+  s << "\n## Where the " << kMissesVariant << " variant misses\n\n" << kMissesLegend << "\n\n"
+    << MarkdownTable(kMissColumns, AllMissRows(runs));
   return s.str();
 }
 
@@ -434,38 +458,17 @@ std::string FidelityHtml(const std::vector<const SceneRun*>& runs) {
     s << "<p>" << kNeedsAll << "</p>\n";
     return s.str();
   }
-  auto escape = [](const std::string& text) {
-    std::string out;
-    for (char c : text) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-    return out;
-  };
   s << "<ul>";
-  for (const ModelVariant& v : ModelVariants()) s << "<li><b>" << escape(v.name) << "</b>: " << escape(Overrides(v)) << "</li>";
-  s << "</ul>\n<table><tr>";
-  for (const char* c : kColumns) s << "<th>" << c << "</th>";
-  s << "</tr>\n";
-  for (const std::vector<std::string>& row : Rows(runs)) {
-    s << "<tr>";
-    for (const std::string& c : row) s << "<td>" << escape(c) << "</td>";
-    s << "</tr>\n";
-  }
-  s << "</table>\n<p>" << escape(kLegend) << "</p>\n";
+  for (const ModelVariant& v : ModelVariants()) s << "<li><b>" << HtmlEscape(v.name) << "</b>: " << HtmlEscape(Overrides(v)) << "</li>";
+  s << "</ul>\n" << HtmlTable(kColumns, ScoreRows(runs)) << "<p>" << HtmlEscape(kLegend) << "</p>\n";
   const std::vector<HeldChart> charts = HeldCharts(runs);
   if (!charts.empty()) {
-    s << "<h3>Held fraction against the continuous figures</h3>\n<p>" << escape(kChartsLegend) << "</p>\n<p>";
+    s << "<h3>Held fraction against the continuous figures</h3>\n<p>" << HtmlEscape(kChartsLegend) << "</p>\n<p>";
     for (const HeldChart& c : charts) s << HeldBinsSvg(c.variant, c.figure, c.bins);
     s << "</p>\n";
   }
-  s << "<h3>Where the " << kMissesVariant << " variant misses</h3>\n<p>" << escape(kMissesLegend) << "</p>\n<table><tr>";
-  for (const char* c : kMissColumns) s << "<th>" << escape(c) << "</th>";
-  s << "</tr>\n";
-  for (const SceneRun* r : runs)
-    for (const std::vector<std::string>& row : MissRows(*r)) {
-      s << "<tr>";
-      for (const std::string& c : row) s << "<td>" << escape(c) << "</td>";
-      s << "</tr>\n";
-    }
-  s << "</table>\n";
+  s << "<h3>Where the " << kMissesVariant << " variant misses</h3>\n<p>" << HtmlEscape(kMissesLegend) << "</p>\n"
+    << HtmlTable(kMissColumns, AllMissRows(runs));
   return s.str();
 }
 

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tools/lib/html_escape.h"
+
 namespace graspsim {
 namespace {
 
@@ -15,12 +17,6 @@ std::string Num(double v) {
 }
 
 std::string Label(const HeldBin& b, bool last) { return "[" + Num(b.lo) + ", " + Num(b.hi) + (last ? "]" : ")"); }
-
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-  return out;
-}
 
 }  // namespace
 
@@ -61,7 +57,7 @@ std::string HeldBinsSvg(const std::string& title, const std::string& figure, con
   std::ostringstream s;
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << top + height + bottom
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
-  s << "<text x=\"" << left << "\" y=\"18\" font-size=\"14\">" << Escape(title) << "</text>\n";
+  s << "<text x=\"" << left << "\" y=\"18\" font-size=\"14\">" << HtmlEscape(title) << "</text>\n";
   // Axis: held fraction 0..1.
   s << "<line x1=\"" << left << "\" y1=\"" << top << "\" x2=\"" << left << "\" y2=\"" << top + height
     << "\" stroke=\"black\"/>\n<line x1=\"" << left << "\" y1=\"" << top + height << "\" x2=\"" << width
@@ -79,10 +75,10 @@ std::string HeldBinsSvg(const std::string& title, const std::string& figure, con
     s << "<text x=\"" << x + bar / 2 << "\" y=\"" << top + height - h - 4 << "\" text-anchor=\"middle\">"
       << b.held << "/" << b.candidates << "</text>\n";
     s << "<text x=\"" << x + bar / 2 << "\" y=\"" << top + height + 16 << "\" text-anchor=\"middle\">"
-      << Escape(Label(b, i + 1 == bins.size())) << "</text>\n";
+      << HtmlEscape(Label(b, i + 1 == bins.size())) << "</text>\n";
   }
   s << "<text x=\"" << left + (width - left) / 2 << "\" y=\"" << top + height + 38 << "\" text-anchor=\"middle\">"
-    << Escape(figure) << " (bars: held fraction)</text>\n</svg>\n";
+    << HtmlEscape(figure) << " (bars: held fraction)</text>\n</svg>\n";
   return s.str();
 }
 

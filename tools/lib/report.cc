@@ -6,24 +6,11 @@
 
 #include "tools/lib/face_table.h"
 #include "tools/lib/fidelity.h"
+#include "tools/lib/html_escape.h"
 #include "tools/lib/results_io.h"
 
 namespace graspsim {
 namespace {
-
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string Num(double v, int digits) {
   char buf[64];
@@ -44,8 +31,8 @@ img { max-width: 100%; border: 1px solid #ddd; margin: 4px 0; }
 </style>)";
 
 std::string Header(const std::string& title) {
-  return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + Escape(title) + "</title>" +
-         kStyle + "</head><body>\n<h1>" + Escape(title) + "</h1>\n";
+  return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + HtmlEscape(title) + "</title>" +
+         kStyle + "</head><body>\n<h1>" + HtmlEscape(title) + "</h1>\n";
 }
 
 // Table II rows: ours, with the paper's figure beneath each cell.
@@ -57,9 +44,9 @@ std::string Table2Html(const std::vector<ReportScene>& scenes, bool dynamics_all
     const SceneRun& r = *rs.run;
     const PaperRow p = PaperTable2(r.name);
     auto paper = [&](const std::string& v) { return p.found ? "<br><span class=\"paper\">" + v + "</span>" : ""; };
-    const std::string name = link_prefix.empty() ? Escape(r.name)
+    const std::string name = link_prefix.empty() ? HtmlEscape(r.name)
                                                  : "<a href=\"" + link_prefix + r.name + "/report.html\">" +
-                                                       Escape(r.name) + "</a>";
+                                                       HtmlEscape(r.name) + "</a>";
     s << "<tr><td>" << name << "</td><td>" << r.num_touching << paper(std::to_string(p.num_g)) << "</td><td>"
       << (dynamics_all ? Pct(r.GSuccess()) : "n/a") << paper(Pct(p.g_success)) << "</td><td>" << r.top.size()
       << paper(std::to_string(p.num_qs)) << "</td><td>"
@@ -79,7 +66,7 @@ std::string ConfusionHtml(const std::vector<ReportScene>& scenes) {
        "<th>unstable &amp; held</th><th>unstable &amp; not held</th><th>precision</th><th>recall</th></tr>\n";
   for (const ReportScene& rs : scenes) {
     const ConfusionMatrix& c = rs.run->confusion;
-    s << "<tr><td>" << Escape(rs.run->name) << "</td><td>" << c.stable_held << "</td><td>" << c.stable_dropped
+    s << "<tr><td>" << HtmlEscape(rs.run->name) << "</td><td>" << c.stable_held << "</td><td>" << c.stable_dropped
       << "</td><td>" << c.unstable_held << "</td><td>" << c.unstable_dropped << "</td><td>" << Num(c.Precision(), 2)
       << "</td><td>" << Num(c.Recall(), 2) << "</td></tr>\n";
   }
@@ -99,7 +86,7 @@ std::string EnginesHtml(const std::vector<ReportScene>& scenes) {
            "<th>CPU/candidate MuJoCo (s)</th></tr>\n";
     std::string ids;
     for (int id : e.uncertain) ids += (ids.empty() ? "" : " ") + std::to_string(id);
-    s << "<tr><td>" << Escape(rs.run->name) << "</td><td>" << e.checked << "</td><td>" << e.held[0] << "</td><td>"
+    s << "<tr><td>" << HtmlEscape(rs.run->name) << "</td><td>" << e.checked << "</td><td>" << e.held[0] << "</td><td>"
       << e.held[1] << "</td><td>" << Num(100.0 * e.Rate(), 1) << "%</td><td>" << ids << "</td><td>"
       << Num(e.cpu_seconds[0] / e.checked, 3) << "</td><td>" << Num(e.cpu_seconds[1] / e.checked, 3) << "</td></tr>\n";
   }
@@ -114,7 +101,7 @@ std::string FacesHtml(const std::vector<ReportScene>& scenes) {
   for (const std::string& f : BoxFaces()) s << "<th>" << f << "</th>";
   s << "</tr>\n";
   for (const ReportScene& rs : scenes) {
-    s << "<tr><td>" << Escape(rs.run->name) << "</td>";
+    s << "<tr><td>" << HtmlEscape(rs.run->name) << "</td>";
     for (const std::string& f : BoxFaces()) s << "<td>" << FaceCell(*rs.run, f) << "</td>";
     s << "</tr>\n";
   }
@@ -147,7 +134,7 @@ std::string SceneReportHtml(const ReportScene& rs, bool dynamics_all) {
   const SceneRun& run = *rs.run;
   std::ostringstream s;
   s << Header("graspsim: " + run.name);
-  s << "<p>Scene <code>" << Escape(rs.scene->path) << "</code>: " << run.records.size() << " candidates analysed of "
+  s << "<p>Scene <code>" << HtmlEscape(rs.scene->path) << "</code>: " << run.records.size() << " candidates analysed of "
     << run.num_generated << " generated; " << run.threads << " threads. Data: <a href=\"results.json\">results.json</a>, "
     << "<a href=\"candidates.csv\">candidates.csv</a>, <a href=\"table2.md\">table2.md</a>.</p>\n";
   s << "<h2>Table II</h2>\n" << Table2Html({rs}, dynamics_all, "");
@@ -192,8 +179,8 @@ std::string CombinedReportHtml(const std::vector<ReportScene>& scenes, bool dyna
   s << "<h2>Objects</h2>\n";
   for (const ReportScene& rs : scenes) {
     const std::string n = rs.run->name;
-    s << "<h3><a href=\"" << n << "/report.html\">" << Escape(n) << "</a></h3>\n";
-    if (!rs.run->top.empty()) s << "<p><img src=\"" << n << "/top_sheet.png\" alt=\"" << Escape(n) << "\"></p>\n";
+    s << "<h3><a href=\"" << n << "/report.html\">" << HtmlEscape(n) << "</a></h3>\n";
+    if (!rs.run->top.empty()) s << "<p><img src=\"" << n << "/top_sheet.png\" alt=\"" << HtmlEscape(n) << "\"></p>\n";
   }
   s << "</body></html>\n";
   return s.str();
