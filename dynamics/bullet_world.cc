@@ -106,13 +106,24 @@ class PretestCreateFunc final : public btCollisionAlgorithmCreateFunc {
 
 }  // namespace
 
-HullBounds HullVertexBounds(const btConvexHullShape& hull) {
-  btVector3 lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT), hi = -lo;
+namespace {
+
+// The box of the hull's (scaled) vertices mapped by `to`: lowest and highest coordinates.
+void VertexBox(const btConvexHullShape& hull, const btTransform& to, btVector3* lo, btVector3* hi) {
+  *lo = btVector3(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT);
+  *hi = -*lo;
   for (int i = 0; i < hull.getNumPoints(); ++i) {
-    const btVector3 v = hull.getUnscaledPoints()[i] * hull.getLocalScaling();
-    lo.setMin(v);
-    hi.setMax(v);
+    const btVector3 v = to(hull.getUnscaledPoints()[i] * hull.getLocalScaling());
+    lo->setMin(v);
+    hi->setMax(v);
   }
+}
+
+}  // namespace
+
+HullBounds HullVertexBounds(const btConvexHullShape& hull) {
+  btVector3 lo, hi;
+  VertexBox(hull, btTransform::getIdentity(), &lo, &hi);
   return {0.5 * (lo + hi), 0.5 * (hi - lo)};
 }
 
@@ -136,12 +147,8 @@ bool BoxHullCoresApart(const btBoxShape& box, const btTransform& box_world, cons
         return true;
   }
   const btVector3& scale = hull.getLocalScaling();
-  btVector3 lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT), hi = -lo;
-  for (int i = 0; i < hull.getNumPoints(); ++i) {
-    const btVector3 v = hull_in_box(hull.getUnscaledPoints()[i] * scale);
-    lo.setMin(v);
-    hi.setMax(v);
-  }
+  btVector3 lo, hi;
+  VertexBox(hull, hull_in_box, &lo, &hi);
   for (int k = 0; k < 3; ++k)
     if (lo[k] - half[k] > gap || -half[k] - hi[k] > gap) return true;
   const btConvexPolyhedron* poly = hull.getConvexPolyhedron();
