@@ -1,5 +1,5 @@
 # The CMake package of an installed graspsim (docs/design.md section 17): find_package(graspsim)
-# gives graspsim::core, graspsim::quasistatic, graspsim::dynamics and graspsim::render.
+# gives graspsim::core, quasistatic, dynamics, render, experiment, report, corpus and objects.
 include(CMakePackageConfigHelpers)
 install(EXPORT graspsimTargets NAMESPACE graspsim:: DESTINATION ${GRASPSIM_CMAKE_INSTALL_DIR})
 configure_package_config_file(graspsimConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/graspsimConfig.cmake

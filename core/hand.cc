@@ -74,10 +74,10 @@ void Hand::ApplyDesignRatios(double new_torque_ratio, double new_stiffness_ratio
   for (size_t t = 0; t < tendons.size(); ++t) tendons[t].moment_arm = a.moment_arms.col(static_cast<int>(t));
 }
 
-void ForwardKinematics(const Hand& hand, const Pose& palm_pose, const VecX& q,
+void ForwardKinematics(const Hand& hand, const Pose& palm_in_f, const VecX& q,
                        std::vector<Pose>* link_poses) {
   link_poses->resize(hand.links.size());
-  (*link_poses)[0] = palm_pose;
+  (*link_poses)[0] = palm_in_f;
   // Joints are stored parent-first, so each parent link pose is ready when its joint comes.
   for (int j = 0; j < hand.NumJoints(); ++j) {
     const Joint& jt = hand.joints[j];
@@ -87,7 +87,7 @@ void ForwardKinematics(const Hand& hand, const Pose& palm_pose, const VecX& q,
   }
 }
 
-void JointAxisWorld(const Hand& hand, const std::vector<Pose>& link_poses, int joint, Vec3* axis,
+void JointAxis(const Hand& hand, const std::vector<Pose>& link_poses, int joint, Vec3* axis,
                     Vec3* origin) {
   const Joint& jt = hand.joints[joint];
   // The child link frame coincides with the joint frame (URDF convention).
@@ -101,7 +101,7 @@ Mat3X PointJacobian(const Hand& hand, const std::vector<Pose>& link_poses, int l
   Mat3X jac = Mat3X::Zero(3, hand.NumJoints());
   for (int j : hand.JointsToRoot(link)) {
     Vec3 axis, origin;
-    JointAxisWorld(hand, link_poses, j, &axis, &origin);
+    JointAxis(hand, link_poses, j, &axis, &origin);
     jac.col(j) = axis.cross(point - origin);  // J_ij = z_j x (p_i - o_j)
   }
   return jac;

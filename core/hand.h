@@ -102,15 +102,16 @@ struct Hand {
   void ApplyDesignRatios(double torque_ratio, double stiffness_ratio);
 };
 
-// Link frames in the world, given the palm's pose in the world and the joint angles.
-void ForwardKinematics(const Hand& hand, const Pose& palm_pose, const VecX& q,
+// Link frames in a frame F (the world, or the object frame as the analyses use it), given the
+// palm's pose in F and the joint angles: link_poses[l] is link l's frame in F.
+void ForwardKinematics(const Hand& hand, const Pose& palm_in_f, const VecX& q,
                        std::vector<Pose>* link_poses);
 
-// Joint j's axis and origin in the world (from the link poses of ForwardKinematics).
-void JointAxisWorld(const Hand& hand, const std::vector<Pose>& link_poses, int joint,
+// Joint j's axis and origin in the frame F of `link_poses` (ForwardKinematics).
+void JointAxis(const Hand& hand, const std::vector<Pose>& link_poses, int joint,
                     Vec3* axis, Vec3* origin);
 
-// Jacobian (3 x NumJoints) of the world point `point` fixed to `link`: column j is
+// Jacobian (3 x NumJoints) of the point `point` (frame F of `link_poses`) fixed to `link`: column j is
 // z_j x (p - o_j) for the joints between the palm and the link, zero elsewhere.
 Mat3X PointJacobian(const Hand& hand, const std::vector<Pose>& link_poses, int link,
                     const Vec3& point);

@@ -14,7 +14,7 @@ Placement Place(const Scene& scene, const Candidate& candidate, CollisionWorld* 
                        (candidate.face_point - candidate.start.translation()).norm();
   const double tolerance = 0.25 * scene.quasistatic.contact_tolerance;
   Placement result;
-  result.palm = candidate.start;
+  result.palm_in_object = candidate.start;
   result.q = rest;
   double travel = 0.0;
   for (int iter = 0; iter < 200 && travel <= reach; ++iter) {
@@ -27,7 +27,7 @@ Placement Place(const Scene& scene, const Candidate& candidate, CollisionWorld* 
     if (d <= gap + tolerance) {
       if (d < gap - tolerance) break;  // started in penetration: not a valid approach
       result.contact = true;
-      result.palm = palm;
+      result.palm_in_object = palm;
       result.travel = travel;
       result.first_link = link;
       return result;
@@ -41,7 +41,7 @@ Placement Place(const Scene& scene, const Candidate& candidate, CollisionWorld* 
 Placement PlacementAt(const Scene& scene, const Pose& palm_in_object) {
   Placement p;
   p.contact = true;
-  p.palm = palm_in_object;
+  p.palm_in_object = palm_in_object;
   p.q = scene.hand.RestPosture();
   return p;
 }

@@ -10,7 +10,7 @@ namespace graspsim {
 
 struct Placement {
   bool contact{false};            // false: no link touched the object within reach
-  Pose palm{Pose::Identity()};    // palm frame in the object frame (at first contact)
+  Pose palm_in_object{Pose::Identity()};  // palm frame in the object frame (at first contact)
   VecX q;                         // joint angles the hand is placed in (its rest posture)
   double travel{0.0};             // distance advanced from the candidate's start (m)
   int first_link{-1};             // the link that touched first

@@ -185,7 +185,7 @@ BulletWorld::BulletWorld(const SceneGeometry& geometry, const DynamicsOptions& o
     dispatcher_.registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE, pretest_.get());
     dispatcher_.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE, pretest_.get());
   }
-  palm_world_ = scene_.object.pose * palm_in_object;
+  palm_in_world_ = scene_.object.pose * palm_in_object;
   BuildHand(q);
   BuildObject();
   if (with_table) BuildTable();
@@ -252,7 +252,7 @@ BodyState BulletWorld::ObjectBody() const {
 std::vector<Pose> BulletWorld::LinkPosesWorld() const {
   const Hand& hand = scene_.hand;
   std::vector<Pose> poses(hand.links.size());
-  poses[0] = palm_world_;
+  poses[0] = palm_in_world_;
   for (int j = 0; j < hand.NumJoints(); ++j) {
     const int c = hand.joints[j].child_link;
     poses[c] = FromBt(hand_->getLink(j).m_cachedWorldTransform) * geometry_.link_body(c).frame.pose.inverse();
@@ -320,7 +320,7 @@ void BulletWorld::BuildHand(const VecX& q) {
   const DynamicsBody& palm = geometry_.link_body(0);
   hand_ = std::make_unique<btMultiBody>(n, LinkMass(hand, 0), ToBt(palm.frame.moments),
                                         /*fixedBase=*/true, /*canSleep=*/false);
-  hand_->setBaseWorldTransform(ToBt(palm_world_ * palm.frame.pose));
+  hand_->setBaseWorldTransform(ToBt(palm_in_world_ * palm.frame.pose));
   for (int j = 0; j < n; ++j) {
     const Joint& jt = hand.joints[j];
     const DynamicsBody& parent = geometry_.link_body(jt.parent_link);
@@ -353,7 +353,7 @@ void BulletWorld::BuildHand(const VecX& q) {
     colliders_.push_back(std::make_unique<btMultiBodyLinkCollider>(hand_.get(), -1));
     btMultiBodyLinkCollider* col = colliders_.back().get();
     SetupCollider(col, palm.shape, 0);
-    col->setWorldTransform(ToBt(palm_world_ * palm.frame.pose));
+    col->setWorldTransform(ToBt(palm_in_world_ * palm.frame.pose));
     col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
     world_.addCollisionObject(col, kHandGroup, kObjectGroup);
     hand_->setBaseCollider(col);

@@ -67,7 +67,7 @@ class BulletWorld final : public EngineWorld {
   btMultiBodyDynamicsWorld& world() { return world_; }
   btMultiBody& hand() { return *hand_; }
   btRigidBody& object() { return *object_; }
-  const Pose& palm_world() const override { return palm_world_; }
+  const Pose& palm_in_world() const override { return palm_in_world_; }
 
   void SetGravityVector(const Vec3& g) override { world_.setGravity(btVector3(g.x(), g.y(), g.z())); }
   void RemoveTable() override;
@@ -99,7 +99,7 @@ class BulletWorld final : public EngineWorld {
   btDbvtBroadphase broadphase_;
   btMultiBodyConstraintSolver solver_;
   btMultiBodyDynamicsWorld world_;
-  Pose palm_world_{Pose::Identity()};
+  Pose palm_in_world_{Pose::Identity()};
   std::unique_ptr<btMultiBody> hand_;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits_;

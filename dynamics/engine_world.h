@@ -31,7 +31,7 @@ class EngineWorld {
   virtual ~EngineWorld() = default;
 
   // The palm frame in the world (fixed for the run).
-  virtual const Pose& palm_world() const = 0;
+  virtual const Pose& palm_in_world() const = 0;
   // Gravity along world -z (m/s^2).
   void SetGravity(double g) { SetGravityVector(Vec3(0.0, 0.0, -g)); }
   // Gravity as a vector in the world (m/s^2).

@@ -132,8 +132,8 @@ DynamicResult GraspSimulator::SimulateWith(DynamicsEngine engine, const Placemen
     const auto wall_start = std::chrono::steady_clock::now();
     const double cpu_start = ThreadCpuSeconds();
     const bool table = scene_.dynamics.support == Support::kTable;
-    const std::unique_ptr<EngineWorld> world = engine_->worlds.Make(engine, placement.palm, placement.q, table);
-    const Vec3 g = options_.gravity * (in_hand ? Vec3(world->palm_world().linear() * direction) : direction);
+    const std::unique_ptr<EngineWorld> world = engine_->worlds.Make(engine, placement.palm_in_object, placement.q, table);
+    const Vec3 g = options_.gravity * (in_hand ? Vec3(world->palm_in_world().linear() * direction) : direction);
     DynamicResult result = JudgeHold(RunProtocol(world.get(), *geometry_, options_, actuation, table, g), options_);
     result.engine = DynamicsEngineName(engine);
     result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

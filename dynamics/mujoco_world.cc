@@ -241,10 +241,10 @@ MujocoWorld::MujocoWorld(MujocoModel* model, const Pose& palm_in_object, const V
     : m_(*model), model_(model->model_) {
   const Scene& scene = m_.geometry_.scene();
   mjModel* m = model_;
-  palm_world_ = scene.object.pose * palm_in_object;
+  palm_in_world_ = scene.object.pose * palm_in_object;
   const int palm = m_.link_body_[0];
-  const Vec3 t = palm_world_.translation();
-  Eigen::Quaterniond pq(palm_world_.linear());
+  const Vec3 t = palm_in_world_.translation();
+  Eigen::Quaterniond pq(palm_in_world_.linear());
   pq.normalize();
   for (int i = 0; i < 3; ++i) m->body_pos[3 * palm + i] = t[i];
   m->body_quat[4 * palm + 0] = pq.w();

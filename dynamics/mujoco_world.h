@@ -73,7 +73,7 @@ class MujocoWorld final : public EngineWorld {
   MujocoWorld(const MujocoWorld&) = delete;
   MujocoWorld& operator=(const MujocoWorld&) = delete;
 
-  const Pose& palm_world() const override { return palm_world_; }
+  const Pose& palm_in_world() const override { return palm_in_world_; }
   void SetGravityVector(const Vec3& g) override;
   void RemoveTable() override;
   void JointState(VecX* q, VecX* qd) const override;
@@ -98,7 +98,7 @@ class MujocoWorld final : public EngineWorld {
   mjModel_* model_;
   mjData_* data_{nullptr};
   Vec3 ComputeHandForce() const;
-  Pose palm_world_{Pose::Identity()};
+  Pose palm_in_world_{Pose::Identity()};
   Vec3 last_force_{Vec3::Zero()};
   bool stale_{false};  // the model changed since the last mj_step1
   std::string error_;

@@ -38,7 +38,7 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
   const int n = scene.hand.NumJoints();
   const double dt = dp.timestep;
   const double tendon = actuation.RampEnd();  // every tendon at its maximum
-  const Pose palm_inv = w->palm_world().inverse();
+  const Pose palm_inv = w->palm_in_world().inverse();
 
   VirtualSupport support;
   if (table) w->SetGravity(opt.gravity);

@@ -22,8 +22,8 @@
 #include "core/scene_params.h"
 #include "python/scene_handle.h"
 #include "render/camera.h"
-#include "tools/lib/design_sweep.h"
-#include "tools/lib/sweep_outputs.h"
+#include "experiment/design_sweep.h"
+#include "report/sweep_outputs.h"
 
 namespace py = pybind11;
 
@@ -243,7 +243,7 @@ PYBIND11_MODULE(graspsim, m) {
   py::class_<Placement>(m, "Placement",
                         "The hand advanced along its approach to first contact (docs/design.md section 12).")
       .def_readonly("contact", &Placement::contact, "False when no link touched the object within reach.")
-      .def_property_readonly("palm", [](const Placement& p) { return PoseMatrix(p.palm); },
+      .def_property_readonly("palm", [](const Placement& p) { return PoseMatrix(p.palm_in_object); },
                              "Palm pose in the object frame at first contact, 4 x 4.")
       .def_property_readonly("q", [](const Placement& p) -> VecX { return p.q; },
                              "Joint angles the hand is placed in (its rest posture, rad).")
@@ -300,7 +300,7 @@ PYBIND11_MODULE(graspsim, m) {
       .def_readonly("message", &QsResult::message, "Why the analysis ended as it did.")
       .def_readonly("weight_margin", &QsResult::weight_margin,
                     "Largest multiple of the weight held through the compliance (-1 when not computed).")
-      .def_property_readonly("palm", [](const QsResult& r) { return PoseMatrix(r.palm); },
+      .def_property_readonly("palm", [](const QsResult& r) { return PoseMatrix(r.palm_in_object); },
                              "Palm pose in the object frame after the placement, 4 x 4.")
       .def_property_readonly("final_q", [](const QsResult& r) -> VecX { return r.final_q; },
                              "Joint angles at the end of the closing (rad).")

@@ -9,7 +9,7 @@
 #include "core/error.h"
 #include "core/hand_io.h"
 #include "core/mesh_io.h"
-#include "tools/lib/grasp_pictures.h"
+#include "report/grasp_pictures.h"
 
 namespace graspsim {
 namespace {
@@ -161,7 +161,7 @@ Image SceneHandle::Render(const Candidate& candidate, const QsResult& analysed, 
   picture.label = view.label;
   const std::vector<QsContact> none;
   auto renderer = pool->Take();
-  return RenderGrasp(renderer.get(), *scene_, analysed.palm,
+  return RenderGrasp(renderer.get(), *scene_, analysed.palm_in_object,
                      view.final_posture ? analysed.final_q : scene_->hand.RestPosture(),
                      view.final_posture ? analysed.contacts : none, picture);
 }

@@ -1,5 +1,5 @@
 // What a Python graspsim.Scene holds (docs/design.md section 16): the immutable scene, its
-// candidates, its geometry built once and shared by every call (as tools/lib/pipeline.cc does),
+// candidates, its geometry built once and shared by every call (as experiment/pipeline.cc does),
 // and pools of per-thread workspaces, simulators and renderers reused from call to call. No
 // pybind11 type here; python/module.cc binds it. Every call is safe from any number of threads.
 #pragma once
@@ -21,7 +21,7 @@
 #include "quasistatic/grasp_analysis.h"
 #include "render/image.h"
 #include "render/renderer.h"
-#include "tools/lib/design_sweep.h"
+#include "experiment/design_sweep.h"
 
 namespace graspsim {
 
@@ -88,7 +88,7 @@ class SceneHandle {
   std::map<std::pair<int, int>, std::unique_ptr<ObjectPool<Renderer>>> renderers_;  // by size
 };
 
-// The library's design sweep (tools/lib/design_sweep.h) over these scenes: RunSweep writes and
+// The library's design sweep (experiment/design_sweep.h) over these scenes: RunSweep writes and
 // resumes its state in options.out_dir.
 std::vector<SweepCell> RunSweep(const std::vector<std::shared_ptr<SceneHandle>>& scenes, const SweepOptions& options);
 

@@ -85,7 +85,7 @@ class Closer {
  public:
   Closer(const Scene& scene, const Placement& placement, const Actuation& actuation, QsWorkspace* ws,
          const QsOptions& options, int candidate_id, QsResult* result)
-      : scene_(scene), hand_(scene.hand), act_(actuation), palm_(placement.palm), ws_(ws), options_(options),
+      : scene_(scene), hand_(scene.hand), act_(actuation), palm_(placement.palm_in_object), ws_(ws), options_(options),
         candidate_id_(candidate_id), result_(result), reach_(ws->reach()), model_(ResolveModel(scene.quasistatic)),
         threshold_(ClosingThreshold(scene, model_)) {
     const double tol = scene.quasistatic.contact_tolerance;
@@ -675,7 +675,7 @@ QsResult Analyze(const Scene& scene, const Placement& placement, const Actuation
                  QsWorkspace* workspace, const QsOptions& options, int candidate_id) {
   const Clock::time_point t0 = Clock::now();
   QsResult result;
-  result.palm = placement.palm;
+  result.palm_in_object = placement.palm_in_object;
   result.com = scene.object.mass_properties.com;
   result.rho = scene.object.rho;
   if (!placement.contact) {

@@ -72,7 +72,7 @@ struct QsEvent {
 struct QsResult {
   QsOutcome outcome{QsOutcome::kSolverError};
   std::string message;
-  Pose palm{Pose::Identity()};  // palm frame in the object frame after the placement
+  Pose palm_in_object{Pose::Identity()};  // palm frame in the object frame after the placement
   VecX final_q;                 // joint angles at the end of the closing (rad)
   VecX tendon_forces;           // each tendon's force where the analysis ended (N): its maximum
                                 // after the final QP, else at the event that ended the closing

@@ -53,7 +53,7 @@ double PoseRobustness(const Scene& scene, const Candidate& candidate, const Plac
   int stable = 0;
   for (const PosePerturbation& p : samples) {
     Candidate perturbed = candidate;
-    perturbed.start = PerturbPalm(placement.palm, p);
+    perturbed.start = PerturbPalm(placement.palm_in_object, p);
     perturbed.start.translation() -= back_off * perturbed.start.linear().col(2);
     const Placement again = Place(scene, perturbed, workspace->world());
     if (IsStable(Analyze(scene, again, actuation, workspace, QsOptions{}, candidate.id))) ++stable;

@@ -28,7 +28,7 @@ inline constexpr int kRobustPoseSamples = 16;
 QsModel ResolveModel(const QuasistaticParams& params);
 
 // planner.ranking resolved: true for the robust ranking (weight margin, robustness, epsilon
-// before the model's keys; tools/lib/ranking.h), the default under quasistatic.model robust.
+// before the model's keys; quasistatic/ranking.h), the default under quasistatic.model robust.
 bool UsesRobustRanking(const Scene& scene);
 
 // The push-away threshold on the closing QPs' |o_f| (N): unbalanced_threshold, +infinity (off),

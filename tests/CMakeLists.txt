@@ -1,11 +1,11 @@
 # One GoogleTest executable per library folder: tests/<folder>/*_test.cc.
-foreach(suite core quasistatic dynamics render tools)
+foreach(suite core quasistatic dynamics render experiment report tools)
   file(GLOB SUITE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*_test.cc)
   if(SUITE_SOURCES)
     add_executable(${suite}_tests ${SUITE_SOURCES})
     target_link_libraries(${suite}_tests PRIVATE GTest::gtest GTest::gtest_main)
     if(suite STREQUAL "tools")
-      target_link_libraries(${suite}_tests PRIVATE tools_lib)
+      target_link_libraries(${suite}_tests PRIVATE tools_cli)
       add_dependencies(${suite}_tests simulate render_cli compare_results make_objects sweep)
     else()
       target_link_libraries(${suite}_tests PRIVATE ${suite})

@@ -31,7 +31,7 @@
 #include "core/error.h"
 #include "core/mesh.h"
 #include "core/mesh_io.h"
-#include "tools/lib/cli.h"
+#include "tools/cli.h"
 
 namespace graspsim {
 namespace {

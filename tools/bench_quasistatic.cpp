@@ -19,7 +19,7 @@
 #include "core/scene.h"
 #include "quasistatic/grasp_analysis.h"
 #include "quasistatic/pose_robustness.h"
-#include "tools/lib/cli.h"
+#include "tools/cli.h"
 
 namespace graspsim {
 namespace {

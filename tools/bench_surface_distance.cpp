@@ -13,7 +13,7 @@
 #include "core/collision.h"
 #include "core/mesh_io.h"
 #include "core/scene.h"
-#include "tools/lib/cli.h"
+#include "tools/cli.h"
 
 namespace graspsim {
 namespace {

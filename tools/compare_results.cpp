@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "tools/lib/cli.h"
-#include "tools/lib/results_compare.h"
+#include "tools/cli.h"
+#include "report/results_compare.h"
 
 namespace graspsim {
 namespace {

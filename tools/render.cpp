@@ -19,12 +19,12 @@
 #include "core/candidates.h"
 #include "core/error.h"
 #include "core/geometry.h"
-#include "tools/lib/cli.h"
+#include "tools/cli.h"
 #include "core/scene.h"
 #include "quasistatic/grasp_analysis.h"
 #include "render/camera.h"
 #include "render/png.h"
-#include "tools/lib/grasp_pictures.h"
+#include "report/grasp_pictures.h"
 
 namespace graspsim {
 namespace {
@@ -121,7 +121,7 @@ int Main(int argc, char** argv) {
               OutcomeName(r.outcome) + (r.outcome == QsOutcome::kStable ? "" : " - " + r.message) +
               (parts_label.empty() ? "" : "\n" + parts_label);
     const std::vector<QsContact> none;
-    img = RenderGrasp(&renderer, scene, r.palm, final_posture ? r.final_q : scene.hand.RestPosture(),
+    img = RenderGrasp(&renderer, scene, r.palm_in_object, final_posture ? r.final_q : scene.hand.RestPosture(),
                       final_posture ? r.contacts : none, o);
     what = "candidate " + std::to_string(c.id) + ", " + OutcomeName(r.outcome) +
            (parts_label.empty() ? "" : "; " + parts_label);

@@ -23,18 +23,19 @@
 #include <vector>
 
 #include "core/error.h"
-#include "tools/lib/cli.h"
-#include "tools/lib/corpus_simulate.h"
+#include "tools/cli.h"
+#include "corpus/corpus_simulate.h"
 #include "core/scene.h"
 #include "core/scene_params.h"
-#include "tools/lib/grasp_pictures.h"
+#include "report/grasp_pictures.h"
 #include "core/atomic_file.h"
-#include "tools/lib/fidelity.h"
-#include "tools/lib/pipeline.h"
-#include "tools/lib/report.h"
-#include "tools/lib/results_io.h"
+#include "experiment/fidelity.h"
+#include "report/fidelity_report.h"
+#include "experiment/pipeline.h"
+#include "report/report.h"
+#include "report/results_io.h"
 #include "core/geometry.h"
-#include "tools/lib/scene_check.h"
+#include "report/scene_check.h"
 
 namespace graspsim {
 namespace {

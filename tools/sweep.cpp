@@ -15,11 +15,11 @@
 #include <iostream>
 
 #include "core/error.h"
-#include "tools/lib/cli.h"
-#include "tools/lib/corpus_sweep.h"
+#include "tools/cli.h"
+#include "corpus/corpus_sweep.h"
 #include "core/scene.h"
-#include "tools/lib/design_sweep.h"
-#include "tools/lib/sweep_outputs.h"
+#include "experiment/design_sweep.h"
+#include "report/sweep_outputs.h"
 
 namespace graspsim {
 namespace {

@@ -131,13 +131,13 @@ class DartWorld : public EngineWorld {
       case Collider::kDart: solver->setCollisionDetector(dart::collision::DARTCollisionDetector::create()); break;
     }
 
-    palm_world_ = scene.object.pose * palm_in_object;
+    palm_in_world_ = scene.object.pose * palm_in_object;
     hand_ = dd::Skeleton::create("hand");
     hand_->setSelfCollisionCheck(false);
     links_.assign(hand.links.size(), nullptr);
     joints_.assign(hand.joints.size(), nullptr);
     auto root = hand_->createJointAndBodyNodePair<dd::WeldJoint>(nullptr);
-    root.first->setTransformFromParentBodyNode(Iso(palm_world_));
+    root.first->setTransformFromParentBodyNode(Iso(palm_in_world_));
     links_[0] = root.second;
     AddLink(0, mu, setting);
     for (int j = 0; j < hand.NumJoints(); ++j) joints_[j]->setPosition(0, q[j]);
@@ -198,7 +198,7 @@ class DartWorld : public EngineWorld {
     solver->getCollisionOption().maxNumContacts = 1000;
   }
 
-  const Pose& palm_world() const override { return palm_world_; }
+  const Pose& palm_in_world() const override { return palm_in_world_; }
   void SetGravityVector(const Vec3& g) override { world_->setGravity(g); }
   void RemoveTable() override {
     if (table_on_) world_->removeSkeleton(table_skel_);
@@ -363,7 +363,7 @@ class DartWorld : public EngineWorld {
   std::map<const dd::ShapeFrame*, int> shape_link_;
   dd::BodyNode* object_{nullptr};
   std::shared_ptr<dart::collision::BodyNodeCollisionFilter> filter_;
-  Pose palm_world_{Pose::Identity()}, principal_{Pose::Identity()};
+  Pose palm_in_world_{Pose::Identity()}, principal_{Pose::Identity()};
   Vec3 moments_{Vec3::Ones()};
   bool table_on_{false};
   double step_cpu_{0.0};
@@ -384,7 +384,7 @@ DartRun Simulate(const Scene& scene, const DartSetting& setting, const Placement
   const bool table = scene.dynamics.support == Support::kTable;
   const double cpu0 = ThreadCpuSeconds();
   const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene);
-  DartWorld world(scene, opt, setting, placement.palm, placement.q, table);
+  DartWorld world(scene, opt, setting, placement.palm_in_object, placement.q, table);
   DartRun r;
   r.result = JudgeHold(internal::RunProtocol(&world, *geometry, opt, SceneActuation(scene), table,
                                              Vec3(0, 0, -opt.gravity)),

@@ -7,7 +7,7 @@ For every candidate of the scene, `repeat` times: the wall time of graspsim.anal
 Python sees it (argument conversion, GIL release, workspace from the pool, result conversion)
 and, reading outcome, quality, epsilon and the contacts as arrays, against QsResult.seconds, the
 time of the placement and Algorithm 1 measured inside C++ around the same calls the pipeline
-makes (tools/lib/pipeline.cc). Also analyze_all(threads=1), the whole loop in C++. Prints figures
+makes (experiment/pipeline.cc). Also analyze_all(threads=1), the whole loop in C++. Prints figures
 only.
 """
 import argparse

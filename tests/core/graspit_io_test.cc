@@ -266,8 +266,8 @@ TEST_F(GraspitRobotTest, ThetaExpressionsGiveTheRestAngles) {
     ForwardKinematics(hand, Pose::Identity(), q, &poses);
     for (int c = 0; c < 2; ++c) {
       Vec3 o0, a0, o1, a1;
-      JointAxisWorld(hand, poses, 2 * c, &a0, &o0);
-      JointAxisWorld(hand, poses, 2 * c + 1, &a1, &o1);
+      JointAxis(hand, poses, 2 * c, &a0, &o0);
+      JointAxis(hand, poses, 2 * c + 1, &a1, &o1);
       const Vec3 proximal = (o1 - o0).normalized();
       const Vec3 distal_dir = (poses[2 * c + 2] * hand.links[2 * c + 2].com - o1).normalized();
       EXPECT_LT((proximal - Vec3::UnitZ()).norm(), 1e-12) << "chain " << c;

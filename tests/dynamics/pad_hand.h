@@ -68,7 +68,7 @@ inline Hand MakePadHand(int fingers, bool palm_shape) {
 inline Placement PadPlacement(const Scene& scene, const Pose& palm) {
   Placement p;
   p.contact = true;
-  p.palm = palm;
+  p.palm_in_object = palm;
   p.q = VecX::Zero(scene.hand.NumJoints());
   return p;
 }

@@ -12,12 +12,12 @@
 #include <sstream>
 
 #include "tests/tools/test_util.h"
-#include "tools/lib/corpus_run.h"
-#include "tools/lib/corpus_scene.h"
-#include "tools/lib/manifest.h"
-#include "tools/lib/results_compare.h"
-#include "tools/lib/slurm.h"
-#include "tools/lib/slurm_shards.h"
+#include "corpus/corpus_run.h"
+#include "corpus/corpus_scene.h"
+#include "corpus/manifest.h"
+#include "report/results_compare.h"
+#include "corpus/slurm.h"
+#include "corpus/slurm_shards.h"
 
 namespace graspsim {
 namespace {

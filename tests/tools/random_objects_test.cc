@@ -12,8 +12,8 @@
 #include "core/mesh_io.h"
 #include "core/scene.h"
 #include "tests/tools/test_util.h"
-#include "tools/lib/manifest.h"
-#include "tools/lib/random_objects.h"
+#include "corpus/manifest.h"
+#include "objects/random_objects.h"
 
 namespace graspsim {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "tests/tools/test_util.h"
-#include "tools/lib/results_compare.h"
+#include "report/results_compare.h"
 
 namespace graspsim {
 namespace {

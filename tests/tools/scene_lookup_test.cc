@@ -14,7 +14,7 @@
 
 #include "core/error.h"
 #include "tests/tools/test_util.h"
-#include "tools/lib/cli.h"
+#include "tools/cli.h"
 
 namespace graspsim {
 namespace {

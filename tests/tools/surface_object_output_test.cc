@@ -9,8 +9,8 @@
 
 #include "core/scene.h"
 #include "tests/core/scene_text.h"
-#include "tools/lib/results_io.h"
-#include "tools/lib/scene_check.h"
+#include "report/results_io.h"
+#include "report/scene_check.h"
 
 namespace graspsim {
 namespace {

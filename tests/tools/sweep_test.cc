@@ -12,8 +12,8 @@
 #include "core/scene.h"
 #include "tests/tools/test_util.h"
 #include "core/actuation.h"
-#include "tools/lib/design_sweep.h"
-#include "tools/lib/sweep_outputs.h"
+#include "experiment/design_sweep.h"
+#include "report/sweep_outputs.h"
 
 namespace graspsim {
 namespace {

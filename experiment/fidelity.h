@@ -1,0 +1,57 @@
+// The fidelity report's model variants (docs/design.md section 8): named model variants, each a set of
+// `quasistatic:` overrides (and planner.ranking), analysed on the run's own candidates and
+// placements and scored against the run's one dynamic check: precision, recall, accuracy of
+// `stable` against `held`, and %QS-S of the variant's own top grasps. The report's pages are
+// written by report/fidelity_report.h.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/collision.h"
+#include "core/scene.h"
+#include "experiment/pipeline.h"
+
+namespace graspsim {
+
+struct ModelVariant {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> overrides;  // scene key -> value, as in a YAML file
+};
+
+// The variants of the report, in its order: the one table to extend.
+const std::vector<ModelVariant>& ModelVariants();
+
+// The scene with the variant's overrides applied through the scene parameter tables. Only
+// quasistatic keys other than contact_tolerance (which moves the placement) and planner.ranking
+// may be overridden; anything else, or a value the key's check refuses, throws std::logic_error.
+Scene VariantScene(const Scene& scene, const ModelVariant& variant);
+
+// Every variant of ModelVariants() on `records` (their placements and dynamic verdicts), one
+// workspace per thread, each ranked by its own scene. A variant that analyses like the scene (the
+// same resolved switches and numbers) or like an earlier variant reuses that analysis and only
+// ranks it again.
+std::vector<VariantScore> ScoreVariants(const Scene& scene, const std::shared_ptr<const SceneGeometry>& geometry,
+                                        const std::vector<CandidateRecord>& records);
+
+// Fills s->stable_dropped and s->unstable_held (at most VariantScore::kVerdictMisses each):
+// `ranked` holds every stable result (indices into `results` and `records`) in the variant's order,
+// the first dropped ones of it are taken; the held results that are not stable are taken in
+// increasing order of the dynamic check's com motion (the firmest holds first; ties keep the
+// candidates' order).
+void CollectVerdictMisses(const std::vector<const QsResult*>& results, const std::vector<CandidateRecord>& records,
+                          const std::vector<int>& ranked, VariantScore* s);
+
+// The score of the variant whose misses the report lists and draws (robust) in `run`; nullptr
+// when the run scored no variants.
+const VariantScore* MissesScore(const SceneRun& run);
+
+// The per-variant totals of variant `v` over all runs (each run scored every variant).
+VariantScore TotalScore(const std::vector<const SceneRun*>& runs, size_t v);
+
+// The name of the variant whose misses the report lists and draws ("robust").
+const char* MissesVariant();
+
+}  // namespace graspsim

@@ -1,0 +1,169 @@
+#include "experiment/pipeline.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "core/error.h"
+#include "quasistatic/pose_robustness.h"
+#include "experiment/fidelity.h"
+#include "experiment/progress.h"
+#include "quasistatic/ranking.h"
+
+namespace graspsim {
+namespace {
+
+double Since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool Touches(const CandidateRecord& r) { return r.placement.contact; }
+
+void AnalyzeAll(const Scene& scene, const std::shared_ptr<const SceneGeometry>& geometry,
+                const Actuation& actuation, const PipelineOptions& options,
+                std::vector<CandidateRecord>* records) {
+  QsOptions qs_options;
+  qs_options.dump_qp_dir = options.dump_qp_dir;
+  tbb::enumerable_thread_specific<std::unique_ptr<QsWorkspace>> workspaces;
+  Progress progress(scene.name + ": quasistatic", static_cast<int>(records->size()), options.quiet);
+  tbb::parallel_for(size_t{0}, records->size(), [&](size_t i) {
+    std::unique_ptr<QsWorkspace>& ws = workspaces.local();
+    if (!ws) ws = std::make_unique<QsWorkspace>(scene, geometry);
+    CandidateRecord& r = (*records)[i];
+    const auto t0 = std::chrono::steady_clock::now();
+    r.placement = Place(scene, r.candidate, ws->world());
+    r.qs = Analyze(scene, r.placement, actuation, ws.get(), qs_options, r.candidate.id);
+    AddPoseRobustness(scene, r.candidate, r.placement, actuation, ws.get(), &r.qs);
+    r.qs.seconds = Since(t0);
+    progress.Tick();
+  });
+  progress.Done();
+}
+
+void SimulateAll(const Scene& scene, const std::shared_ptr<const SceneGeometry>& geometry,
+                 const Actuation& actuation, const std::vector<int>& which, const PipelineOptions& options,
+                 std::vector<CandidateRecord>* records) {
+  tbb::enumerable_thread_specific<std::unique_ptr<GraspSimulator>> simulators;
+  Progress progress(scene.name + ": dynamics", static_cast<int>(which.size()), options.quiet);
+  tbb::parallel_for(size_t{0}, which.size(), [&](size_t k) {
+    std::unique_ptr<GraspSimulator>& sim = simulators.local();
+    if (!sim) sim = std::make_unique<GraspSimulator>(scene, geometry);
+    CandidateRecord& r = (*records)[which[k]];
+    r.dyn = sim->Simulate(r.placement, actuation);
+    r.has_dynamics = true;
+    progress.Tick();
+  });
+  progress.Done();
+}
+
+}  // namespace
+
+double ConfusionMatrix::Precision() const {
+  const int p = stable_held + stable_dropped;
+  return p > 0 ? static_cast<double>(stable_held) / p : 0.0;
+}
+
+double ConfusionMatrix::Recall() const {
+  const int p = stable_held + unstable_held;
+  return p > 0 ? static_cast<double>(stable_held) / p : 0.0;
+}
+
+double SceneRun::GSuccess() const { return num_dyn_checked > 0 ? double(num_dyn_held) / num_dyn_checked : 0.0; }
+
+double SceneRun::QsSuccess() const { return top.empty() ? 0.0 : double(num_top_held) / top.size(); }
+
+SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
+  const int threads = options.threads > 0 ? options.threads
+                                          : std::max(1u, std::thread::hardware_concurrency());
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  if (!options.dump_qp_dir.empty()) std::filesystem::create_directories(options.dump_qp_dir);
+  SceneRun run;
+  run.name = scene.name;
+  run.threads = threads;
+  std::vector<Candidate> candidates = GenerateCandidates(scene);
+  run.num_generated = static_cast<int>(candidates.size());
+  if (options.limit >= 0 && options.limit < static_cast<int>(candidates.size())) candidates.resize(options.limit);
+  if (options.only_candidate >= 0) {
+    if (options.only_candidate >= static_cast<int>(candidates.size()))
+      throw InputError(scene.path, "no candidate " + std::to_string(options.only_candidate) + " (the scene has " +
+                                       std::to_string(candidates.size()) + ")");
+    candidates = {candidates[options.only_candidate]};
+  }
+  run.records.resize(candidates.size());
+  for (size_t i = 0; i < candidates.size(); ++i) run.records[i].candidate = candidates[i];
+
+  // Built once and shared by every thread of both stages.
+  GeometryOptions geometry_options;
+  geometry_options.decomposition_cache_dir = options.cache_dir;
+  const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene, geometry_options);
+  // The decomposition is the dynamics body: built (or loaded) only when there are dynamics.
+  const Decomposition* d = options.dynamics != PipelineOptions::DynamicsMode::kNone ? ObjectDecomposition(*geometry) : nullptr;
+  if (d) {
+    run.decomposition_parts = static_cast<int>(d->hulls.size());
+    run.decomposition_deviation = d->deviation;
+    run.decomposition_from_cache = d->from_cache;
+    run.decomposition_seconds = d->seconds;
+  }
+  const Actuation actuation = SceneActuation(scene);
+  auto t0 = std::chrono::steady_clock::now();
+  AnalyzeAll(scene, geometry, actuation, options, &run.records);
+  for (const CandidateRecord& r : run.records) {
+    run.qs_cpu_seconds += r.qs.seconds;
+    if (Touches(r)) run.num_touching++;
+    if (IsStable(r.qs)) run.num_stable++;
+  }
+  // The paper model: by quality, ties (|o| = 0 is common once the palm touches) to the larger
+  // epsilon, then to the smaller maximum closing unbalanced force; the review model: by |o_f|,
+  // ties at the QP's accuracy, then epsilon; the robust ranking puts the weight margin, the
+  // robustness and epsilon first (ranking.h).
+  std::vector<const QsResult*> results;
+  for (const CandidateRecord& r : run.records) results.push_back(&r.qs);
+  run.top = TopStable(scene, results);
+  for (size_t i = 0; i < run.top.size(); ++i) run.records[run.top[i]].rank = static_cast<int>(i) + 1;
+  run.qs_seconds = Since(t0);
+
+  std::vector<int> to_simulate;
+  if (options.dynamics == PipelineOptions::DynamicsMode::kAll) {
+    for (size_t i = 0; i < run.records.size(); ++i)
+      if (Touches(run.records[i])) to_simulate.push_back(static_cast<int>(i));
+  } else if (options.dynamics == PipelineOptions::DynamicsMode::kTop) {
+    to_simulate = run.top;
+  }
+  t0 = std::chrono::steady_clock::now();
+  if (!to_simulate.empty()) SimulateAll(scene, geometry, actuation, to_simulate, options, &run.records);
+  run.dyn_seconds = Since(t0);
+
+  for (const CandidateRecord& r : run.records) {
+    if (!r.has_dynamics) continue;
+    run.dyn_cpu_seconds += r.dyn.wall_seconds;
+    const bool held = r.dyn.verdict == DynamicResult::Verdict::kHeld;
+    const bool stable_qs = IsStable(r.qs);
+    run.num_dyn_checked++;
+    if (held) run.num_dyn_held++;
+    if (held && r.rank > 0) run.num_top_held++;
+    if (r.dyn.engines.size() == 2) {
+      EngineAgreement& e = run.engines;
+      e.checked++;
+      for (int k = 0; k < 2; ++k) {
+        e.held[k] += r.dyn.engines[k].verdict == DynamicResult::Verdict::kHeld;
+        e.cpu_seconds[k] += r.dyn.engines[k].cpu_seconds;
+      }
+      if (r.dyn.verdict == DynamicResult::Verdict::kUncertain) e.uncertain.push_back(r.candidate.id);
+      else e.agree++;
+    }
+    if (stable_qs) (held ? run.confusion.stable_held : run.confusion.stable_dropped)++;
+    else (held ? run.confusion.unstable_held : run.confusion.unstable_dropped)++;
+  }
+  if (options.variants && options.dynamics == PipelineOptions::DynamicsMode::kAll)
+    run.variants = ScoreVariants(scene, geometry, run.records);
+  return run;
+}
+
+}  // namespace graspsim

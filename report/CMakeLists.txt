@@ -1,0 +1,6 @@
+# The run's outputs: results.json (write, read, compare), report.html, fidelity.md, pictures of
+# grasps, tables, charts, sweep heatmaps and the scene check.
+file(GLOB REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(report ${REPORT_SOURCES})
+target_link_libraries(report PUBLIC experiment render PRIVATE nlohmann_json::nlohmann_json)
+graspsim_install_library(report)

@@ -1,0 +1,86 @@
+#include "report/results_compare.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace graspsim {
+namespace {
+
+using nlohmann::json;
+
+// Keys whose values are not results: timings and the software that wrote the file.
+bool Ignored(const std::string& key) { return key == "timing" || key == "software"; }
+
+struct Comparer {
+  double tolerance;
+  int max_lines;
+  int count{0};
+  std::vector<std::string> lines;
+
+  void Report(const std::string& line) {
+    if (count++ < max_lines) lines.push_back(line);
+  }
+
+  bool NumbersAgree(double a, double b) const {
+    if (a == b) return true;
+    if (std::isnan(a) && std::isnan(b)) return true;
+    return std::abs(a - b) <= tolerance * std::max(std::abs(a), std::abs(b));
+  }
+
+  void Compare(const json& e, const json& a, const std::string& path) {
+    if (e.is_number() && a.is_number()) {
+      if (!NumbersAgree(e.get<double>(), a.get<double>())) Report(path + ": " + e.dump() + " != " + a.dump());
+      return;
+    }
+    if (e.type() != a.type()) {
+      Report(path + ": " + e.dump() + " != " + a.dump());
+      return;
+    }
+    if (e.is_object()) {
+      const bool may_gain = path == "/parameters";
+      std::set<std::string> keys;
+      for (auto it = e.begin(); it != e.end(); ++it) keys.insert(it.key());
+      for (auto it = a.begin(); it != a.end(); ++it) keys.insert(it.key());
+      for (const std::string& k : keys) {
+        if (Ignored(k)) continue;
+        const bool in_e = e.contains(k), in_a = a.contains(k);
+        if (in_e && in_a) Compare(e[k], a[k], path + "/" + k);
+        else if (in_e) Report(path + "/" + k + ": missing");
+        else if (!may_gain) Report(path + "/" + k + ": not expected");
+      }
+      return;
+    }
+    if (e.is_array()) {
+      if (e.size() != a.size()) {
+        Report(path + ": " + std::to_string(e.size()) + " elements != " + std::to_string(a.size()));
+        return;
+      }
+      for (size_t i = 0; i < e.size(); ++i) Compare(e[i], a[i], path + "/" + std::to_string(i));
+      return;
+    }
+    if (e != a) Report(path + ": " + e.dump() + " != " + a.dump());
+  }
+};
+
+json Parse(const std::string& text, const char* which) {
+  try {
+    return json::parse(text);
+  } catch (const json::exception& ex) {
+    throw std::invalid_argument(std::string(which) + " is not JSON: " + ex.what());
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> CompareResults(const std::string& expected, const std::string& actual,
+                                        double relative_tolerance, int max_lines) {
+  Comparer c{relative_tolerance, max_lines, 0, {}};
+  c.Compare(Parse(expected, "the expected file"), Parse(actual, "the actual file"), "");
+  if (c.count > max_lines) c.lines.push_back("... and " + std::to_string(c.count - max_lines) + " more");
+  return c.lines;
+}
+
+}  // namespace graspsim
