@@ -13,7 +13,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/internal/bullet_geometry.h"
+#include "core/internal/proximity_geometry.h"
 #include "core/internal/contact_patch.h"
 #include "core/internal/surface_proximity.h"
 
@@ -95,10 +95,10 @@ void CollisionWorld::SetHandState(const Pose& palm_in_object, const VecX& q) {
 
 void CollisionWorld::VisitPairs(int link, const std::function<double()>& bound,
                                 const std::function<void(const ContactPoint&, int shape)>& visit) const {
-  const std::vector<internal::ProximityPart>& parts = geometry_->parts();
-  const internal::SurfaceProximity* surface = geometry_->surface();
-  for (int s : geometry_->shapes_of_link(link)) {
-    const internal::ProximityShape& ls = geometry_->link_shapes()[s];
+  const std::vector<internal::ProximityPart>& parts = geometry_->proximity().parts();
+  const internal::SurfaceProximity* surface = geometry_->proximity().surface();
+  for (int s : geometry_->proximity().shapes_of_link(link)) {
+    const internal::ProximityShape& ls = geometry_->proximity().link_shapes()[s];
     const Pose shape_pose = link_poses_[link] * ls.origin;
     const btTransform tf = ToBt(shape_pose);
     btVector3 smin, smax;
@@ -149,10 +149,10 @@ double CollisionWorld::HandDistance(int* closest_link) const {
 
 std::vector<ContactPoint> CollisionWorld::LinkContacts(int link, double tolerance, bool patches) const {
   std::vector<ContactPoint> out;
-  if (const internal::SurfaceProximity* surface = geometry_->surface()) {
+  if (const internal::SurfaceProximity* surface = geometry_->proximity().surface()) {
     // One surface: the closest pair of each touching link shape, and the patch around it.
-    for (int s : geometry_->shapes_of_link(link)) {
-      const internal::ProximityShape& ls = geometry_->link_shapes()[s];
+    for (int s : geometry_->proximity().shapes_of_link(link)) {
+      const internal::ProximityShape& ls = geometry_->proximity().link_shapes()[s];
       const Pose shape_pose = link_poses_[link] * ls.origin;
       ContactPoint cp;
       ++num_queries_;
@@ -177,10 +177,10 @@ std::vector<ContactPoint> CollisionWorld::LinkContacts(int link, double toleranc
                  out.push_back(cp);
                  return;
                }
-               const internal::ProximityShape& ls = geometry_->link_shapes()[s];
+               const internal::ProximityShape& ls = geometry_->proximity().link_shapes()[s];
                const std::vector<Vec3> link_points = PatchPoints(ls, link_poses_[link] * ls.origin, cp.normal);
                for (const ContactPoint& c :
-                    internal::ContactPatch(link_points, geometry_->parts()[cp.part].vertices, cp, patch_options))
+                    internal::ContactPatch(link_points, geometry_->proximity().parts()[cp.part].vertices, cp, patch_options))
                  out.push_back(c);
              });
   return out;

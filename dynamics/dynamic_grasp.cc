@@ -21,6 +21,7 @@ bool DynamicsOptions::IsValid(std::string* error) const {
   if (!(table_friction >= 0.0)) return fail("table_friction must be >= 0");
   if (!(solver_residual >= 0.0)) return fail("solver_residual must be >= 0");
   if (!(contact_processing_threshold >= 0.0)) return fail("contact_processing_threshold must be >= 0");
+  if (!(dynamics_margin > 0.0 && dynamics_margin < 0.01)) return fail("dynamics_margin must be in (0, 0.01) m");
   if (!(settle_window > 0.0)) return fail("settle_window must be > 0");
   if (!(settle_speed >= 0.0) || !(settle_speed_change >= 0.0) || !(settle_angular_speed >= 0.0) ||
       !(settle_angular_change >= 0.0))

@@ -24,8 +24,9 @@
 // to the palm; kHeld when at the end it moved less than held_displacement and held_rotation_deg
 // relative to the palm since the hold began and touches held_min_links hand links or more;
 // kDropped otherwise; kSimError on a non-finite state or a penetration deeper than
-// max_penetration (dynamics/hold_verdict.h decides it from the recorded run). Bullet stays
-// inside dynamics/bullet_world.cc and core's geometry adapter.
+// max_penetration (dynamics/hold_verdict.h decides it from the recorded run). Each engine's
+// types stay inside its adapter, dynamics/bullet/ and dynamics/mujoco/, which build their own
+// shapes from the scene's engine-neutral geometry (core/geometry.h).
 #pragma once
 
 #include <memory>

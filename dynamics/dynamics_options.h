@@ -1,6 +1,5 @@
 // The dynamic check's options and result (docs/design.md section 7): what the scene does not
-// say (verdict thresholds, modelling details), and what a run gives. The shapes' collision
-// margin and contact clipping belong to the scene's geometry (core/geometry.h).
+// say (verdict thresholds, modelling details), and what a run gives.
 #pragma once
 
 #include <string>
@@ -33,6 +32,9 @@ struct DynamicsOptions {
   // Bullet only: box-hull pairs that a separating axis proves farther apart than Bullet would
   // report a contact skip its GJK for the step; the contacts, and so the run, are the same.
   bool separation_pretest{true};
+  // Bullet only: the shapes (dynamics/bullet/bullet_shapes.h, built once per scene and setting).
+  double dynamics_margin{0.0005};    // m, Bullet collision margin of every dynamics shape
+  bool polyhedral_contacts{true};    // face contact clipping for dynamics boxes and hulls (else GJK)
   bool early_exit{true};             // stop once ejected or dropped
   // Early end of a settled hold (scene key dynamics.early_end; docs/design.md section 7).
   double settle_window{0.1};         // s, window over which the object must rest

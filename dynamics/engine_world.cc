@@ -2,8 +2,9 @@
 
 #include <stdexcept>
 
-#include "dynamics/bullet_world.h"
-#include "dynamics/mujoco_world.h"
+#include "dynamics/bullet/bullet_shapes.h"
+#include "dynamics/bullet/bullet_world.h"
+#include "dynamics/mujoco/mujoco_world.h"
 
 namespace graspsim::internal {
 
@@ -12,6 +13,7 @@ struct WorldFactory::State {
   const SceneGeometry& geometry;
   const DynamicsOptions& options;
   btDefaultCollisionConfiguration collision_config;  // reused by every Bullet world
+  const BulletShapes* bullet_shapes{nullptr};        // the scene's, looked up on first use
   std::unique_ptr<MujocoModel> mujoco;               // compiled on first use
 };
 
@@ -31,8 +33,9 @@ std::unique_ptr<EngineWorld> WorldFactory::Make(DynamicsEngine engine, const Pos
     return std::make_unique<MujocoWorld>(state_->mujoco.get(), palm_in_object, q, with_table);
   }
   if (engine != DynamicsEngine::kBullet) throw std::invalid_argument("WorldFactory: one engine at a time");
-  return std::make_unique<BulletWorld>(state_->geometry, state_->options, &state_->collision_config, palm_in_object,
-                                       q, with_table);
+  if (!state_->bullet_shapes) state_->bullet_shapes = &BulletShapes::Of(state_->geometry, state_->options);
+  return std::make_unique<BulletWorld>(state_->geometry, *state_->bullet_shapes, state_->options,
+                                       &state_->collision_config, palm_in_object, q, with_table);
 }
 
 }  // namespace graspsim::internal

@@ -1,5 +1,5 @@
 // One world of the dynamic check as the protocol sees it (internal to dynamics): whatever engine
-// runs it (Bullet: bullet_world.h, MuJoCo: mujoco_world.h), the protocol in grasp_simulator.cc
+// runs it (Bullet: bullet/bullet_world.h, MuJoCo: mujoco/mujoco_world.h), the protocol in grasp_simulator.cc
 // reads and drives it through this interface only, so both engines run the same closing and
 // hold and record the same HoldTrajectory (docs/design.md section 7). No engine types here.
 #pragma once
@@ -62,8 +62,8 @@ class EngineWorld {
 };
 
 // Builds worlds of either engine over one scene's geometry, keeping what every world of the
-// engine shares (Bullet's collision configuration, the compiled MuJoCo model, built on first
-// use). One factory per thread; `geometry` and `options` must outlive it.
+// engine shares (Bullet's collision configuration and the scene's Bullet shapes, the compiled
+// MuJoCo model, built on first use). One factory per thread; `geometry` and `options` must outlive it.
 class WorldFactory {
  public:
   WorldFactory(const SceneGeometry& geometry, const DynamicsOptions& options);

@@ -12,10 +12,11 @@
 #include <stdexcept>
 
 #include "core/scene_params.h"
-#include "dynamics/bullet_world.h"
+#include "dynamics/bullet/bullet_math.h"
+#include "dynamics/bullet/bullet_world.h"
 #include "dynamics/dynamic_grasp.h"
 #include "dynamics/hold_verdict.h"
-#include "dynamics/mujoco_world.h"
+#include "dynamics/mujoco/mujoco_world.h"
 #include "dynamics/protocol.h"
 #include "dynamics/virtual_support.h"
 
@@ -25,10 +26,9 @@ namespace {
 using internal::BodyState;
 using internal::BulletWorld;
 using internal::EngineWorld;
-using internal::FromBt;
+using internal::bt::FromBt;
 using internal::MujocoWorld;
 using internal::RunProtocol;
-using internal::ToBt;
 
 
 // CPU time of the calling thread (s).
@@ -95,7 +95,7 @@ DynamicsWorldInfo GraspSimulator::Inspect(const Pose& palm_in_object, const VecX
     const BodyState b = mw.ObjectBody();
     info.object_body_in_object.translation() = world_to_object * b.com;
     info.object_body_in_object.linear() = world_to_object.linear() * b.rotation;
-    info.object_inertia = geometry_->object_body().frame.moments;
+    info.object_inertia = geometry_->object_frame().moments;
     for (const Pose& p : mw.LinkPosesWorld()) info.link_poses.push_back(world_to_object * p);
     VecX qd;
     mw.JointState(&info.q, &qd);

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <sstream>
 
-#include "core/internal/bullet_geometry.h"
+#include "core/scene.h"
 #include "dynamics/virtual_support.h"
 
 namespace graspsim::internal {
@@ -18,7 +18,7 @@ VirtualSupport SupportAtStart(const SceneGeometry& geometry, const BodyState& bo
                               const DynamicsOptions& options, double dt) {
   const Scene& scene = geometry.scene();
   return MakeVirtualSupport(body.com, body.rotation, scene.object.mass_properties.mass,
-                            geometry.object_body().frame.moments, scene.quasistatic.unbalanced_threshold,
+                            geometry.object_frame().moments, scene.quasistatic.unbalanced_threshold,
                             scene.object.rho, options.support_travel, dt);
 }
 

@@ -44,7 +44,6 @@ int main(int argc, char** argv) {
   bool verbose = false, engine_given = false;
   DynamicsEngine engine = DynamicsEngine::kBullet;
   DynamicsOptions options;
-  GeometryOptions geometry_options;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> const char* {
@@ -57,7 +56,7 @@ int main(int argc, char** argv) {
     else if (a == "--stride") stride = std::max(1, std::atoi(next()));
     else if (a == "--iterations") iterations = std::atoi(next());
     else if (a == "--timestep") timestep = std::atof(next());
-    else if (a == "--gjk") geometry_options.polyhedral_contacts = false;
+    else if (a == "--gjk") options.polyhedral_contacts = false;
     else if (a == "--residual") options.solver_residual = std::atof(next());
     else if (a == "--verbose") verbose = true;
     else if (a == "--engine") {
@@ -75,10 +74,10 @@ int main(int argc, char** argv) {
   std::printf("scene %s: %zu candidates; protocol %.2f s close + %.2f s hold at %.4f s, %d iterations, %s contacts, engine %s\n",
               scene.name.c_str(), candidates.size(), scene.dynamics.close_time, scene.dynamics.hold_time,
               scene.dynamics.timestep, scene.dynamics.solver_iterations,
-              geometry_options.polyhedral_contacts ? "polyhedral" : "GJK", DynamicsEngineName(scene.dynamics.engine));
+              options.polyhedral_contacts ? "polyhedral" : "GJK", DynamicsEngineName(scene.dynamics.engine));
 
   const auto t0 = std::chrono::steady_clock::now();
-  const auto geometry = BuildSceneGeometry(scene, geometry_options);
+  const auto geometry = BuildSceneGeometry(scene);
   GraspSimulator sim(scene, geometry, options);
   CollisionWorld collision(scene, geometry);
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

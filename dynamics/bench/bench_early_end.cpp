@@ -241,10 +241,9 @@ int main(int argc, char** argv) {
       options[p].settle_angular_change *= pr.speed_factor;
       if (pr.processing_threshold != kKeep) options[p].contact_processing_threshold = pr.processing_threshold;
       if (pr.pretest >= 0) options[p].separation_pretest = pr.pretest == 1;
-      GeometryOptions shapes;
-      shapes.polyhedral_contacts = pr.polyhedral;
-      shapes.dynamics_margin *= pr.margin_factor;
-      geometry[p] = BuildSceneGeometry(variant[p], shapes);
+      options[p].polyhedral_contacts = pr.polyhedral;
+      options[p].dynamics_margin *= pr.margin_factor;
+      geometry[p] = BuildSceneGeometry(variant[p]);
     }
     const std::vector<Candidate> candidates = GenerateCandidates(base);
     std::vector<size_t> picked;

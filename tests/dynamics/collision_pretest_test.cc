@@ -1,6 +1,6 @@
 // The box-hull separation pretest before Bullet's GJK (DynamicsOptions::separation_pretest):
 // the bound by hand, and runs with and without it that must agree bit for bit.
-#include "dynamics/bullet_world.h"
+#include "dynamics/bullet/bullet_world.h"
 
 #include <gtest/gtest.h>
 

@@ -63,12 +63,11 @@ TEST(DynamicGraspTest, OptionsValidate) {
   options = DynamicsOptions{};
   options.settle_outside = 0.9;
   EXPECT_FALSE(options.IsValid(&error));
-  GeometryOptions geometry;
-  EXPECT_TRUE(geometry.IsValid(&error)) << error;
-  geometry.dynamics_margin = 0.0;
-  EXPECT_FALSE(geometry.IsValid(&error));
+  options = DynamicsOptions{};
+  options.dynamics_margin = 0.0;
+  EXPECT_FALSE(options.IsValid(&error));
   EXPECT_NE(error.find("margin"), std::string::npos);
-  EXPECT_THROW(BuildSceneGeometry(scene, geometry), std::invalid_argument);
+  EXPECT_THROW(GraspSimulator(scene, options), std::invalid_argument);
   // A simulator takes only a geometry built for its own scene.
   const Scene other = scene;
   EXPECT_THROW(GraspSimulator(scene, BuildSceneGeometry(other)), std::invalid_argument);

@@ -50,7 +50,7 @@ foreach(f ${LIBDIR}/libcore.a ${LIBDIR}/libquasistatic.a ${LIBDIR}/libdynamics.a
     message(FATAL_ERROR "not installed: ${prefix}/${f}")
   endif()
 endforeach()
-foreach(f core/internal core/yaml_reader.h dynamics/bullet_world.h quasistatic/ipopt_qp.h quasistatic/ipopt_ma27.h)
+foreach(f core/internal core/yaml_reader.h dynamics/bullet dynamics/mujoco quasistatic/ipopt_qp.h quasistatic/ipopt_ma27.h)
   if(EXISTS ${include}/${f})
     message(FATAL_ERROR "an internal header is installed: ${include}/${f}")
   endif()

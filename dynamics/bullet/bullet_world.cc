@@ -1,4 +1,4 @@
-#include "dynamics/bullet_world.h"
+#include "dynamics/bullet/bullet_world.h"
 
 #include <BulletCollision/CollisionDispatch/btCollisionCreateFunc.h>
 #include <BulletCollision/CollisionDispatch/btManifoldResult.h>
@@ -9,8 +9,15 @@
 #include <cmath>
 #include <limits>
 
+#include "core/scene.h"
+#include "dynamics/bullet/bullet_math.h"
+
 namespace graspsim::internal {
 namespace {
+
+using bt::FromBt;
+using bt::ToBt;
+using bt::ToBtQuaternion;
 
 // Collision filter groups.
 constexpr int kHandGroup = 1 << 6;
@@ -166,10 +173,10 @@ bool BoxHullCoresApart(const btBoxShape& box, const btTransform& box_world, cons
   return false;
 }
 
-BulletWorld::BulletWorld(const SceneGeometry& geometry, const DynamicsOptions& options,
+BulletWorld::BulletWorld(const SceneGeometry& geometry, const BulletShapes& shapes, const DynamicsOptions& options,
                          btDefaultCollisionConfiguration* config, const Pose& palm_in_object,
                          const VecX& q, bool with_table)
-    : geometry_(geometry),
+    : shapes_(shapes),
       scene_(geometry.scene()),
       options_(options),
       dispatcher_(config),
@@ -206,7 +213,7 @@ void BulletWorld::RemoveTable() {
 }
 
 Pose BulletWorld::ObjectWorld() const {
-  return FromBt(object_->getCenterOfMassTransform()) * geometry_.object_body().frame.pose.inverse();
+  return FromBt(object_->getCenterOfMassTransform()) * shapes_.object_body().frame.pose.inverse();
 }
 
 void BulletWorld::JointState(VecX* q, VecX* qd) const {
@@ -255,7 +262,7 @@ std::vector<Pose> BulletWorld::LinkPosesWorld() const {
   poses[0] = palm_in_world_;
   for (int j = 0; j < hand.NumJoints(); ++j) {
     const int c = hand.joints[j].child_link;
-    poses[c] = FromBt(hand_->getLink(j).m_cachedWorldTransform) * geometry_.link_body(c).frame.pose.inverse();
+    poses[c] = FromBt(hand_->getLink(j).m_cachedWorldTransform) * shapes_.link_body(c).frame.pose.inverse();
   }
   return poses;
 }
@@ -317,14 +324,14 @@ void BulletWorld::SetupCollider(btMultiBodyLinkCollider* col, btCollisionShape* 
 void BulletWorld::BuildHand(const VecX& q) {
   const Hand& hand = scene_.hand;
   const int n = hand.NumJoints();
-  const DynamicsBody& palm = geometry_.link_body(0);
+  const BulletBody& palm = shapes_.link_body(0);
   hand_ = std::make_unique<btMultiBody>(n, LinkMass(hand, 0), ToBt(palm.frame.moments),
                                         /*fixedBase=*/true, /*canSleep=*/false);
   hand_->setBaseWorldTransform(ToBt(palm_in_world_ * palm.frame.pose));
   for (int j = 0; j < n; ++j) {
     const Joint& jt = hand.joints[j];
-    const DynamicsBody& parent = geometry_.link_body(jt.parent_link);
-    const DynamicsBody& child = geometry_.link_body(jt.child_link);
+    const BulletBody& parent = shapes_.link_body(jt.parent_link);
+    const BulletBody& child = shapes_.link_body(jt.child_link);
     const int parent_index = hand.links[jt.parent_link].parent_joint;  // -1 for the palm
     const Mat3& rp = parent.frame.pose.linear();
     const Mat3& rc = child.frame.pose.linear();
@@ -360,7 +367,7 @@ void BulletWorld::BuildHand(const VecX& q) {
   }
   for (int j = 0; j < n; ++j) {
     const int c = hand.joints[j].child_link;
-    const DynamicsBody& link = geometry_.link_body(c);
+    const BulletBody& link = shapes_.link_body(c);
     if (!link.shape) continue;
     colliders_.push_back(std::make_unique<btMultiBodyLinkCollider>(hand_.get(), j));
     btMultiBodyLinkCollider* col = colliders_.back().get();
@@ -382,7 +389,7 @@ void BulletWorld::BuildHand(const VecX& q) {
 }
 
 void BulletWorld::BuildObject() {
-  const DynamicsBody& body = geometry_.object_body();
+  const BulletBody& body = shapes_.object_body();
   const Pose body_world = scene_.object.pose * body.frame.pose;
   btRigidBody::btRigidBodyConstructionInfo ci(scene_.object.mass_properties.mass, nullptr, body.shape,
                                               ToBt(body.frame.moments));
@@ -411,9 +418,9 @@ void BulletWorld::BuildTable() {
     for (const Vec3& v : part.vertices) z0 = std::min(z0, (scene_.object.pose * v).z());
   table_ = std::make_unique<btCollisionObject>();
   // btCollisionObject takes a non-const shape; the plane shape is never changed by a world.
-  table_->setCollisionShape(const_cast<btStaticPlaneShape*>(geometry_.table_shape()));
+  table_->setCollisionShape(const_cast<btStaticPlaneShape*>(shapes_.table_shape()));
   table_->setWorldTransform(
-      btTransform(btQuaternion::getIdentity(), btVector3(0, 0, z0 - geometry_.options().dynamics_margin)));
+      btTransform(btQuaternion::getIdentity(), btVector3(0, 0, z0 - shapes_.margin())));
   table_->setFriction(options_.table_friction);
   table_->setRestitution(0.0);
   table_->setUserIndex2(kTableTag);

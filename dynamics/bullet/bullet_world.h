@@ -1,10 +1,10 @@
 // One Bullet world of the dynamic check (internal to dynamics: Bullet types): the hand as a
 // fixed-base btMultiBody, the object as a rigid body, optionally a table, all over the scene's
-// shared geometry (dynamics role). Built fresh for every run, so runs are independent.
+// shared Bullet shapes (bullet_shapes.h). Built fresh for every run, so runs are independent.
 //
 // Modelling notes:
 // - Bullet is built in double precision (BT_USE_DOUBLE_PRECISION from pkg-config bullet-float64).
-// - Bodies sit at their principal frames (core's geometry adapter); massless links get kMinMass.
+// - Bodies sit at their principal frames (core/geometry.h); massless links get kMinMass.
 // - Friction: Bullet combines two bodies' friction by product (btManifoldResult), so the hand's
 //   colliders carry scene.contact.friction and the object 1.0: the pair's friction is mu. The
 //   table carries DynamicsOptions::table_friction.
@@ -27,7 +27,8 @@
 #include <memory>
 #include <vector>
 
-#include "core/internal/bullet_geometry.h"
+#include "core/geometry.h"
+#include "dynamics/bullet/bullet_shapes.h"
 #include "dynamics/dynamics_options.h"
 #include "dynamics/engine_world.h"
 
@@ -56,8 +57,9 @@ bool BoxHullCoresApart(const btBoxShape& box, const btTransform& box_world, cons
 
 class BulletWorld final : public EngineWorld {
  public:
-  // The hand with its palm at `palm_in_object` and joints at `q`, the object at its scene pose.
-  BulletWorld(const SceneGeometry& geometry, const DynamicsOptions& options,
+  // The hand with its palm at `palm_in_object` and joints at `q`, the object at its scene pose;
+  // `shapes` are BulletShapes::Of(geometry, options).
+  BulletWorld(const SceneGeometry& geometry, const BulletShapes& shapes, const DynamicsOptions& options,
               btDefaultCollisionConfiguration* config, const Pose& palm_in_object, const VecX& q,
               bool with_table);
   ~BulletWorld();
@@ -91,7 +93,7 @@ class BulletWorld final : public EngineWorld {
   void BuildObject();
   void BuildTable();
 
-  const SceneGeometry& geometry_;
+  const BulletShapes& shapes_;
   const Scene& scene_;
   const DynamicsOptions& options_;
   std::unique_ptr<btCollisionAlgorithmCreateFunc> pretest_;  // box-hull pairs (separation_pretest)

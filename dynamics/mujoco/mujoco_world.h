@@ -1,6 +1,7 @@
 // One MuJoCo world of the dynamic check (internal to dynamics; MuJoCo types stay in
-// mujoco_world.cc): the same hand, object and protocol as the Bullet world (bullet_world.h),
-// built from the scene's geometry. docs/design.md section 7a gives the model mapping.
+// mujoco_world.cc): the same hand, object and protocol as the Bullet world
+// (dynamics/bullet/bullet_world.h), built from the scene's engine-neutral geometry
+// (core/geometry.h: the links' shapes, the principal frames, the object's pieces). docs/design.md section 7a gives the model mapping.
 //
 // - MujocoModel: the scene compiled once (MJCF generated in memory, loaded through a virtual
 //   file system; loads are serialised process-wide). One per GraspSimulator, i.e. per thread:
@@ -10,7 +11,7 @@
 // Modelling notes:
 // - The hand is a kinematic tree of bodies welded to the world at the palm; link frames are
 //   core's link frames, joints hinges at the body origin (limited when the hand gives limits),
-//   inertia the principal frames and moments that the Bullet world uses.
+//   inertia the principal frames and moments of core's geometry, as the Bullet world's.
 // - The object is a free body whose geoms are its convex parts (or a surface object's
 //   decomposition hulls) as meshes; several convex pieces give several contact points per pair,
 //   and MuJoCo's multi-point convex collision (multiccd) adds more per piece.

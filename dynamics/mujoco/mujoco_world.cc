@@ -1,4 +1,4 @@
-#include "dynamics/mujoco_world.h"
+#include "dynamics/mujoco/mujoco_world.h"
 
 #include <mujoco/mujoco.h>
 
@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/internal/bullet_geometry.h"
+#include "core/principal_frame.h"
 
 namespace graspsim::internal {
 namespace {
@@ -93,7 +93,7 @@ void LinkGeoms(const Link& link, int l, Mjcf* x) {
 void EmitLink(const SceneGeometry& geometry, int l, Mjcf* x) {
   const Hand& hand = geometry.scene().hand;
   const Link& link = hand.links[l];
-  x->body << Inertial(geometry.link_body(l).frame, std::max(link.mass, kMinLinkMass)) << "\n";
+  x->body << Inertial(geometry.link_frame(l), std::max(link.mass, kMinLinkMass)) << "\n";
   LinkGeoms(link, l, x);
   for (int j : link.child_joints) {
     const Joint& jt = hand.joints[j];
@@ -109,13 +109,6 @@ void EmitLink(const SceneGeometry& geometry, int l, Mjcf* x) {
   }
 }
 
-// The object's convex pieces: its parts, or a surface object's decomposition hulls.
-const std::vector<MeshPart>& ObjectPieces(const SceneGeometry& geometry) {
-  const Scene& scene = geometry.scene();
-  if (const Decomposition* d = geometry.decomposition()) return d->hulls;
-  return scene.object.mesh.parts;
-}
-
 std::string MakeMjcf(const SceneGeometry& geometry, const DynamicsOptions& options, double* table_z) {
   const Scene& scene = geometry.scene();
   const DynamicsParams& dp = scene.dynamics;
@@ -128,8 +121,9 @@ std::string MakeMjcf(const SceneGeometry& geometry, const DynamicsOptions& optio
   // The object: a free body in the object frame, com and principal inertia as core gives them.
   const Pose& op = scene.object.pose;
   x.body << "<body name=\"object\" " << PoseAttrs(op) << ">\n<freejoint name=\"object\"/>\n";
-  x.body << Inertial(geometry.object_body().frame, scene.object.mass_properties.mass) << "\n";
-  const std::vector<MeshPart>& pieces = ObjectPieces(geometry);
+  x.body << Inertial(geometry.object_frame(), scene.object.mass_properties.mass) << "\n";
+  // The object's convex pieces: its parts, or a surface object's decomposition hulls.
+  const std::vector<MeshPart>& pieces = geometry.object_pieces();
   double z0 = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < pieces.size(); ++i) {
     if (pieces[i].vertices.size() < 4) continue;
