@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
     }
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  std::printf("setup (shapes + collision world): %.3f s\n", setup);
+  std::printf("setup (geometry + collision world): %.3f s\n", setup);
   std::printf("candidates tried %d: held %d, dropped %d, ejected %d, sim_error %d, no_contact %d, uncertain %d\n",
               tried, counts[0], counts[1], counts[2], counts[3], counts[4], counts[5]);
   if (both_runs > 0) {

@@ -1,6 +1,6 @@
 # install.consumer: `cmake --install` of the build into a prefix of its own, then
 #   - the installed tree: libraries, public headers (each one's includes installed too; no
-#     adapter or internal header), the package config, the tools, the scenes, the Python module;
+#     adapter or internal header, none including an engine's), the package config, the tools, the scenes, the Python module;
 #   - an outside project (tests/install/consumer) configured with find_package(graspsim) against
 #     the prefix, built (main.cc only) and run: the installed mug's candidate 12 is stable;
 #   - the installed simulate finds the installed scenes (--help, --check, a quasistatic-only run);
@@ -58,6 +58,10 @@ endforeach()
 file(GLOB_RECURSE headers RELATIVE ${include} ${include}/*.h)
 list(LENGTH headers n)
 foreach(h IN LISTS headers)
+  file(STRINGS ${include}/${h} engine_includes REGEX "^#include <(btBullet|Bullet|LinearMath|mujoco/)")
+  if(engine_includes)
+    message(FATAL_ERROR "${h} includes an engine's header: ${engine_includes}")
+  endif()
   file(STRINGS ${include}/${h} lines REGEX "^#include \"")
   foreach(line IN LISTS lines)
     string(REGEX REPLACE "^#include \"([^\"]+)\".*" "\\1" included "${line}")
@@ -66,7 +70,7 @@ foreach(h IN LISTS headers)
     endif()
   endforeach()
 endforeach()
-message(STATUS "${n} public headers, each one's includes installed")
+message(STATUS "${n} public headers, each one's includes installed, none an engine's")
 
 # An outside project against the installed package.
 set(consumer_args -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX})
