@@ -1,6 +1,7 @@
 # install.consumer: `cmake --install` of the build into a prefix of its own, then
 #   - the installed tree: libraries, public headers (each one's includes installed too; no
-#     adapter or internal header, none including an engine's), the package config, the tools, the scenes, the Python module;
+#     adapter or internal header, none including an engine's), the package config, the tools,
+#     the scenes, the Python module;
 #   - an outside project (tests/install/consumer) configured with find_package(graspsim) against
 #     the prefix, built (main.cc only) and run: the installed mug's candidate 12 is stable;
 #   - the installed simulate finds the installed scenes (--help, --check, a quasistatic-only run);
