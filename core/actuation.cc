@@ -60,7 +60,7 @@ Actuation HandActuation(const Hand& hand, double tendon_force, double default_da
 }
 
 Actuation SceneActuation(const Scene& scene) {
-  return HandActuation(scene.hand, scene.quasistatic.tendon_force, scene.dynamics.joint_damping);
+  return HandActuation(scene.hand, scene.options.quasistatic.tendon_force, scene.options.dynamics.joint_damping);
 }
 
 Actuation WithDesignRatios(const Hand& hand, Actuation actuation, double torque_ratio,

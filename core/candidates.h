@@ -15,6 +15,8 @@ struct Candidate {
   Vec3 approach{Vec3::UnitZ()};   // unit approach direction, object frame (the face's inward normal)
   Vec3 face_point{Vec3::Zero()};  // grid point on the box face, object frame
   Pose start{Pose::Identity()};   // hand (palm) frame in the object frame, outside the box
+  double standoff{0.0};           // planner.standoff the start was backed off by (m); the pose
+                                  // samples of quasistatic/pose_robustness.h back off by it too
 };
 
 // Deterministic candidate list for the scene: for each face in planner.faces, each roll, each

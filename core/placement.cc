@@ -12,7 +12,7 @@ Placement Place(const Scene& scene, const Candidate& candidate, CollisionWorld* 
   // Far enough to cross the whole box from the start point.
   const double reach = (scene.object.bbox.Size().norm()) +
                        (candidate.face_point - candidate.start.translation()).norm();
-  const double tolerance = 0.25 * scene.quasistatic.contact_tolerance;
+  const double tolerance = 0.25 * scene.options.quasistatic.contact_tolerance;
   Placement result;
   result.palm_in_object = candidate.start;
   result.q = rest;

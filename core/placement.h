@@ -18,7 +18,7 @@ struct Placement {
 
 // The gap the placement leaves between the first link and the object: half the contact
 // tolerance, so that the first link is in contact (m).
-inline double PlacementGap(const Scene& scene) { return 0.5 * scene.quasistatic.contact_tolerance; }
+inline double PlacementGap(const Scene& scene) { return 0.5 * scene.options.quasistatic.contact_tolerance; }
 
 // Advances the rest-posture hand from candidate.start along its +z by conservative advancement
 // on distances until a link is within PlacementGap(scene); contact = false when nothing is

@@ -229,7 +229,7 @@ void ReadSection(const YamlReader& r, const ParamSection& section, Scene* scene)
   std::set<std::string> keys;
   for (const SceneParam& p : section.params) keys.insert(p.key);
   r.AllowOnly(keys);
-  for (const SceneParam& p : section.params) p.set(scene, ReadParam(r, p, p.get(*scene)));
+  for (const SceneParam& p : section.params) p.set(&scene->contact, &scene->options, ReadParam(r, p, p.get(scene->contact, scene->options)));
 }
 
 // Parts with more triangles than this are tested for convexity against their hull (the direct
@@ -384,9 +384,9 @@ Scene LoadScene(const std::string& path, const WarningSink& warn) {
     // Each tendon has its own max_force; the ramp ends at the largest (docs/design.md section 4).
     if (r.Has("quasistatic") && r.Child("quasistatic").Has("tendon_force"))
       r.Child("quasistatic").Fail("tendon_force", "is set by the hand's tendons (each its own max_force); remove it");
-    scene.quasistatic.tendon_force = scene.hand.max_force;
+    scene.options.quasistatic.tendon_force = scene.hand.max_force;
   }
-  if (scene.quasistatic.tendon_force > scene.hand.max_force + 1e-9)
+  if (scene.options.quasistatic.tendon_force > scene.hand.max_force + 1e-9)
     r.Fail("quasistatic", "tendon_force exceeds the hand's max_force (" +
                               std::to_string(scene.hand.max_force) + " N)");
   return scene;

@@ -1,6 +1,7 @@
 #include "core/scene_params.h"
 
 #include <cstdio>
+#include <stdexcept>
 #include <type_traits>
 #include <utility>
 
@@ -28,76 +29,79 @@ ParamCheck IntegerAtLeast(int min) { return Check(Kind::kIntegerAtLeast, min); }
 ParamCheck IntegerWithin(int min, int max, std::string subject) {
   return Check(Kind::kIntegerWithin, min, max, {}, std::move(subject));
 }
-ParamCheck OneOf(std::vector<std::string> choices) { return Check(Kind::kOneOf, 0, 0, std::move(choices)); }
 ParamCheck NumberList() { return Check(Kind::kNumberList); }
-ParamCheck FaceList() { return Check(Kind::kFaceList, 0, 0, {"+x", "-x", "+y", "-y", "+z", "-z"}); }
 
-template <auto kSection, auto kField>
-ParamValue GetField(const Scene& scene) {
-  return (scene.*kSection).*kField;
+ParamCheck FaceList() { return Check(Kind::kFaceList, 0, 0, PlannerFaces()); }
+
+template <auto kField>
+ParamValue GetContact(const ContactParams& contact, const RunOptions&) {
+  return contact.*kField;
 }
 
-template <auto kSection, auto kField>
-void SetField(Scene* scene, const ParamValue& value) {
-  auto& field = (scene->*kSection).*kField;
+template <auto kField>
+void SetContact(ContactParams* contact, RunOptions*, const ParamValue& value) {
+  auto& field = contact->*kField;
   field = std::get<std::decay_t<decltype(field)>>(value);
 }
 
-// A parameter stored as is in field kField of section kSection of a Scene.
+// A parameter stored as is in field kField of the scene's contact.
+template <auto kField>
+SceneParam ContactField(std::string key, std::string unit, std::string meaning, ParamCheck check) {
+  return {std::move(key), std::move(unit), std::move(meaning), std::move(check), &GetContact<kField>,
+          &SetContact<kField>};
+}
+
+template <auto kSection, auto kField>
+ParamValue GetOption(const ContactParams&, const RunOptions& options) {
+  return (options.*kSection).*kField;
+}
+
+template <auto kSection, auto kField>
+void SetOption(ContactParams*, RunOptions* options, const ParamValue& value) {
+  auto& field = (options->*kSection).*kField;
+  field = std::get<std::decay_t<decltype(field)>>(value);
+}
+
+// A parameter stored as is in field kField of section kSection of the run options.
 template <auto kSection, auto kField>
 SceneParam Field(std::string key, std::string unit, std::string meaning, ParamCheck check) {
-  return {std::move(key), std::move(unit), std::move(meaning), std::move(check), &GetField<kSection, kField>,
-          &SetField<kSection, kField>};
+  return {std::move(key), std::move(unit), std::move(meaning), std::move(check), &GetOption<kSection, kField>,
+          &SetOption<kSection, kField>};
 }
 
-ParamValue GetSupport(const Scene& scene) {
-  return std::string(scene.dynamics.support == Support::kVirtual ? "virtual" : "table");
+template <auto kSection, auto kField>
+ParamValue GetSwitch(const ContactParams&, const RunOptions& options) {
+  return std::string(OptionToString((options.*kSection).*kField));
 }
 
-void SetSupport(Scene* scene, const ParamValue& value) {
-  scene->dynamics.support = std::get<std::string>(value) == "table" ? Support::kTable : Support::kVirtual;
+template <auto kSection, auto kField>
+void SetSwitch(ContactParams*, RunOptions* options, const ParamValue& value) {
+  auto& field = (options->*kSection).*kField;
+  if (!StringToOption(std::get<std::string>(value), &field))
+    throw std::logic_error("no value '" + std::get<std::string>(value) + "' of this switch");
 }
 
-ParamValue GetEngine(const Scene& scene) { return std::string(DynamicsEngineName(scene.dynamics.engine)); }
-
-void SetEngine(Scene* scene, const ParamValue& value) {
-  ParseDynamicsEngine(std::get<std::string>(value), &scene->dynamics.engine);
-}
-
-ParamValue GetEarlyEnd(const Scene& scene) { return std::string(scene.dynamics.early_end ? "true" : "false"); }
-
-void SetEarlyEnd(Scene* scene, const ParamValue& value) {
-  scene->dynamics.early_end = std::get<std::string>(value) == "true";
-}
-
-ParamValue GetEarlyEndClosing(const Scene& scene) {
-  return std::string(scene.dynamics.early_end_closing ? "true" : "false");
-}
-
-void SetEarlyEndClosing(Scene* scene, const ParamValue& value) {
-  scene->dynamics.early_end_closing = std::get<std::string>(value) == "true";
-}
-
-ParamValue GetHoldTest(const Scene& scene) {
-  return std::string(scene.dynamics.hold_test == HoldTest::kDirections ? "directions" : "gravity");
-}
-
-void SetHoldTest(Scene* scene, const ParamValue& value) {
-  scene->dynamics.hold_test = std::get<std::string>(value) == "directions" ? HoldTest::kDirections : HoldTest::kGravity;
+// A switch of section kSection of the run options: its value is its name in the switch's table
+// (core/option_names.h), and the reader's choices are the table's names.
+template <auto kSection, auto kField>
+SceneParam Switch(std::string key, std::string meaning) {
+  using E = std::decay_t<decltype(std::declval<RunOptions>().*kSection.*kField)>;
+  return {std::move(key), "", std::move(meaning), Check(Kind::kOneOf, 0, 0, OptionChoices<E>()),
+          &GetSwitch<kSection, kField>, &SetSwitch<kSection, kField>};
 }
 
 std::vector<ParamSection> MakeSections() {
-  using S = Scene;
+  using S = RunOptions;
   using C = ContactParams;
-  using Q = QuasistaticParams;
-  using P = PlannerParams;
+  using Q = QuasistaticOptions;
+  using P = PlannerOptions;
   using D = DynamicsParams;
-  using R = RenderParams;
+  using R = RenderSize;
   return {
       {"contact",
-       {Field<&S::contact, &C::friction>("friction", "", "Coulomb friction coefficient mu between hand pads and object",
+       {ContactField<&C::friction>("friction", "", "Coulomb friction coefficient mu between hand pads and object",
                                          Positive()),
-        Field<&S::contact, &C::friction_edges>("friction_edges", "", "edges of the linearized friction cone",
+        ContactField<&C::friction_edges>("friction_edges", "", "edges of the linearized friction cone",
                                                IntegerAtLeast(3))}},
       {"quasistatic",
        {Field<&S::quasistatic, &Q::tendon_force>("tendon_force", "N", "final actuator (tendon) force alpha",
@@ -108,41 +112,21 @@ std::vector<ParamSection> MakeSections() {
                                                 NonNegative()),
         Field<&S::quasistatic, &Q::contact_tolerance>("contact_tolerance", "m",
                                                       "distance at which a link touches the object", Positive()),
-        Field<&S::quasistatic, &Q::model>("model", "",
-                                          "analysis model: the paper's as first shipped, the review's fixes, or those with pose robustness",
-                                          OneOf({"paper", "review", "robust"})),
-        Field<&S::quasistatic, &Q::ranking_keys>(
-            "ranking_keys", "", "rank stable grasps by |o| (ties 1e-9) or by |o_f| then epsilon (ties at QP accuracy)",
-            OneOf({"model", "quality", "force"})),
-        Field<&S::quasistatic, &Q::outcome_order>(
-            "outcome_order", "", "final QP before the two-link check, or the two-link check first",
-            OneOf({"model", "final_qp_first", "links_first"})),
-        Field<&S::quasistatic, &Q::closing_threshold>(
-            "closing_threshold", "", "push-away threshold: unbalanced_threshold, none, or a share of the weight",
-            OneOf({"model", "fixed", "off", "weight"})),
+        Switch<&S::quasistatic, &Q::model>("model", "analysis model: the paper's as first shipped, the review's fixes, or those with pose robustness"),
+        Switch<&S::quasistatic, &Q::ranking_keys>("ranking_keys", "rank stable grasps by |o| (ties 1e-9) or by |o_f| then epsilon (ties at QP accuracy)"),
+        Switch<&S::quasistatic, &Q::outcome_order>("outcome_order", "final QP before the two-link check, or the two-link check first"),
+        Switch<&S::quasistatic, &Q::closing_threshold>("closing_threshold", "push-away threshold: unbalanced_threshold, none, or a share of the weight"),
         Field<&S::quasistatic, &Q::threshold_weight_fraction>(
             "threshold_weight_fraction", "", "push-away threshold per object weight m g (closing_threshold: weight)",
             Positive()),
-        Field<&S::quasistatic, &Q::palm_contacts>("palm_contacts", "",
-                                                  "palm contacts in the contact-force QP, or left out of it",
-                                                  OneOf({"model", "in_qp", "ignored"})),
-        Field<&S::quasistatic, &Q::blocking>(
-            "blocking", "", "a contact blocks its finger on any touch, or only when it opposes the link's motion",
-            OneOf({"model", "any_touch", "opposing"})),
-        Field<&S::quasistatic, &Q::patches>(
-            "patches", "", "convex-part contacts: one point per link shape and part, or the contact polygon's corners",
-            OneOf({"model", "off", "on"})),
-        Field<&S::quasistatic, &Q::weight>("weight", "",
-                                           "a stable grasp must also hold its weight through the hand's compliance (balanced: judged only where the final grasp balances the object)",
-                                           OneOf({"model", "off", "on", "balanced"})),
+        Switch<&S::quasistatic, &Q::palm_contacts>("palm_contacts", "palm contacts in the contact-force QP, or left out of it"),
+        Switch<&S::quasistatic, &Q::blocking>("blocking", "a contact blocks its finger on any touch, or only when it opposes the link's motion"),
+        Switch<&S::quasistatic, &Q::patches>("patches", "convex-part contacts: one point per link shape and part, or the contact polygon's corners"),
+        Switch<&S::quasistatic, &Q::weight>("weight", "a stable grasp must also hold its weight through the hand's compliance (balanced: judged only where the final grasp balances the object)"),
         Field<&S::quasistatic, &Q::weight_contact_stiffness>(
             "weight_contact_stiffness", "N/m", "contact spring stiffness of the weight stage", Positive()),
-        Field<&S::quasistatic, &Q::weight_residual>(
-            "weight_residual", "", "the final unbalanced wrench in the weight stage: part of the load, or supported",
-            OneOf({"load", "supported"})),
-        Field<&S::quasistatic, &Q::slip>("slip", "",
-                                         "a slipping finger ends the analysis, or slides until it balances again",
-                                         OneOf({"model", "reject", "settle"})),
+        Switch<&S::quasistatic, &Q::weight_residual>("weight_residual", "the final unbalanced wrench in the weight stage: part of the load, or supported"),
+        Switch<&S::quasistatic, &Q::slip>("slip", "a slipping finger ends the analysis, or slides until it balances again"),
         Field<&S::quasistatic, &Q::pose_samples>(
             "pose_samples", "", "perturbed palm poses per stable grasp for its robustness (0 off, -1 the model's)",
             IntegerAtLeast(-1)),
@@ -159,9 +143,7 @@ std::vector<ParamSection> MakeSections() {
         Field<&S::planner, &P::faces>("faces", "", "bounding-box faces to approach", FaceList()),
         Field<&S::planner, &P::top>("top", "", "number of best grasps kept", IntegerAtLeast(1)),
         Field<&S::planner, &P::standoff>("standoff", "m", "start distance outside the bounding box", Positive()),
-        Field<&S::planner, &P::ranking>(
-            "ranking", "", "order of the stable grasps: the model's keys, or weight margin, robustness, epsilon first",
-            OneOf({"model", "paper", "robust"}))}},
+        Switch<&S::planner, &P::ranking>("ranking", "order of the stable grasps: the model's keys, or weight margin, robustness, epsilon first")}},
       {"dynamics",
        {Field<&S::dynamics, &D::timestep>("timestep", "s", "dynamics time step", Positive()),
         Field<&S::dynamics, &D::close_time>("close_time", "s", "the closing (its longest with early_end_closing)",
@@ -169,20 +151,15 @@ std::vector<ParamSection> MakeSections() {
         Field<&S::dynamics, &D::ramp_time>("ramp_time", "s", "tendon ramp from 0 to tendon_force (at most close_time)",
                                            Positive()),
         Field<&S::dynamics, &D::hold_time>("hold_time", "s", "hold with gravity on and the support off", Positive()),
-        {"support", "", "what holds the object while the hand closes", OneOf({"virtual", "table"}), &GetSupport,
-         &SetSupport},
+        Switch<&S::dynamics, &D::support>("support", "what holds the object while the hand closes"),
         Field<&S::dynamics, &D::solver_iterations>("solver_iterations", "", "constraint solver iterations per step",
                                                    IntegerAtLeast(1)),
         Field<&S::dynamics, &D::joint_damping>("joint_damping", "N m s/rad", "damping of every hand joint",
                                                NonNegative()),
-        {"engine", "", "physics engine of the dynamic check (both: held only when both agree)",
-         OneOf({"bullet", "mujoco", "both"}), &GetEngine, &SetEngine},
-        {"early_end", "", "end the hold once the object has settled and the verdict cannot change",
-         OneOf({"true", "false"}), &GetEarlyEnd, &SetEarlyEnd},
-        {"early_end_closing", "", "end the closing once the ramp is over and the hand and object have settled",
-         OneOf({"true", "false"}), &GetEarlyEndClosing, &SetEarlyEndClosing},
-        {"hold_test", "", "hold against gravity, or also with gravity along each of the six hand axes",
-         OneOf({"gravity", "directions"}), &GetHoldTest, &SetHoldTest}}},
+        Switch<&S::dynamics, &D::engine>("engine", "physics engine of the dynamic check (both: held only when both agree)"),
+        Switch<&S::dynamics, &D::early_end>("early_end", "end the hold once the object has settled and the verdict cannot change"),
+        Switch<&S::dynamics, &D::early_end_closing>("early_end_closing", "end the closing once the ramp is over and the hand and object have settled"),
+        Switch<&S::dynamics, &D::hold_test>("hold_test", "hold against gravity, or also with gravity along each of the six hand axes")}},
       {"render",
        {Field<&S::render, &R::width>("width", "pixels", "image width", IntegerWithin(16, 8192, "image size")),
         Field<&S::render, &R::height>("height", "pixels", "image height", IntegerWithin(16, 8192, "image size"))}},
@@ -207,23 +184,6 @@ std::string Text(const std::vector<T>& v) {
 }
 
 }  // namespace
-
-const char* DynamicsEngineName(DynamicsEngine engine) {
-  switch (engine) {
-    case DynamicsEngine::kBullet: return "bullet";
-    case DynamicsEngine::kMujoco: return "mujoco";
-    case DynamicsEngine::kBoth: return "both";
-  }
-  return "bullet";
-}
-
-bool ParseDynamicsEngine(const std::string& name, DynamicsEngine* engine) {
-  if (name == "bullet") *engine = DynamicsEngine::kBullet;
-  else if (name == "mujoco") *engine = DynamicsEngine::kMujoco;
-  else if (name == "both") *engine = DynamicsEngine::kBoth;
-  else return false;
-  return true;
-}
 
 const std::vector<ParamSection>& SceneParamSections() {
   static const std::vector<ParamSection> sections = MakeSections();

@@ -9,8 +9,8 @@
 
 namespace graspsim {
 
-struct Scene;
-enum class DynamicsEngine;  // core/scene.h
+struct ContactParams;  // core/scene.h
+struct RunOptions;     // core/run_options.h
 
 // A parameter's value: double, int, string, list of numbers or list of strings.
 using ParamValue = std::variant<double, int, std::string, std::vector<double>, std::vector<std::string>>;
@@ -38,8 +38,11 @@ struct SceneParam {
   std::string unit;     // "N", "m", "s", "deg", "pixels", ... or "" when dimensionless
   std::string meaning;  // one line
   ParamCheck check;
-  ParamValue (*get)(const Scene& scene);
-  void (*set)(Scene* scene, const ParamValue& value);  // value holds the type get returns
+  // A switch's value is its name (core/option_names.h). `set` takes the type `get` returns (a
+  // switch: one of check.choices, else std::logic_error); the contact section's parameters are
+  // the scene's contact, the others the run options.
+  ParamValue (*get)(const ContactParams& contact, const RunOptions& options);
+  void (*set)(ContactParams* contact, RunOptions* options, const ParamValue& value);
 };
 
 struct ParamSection {
@@ -49,10 +52,6 @@ struct ParamSection {
 
 // The five sections in file order, each with its parameters in file order; keys are unique overall.
 const std::vector<ParamSection>& SceneParamSections();
-
-// "bullet", "mujoco", "both"; and back (false, `engine` unchanged, for any other name).
-const char* DynamicsEngineName(DynamicsEngine engine);
-bool ParseDynamicsEngine(const std::string& name, DynamicsEngine* engine);
 
 // The value as text: numbers as %g, strings as they are, lists as "[a, b, c]".
 std::string ParamValueText(const ParamValue& value);

@@ -16,6 +16,8 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Pose = Eigen::Isometry3d;  // rigid transform: child frame expressed in parent frame
 
 constexpr double kPi = 3.14159265358979323846;
+// Standard gravity (m/s^2): the weight m g of both analyses.
+constexpr double kStandardGravity = 9.81;
 inline double Deg2Rad(double d) { return d * kPi / 180.0; }
 inline double Rad2Deg(double r) { return r * 180.0 / kPi; }
 

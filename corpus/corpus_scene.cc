@@ -24,11 +24,11 @@ CorpusTemplate LoadCorpusTemplate(const std::string& hand_path, const std::strin
   }
   t.path = hand_path;
   t.scene.hand = LoadHand(hand_path, &t.scene.files_read);
-  if (!t.scene.hand.tendons.empty()) t.scene.quasistatic.tendon_force = t.scene.hand.max_force;  // the ramp's end
-  if (t.scene.quasistatic.tendon_force > t.scene.hand.max_force + 1e-9) {
+  if (!t.scene.hand.tendons.empty()) t.scene.options.quasistatic.tendon_force = t.scene.hand.max_force;  // the ramp's end
+  if (t.scene.options.quasistatic.tendon_force > t.scene.hand.max_force + 1e-9) {
     char message[160];
     std::snprintf(message, sizeof(message), "the default tendon_force (%g N) exceeds the hand's max_force (%g N)",
-                  t.scene.quasistatic.tendon_force, t.scene.hand.max_force);
+                  t.scene.options.quasistatic.tendon_force, t.scene.hand.max_force);
     throw InputError(hand_path, message);
   }
   return t;

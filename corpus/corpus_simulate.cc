@@ -15,10 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* ModeName(PipelineOptions::DynamicsMode m) {
-  return m == PipelineOptions::DynamicsMode::kAll ? "all" : m == PipelineOptions::DynamicsMode::kTop ? "top" : "none";
-}
-
 void PrintTotals(const CorpusTotals& t, const std::string& dir) {
   std::cout << "corpus: " << t.objects << " objects (" << t.failed << " failed to load): #G " << t.touching
             << ", stable " << t.stable << ", #QS " << t.ranked;
@@ -62,7 +58,7 @@ int SimulateCorpus(const CorpusFlags& flags, const PipelineOptions& given, const
   }
   if (flags.OnSlurm()) {
     std::vector<std::string> args = {"--out", fs::absolute(out_dir).lexically_normal().string(), "--dynamics",
-                                      ModeName(given.dynamics), "--shards", std::to_string(shards), "--quiet"};
+                                      OptionToString(given.dynamics), "--shards", std::to_string(shards), "--quiet"};
     if (given.limit >= 0) args.insert(args.end(), {"--limit", std::to_string(given.limit)});
     const ShardedJob sj = CorpusShardedJob("simulate", "graspsim-" + name, flags, name, manifest, slurm_dir, shards,
                                            given.threads, args, {"--cache", job.options.cache_dir});

@@ -68,15 +68,17 @@ class GraspSimulator {
   GraspSimulator(const GraspSimulator&) = delete;
   GraspSimulator& operator=(const GraspSimulator&) = delete;
 
-  // Runs the protocol from a placement (palm pose and starting joint angles) with `actuation`,
-  // on the scene's dynamics.engine (both: each engine, then the combined verdict).
+  // The dynamic stage of one candidate, the one every caller uses (the simulate pipeline, the
+  // Python module): the protocol from a placement (palm pose and starting joint angles) with
+  // `actuation`, on the scene's dynamics.engine (both: each engine, then the combined verdict);
+  // kNoContact, without a run, for a placement that touches nothing.
   DynamicResult Simulate(const Placement& placement, const Actuation& actuation);
   // The same on one engine (kBullet or kMujoco), whatever the scene says.
   DynamicResult SimulateWith(DynamicsEngine engine, const Placement& placement, const Actuation& actuation);
   // The same from the palm pose `palm_in_object` (object frame), the hand at rest, with the
   // scene's own actuation.
   DynamicResult Simulate(const Pose& palm_in_object);
-  // Places the hand with core's Place (kNoContact if nothing is touched), then Simulate.
+  // Places the hand with core's Place, then Simulate.
   // `collision` may be null (one is built over the simulator's geometry for the call).
   DynamicResult SimulateCandidate(const Candidate& candidate, CollisionWorld* collision);
   // Builds the world with the palm at `palm_in_object` and the joints at `q`, and reads it back

@@ -12,7 +12,7 @@ namespace graspsim {
 
 // What the scene does not say: verdict thresholds and modelling details (SI units).
 struct DynamicsOptions {
-  double gravity{9.81};              // m/s^2, along world -z (hold; closing too on a table)
+  double gravity{kStandardGravity};  // m/s^2, along world -z (hold; closing too on a table)
   double held_displacement{0.02};    // m, com motion relative to the palm over the hold
   double held_rotation_deg{20.0};    // deg, rotation relative to the palm over the hold
   int held_min_links{2};             // hand links (palm included) touching at the end

@@ -11,7 +11,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/scene_params.h"
 #include "dynamics/bullet_world.h"
 #include "dynamics/dynamic_grasp.h"
 #include "dynamics/hold_verdict.h"
@@ -71,11 +70,11 @@ GraspSimulator::GraspSimulator(const Scene& scene, std::shared_ptr<const SceneGe
     : scene_(scene), geometry_(std::move(geometry)), options_(options) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
-  if (!(scene.dynamics.timestep > 0.0)) throw std::invalid_argument("SimulateGrasp: dynamics.timestep must be > 0");
+  if (!(scene.options.dynamics.timestep > 0.0)) throw std::invalid_argument("SimulateGrasp: dynamics.timestep must be > 0");
   if (!geometry_ || &geometry_->scene() != &scene)
     throw std::invalid_argument("GraspSimulator: the geometry was not built for this scene");
   engine_ = std::make_unique<Engine>(*geometry_, options_);
-  if (scene.dynamics.engine != DynamicsEngine::kBullet) engine_->worlds.PrepareMujoco();
+  if (scene.options.dynamics.engine != DynamicsEngine::kBullet) engine_->worlds.PrepareMujoco();
 }
 
 GraspSimulator::GraspSimulator(const Scene& scene, const DynamicsOptions& options)
@@ -87,7 +86,7 @@ DynamicsWorldInfo GraspSimulator::Inspect(const Pose& palm_in_object, const VecX
   DynamicsWorldInfo info;
   const Pose world_to_object = scene_.object.pose.inverse();
   const int n = scene_.hand.NumJoints();
-  if (scene_.dynamics.engine == DynamicsEngine::kMujoco) {
+  if (scene_.options.dynamics.engine == DynamicsEngine::kMujoco) {
     const std::unique_ptr<EngineWorld> world =
         engine_->worlds.Make(DynamicsEngine::kMujoco, palm_in_object, q, /*with_table=*/false);
     const MujocoWorld& mw = dynamic_cast<const MujocoWorld&>(*world);
@@ -131,17 +130,17 @@ DynamicResult GraspSimulator::SimulateWith(DynamicsEngine engine, const Placemen
   auto run = [&](const Vec3& direction, bool in_hand) {
     const auto wall_start = std::chrono::steady_clock::now();
     const double cpu_start = ThreadCpuSeconds();
-    const bool table = scene_.dynamics.support == Support::kTable;
+    const bool table = scene_.options.dynamics.support == Support::kTable;
     const std::unique_ptr<EngineWorld> world = engine_->worlds.Make(engine, placement.palm_in_object, placement.q, table);
     const Vec3 g = options_.gravity * (in_hand ? Vec3(world->palm_in_world().linear() * direction) : direction);
     DynamicResult result = JudgeHold(RunProtocol(world.get(), *geometry_, options_, actuation, table, g), options_);
-    result.engine = DynamicsEngineName(engine);
+    result.engine = OptionToString(engine);
     result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     result.cpu_seconds = ThreadCpuSeconds() - cpu_start;
     return result;
   };
   DynamicResult result = run(Vec3(0.0, 0.0, -1.0), false);
-  if (scene_.dynamics.hold_test != HoldTest::kDirections || result.verdict != DynamicResult::Verdict::kHeld)
+  if (scene_.options.dynamics.hold_test != HoldTest::kDirections || result.verdict != DynamicResult::Verdict::kHeld)
     return result;
 
   // hold_test directions (docs/design.md section 7): the same closing (runs are repeatable, so
@@ -172,7 +171,14 @@ DynamicResult GraspSimulator::SimulateWith(DynamicsEngine engine, const Placemen
 }
 
 DynamicResult GraspSimulator::Simulate(const Placement& placement, const Actuation& actuation) {
-  const DynamicsEngine engine = scene_.dynamics.engine;
+  if (!placement.contact) {
+    DynamicResult result;
+    result.verdict = DynamicResult::Verdict::kNoContact;
+    result.message = "the hand touches nothing along the approach";
+    result.final_q = placement.q;
+    return result;
+  }
+  const DynamicsEngine engine = scene_.options.dynamics.engine;
   if (engine != DynamicsEngine::kBoth) return SimulateWith(engine, placement, actuation);
   return CombineEngines(SimulateWith(DynamicsEngine::kBullet, placement, actuation),
                         SimulateWith(DynamicsEngine::kMujoco, placement, actuation));
@@ -184,17 +190,7 @@ DynamicResult GraspSimulator::SimulateCandidate(const Candidate& candidate, Coll
     own = std::make_unique<CollisionWorld>(scene_, geometry_);
     collision = own.get();
   }
-  const auto wall_start = std::chrono::steady_clock::now();
-  const Placement placement = Place(scene_, candidate, collision);
-  if (!placement.contact) {
-    DynamicResult result;
-    result.verdict = DynamicResult::Verdict::kNoContact;
-    result.message = "the hand touches nothing along the approach";
-    result.final_q = placement.q;
-    result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    return result;
-  }
-  return Simulate(placement, SceneActuation(scene_));
+  return Simulate(Place(scene_, candidate, collision), SceneActuation(scene_));
 }
 
 }  // namespace graspsim

@@ -18,7 +18,7 @@ VirtualSupport SupportAtStart(const SceneGeometry& geometry, const BodyState& bo
                               const DynamicsOptions& options, double dt) {
   const Scene& scene = geometry.scene();
   return MakeVirtualSupport(body.com, body.rotation, scene.object.mass_properties.mass,
-                            geometry.object_body().frame.moments, scene.quasistatic.unbalanced_threshold,
+                            geometry.object_body().frame.moments, scene.options.quasistatic.unbalanced_threshold,
                             scene.object.rho, options.support_travel, dt);
 }
 
@@ -34,7 +34,7 @@ void ApplySupport(const VirtualSupport& support, EngineWorld* world) {
 HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const DynamicsOptions& opt,
                            const Actuation& actuation, bool table, const Vec3& hold_gravity) {
   const Scene& scene = geometry.scene();
-  const DynamicsParams& dp = scene.dynamics;
+  const DynamicsParams& dp = scene.options.dynamics;
   const int n = scene.hand.NumJoints();
   const double dt = dp.timestep;
   const double tendon = actuation.RampEnd();  // every tendon at its maximum

@@ -16,7 +16,7 @@
 #include "core/actuation.h"
 #include "core/atomic_file.h"
 #include "core/placement.h"
-#include "quasistatic/grasp_analysis.h"
+#include "quasistatic/analysis_stage.h"
 #include "experiment/progress.h"
 #include "experiment/sweep_state.h"
 
@@ -27,8 +27,11 @@ using Workspaces = tbb::enumerable_thread_specific<std::unique_ptr<QsWorkspace>>
 
 // One object of the sweep: its candidates placed once (the placement is made in the rest
 // posture, which the design ratios do not change), its shared geometry and per-thread workspaces.
+// A cell counts stable grasps only, so the analysis runs without pose samples (pose_samples 0,
+// whatever the model): the robustness would not change the count.
 struct SweepObject {
   const Scene* scene{nullptr};
+  QuasistaticOptions options;
   std::vector<Candidate> candidates;
   std::vector<Placement> placements;
   std::shared_ptr<const SceneGeometry> geometry;
@@ -36,6 +39,8 @@ struct SweepObject {
 
   void Prepare(const Scene& s, int count) {
     scene = &s;
+    options = s.options.quasistatic;
+    options.pose_samples = 0;
     candidates = SweepCandidates(s, count);
     geometry = BuildSceneGeometry(s);
     CollisionWorld world(s, geometry);
@@ -54,8 +59,8 @@ SweepCell RunCell(SweepObject* object, double tr, double sr) {
     if (!object->placements[i].contact) return;
     std::unique_ptr<QsWorkspace>& ws = object->workspaces.local();
     if (!ws) ws = std::make_unique<QsWorkspace>(scene, object->geometry);
-    const QsResult r = Analyze(scene, object->placements[i], actuation, ws.get(), {}, object->candidates[i].id);
-    stable[i] = IsStable(r);
+    stable[i] = IsStable(AnalyzePlaced(scene, object->options, object->candidates[i], object->placements[i],
+                                       actuation, ws.get()));
   });
   SweepCell cell;
   cell.object = scene.name;
@@ -102,7 +107,7 @@ std::vector<Candidate> SweepCandidates(const Scene& scene, int count) {
   // Too few on the scene's grid: refine the grid (spacing x 0.8 each time) until there are enough.
   Scene finer = scene;
   for (int i = 0; i < 12 && static_cast<int>(all.size()) < count; ++i) {
-    finer.planner.spacing *= 0.8;
+    finer.options.planner.spacing *= 0.8;
     all = GenerateCandidates(finer);
   }
   if (static_cast<int>(all.size()) <= count) return all;

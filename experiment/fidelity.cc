@@ -4,14 +4,12 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <chrono>
 #include <deque>
 #include <stdexcept>
 
 #include "core/actuation.h"
 #include "core/scene_params.h"
-#include "quasistatic/pose_robustness.h"
-#include "quasistatic/qs_model.h"
+#include "quasistatic/analysis_stage.h"
 #include "quasistatic/ranking.h"
 
 namespace graspsim {
@@ -50,20 +48,16 @@ ParamValue ParseOverride(const SceneParam& p, const std::string& text) {
 }
 
 
-// Whether two scenes analyse every candidate alike: the same resolved model switches and the same
-// numbers of the quasistatic section (the ranking may differ).
-bool SameAnalysis(const Scene& a, const Scene& b) {
-  const QsModel ma = ResolveModel(a.quasistatic), mb = ResolveModel(b.quasistatic);
-  if (ma.rank_by_force != mb.rank_by_force || ma.links_before_final_qp != mb.links_before_final_qp ||
-      ma.threshold != mb.threshold || ma.palm_in_qp != mb.palm_in_qp || ma.block_on_opposing != mb.block_on_opposing || ma.patches != mb.patches ||
-      ma.pose_samples != mb.pose_samples || ma.weight_hold != mb.weight_hold ||
-      ma.weight_where_balanced != mb.weight_where_balanced || ma.slip_settles != mb.slip_settles ||
-      (ma.weight_hold && a.quasistatic.weight_residual != b.quasistatic.weight_residual))
-    return false;
+// Whether two variants' options analyse every candidate alike: the same resolved model switches
+// and the same numbers of the quasistatic section (the ranking may differ).
+bool SameAnalysis(const ContactParams& contact, const RunOptions& a, const RunOptions& b) {
+  const QsSwitches sa = a.quasistatic.Resolve(), sb = b.quasistatic.Resolve();
+  if (sa != sb || (sa.weight_hold && a.quasistatic.weight_residual != b.quasistatic.weight_residual)) return false;
   for (const ParamSection& section : SceneParamSections())
     if (section.name == "quasistatic")
       for (const SceneParam& p : section.params)
-        if (p.check.kind != Kind::kOneOf && p.key != "pose_samples" && p.get(a) != p.get(b)) return false;
+        if (p.check.kind != Kind::kOneOf && p.key != "pose_samples" && p.get(contact, a) != p.get(contact, b))
+          return false;
   return true;
 }
 
@@ -138,8 +132,8 @@ const std::vector<ModelVariant>& ModelVariants() {
 }
 
 
-Scene VariantScene(const Scene& scene, const ModelVariant& variant) {
-  Scene out = scene;
+RunOptions VariantOptions(const RunOptions& options, const ModelVariant& variant) {
+  RunOptions out = options;
   for (const auto& [key, value] : variant.overrides) {
     const SceneParam* found = nullptr;
     for (const ParamSection& section : SceneParamSections())
@@ -147,51 +141,50 @@ Scene VariantScene(const Scene& scene, const ModelVariant& variant) {
         if (p.key == key && ((section.name == "quasistatic" && key != "contact_tolerance") || key == "ranking"))
           found = &p;
     if (!found) throw std::logic_error("model variant " + variant.name + ": key " + key + " cannot be overridden");
-    found->set(&out, ParseOverride(*found, value));
+    found->set(nullptr, &out, ParseOverride(*found, value));  // a quasistatic or planner key: never the contact
   }
   return out;
 }
 
 
-std::vector<VariantScore> ScoreVariants(const Scene& scene, const std::shared_ptr<const SceneGeometry>& geometry,
+std::vector<VariantScore> ScoreVariants(const Scene& scene, const RunOptions& options,
+                                        const std::shared_ptr<const SceneGeometry>& geometry,
                                         const std::vector<CandidateRecord>& records) {
   // Analyses done so far: the run's own first, then every variant that analyses differently.
   struct Analysed {
-    Scene scene;
+    RunOptions options;
     std::vector<QsResult> results;  // empty for the run's own (the records hold it)
     std::vector<const QsResult*> pointers;
   };
   std::deque<Analysed> done(1);
-  done[0].scene = scene;
+  done[0].options = options;
   for (const CandidateRecord& r : records) done[0].pointers.push_back(&r.qs);
+  // The workspaces depend on the scene only: one per thread serves every variant.
+  tbb::enumerable_thread_specific<std::unique_ptr<QsWorkspace>> workspaces;
   std::vector<VariantScore> scores;
   for (const ModelVariant& variant : ModelVariants()) {
-    const Scene vs = VariantScene(scene, variant);
-    auto same = std::find_if(done.begin(), done.end(), [&](const Analysed& a) { return SameAnalysis(a.scene, vs); });
+    const RunOptions vo = VariantOptions(options, variant);
+    auto same = std::find_if(done.begin(), done.end(),
+                             [&](const Analysed& a) { return SameAnalysis(scene.contact, a.options, vo); });
     if (same == done.end()) {
       Analysed& a = done.emplace_back();
-      a.scene = vs;
+      a.options = vo;
       a.results.resize(records.size());
-      const Actuation actuation = SceneActuation(a.scene);
-      tbb::enumerable_thread_specific<std::unique_ptr<QsWorkspace>> workspaces;
+      const Actuation actuation = SceneActuation(scene);
       tbb::parallel_for(size_t{0}, records.size(), [&](size_t i) {
         std::unique_ptr<QsWorkspace>& ws = workspaces.local();
-        if (!ws) ws = std::make_unique<QsWorkspace>(a.scene, geometry);
+        if (!ws) ws = std::make_unique<QsWorkspace>(scene, geometry);
         const CandidateRecord& r = records[i];
-        const auto t0 = std::chrono::steady_clock::now();
-        QsResult& q = a.results[i];
-        q = Analyze(a.scene, r.placement, actuation, ws.get(), QsOptions{}, r.candidate.id);
-        AddPoseRobustness(a.scene, r.candidate, r.placement, actuation, ws.get(), &q);
-        q.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        a.results[i] = AnalyzePlaced(scene, a.options.quasistatic, r.candidate, r.placement, actuation, ws.get());
       });
       for (const QsResult& q : a.results) a.pointers.push_back(&q);
       same = done.end() - 1;
     }
-    scores.push_back(Score(variant.name, same->pointers, records, TopStable(vs, same->pointers)));
+    scores.push_back(Score(variant.name, same->pointers, records, TopStable(vo.quasistatic, vo.planner, same->pointers)));
     scores.back().reused = same == done.begin();
-    Scene every = vs;
-    every.planner.top = static_cast<int>(records.size());
-    CollectVerdictMisses(same->pointers, records, TopStable(every, same->pointers), &scores.back());
+    PlannerOptions every = vo.planner;
+    every.top = static_cast<int>(records.size());
+    CollectVerdictMisses(same->pointers, records, TopStable(vo.quasistatic, every, same->pointers), &scores.back());
   }
   return scores;
 }

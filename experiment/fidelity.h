@@ -24,16 +24,19 @@ struct ModelVariant {
 // The variants of the report, in its order: the one table to extend.
 const std::vector<ModelVariant>& ModelVariants();
 
-// The scene with the variant's overrides applied through the scene parameter tables. Only
-// quasistatic keys other than contact_tolerance (which moves the placement) and planner.ranking
-// may be overridden; anything else, or a value the key's check refuses, throws std::logic_error.
-Scene VariantScene(const Scene& scene, const ModelVariant& variant);
+// The run's options with the variant's overrides applied through the scene parameter tables
+// (core/scene_params.h). Only quasistatic keys other than contact_tolerance (which moves the
+// placement) and planner.ranking may be overridden; anything else, or a value the key's check
+// refuses, throws std::logic_error.
+RunOptions VariantOptions(const RunOptions& options, const ModelVariant& variant);
 
-// Every variant of ModelVariants() on `records` (their placements and dynamic verdicts), one
-// workspace per thread, each ranked by its own scene. A variant that analyses like the scene (the
-// same resolved switches and numbers) or like an earlier variant reuses that analysis and only
-// ranks it again.
-std::vector<VariantScore> ScoreVariants(const Scene& scene, const std::shared_ptr<const SceneGeometry>& geometry,
+// Every variant of ModelVariants() on `records` (their placements and dynamic verdicts): one
+// scene and its shared geometry, one workspace per thread for every variant, each variant's
+// options the run's `options` with its overrides, each ranked by its own options. A variant that
+// analyses like the run (the same resolved switches and numbers) or like an earlier variant
+// reuses that analysis and only ranks it again.
+std::vector<VariantScore> ScoreVariants(const Scene& scene, const RunOptions& options,
+                                        const std::shared_ptr<const SceneGeometry>& geometry,
                                         const std::vector<CandidateRecord>& records);
 
 // Fills s->stable_dropped and s->unstable_held (at most VariantScore::kVerdictMisses each):

@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "core/error.h"
-#include "quasistatic/pose_robustness.h"
+#include "quasistatic/analysis_stage.h"
 #include "experiment/fidelity.h"
 #include "experiment/progress.h"
 #include "quasistatic/ranking.h"
@@ -27,21 +27,17 @@ double Since(std::chrono::steady_clock::time_point t0) {
 bool Touches(const CandidateRecord& r) { return r.placement.contact; }
 
 void AnalyzeAll(const Scene& scene, const std::shared_ptr<const SceneGeometry>& geometry,
-                const Actuation& actuation, const PipelineOptions& options,
+                const QuasistaticOptions& qs_options, const Actuation& actuation, const PipelineOptions& options,
                 std::vector<CandidateRecord>* records) {
-  QsOptions qs_options;
-  qs_options.dump_qp_dir = options.dump_qp_dir;
   tbb::enumerable_thread_specific<std::unique_ptr<QsWorkspace>> workspaces;
   Progress progress(scene.name + ": quasistatic", static_cast<int>(records->size()), options.quiet);
   tbb::parallel_for(size_t{0}, records->size(), [&](size_t i) {
     std::unique_ptr<QsWorkspace>& ws = workspaces.local();
     if (!ws) ws = std::make_unique<QsWorkspace>(scene, geometry);
     CandidateRecord& r = (*records)[i];
-    const auto t0 = std::chrono::steady_clock::now();
-    r.placement = Place(scene, r.candidate, ws->world());
-    r.qs = Analyze(scene, r.placement, actuation, ws.get(), qs_options, r.candidate.id);
-    AddPoseRobustness(scene, r.candidate, r.placement, actuation, ws.get(), &r.qs);
-    r.qs.seconds = Since(t0);
+    CandidateAnalysis a = AnalyzeCandidate(scene, qs_options, r.candidate, actuation, ws.get());
+    r.placement = a.placement;
+    r.qs = std::move(a.result);
     progress.Tick();
   });
   progress.Done();
@@ -64,6 +60,13 @@ void SimulateAll(const Scene& scene, const std::shared_ptr<const SceneGeometry>&
 }
 
 }  // namespace
+
+template <>
+const std::vector<OptionName<PipelineOptions::DynamicsMode>>& OptionNames<PipelineOptions::DynamicsMode>() {
+  using M = PipelineOptions::DynamicsMode;
+  static const std::vector<OptionName<M>> names = {{M::kAll, "all"}, {M::kTop, "top"}, {M::kNone, "none"}};
+  return names;
+}
 
 double ConfusionMatrix::Precision() const {
   const int p = stable_held + stable_dropped;
@@ -112,8 +115,10 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
     run.decomposition_seconds = d->seconds;
   }
   const Actuation actuation = SceneActuation(scene);
+  QuasistaticOptions qs_options = scene.options.quasistatic;
+  qs_options.dump_qp_dir = options.dump_qp_dir;
   auto t0 = std::chrono::steady_clock::now();
-  AnalyzeAll(scene, geometry, actuation, options, &run.records);
+  AnalyzeAll(scene, geometry, qs_options, actuation, options, &run.records);
   for (const CandidateRecord& r : run.records) {
     run.qs_cpu_seconds += r.qs.seconds;
     if (Touches(r)) run.num_touching++;
@@ -125,7 +130,7 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
   // robustness and epsilon first (ranking.h).
   std::vector<const QsResult*> results;
   for (const CandidateRecord& r : run.records) results.push_back(&r.qs);
-  run.top = TopStable(scene, results);
+  run.top = TopStable(scene.options.quasistatic, scene.options.planner, results);
   for (size_t i = 0; i < run.top.size(); ++i) run.records[run.top[i]].rank = static_cast<int>(i) + 1;
   run.qs_seconds = Since(t0);
 
@@ -162,7 +167,7 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
     else (held ? run.confusion.unstable_held : run.confusion.unstable_dropped)++;
   }
   if (options.variants && options.dynamics == PipelineOptions::DynamicsMode::kAll)
-    run.variants = ScoreVariants(scene, geometry, run.records);
+    run.variants = ScoreVariants(scene, scene.options, geometry, run.records);
   return run;
 }
 

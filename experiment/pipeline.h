@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/candidates.h"
+#include "core/option_names.h"
 #include "core/scene.h"
 #include "dynamics/dynamic_grasp.h"
 #include "quasistatic/grasp_analysis.h"
@@ -15,7 +16,7 @@
 namespace graspsim {
 
 struct PipelineOptions {
-  enum class DynamicsMode { kNone, kTop, kAll };
+  enum class DynamicsMode { kNone, kTop, kAll };  // named "none", "top", "all" (--dynamics)
   DynamicsMode dynamics{DynamicsMode::kAll};  // kAll: every candidate (for %G-S), as the paper
   int threads{0};                             // 0: all cores
   int limit{-1};                              // analyse only the first `limit` candidates (-1: all)
@@ -27,6 +28,9 @@ struct PipelineOptions {
   bool variants{false};                       // with dynamics kAll: score the model variants of
                                               // experiment/fidelity.h against the dynamic verdicts
 };
+
+template <>
+const std::vector<OptionName<PipelineOptions::DynamicsMode>>& OptionNames<PipelineOptions::DynamicsMode>();
 
 struct CandidateRecord {
   Candidate candidate;

@@ -417,7 +417,7 @@ PYBIND11_MODULE(graspsim, m) {
                                py::dict out;
                                for (const ParamSection& section : SceneParamSections()) {
                                  py::dict d;
-                                 for (const SceneParam& p : section.params) d[p.key.c_str()] = ParamToPython(p.get(s.scene()));
+                                 for (const SceneParam& p : section.params) d[p.key.c_str()] = ParamToPython(p.get(s.scene().contact, s.scene().options));
                                  out[section.name.c_str()] = d;
                                }
                                return out;

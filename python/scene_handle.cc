@@ -3,20 +3,16 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <chrono>
 #include <filesystem>
 
 #include "core/error.h"
 #include "core/hand_io.h"
 #include "core/mesh_io.h"
+#include "quasistatic/analysis_stage.h"
 #include "report/grasp_pictures.h"
 
 namespace graspsim {
 namespace {
-
-double Since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 WarningSink Collect(std::vector<std::string>* warnings) {
   return [warnings](const std::string& message) {
@@ -55,9 +51,9 @@ std::shared_ptr<SceneHandle> SceneHandle::FromFiles(const std::string& hand_path
     throw InputError(mesh_path, "the scene name must be non-empty and without '/'");
   scene.path = mesh_path;
   scene.hand = LoadHand(hand_path, &scene.files_read);
-  if (!scene.hand.tendons.empty()) scene.quasistatic.tendon_force = scene.hand.max_force;  // the ramp's end
-  if (scene.quasistatic.tendon_force > scene.hand.max_force + 1e-9)
-    throw InputError(hand_path, "the default tendon_force (" + std::to_string(scene.quasistatic.tendon_force) +
+  if (!scene.hand.tendons.empty()) scene.options.quasistatic.tendon_force = scene.hand.max_force;  // the ramp's end
+  if (scene.options.quasistatic.tendon_force > scene.hand.max_force + 1e-9)
+    throw InputError(hand_path, "the default tendon_force (" + std::to_string(scene.options.quasistatic.tendon_force) +
                                     " N) exceeds the hand's max_force (" + std::to_string(scene.hand.max_force) +
                                     " N)");
   Mesh mesh = LoadMesh(mesh_path, scale);
@@ -101,11 +97,7 @@ Placement SceneHandle::Place(const Candidate& candidate) {
 
 QsResult SceneHandle::Analyze(const Candidate& candidate, const Actuation& actuation) {
   auto ws = workspaces_.Take();
-  const auto t0 = std::chrono::steady_clock::now();
-  const Placement placement = graspsim::Place(*scene_, candidate, ws->world());
-  QsResult result = graspsim::Analyze(*scene_, placement, actuation, ws.get(), {}, candidate.id);
-  result.seconds = Since(t0);
-  return result;
+  return AnalyzeCandidate(*scene_, scene_->options.quasistatic, candidate, actuation, ws.get()).result;
 }
 
 std::vector<QsResult> SceneHandle::AnalyzeAll(const std::vector<Candidate>& candidates, const Actuation& actuation,
@@ -119,16 +111,7 @@ std::vector<QsResult> SceneHandle::AnalyzeAll(const std::vector<Candidate>& cand
 }
 
 DynamicResult SceneHandle::Simulate(const Candidate& candidate, const Actuation& actuation) {
-  const auto t0 = std::chrono::steady_clock::now();
   const Placement placement = Place(candidate);
-  if (!placement.contact) {
-    DynamicResult result;
-    result.verdict = DynamicResult::Verdict::kNoContact;
-    result.message = "the hand touches nothing along the approach";
-    result.final_q = placement.q;
-    result.wall_seconds = Since(t0);
-    return result;
-  }
   auto sim = simulators_.Take();
   return sim->Simulate(placement, actuation);
 }
@@ -145,8 +128,8 @@ std::vector<DynamicResult> SceneHandle::SimulateAll(const std::vector<Candidate>
 
 Image SceneHandle::Render(const Candidate& candidate, const QsResult& analysed, const GraspView& view) {
   RenderOptions options;
-  options.width = view.width > 0 ? view.width : scene_->render.width;
-  options.height = view.height > 0 ? view.height : scene_->render.height;
+  options.width = view.width > 0 ? view.width : scene_->options.render.width;
+  options.height = view.height > 0 ? view.height : scene_->options.render.height;
   ObjectPool<Renderer>* pool = nullptr;
   {
     std::lock_guard<std::mutex> lock(renderers_mutex_);

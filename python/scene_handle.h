@@ -63,13 +63,14 @@ class SceneHandle {
   Actuation ActuationFor(const std::pair<double, double>* ratios) const;
 
   Placement Place(const Candidate& candidate);
-  // Place then Algorithm 1 (as the pipeline: `seconds` is the time of both).
+  // The quasistatic stage of the candidate, the pipeline's (quasistatic/analysis_stage.h):
+  // placement, Algorithm 1 and pose robustness; `seconds` is the time of all.
   QsResult Analyze(const Candidate& candidate, const Actuation& actuation);
   // Analyze of every candidate on `threads` worker threads (0: all cores), in order.
   std::vector<QsResult> AnalyzeAll(const std::vector<Candidate>& candidates, const Actuation& actuation,
                                    int threads);
-  // Place then the dynamic check from that placement (as the pipeline); kNoContact when the
-  // approach touches nothing.
+  // Place then the dynamic stage from that placement, the pipeline's (GraspSimulator::Simulate);
+  // kNoContact when the approach touches nothing.
   DynamicResult Simulate(const Candidate& candidate, const Actuation& actuation);
   std::vector<DynamicResult> SimulateAll(const std::vector<Candidate>& candidates, const Actuation& actuation,
                                          int threads);

@@ -83,12 +83,12 @@ double SaturatedTorque(const Actuation& act, int j, double s) {
 
 class Closer {
  public:
-  Closer(const Scene& scene, const Placement& placement, const Actuation& actuation, QsWorkspace* ws,
-         const QsOptions& options, int candidate_id, QsResult* result)
+  Closer(const Scene& scene, const QuasistaticOptions& options, const Placement& placement, const Actuation& actuation,
+         QsWorkspace* ws, int candidate_id, QsResult* result)
       : scene_(scene), hand_(scene.hand), act_(actuation), palm_(placement.palm_in_object), ws_(ws), options_(options),
-        candidate_id_(candidate_id), result_(result), reach_(ws->reach()), model_(ResolveModel(scene.quasistatic)),
-        threshold_(ClosingThreshold(scene, model_)) {
-    const double tol = scene.quasistatic.contact_tolerance;
+        candidate_id_(candidate_id), result_(result), reach_(ws->reach()), model_(options.Resolve()),
+        threshold_(ClosingThreshold(options, model_, scene.object.mass)) {
+    const double tol = options.contact_tolerance;
     tol_ = tol;
     state_.q = placement.q;
     state_.blocked.assign(hand_.NumJoints(), false);
@@ -570,7 +570,7 @@ class Closer {
     result_->epsilon = g.epsilon;
     if (final_links.size() < 2) {
       End(QsOutcome::kTooFewContacts, too_few(final_links.size()));
-    } else if (g.epsilon < scene_.quasistatic.epsilon_min) {
+    } else if (g.epsilon < options_.epsilon_min) {
       End(QsOutcome::kLowEpsilon, "GWS epsilon " + std::to_string(g.epsilon) + " below epsilon_min");
     } else if (model_.weight_hold && WeightJudged() && !HoldsWeight()) {
       End(QsOutcome::kDropsWeight, weight_message_);
@@ -585,7 +585,7 @@ class Closer {
   // object where the analysis has it, the stage's linearisation point).
   bool WeightJudged() const {
     if (!model_.weight_where_balanced) return true;
-    const double limit = scene_.quasistatic.unbalanced_threshold;
+    const double limit = options_.unbalanced_threshold;
     return result_->final_unbalanced_force <= limit && result_->final_unbalanced_torque <= limit * scene_.object.rho;
   }
 
@@ -609,10 +609,10 @@ class Closer {
     for (int j = 0; j < hand_.NumJoints(); ++j) p.compliant[j] = state_.blocked[j] && state_.limit[j] == 0;
     p.com = scene_.object.mass_properties.com;
     // Gravity along world -z, in the object frame: the hand stays where it closed.
-    p.weight = scene_.object.pose.linear().transpose() * Vec3(0.0, 0.0, -scene_.object.mass * kGravity);
+    p.weight = scene_.object.pose.linear().transpose() * Vec3(0.0, 0.0, -scene_.object.mass * kStandardGravity);
     p.friction_edges = k;
-    p.contact_stiffness = scene_.quasistatic.weight_contact_stiffness;
-    p.residual_supported = scene_.quasistatic.weight_residual == "supported";
+    p.contact_stiffness = options_.weight_contact_stiffness;
+    p.residual_supported = options_.weight_residual == WeightResidual::kSupported;
     const WeightResult w = AnalyzeWeightHold(p);
     result_->weight_margin = w.margin;
     result_->weight_translation = w.at_weight.translation;
@@ -629,11 +629,11 @@ class Closer {
   const Actuation& act_;
   Pose palm_;
   QsWorkspace* ws_;
-  const QsOptions& options_;
+  const QuasistaticOptions& options_;
   int candidate_id_;
   QsResult* result_;
   const std::vector<std::vector<double>>& reach_;
-  QsModel model_;
+  QsSwitches model_;
   double threshold_;  // N, the closing QPs' push-away threshold on |o_f|
   double tol_{1e-4};
   ClosingState state_;
@@ -671,8 +671,8 @@ QsWorkspace::QsWorkspace(const Scene& scene) : QsWorkspace(scene, BuildSceneGeom
 
 QsWorkspace::~QsWorkspace() = default;
 
-QsResult Analyze(const Scene& scene, const Placement& placement, const Actuation& actuation,
-                 QsWorkspace* workspace, const QsOptions& options, int candidate_id) {
+QsResult Analyze(const Scene& scene, const QuasistaticOptions& options, const Placement& placement,
+                 const Actuation& actuation, QsWorkspace* workspace, int candidate_id) {
   const Clock::time_point t0 = Clock::now();
   QsResult result;
   result.palm_in_object = placement.palm_in_object;
@@ -687,18 +687,9 @@ QsResult Analyze(const Scene& scene, const Placement& placement, const Actuation
     return result;
   }
   const int queries0 = workspace->world()->NumQueries();
-  Closer closer(scene, placement, actuation, workspace, options, candidate_id, &result);
+  Closer closer(scene, options, placement, actuation, workspace, candidate_id, &result);
   closer.Run();
   result.num_distance_queries = workspace->world()->NumQueries() - queries0;
-  result.seconds = SecondsSince(t0);
-  return result;
-}
-
-QsResult AnalyzeCandidate(const Scene& scene, const Candidate& candidate, QsWorkspace* workspace,
-                          const QsOptions& options) {
-  const Clock::time_point t0 = Clock::now();
-  const Placement placement = Place(scene, candidate, workspace->world());
-  QsResult result = Analyze(scene, placement, SceneActuation(scene), workspace, options, candidate.id);
   result.seconds = SecondsSince(t0);
   return result;
 }

@@ -5,7 +5,7 @@
 // ramp force alpha rises from 0, each tendon pulling min(alpha, its max_force) (one tendon: its
 // force); a free joint follows clamp(theta0 + R alpha / k). The next event is the smallest alpha
 // at which a moving link touches the object (conservative advancement on distance queries, to
-// within QuasistaticParams::contact_tolerance), a free joint reaches a limit or a tendon reaches
+// within QuasistaticOptions::contact_tolerance), a free joint reaches a limit or a tendon reaches
 // its maximum. A contact on link L blocks every joint from the finger's root to L
 // (GraspIt!'s rule; under blocking "opposing" only a contact the link moves into blocks). Each
 // new contact solves the QP: infeasible -> slip; |o_f| above the closing threshold (qs_model.h)
@@ -107,11 +107,6 @@ struct QsResult {
   double qp_seconds{0.0};
 };
 
-struct QsOptions {
-  std::string dump_qp_dir;   // when set, every QP is written there as JSON
-  int max_advance_steps{400};// conservative-advancement iterations per event before giving up
-};
-
 // The one definition of a stable grasp: outcome kStable (no slip, no push-away, final QP
 // feasible, two links or more, epsilon >= epsilon_min). Ranking, the confusion matrix and the
 // design sweep all use it.
@@ -137,13 +132,11 @@ class QsWorkspace {
   std::vector<std::vector<double>> reach_;
 };
 
-// Algorithm 1 from a placement, with the given actuation (r, k, theta0, tendon force); a
-// placement without contact gives kNoContact.
-QsResult Analyze(const Scene& scene, const Placement& placement, const Actuation& actuation,
-                 QsWorkspace* workspace, const QsOptions& options = {}, int candidate_id = 0);
-
-// Place(scene, candidate) then Analyze with the scene's own actuation.
-QsResult AnalyzeCandidate(const Scene& scene, const Candidate& candidate, QsWorkspace* workspace,
-                          const QsOptions& options = {});
+// Algorithm 1 from a placement, with the given actuation (r, k, theta0, tendon force) and the
+// quasistatic options (their switches resolved by options.Resolve()); a placement without
+// contact gives kNoContact. The one stage of a candidate, placement and pose robustness
+// included, is quasistatic/analysis_stage.h.
+QsResult Analyze(const Scene& scene, const QuasistaticOptions& options, const Placement& placement,
+                 const Actuation& actuation, QsWorkspace* workspace, int candidate_id = 0);
 
 }  // namespace graspsim

@@ -42,29 +42,23 @@ Pose PerturbPalm(const Pose& palm, const PosePerturbation& p) {
   return palm * delta;
 }
 
-double PoseRobustness(const Scene& scene, const Candidate& candidate, const Placement& placement,
-                      const Actuation& actuation, QsWorkspace* workspace) {
-  const int count = ResolveModel(scene.quasistatic).pose_samples;
+double PoseRobustness(const Scene& scene, const QuasistaticOptions& options, const Candidate& candidate,
+                      const Placement& placement, const Actuation& actuation, QsWorkspace* workspace) {
+  const int count = options.Resolve().pose_samples;
   if (count <= 0 || !placement.contact) return -1.0;
   // The file's mm and deg, converted here.
   const std::vector<PosePerturbation> samples =
-      PoseSamples(count, 1e-3 * scene.quasistatic.pose_error_mm, Deg2Rad(scene.quasistatic.pose_error_deg));
-  const double back_off = placement.travel + scene.planner.standoff;
+      PoseSamples(count, 1e-3 * options.pose_error_mm, Deg2Rad(options.pose_error_deg));
+  const double back_off = placement.travel + candidate.standoff;
   int stable = 0;
   for (const PosePerturbation& p : samples) {
     Candidate perturbed = candidate;
     perturbed.start = PerturbPalm(placement.palm_in_object, p);
     perturbed.start.translation() -= back_off * perturbed.start.linear().col(2);
     const Placement again = Place(scene, perturbed, workspace->world());
-    if (IsStable(Analyze(scene, again, actuation, workspace, QsOptions{}, candidate.id))) ++stable;
+    if (IsStable(Analyze(scene, options, again, actuation, workspace, candidate.id))) ++stable;
   }
   return static_cast<double>(stable) / count;
-}
-
-void AddPoseRobustness(const Scene& scene, const Candidate& candidate, const Placement& placement,
-                       const Actuation& actuation, QsWorkspace* workspace, QsResult* result) {
-  if (!IsStable(*result)) return;
-  result->robustness = PoseRobustness(scene, candidate, placement, actuation, workspace);
 }
 
 }  // namespace graspsim

@@ -30,17 +30,12 @@ std::vector<PosePerturbation> PoseSamples(int count, double max_translation, dou
 // `palm` moved by `p` in its own frame: palm * [exp(p.rotation), p.translation].
 Pose PerturbPalm(const Pose& palm, const PosePerturbation& p);
 
-// The share of the scene's pose samples (quasistatic.pose_samples resolved by the model,
-// pose_error_mm, pose_error_deg) for which the candidate re-placed from the perturbed palm pose
-// and closed again is stable. Each perturbed palm pose is backed off along its own +z by the
-// placement's travel plus the planner's standoff, then Place advances it to first contact, as for
-// the candidate itself. -1 when the model has no pose samples.
-double PoseRobustness(const Scene& scene, const Candidate& candidate, const Placement& placement,
-                      const Actuation& actuation, QsWorkspace* workspace);
-
-// Sets result->robustness = PoseRobustness(...) when the result is stable and the model has pose
-// samples; leaves it negative otherwise.
-void AddPoseRobustness(const Scene& scene, const Candidate& candidate, const Placement& placement,
-                       const Actuation& actuation, QsWorkspace* workspace, QsResult* result);
+// The share of the pose samples (options.pose_samples resolved by the model, pose_error_mm,
+// pose_error_deg) for which the candidate re-placed from the perturbed palm pose and closed again
+// is stable. Each perturbed palm pose is backed off along its own +z by the placement's travel
+// plus the candidate's standoff, then Place advances it to first contact, as for the candidate
+// itself. -1 when the model has no pose samples or the placement no contact.
+double PoseRobustness(const Scene& scene, const QuasistaticOptions& options, const Candidate& candidate,
+                      const Placement& placement, const Actuation& actuation, QsWorkspace* workspace);
 
 }  // namespace graspsim

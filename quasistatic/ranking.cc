@@ -70,17 +70,18 @@ void RankStableRobust(const std::vector<const QsResult*>& results, bool by_force
   });
 }
 
-std::vector<int> TopStable(const Scene& scene, const std::vector<const QsResult*>& results) {
+std::vector<int> TopStable(const QuasistaticOptions& quasistatic, const PlannerOptions& planner,
+                           const std::vector<const QsResult*>& results) {
   std::vector<int> stable;
   for (size_t i = 0; i < results.size(); ++i)
     if (IsStable(*results[i])) stable.push_back(static_cast<int>(i));
-  const bool by_force = ResolveModel(scene.quasistatic).rank_by_force;
-  if (UsesRobustRanking(scene)) {
+  const bool by_force = quasistatic.Resolve().rank_by_force;
+  if (planner.RobustRanking(quasistatic.model)) {
     RankStableRobust(results, by_force, &stable);
   } else {
     RankStable(results, by_force, &stable);
   }
-  if (static_cast<int>(stable.size()) > scene.planner.top) stable.resize(scene.planner.top);
+  if (static_cast<int>(stable.size()) > planner.top) stable.resize(planner.top);
   return stable;
 }
 

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "core/scene.h"
+#include "core/run_options.h"
 #include "quasistatic/grasp_analysis.h"
 
 namespace graspsim {
@@ -24,8 +24,9 @@ void RankStable(const std::vector<const QsResult*>& results, bool by_force, std:
 // order of RankStable(results, by_force).
 void RankStableRobust(const std::vector<const QsResult*>& results, bool by_force, std::vector<int>* stable);
 
-// The scene's top grasps: the indices of the stable results (IsStable) in the order the scene's
-// model and planner.ranking give, at most planner.top of them.
-std::vector<int> TopStable(const Scene& scene, const std::vector<const QsResult*>& results);
+// The top grasps: the indices of the stable results (IsStable) in the order quasistatic.model
+// (and its ranking_keys) and planner.ranking give, at most planner.top of them.
+std::vector<int> TopStable(const QuasistaticOptions& quasistatic, const PlannerOptions& planner,
+                           const std::vector<const QsResult*>& results);
 
 }  // namespace graspsim

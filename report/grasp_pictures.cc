@@ -135,8 +135,8 @@ Image RenderEndState(Renderer* renderer, const Scene& scene, const DynamicResult
 
 PictureTimes WriteRunPictures(const Scene& scene, const SceneRun& run, const std::string& dir) {
   RenderOptions ro;
-  ro.width = scene.render.width;
-  ro.height = scene.render.height;
+  ro.width = scene.options.render.width;
+  ro.height = scene.options.render.height;
   Renderer renderer(ro);
   PictureTimes times;
   std::filesystem::create_directories(dir);

@@ -96,7 +96,7 @@ json ParametersJson(const Scene& scene, const PipelineOptions& options, const ch
   json out = {{"torque_ratio", scene.hand.torque_ratio}, {"stiffness_ratio", scene.hand.stiffness_ratio},
               {"dynamics", mode}, {"limit", options.limit}};
   for (const ParamSection& section : SceneParamSections())
-    for (const SceneParam& p : section.params) out[p.key] = ToJson(p.get(scene));
+    for (const SceneParam& p : section.params) out[p.key] = ToJson(p.get(scene.contact, scene.options));
   // The actuators of A alpha: the hand's tendons, or the one tendon at quasistatic.tendon_force.
   const Actuation actuation = SceneActuation(scene);
   json tendons = json::array();
@@ -146,8 +146,7 @@ std::string ResultsJson(const Scene& scene, const SceneRun& run, const PipelineO
   }
   json top = json::array();
   for (int i : run.top) top.push_back(run.records[i].candidate.id);
-  const char* mode = options.dynamics == PipelineOptions::DynamicsMode::kAll ? "all"
-                     : options.dynamics == PipelineOptions::DynamicsMode::kTop ? "top" : "none";
+  const char* mode = OptionToString(options.dynamics);
   json object = {{"mass", scene.object.mass}, {"com", ToJson(scene.object.mass_properties.com)},
                  {"rho", scene.object.rho}, {"bbox_min", ToJson(scene.object.bbox.min)},
                  {"bbox_max", ToJson(scene.object.bbox.max)}};

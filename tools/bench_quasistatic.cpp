@@ -6,7 +6,6 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <map>
@@ -17,8 +16,8 @@
 
 #include "core/candidates.h"
 #include "core/scene.h"
-#include "quasistatic/grasp_analysis.h"
-#include "quasistatic/pose_robustness.h"
+#include "core/actuation.h"
+#include "quasistatic/analysis_stage.h"
 #include "tools/cli.h"
 
 namespace graspsim {
@@ -42,17 +41,14 @@ double Percentile(std::vector<double> v, double p) {
 std::pair<double, double> Bench(const Scene& scene, int repeat) {
   const std::vector<Candidate> candidates = GenerateCandidates(scene);
   QsWorkspace ws(scene);
+  const Actuation actuation = SceneActuation(scene);
   std::vector<double> per_candidate, per_candidate_cpu, per_qp, qps, stable_times;
   std::map<std::string, int> outcomes;
   double total = 0.0, qp_total = 0.0, queries = 0.0;
   for (int pass = 0; pass < repeat; ++pass)
     for (const Candidate& c : candidates) {
       const double cpu0 = ThreadSeconds();
-      const auto t0 = std::chrono::steady_clock::now();
-      const Placement placement = Place(scene, c, ws.world());
-      QsResult r = Analyze(scene, placement, SceneActuation(scene), &ws, {}, c.id);
-      AddPoseRobustness(scene, c, placement, SceneActuation(scene), &ws, &r);
-      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const QsResult r = AnalyzeCandidate(scene, scene.options.quasistatic, c, actuation, &ws).result;
       per_candidate_cpu.push_back(ThreadSeconds() - cpu0);
       per_candidate.push_back(r.seconds);
       qps.push_back(r.num_qps);
@@ -64,7 +60,7 @@ std::pair<double, double> Bench(const Scene& scene, int repeat) {
       if (pass == 0) outcomes[OutcomeName(r.outcome)]++;
     }
   std::printf("scene %s, model %s (%s, %d triangles): %zu candidates x %d pass(es), one thread\n",
-              scene.name.c_str(), scene.quasistatic.model.c_str(),
+              scene.name.c_str(), OptionToString(scene.options.quasistatic.model),
               scene.object.convex_parts ? "convex parts" : "one surface", scene.object.mesh.NumTriangles(),
               candidates.size(), repeat);
   std::printf("per candidate: median %.2f ms, p90 %.2f ms, mean %.2f ms, max %.2f ms\n",
@@ -94,7 +90,7 @@ int Main(int argc, char** argv) {
   app.add_option("--repeat", repeat, "passes over the candidates")->check(CLI::PositiveNumber);
   std::vector<std::string> models;
   app.add_option("--model", models, "quasistatic.model to run each scene with, in turn (default: the scene's own)")
-      ->check(CLI::IsMember({"paper", "review", "robust"}));
+      ->check(CLI::IsMember(OptionChoices<AnalysisModel>()));
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   if (scene_paths.empty()) scene_paths.push_back(ShippedScene(FindScenesDir(""), "mug"));
   std::vector<Scene> scenes;
@@ -105,7 +101,7 @@ int Main(int argc, char** argv) {
     std::vector<std::pair<double, double>> times;
     for (const std::string& model : models) {
       Scene scene = scenes[i];
-      if (!model.empty()) scene.quasistatic.model = model;
+      if (!model.empty()) StringToOption(model, &scene.options.quasistatic.model);
       times.push_back(Bench(scene, repeat));
     }
     for (size_t m = 1; m < models.size(); ++m)

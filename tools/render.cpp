@@ -21,7 +21,7 @@
 #include "core/geometry.h"
 #include "tools/cli.h"
 #include "core/scene.h"
-#include "quasistatic/grasp_analysis.h"
+#include "quasistatic/analysis_stage.h"
 #include "render/camera.h"
 #include "render/png.h"
 #include "report/grasp_pictures.h"
@@ -91,8 +91,8 @@ int Main(int argc, char** argv) {
   }
 
   RenderOptions ro;
-  ro.width = width > 0 ? width : scene.render.width;
-  ro.height = height > 0 ? height : scene.render.height;
+  ro.width = width > 0 ? width : scene.options.render.width;
+  ro.height = height > 0 ? height : scene.options.render.height;
   Renderer renderer(ro);
   GraspPictureOptions o;
   o.view = view;
@@ -114,7 +114,10 @@ int Main(int argc, char** argv) {
     }
     const Candidate& c = candidates[candidate_id];
     QsWorkspace ws(scene, geometry);
-    const QsResult r = AnalyzeCandidate(scene, c, &ws);
+    // The picture shows the closing only: no pose samples.
+    QuasistaticOptions options = scene.options.quasistatic;
+    options.pose_samples = 0;
+    const QsResult r = AnalyzeCandidate(scene, options, c, SceneActuation(scene), &ws).result;
     const bool final_posture = posture == "final";
     o.label = scene.name + "  candidate " + std::to_string(c.id) + " (" + c.face + ", roll " +
               std::to_string(static_cast<int>(c.roll_deg)) + ")  " + posture + "\nquasistatic: " +

@@ -83,10 +83,10 @@ int Main(int argc, char** argv) {
   app.add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   app.add_flag("--no-dynamics", no_dynamics, "quasistatic analysis only");
   app.add_option("--dynamics", dynamics, "dynamic check of: all (every candidate, for %G-S), top, none")
-      ->check(CLI::IsMember({"all", "top", "none"}));
+      ->check(CLI::IsMember(OptionChoices<PipelineOptions::DynamicsMode>()));
   app.add_option("--engine", engine, "physics engine of the dynamic check: bullet, mujoco, both (overrides "
                  "the scenes' dynamics.engine; both: held only when both hold, else uncertain)")
-      ->check(CLI::IsMember({"bullet", "mujoco", "both"}));
+      ->check(CLI::IsMember(OptionChoices<DynamicsEngine>()));
   app.add_option("--limit", limit, "analyse only the first N candidates")->check(CLI::NonNegativeNumber);
   int only = -1;
   app.add_option("--candidate", only, "analyse and simulate only this candidate id")->check(CLI::NonNegativeNumber);
@@ -99,6 +99,8 @@ int Main(int argc, char** argv) {
   AddCorpusOptions(&app, &corpus);
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   const std::string cache = cache_dir.empty() ? out_dir + "/cache" : cache_dir;
+  PipelineOptions::DynamicsMode mode = PipelineOptions::DynamicsMode::kNone;  // --dynamics, checked above
+  if (!no_dynamics) StringToOption(dynamics, &mode);
   if (corpus.Given()) {
     if (all || !scene_paths.empty() || check || only >= 0 || !dump_qp.empty() || !engine.empty())
       throw InputError(corpus.manifest.empty() ? corpus.objects_dir : corpus.manifest,
@@ -107,9 +109,7 @@ int Main(int argc, char** argv) {
     PipelineOptions options;
     options.threads = threads;
     options.limit = limit;
-    options.dynamics = no_dynamics || dynamics == "none" ? PipelineOptions::DynamicsMode::kNone
-                       : dynamics == "top"               ? PipelineOptions::DynamicsMode::kTop
-                                                         : PipelineOptions::DynamicsMode::kAll;
+    options.dynamics = mode;
     options.quiet = quiet;
     return SimulateCorpus(corpus, options, out_dir, cache);
   }
@@ -126,7 +126,7 @@ int Main(int argc, char** argv) {
   std::vector<Scene> scenes;  // all loaded before any work starts: bad input writes nothing
   for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path, StderrWarnings("simulate")));
   if (!engine.empty())
-    for (Scene& scene : scenes) ParseDynamicsEngine(engine, &scene.dynamics.engine);
+    for (Scene& scene : scenes) StringToOption(engine, &scene.options.dynamics.engine);
   if (check) {
     for (const Scene& scene : scenes) {
       // A one-surface object's decomposition (from the cache, or computed and cached).
@@ -145,9 +145,7 @@ int Main(int argc, char** argv) {
   options.dump_qp_dir = dump_qp;
   options.cache_dir = cache;
   options.variants = !no_fidelity;
-  options.dynamics = no_dynamics || dynamics == "none" ? PipelineOptions::DynamicsMode::kNone
-                     : dynamics == "top"               ? PipelineOptions::DynamicsMode::kTop
-                                                       : PipelineOptions::DynamicsMode::kAll;
+  options.dynamics = mode;
   const bool dynamics_all = options.dynamics == PipelineOptions::DynamicsMode::kAll;
   std::vector<SceneRun> runs;
   runs.reserve(scenes.size());

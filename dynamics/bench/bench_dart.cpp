@@ -112,7 +112,7 @@ class DartWorld : public EngineWorld {
     const Hand& hand = scene.hand;
     const double mu = scene.contact.friction;
     world_ = dart::simulation::World::create("graspsim");
-    world_->setTimeStep(scene.dynamics.timestep);
+    world_->setTimeStep(scene.options.dynamics.timestep);
     world_->setGravity(Eigen::Vector3d::Zero());
     auto* solver = world_->getConstraintSolver();
     switch (setting.collider) {
@@ -381,7 +381,7 @@ struct DartRun {
 // GraspSimulator::Simulate (hold_test gravity) on DART.
 DartRun Simulate(const Scene& scene, const DartSetting& setting, const Placement& placement) {
   const DynamicsOptions opt;
-  const bool table = scene.dynamics.support == Support::kTable;
+  const bool table = scene.options.dynamics.support == Support::kTable;
   const double cpu0 = ThreadCpuSeconds();
   const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene);
   DartWorld world(scene, opt, setting, placement.palm_in_object, placement.q, table);
@@ -431,8 +431,8 @@ std::vector<Row> RunCases(const DartSetting& setting, bool sdm) {
   std::vector<Row> rows;
   auto pinch = [&](double mu, double force, bool early_end = true) {
     Scene scene = testing_dyn::MakeBoxScene(MakePadHand(2, false), kPinchBox, kPinchMass, mu);
-    scene.dynamics.early_end = early_end;
-    scene.quasistatic.tendon_force = TendonFor(force);
+    scene.options.dynamics.early_end = early_end;
+    scene.options.quasistatic.tendon_force = TendonFor(force);
     const Pose palm = testing_dyn::PalmPose(-Vec3::UnitY(), Vec3::UnitX(), Vec3(0, kLever, 0));
     DartRun r = Simulate(scene, setting, At(scene, palm));
     std::printf("  pinch mu %.4f: %s, %s; pen %.3f mm, %d contacts, %.1f us/step\n", mu, VerdictName(r.result.verdict),
@@ -506,7 +506,7 @@ std::vector<Row> RunCases(const DartSetting& setting, bool sdm) {
   {
     const Vec3 size(kPinchBox.x(), 0.04, 0.12);
     Scene scene = testing_dyn::MakeBoxScene(MakePadHand(2, true), size, 0.2, 0.0);
-    scene.quasistatic.tendon_force = TendonFor(1.0);
+    scene.options.quasistatic.tendon_force = TendonFor(1.0);
     const Pose palm = testing_dyn::PalmPose(Vec3::UnitZ(), Vec3::UnitX(), Vec3(0, 0, -0.5 * size.z()));
     const DartRun r = Simulate(scene, setting, At(scene, palm));
     const bool palm_first = !r.result.touching_links.empty() && r.result.touching_links.front() == 0;
@@ -523,7 +523,7 @@ std::vector<Row> RunCases(const DartSetting& setting, bool sdm) {
     DartWorld world(scene, opt, setting, palm, VecX::Zero(1), /*with_table=*/true);
     world.SetGravity(kG);
     const double alpha = TendonFor(2.0), expected = kMomentArm * alpha / kLever;
-    const double dt = scene.dynamics.timestep;
+    const double dt = scene.options.dynamics.timestep;
     const int steps = static_cast<int>(std::lround(0.6 / dt)), average = static_cast<int>(std::lround(0.1 / dt));
     Vec3 sum = Vec3::Zero();
     bool ok = true;
@@ -547,7 +547,7 @@ std::vector<Row> RunCases(const DartSetting& setting, bool sdm) {
     const Pose palm = testing_dyn::PalmPose(Vec3::UnitZ(), Vec3::UnitX(), Vec3(1.0, 1.0, 1.0));
     DartWorld world(scene, opt, setting, palm, VecX::Zero(2), /*with_table=*/true);
     world.SetGravity(kG);
-    const double dt = scene.dynamics.timestep;
+    const double dt = scene.options.dynamics.timestep;
     const int steps = static_cast<int>(std::lround(0.2 / dt));
     const Vec3 on_table = world.ObjectBody().com;
     for (int s = 0; s < steps; ++s) {
@@ -608,9 +608,9 @@ void PrintProductEngines() {
               "| engine | verdict | creep | CPU per step (whole run) |\n|---|---|---|---|\n");
   for (DynamicsEngine e : {DynamicsEngine::kBullet, DynamicsEngine::kMujoco}) {
     Scene scene = testing_dyn::MakeBoxScene(MakePadHand(2, false), kPinchBox, kPinchMass, mu);
-    scene.quasistatic.tendon_force = TendonFor(2.0);
-    scene.dynamics.early_end = false;
-    scene.dynamics.engine = e;
+    scene.options.quasistatic.tendon_force = TendonFor(2.0);
+    scene.options.dynamics.early_end = false;
+    scene.options.dynamics.engine = e;
     GraspSimulator sim(scene);
     const Placement p = At(scene, testing_dyn::PalmPose(-Vec3::UnitY(), Vec3::UnitX(), Vec3(0, kLever, 0)));
     double best = 1e9;
@@ -619,7 +619,7 @@ void PrintProductEngines() {
       r = sim.Simulate(p, SceneActuation(scene));
       best = std::min(best, r.cpu_seconds / std::max(1, r.steps));
     }
-    std::printf("| %s | %s | %.4f mm/s | %.1f us (%d steps) |\n", DynamicsEngineName(e), VerdictName(r.verdict),
+    std::printf("| %s | %s | %.4f mm/s | %.1f us (%d steps) |\n", OptionToString(e), VerdictName(r.verdict),
                 r.slip_speed * 1e3, best * 1e6, r.steps);
   }
   std::fflush(stdout);

@@ -61,21 +61,21 @@ int main(int argc, char** argv) {
     else if (a == "--residual") options.solver_residual = std::atof(next());
     else if (a == "--verbose") verbose = true;
     else if (a == "--engine") {
-      if (!ParseDynamicsEngine(next(), &engine)) { Usage(); return 2; }
+      if (!StringToOption(next(), &engine)) { Usage(); return 2; }
       engine_given = true;
     }
     else { Usage(); return 2; }
   }
 
   Scene scene = LoadScene(scene_path, [](const std::string& w) { std::fprintf(stderr, "bench_dynamics: warning: %s\n", w.c_str()); });
-  if (iterations > 0) scene.dynamics.solver_iterations = iterations;
-  if (timestep > 0.0) scene.dynamics.timestep = timestep;
-  if (engine_given) scene.dynamics.engine = engine;
+  if (iterations > 0) scene.options.dynamics.solver_iterations = iterations;
+  if (timestep > 0.0) scene.options.dynamics.timestep = timestep;
+  if (engine_given) scene.options.dynamics.engine = engine;
   const std::vector<Candidate> candidates = GenerateCandidates(scene);
   std::printf("scene %s: %zu candidates; protocol %.2f s close + %.2f s hold at %.4f s, %d iterations, %s contacts, engine %s\n",
-              scene.name.c_str(), candidates.size(), scene.dynamics.close_time, scene.dynamics.hold_time,
-              scene.dynamics.timestep, scene.dynamics.solver_iterations,
-              geometry_options.polyhedral_contacts ? "polyhedral" : "GJK", DynamicsEngineName(scene.dynamics.engine));
+              scene.name.c_str(), candidates.size(), scene.options.dynamics.close_time, scene.options.dynamics.hold_time,
+              scene.options.dynamics.timestep, scene.options.dynamics.solver_iterations,
+              geometry_options.polyhedral_contacts ? "polyhedral" : "GJK", OptionToString(scene.options.dynamics.engine));
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto geometry = BuildSceneGeometry(scene, geometry_options);

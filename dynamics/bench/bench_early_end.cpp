@@ -176,13 +176,12 @@ int main(int argc, char** argv) {
       if (!(ramp > 0.0)) { Usage(); return 2; }
     } else if (a == "--hold-test") {
       const std::string t = next();
-      if (t != "gravity" && t != "directions") { Usage(); return 2; }
-      hold_test = t == "directions" ? HoldTest::kDirections : HoldTest::kGravity;
+      if (!StringToOption(t, &hold_test)) { Usage(); return 2; }
     } else if (a == "--engines") {
       engines.clear();
       for (const std::string& name : Split(next())) {
         DynamicsEngine e;
-        if (!ParseDynamicsEngine(name, &e) || e == DynamicsEngine::kBoth) { Usage(); return 2; }
+        if (!StringToOption(name, &e) || e == DynamicsEngine::kBoth) { Usage(); return 2; }
         engines.push_back(e);
       }
     } else if (a == "--protocols") {
@@ -222,17 +221,17 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "bench_early_end: %s\n", e.what());
       return 2;
     }
-    base.dynamics.hold_test = hold_test;
+    base.options.dynamics.hold_test = hold_test;
     std::vector<Scene> variant(np, base);
     std::vector<std::shared_ptr<const SceneGeometry>> geometry(np);
     std::vector<DynamicsOptions> options(np);
     for (size_t p = 0; p < np; ++p) {
       const Protocol& pr = protocols[p];
-      variant[p].dynamics.early_end = pr.early_end;
-      variant[p].dynamics.early_end_closing = pr.early_end_closing;
-      const double close = base.dynamics.close_time;
-      variant[p].dynamics.ramp_time = pr.ramp == Ramp::kShort   ? ramp
-                                      : pr.ramp == Ramp::kNudge ? close - base.dynamics.timestep
+      variant[p].options.dynamics.early_end = pr.early_end;
+      variant[p].options.dynamics.early_end_closing = pr.early_end_closing;
+      const double close = base.options.dynamics.close_time;
+      variant[p].options.dynamics.ramp_time = pr.ramp == Ramp::kShort   ? ramp
+                                      : pr.ramp == Ramp::kNudge ? close - base.options.dynamics.timestep
                                                                 : close;
       options[p].settle_window *= pr.window_factor;
       options[p].settle_speed *= pr.speed_factor;
@@ -278,13 +277,13 @@ int main(int argc, char** argv) {
       for (const auto& r : results[e])
         for (size_t p = 0; p < r.size(); ++p) scene_totals[p].Add(r[0], r[p]), all[e][p].Add(r[0], r[p]);
       const double ref_cpu = scene_totals[0].runs ? scene_totals[0].cpu / scene_totals[0].runs : 0.0;
-      for (size_t p = 0; p < np; ++p) scene_totals[p].Print(DynamicsEngineName(engines[e]), protocols[p].name, ref_cpu);
+      for (size_t p = 0; p < np; ++p) scene_totals[p].Print(OptionToString(engines[e]), protocols[p].name, ref_cpu);
       for (size_t k = 0; k < picked.size(); ++k)
         for (size_t p = 1; p < results[e][k].size(); ++p) {
           const DynamicResult &ref = results[e][k][0], &r = results[e][k][p];
           if (ref.verdict == r.verdict) continue;
           std::printf("    changed %s %s #%d %s roll %.0f: %s %s (%d steps; %s) -> %s (%d steps, closing %d; %s)\n",
-                      DynamicsEngineName(engines[e]), protocols[p].name, candidates[picked[k]].id,
+                      OptionToString(engines[e]), protocols[p].name, candidates[picked[k]].id,
                       candidates[picked[k]].face.c_str(), candidates[picked[k]].roll_deg, protocols[0].name,
                       VerdictName(ref.verdict),
                       ref.steps, ref.message.c_str(), VerdictName(r.verdict), r.steps, r.close_steps,
@@ -296,7 +295,7 @@ int main(int argc, char** argv) {
   std::printf("all scenes:\n");
   for (size_t e = 0; e < engines.size(); ++e) {
     const double ref_cpu = all[e][0].runs ? all[e][0].cpu / all[e][0].runs : 0.0;
-    for (size_t p = 0; p < np; ++p) all[e][p].Print(DynamicsEngineName(engines[e]), protocols[p].name, ref_cpu);
+    for (size_t p = 0; p < np; ++p) all[e][p].Print(OptionToString(engines[e]), protocols[p].name, ref_cpu);
   }
   return 0;
 }

@@ -61,11 +61,11 @@ TEST(SceneIoTest, LoadsTheMugSceneWithDefaults) {
   EXPECT_EQ(scene.hand.NumJoints(), 8);
   EXPECT_DOUBLE_EQ(scene.contact.friction, 1.0);
   EXPECT_EQ(scene.contact.friction_edges, 8);
-  EXPECT_DOUBLE_EQ(scene.quasistatic.tendon_force, 40.0);
-  EXPECT_DOUBLE_EQ(scene.planner.spacing, 0.015);
-  EXPECT_EQ(scene.planner.faces.size(), 6u);
-  EXPECT_EQ(scene.dynamics.support, Support::kVirtual);
-  EXPECT_EQ(scene.render.width, 800);
+  EXPECT_DOUBLE_EQ(scene.options.quasistatic.tendon_force, 40.0);
+  EXPECT_DOUBLE_EQ(scene.options.planner.spacing, 0.015);
+  EXPECT_EQ(scene.options.planner.faces.size(), 6u);
+  EXPECT_EQ(scene.options.dynamics.support, Support::kVirtual);
+  EXPECT_EQ(scene.options.render.width, 800);
   EXPECT_GT(scene.object.rho, 0.05);
   EXPECT_GE(scene.files_read.size(), 4u);  // scene, hand yaml, urdf, mesh
 }

@@ -85,58 +85,58 @@ TEST(SceneParamsTest, EveryKeyReadsIntoItsFieldAndRoundTrips) {
   const Scene scene = LoadScene(dir.Write("s.yaml", SceneText(kAllKeys)));
   EXPECT_DOUBLE_EQ(scene.contact.friction, 0.7);
   EXPECT_EQ(scene.contact.friction_edges, 6);
-  EXPECT_DOUBLE_EQ(scene.quasistatic.tendon_force, 30.0);
-  EXPECT_DOUBLE_EQ(scene.quasistatic.unbalanced_threshold, 0.5);
-  EXPECT_DOUBLE_EQ(scene.quasistatic.epsilon_min, 0.02);
-  EXPECT_DOUBLE_EQ(scene.quasistatic.contact_tolerance, 0.0002);
-  EXPECT_EQ(scene.quasistatic.model, "review");
-  EXPECT_EQ(scene.quasistatic.ranking_keys, "force");
-  EXPECT_EQ(scene.quasistatic.outcome_order, "links_first");
-  EXPECT_EQ(scene.quasistatic.closing_threshold, "weight");
-  EXPECT_DOUBLE_EQ(scene.quasistatic.threshold_weight_fraction, 0.5);
-  EXPECT_EQ(scene.quasistatic.palm_contacts, "ignored");
-  EXPECT_EQ(scene.quasistatic.blocking, "opposing");
-  EXPECT_EQ(scene.quasistatic.patches, "on");
-  EXPECT_EQ(scene.quasistatic.slip, "settle");
-  EXPECT_EQ(scene.quasistatic.weight, "on");
-  EXPECT_DOUBLE_EQ(scene.quasistatic.weight_contact_stiffness, 2e4);
-  EXPECT_EQ(scene.quasistatic.weight_residual, "supported");
-  EXPECT_EQ(scene.quasistatic.pose_samples, 8);
-  EXPECT_DOUBLE_EQ(scene.quasistatic.pose_error_mm, 3.0);
-  EXPECT_DOUBLE_EQ(scene.quasistatic.pose_error_deg, 2.0);
-  EXPECT_DOUBLE_EQ(scene.planner.spacing, 0.03);
-  EXPECT_EQ(scene.planner.rolls_deg, (std::vector<double>{0.0, 45.0, 90.0}));
-  EXPECT_EQ(scene.planner.faces, (std::vector<std::string>{"+x", "-z"}));
-  EXPECT_EQ(scene.planner.top, 3);
-  EXPECT_DOUBLE_EQ(scene.planner.standoff, 0.03);
-  EXPECT_EQ(scene.planner.ranking, "robust");
-  EXPECT_DOUBLE_EQ(scene.dynamics.timestep, 0.002);
-  EXPECT_DOUBLE_EQ(scene.dynamics.close_time, 0.8);
-  EXPECT_DOUBLE_EQ(scene.dynamics.ramp_time, 0.3);
-  EXPECT_DOUBLE_EQ(scene.dynamics.hold_time, 1.0);
-  EXPECT_EQ(scene.dynamics.support, Support::kTable);
-  EXPECT_EQ(scene.dynamics.solver_iterations, 20);
-  EXPECT_DOUBLE_EQ(scene.dynamics.joint_damping, 0.004);
-  EXPECT_FALSE(scene.dynamics.early_end);
-  EXPECT_FALSE(scene.dynamics.early_end_closing);
-  EXPECT_EQ(scene.dynamics.hold_test, HoldTest::kDirections);
-  EXPECT_EQ(scene.render.width, 320);
-  EXPECT_EQ(scene.render.height, 240);
+  EXPECT_DOUBLE_EQ(scene.options.quasistatic.tendon_force, 30.0);
+  EXPECT_DOUBLE_EQ(scene.options.quasistatic.unbalanced_threshold, 0.5);
+  EXPECT_DOUBLE_EQ(scene.options.quasistatic.epsilon_min, 0.02);
+  EXPECT_DOUBLE_EQ(scene.options.quasistatic.contact_tolerance, 0.0002);
+  EXPECT_EQ(scene.options.quasistatic.model, AnalysisModel::kReview);
+  EXPECT_EQ(scene.options.quasistatic.ranking_keys, RankingKeys::kForce);
+  EXPECT_EQ(scene.options.quasistatic.outcome_order, OutcomeOrder::kLinksFirst);
+  EXPECT_EQ(scene.options.quasistatic.closing_threshold, ClosingThresholdRule::kWeight);
+  EXPECT_DOUBLE_EQ(scene.options.quasistatic.threshold_weight_fraction, 0.5);
+  EXPECT_EQ(scene.options.quasistatic.palm_contacts, PalmContacts::kIgnored);
+  EXPECT_EQ(scene.options.quasistatic.blocking, Blocking::kOpposing);
+  EXPECT_EQ(scene.options.quasistatic.patches, Patches::kOn);
+  EXPECT_EQ(scene.options.quasistatic.slip, Slip::kSettle);
+  EXPECT_EQ(scene.options.quasistatic.weight, WeightStage::kOn);
+  EXPECT_DOUBLE_EQ(scene.options.quasistatic.weight_contact_stiffness, 2e4);
+  EXPECT_EQ(scene.options.quasistatic.weight_residual, WeightResidual::kSupported);
+  EXPECT_EQ(scene.options.quasistatic.pose_samples, 8);
+  EXPECT_DOUBLE_EQ(scene.options.quasistatic.pose_error_mm, 3.0);
+  EXPECT_DOUBLE_EQ(scene.options.quasistatic.pose_error_deg, 2.0);
+  EXPECT_DOUBLE_EQ(scene.options.planner.spacing, 0.03);
+  EXPECT_EQ(scene.options.planner.rolls_deg, (std::vector<double>{0.0, 45.0, 90.0}));
+  EXPECT_EQ(scene.options.planner.faces, (std::vector<std::string>{"+x", "-z"}));
+  EXPECT_EQ(scene.options.planner.top, 3);
+  EXPECT_DOUBLE_EQ(scene.options.planner.standoff, 0.03);
+  EXPECT_EQ(scene.options.planner.ranking, PlannerRanking::kRobust);
+  EXPECT_DOUBLE_EQ(scene.options.dynamics.timestep, 0.002);
+  EXPECT_DOUBLE_EQ(scene.options.dynamics.close_time, 0.8);
+  EXPECT_DOUBLE_EQ(scene.options.dynamics.ramp_time, 0.3);
+  EXPECT_DOUBLE_EQ(scene.options.dynamics.hold_time, 1.0);
+  EXPECT_EQ(scene.options.dynamics.support, Support::kTable);
+  EXPECT_EQ(scene.options.dynamics.solver_iterations, 20);
+  EXPECT_DOUBLE_EQ(scene.options.dynamics.joint_damping, 0.004);
+  EXPECT_FALSE(scene.options.dynamics.early_end);
+  EXPECT_FALSE(scene.options.dynamics.early_end_closing);
+  EXPECT_EQ(scene.options.dynamics.hold_test, HoldTest::kDirections);
+  EXPECT_EQ(scene.options.render.width, 320);
+  EXPECT_EQ(scene.options.render.height, 240);
 
   const Scene defaults;
   for (const ParamSection& section : SceneParamSections())
     for (const SceneParam& p : section.params) {
-      const ParamValue read = p.get(scene);
-      EXPECT_NE(read, p.get(defaults)) << section.name << "." << p.key << " kept its default";
+      const ParamValue read = p.get(scene.contact, scene.options);
+      EXPECT_NE(read, p.get(defaults.contact, defaults.options)) << section.name << "." << p.key << " kept its default";
       Scene copy;
-      p.set(&copy, read);
-      EXPECT_EQ(p.get(copy), read) << p.key;
+      p.set(&copy.contact, &copy.options, read);
+      EXPECT_EQ(p.get(copy.contact, copy.options), read) << p.key;
       // results.json's types: integers stay integers, the support is its name.
       const bool integer = p.check.kind == ParamCheck::Kind::kIntegerAtLeast ||
                            p.check.kind == ParamCheck::Kind::kIntegerWithin;
       EXPECT_EQ(std::holds_alternative<int>(read), integer) << p.key;
     }
-  EXPECT_EQ(std::get<std::string>(Described("support").get(scene)), "table");
+  EXPECT_EQ(std::get<std::string>(Described("support").get(scene.contact, scene.options)), "table");
 }
 
 TEST(SceneParamsTest, AnUndescribedKeyIsRejectedWithTheDescribedOnesListed) {

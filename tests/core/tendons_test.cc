@@ -164,7 +164,7 @@ TEST(TendonsTest, SceneTendonForceBesideTendons) {
   const std::string object = "object: {mesh: " + test::SourcePath("scenes/objects/mug.obj") + ", mass: 0.2}\n";
   // Without quasistatic.tendon_force: the ramp ends at the largest maximum, 25 N.
   const Scene scene = LoadScene(dir.Write("ok.yaml", "name: t\nhand: hand.yaml\n" + object));
-  EXPECT_DOUBLE_EQ(scene.quasistatic.tendon_force, 25.0);
+  EXPECT_DOUBLE_EQ(scene.options.quasistatic.tendon_force, 25.0);
   const Actuation a = SceneActuation(scene);
   EXPECT_DOUBLE_EQ(a.max_forces[0], 12.0);
   EXPECT_DOUBLE_EQ(a.max_forces[1], 25.0);

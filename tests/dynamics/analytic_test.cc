@@ -39,17 +39,17 @@ using Verdict = DynamicResult::Verdict;
 constexpr double kG = 9.81;
 Scene BoxScene(const Hand& hand, const Vec3& size, double mass, double mu, DynamicsEngine engine) {
   Scene scene = testing_dyn::MakeBoxScene(hand, size, mass, mu);
-  scene.dynamics.engine = engine;
+  scene.options.dynamics.engine = engine;
   return scene;
 }
 
 class AnalyticTest : public ::testing::TestWithParam<DynamicsEngine> {
  protected:
-  const char* engine() const { return DynamicsEngineName(GetParam()); }
+  const char* engine() const { return OptionToString(GetParam()); }
 
   DynamicResult Pinch(double mu, double pad_force) {
     Scene scene = BoxScene(MakePadHand(2, false), PinchBox(), kPinchMass, mu, GetParam());
-    scene.quasistatic.tendon_force = TendonFor(pad_force);
+    scene.options.quasistatic.tendon_force = TendonFor(pad_force);
     GraspSimulator sim(scene);
     const DynamicResult r = sim.Simulate(testing_dyn::PadPlacement(scene, PinchPalm()), SceneActuation(scene));
     std::printf("[%s] pinch mu %.4f F %.2f N: %s, %s; pen %.3f mm\n", engine(), mu, pad_force, VerdictName(r.verdict),
@@ -93,7 +93,7 @@ TEST_P(AnalyticTest, HeldPinchCreepsBelowTenthMillimetrePerSecond) {
 TEST_P(AnalyticTest, BoxInPalmHeldWithoutFriction) {
   const Vec3 size(PinchBox().x(), 0.04, 0.12);
   Scene scene = BoxScene(MakePadHand(2, true), size, 0.2, 0.0, GetParam());
-  scene.quasistatic.tendon_force = TendonFor(1.0);
+  scene.options.quasistatic.tendon_force = TendonFor(1.0);
   GraspSimulator sim(scene);
   const Pose palm = PalmPose(Vec3::UnitZ(), Vec3::UnitX(), Vec3(0, 0, -0.5 * size.z()));
   const DynamicResult r = sim.Simulate(testing_dyn::PadPlacement(scene, palm), SceneActuation(scene));
@@ -110,8 +110,8 @@ TEST_P(AnalyticTest, BoxInPalmHeldWithoutFriction) {
 TEST_P(AnalyticTest, BoxInPalmFailsTheDirectionsTest) {
   const Vec3 size(PinchBox().x(), 0.04, 0.12);
   Scene scene = BoxScene(MakePadHand(2, true), size, 0.2, 0.0, GetParam());
-  scene.quasistatic.tendon_force = TendonFor(1.0);
-  scene.dynamics.hold_test = HoldTest::kDirections;
+  scene.options.quasistatic.tendon_force = TendonFor(1.0);
+  scene.options.dynamics.hold_test = HoldTest::kDirections;
   GraspSimulator sim(scene);
   const Pose palm = PalmPose(Vec3::UnitZ(), Vec3::UnitX(), Vec3(0, 0, -0.5 * size.z()));
   const DynamicResult r = sim.Simulate(testing_dyn::PadPlacement(scene, palm), SceneActuation(scene));
@@ -121,7 +121,7 @@ TEST_P(AnalyticTest, BoxInPalmFailsTheDirectionsTest) {
   EXPECT_EQ(r.hold_direction, "+approach");
   EXPECT_EQ(r.message.rfind("gravity along +approach: ", 0), 0u) << r.message;
   // The steps of both runs: each closes for 1000 steps; the second hold ends once 5 cm away.
-  scene.dynamics.hold_test = HoldTest::kGravity;
+  scene.options.dynamics.hold_test = HoldTest::kGravity;
   GraspSimulator plain(scene);
   const DynamicResult g = plain.Simulate(testing_dyn::PadPlacement(scene, palm), SceneActuation(scene));
   EXPECT_EQ(g.verdict, Verdict::kHeld) << g.message;
@@ -142,12 +142,12 @@ TEST_P(AnalyticTest, FingerPushAppliesTorqueOverLever) {
   auto world = worlds.Make(GetParam(), palm, VecX::Zero(1), /*with_table=*/true);
   world->SetGravity(kG);
   const double alpha = TendonFor(2.0), expected = kMomentArm * alpha / kLever;
-  const int steps = static_cast<int>(std::lround(0.6 / scene.dynamics.timestep));
-  const int average = static_cast<int>(std::lround(0.1 / scene.dynamics.timestep));
+  const int steps = static_cast<int>(std::lround(0.6 / scene.options.dynamics.timestep));
+  const int average = static_cast<int>(std::lround(0.1 / scene.options.dynamics.timestep));
   Vec3 sum = Vec3::Zero();
   VecX q, qd;
   for (int s = 0; s < steps; ++s) {
-    const double ramp = std::min(1.0, s * scene.dynamics.timestep / 0.2);
+    const double ramp = std::min(1.0, s * scene.options.dynamics.timestep / 0.2);
     world->JointState(&q, &qd);
     world->SetJointTorques(VecX::Constant(1, kMomentArm * alpha * ramp), VecX::Constant(1, 0.002));
     ASSERT_TRUE(world->Step());
@@ -172,7 +172,7 @@ TEST_P(AnalyticTest, FreeObjectFallsWithG) {
   const Pose palm = PalmPose(Vec3::UnitZ(), Vec3::UnitX(), Vec3(1.0, 1.0, 1.0));
   auto world = worlds.Make(GetParam(), palm, VecX::Zero(2), /*with_table=*/true);
   world->SetGravity(kG);
-  const double dt = scene.dynamics.timestep;
+  const double dt = scene.options.dynamics.timestep;
   const int steps = static_cast<int>(std::lround(0.2 / dt));
   const Vec3 on_table = world->ObjectBody().com;
   for (int s = 0; s < steps; ++s) {
@@ -208,7 +208,7 @@ TEST_P(AnalyticTest, FreeObjectFallsWithG) {
 TEST_P(AnalyticTest, SidePinchOfACubeHoldsAboveItsFrictionLimit) {
   for (double mu : {0.04, 0.15, 0.3}) {
     Scene scene = testing_dyn::MakeBoxScene(testing_dyn::MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, mu);
-    scene.dynamics.engine = GetParam();
+    scene.options.dynamics.engine = GetParam();
     GraspSimulator sim(scene);
     const DynamicResult r = sim.Simulate(PalmPose(Vec3::UnitX(), Vec3::UnitY(), Vec3(-0.030, 0, 0)));
     std::printf("[%s] side pinch of the cube at mu %.2f: %s, %s\n", engine(), mu, VerdictName(r.verdict),
@@ -220,7 +220,7 @@ TEST_P(AnalyticTest, SidePinchOfACubeHoldsAboveItsFrictionLimit) {
 INSTANTIATE_TEST_SUITE_P(Engines, AnalyticTest,
                          ::testing::Values(DynamicsEngine::kBullet, DynamicsEngine::kMujoco),
                          [](const ::testing::TestParamInfo<DynamicsEngine>& info) {
-                           return std::string(DynamicsEngineName(info.param));
+                           return std::string(OptionToString(info.param));
                          });
 
 }  // namespace

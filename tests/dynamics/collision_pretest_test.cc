@@ -79,8 +79,8 @@ TEST(CollisionPretestTest, HullFaceNormalBoundsTheDistance) {
 TEST(CollisionPretestTest, RunsAreTheSameBitForBit) {
   Scene scene = LoadScene(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug.yaml");
   if (testing_dyn::Sanitized()) {
-    scene.dynamics.close_time = 0.2;
-    scene.dynamics.hold_time = 0.1;
+    scene.options.dynamics.close_time = 0.2;
+    scene.options.dynamics.hold_time = 0.1;
   }
   const std::vector<Candidate> candidates = GenerateCandidates(scene);
   ASSERT_GT(candidates.size(), 248u);

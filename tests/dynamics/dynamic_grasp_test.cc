@@ -143,7 +143,7 @@ TEST(DynamicGraspTest, FreeClosingSettlesAtFreePosture) {
   Print("free", r);
   EXPECT_EQ(r.links_touching, 0);
   EXPECT_NE(r.verdict, Verdict::kHeld);
-  const VecX expected = scene.hand.FreePosture(scene.quasistatic.tendon_force);
+  const VecX expected = scene.hand.FreePosture(scene.options.quasistatic.tendon_force);
   ASSERT_EQ(r.final_q.size(), expected.size());
   for (int j = 0; j < expected.size(); ++j) {
     std::printf("  %s: %.4f deg (free posture %.4f)\n", scene.hand.joints[j].name.c_str(),
@@ -171,9 +171,9 @@ TEST(DynamicGraspTest, PinchedCubeHeldWithFrictionDroppedWithout) {
 // and the verdict is the full hold's.
 TEST(DynamicGraspTest, SettledPinchEndsEarlyWithTheFullHoldsVerdict) {
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
-  scene.dynamics.early_end = false;
+  scene.options.dynamics.early_end = false;
   const DynamicResult full = SimulateGrasp(scene, SidePinchPose());
-  scene.dynamics.early_end = true;
+  scene.options.dynamics.early_end = true;
   const DynamicResult early = SimulateGrasp(scene, SidePinchPose());
   Print("full hold", full);
   Print("early end", early);
@@ -193,11 +193,11 @@ TEST(DynamicGraspTest, SettledPinchEndsEarlyWithTheFullHoldsVerdict) {
 // cube is held either way.
 TEST(DynamicGraspTest, SettledClosingEndsEarlyOnlyAfterAShorterRamp) {
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
-  ASSERT_TRUE(scene.dynamics.early_end_closing);
+  ASSERT_TRUE(scene.options.dynamics.early_end_closing);
   const DynamicResult full_ramp = SimulateGrasp(scene, SidePinchPose());
-  scene.dynamics.ramp_time = 0.5;
+  scene.options.dynamics.ramp_time = 0.5;
   const DynamicResult short_ramp = SimulateGrasp(scene, SidePinchPose());
-  scene.dynamics.early_end_closing = false;
+  scene.options.dynamics.early_end_closing = false;
   const DynamicResult short_ramp_full_closing = SimulateGrasp(scene, SidePinchPose());
   Print("ramp 1 s", full_ramp);
   Print("ramp 0.5 s, early end", short_ramp);
@@ -215,9 +215,9 @@ TEST(DynamicGraspTest, SettledClosingEndsEarlyOnlyAfterAShorterRamp) {
 TEST(DynamicGraspTest, CreepShrinksWithSolverIterations) {
   if (Sanitized()) GTEST_SKIP() << "the longest run (100 iterations); skipped under sanitizers";
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
-  scene.dynamics.solver_iterations = 10;
+  scene.options.dynamics.solver_iterations = 10;
   const DynamicResult few = SimulateGrasp(scene, SidePinchPose());
-  scene.dynamics.solver_iterations = 100;
+  scene.options.dynamics.solver_iterations = 100;
   const DynamicResult many = SimulateGrasp(scene, SidePinchPose());
   Print("10 iterations", few);
   Print("100 iterations", many);
@@ -243,14 +243,14 @@ TEST(DynamicGraspTest, MissedGraspNotHeld) {
 // at unbalanced_threshold, and holds it in place when its limit is large.
 TEST(DynamicGraspTest, UnbalancedPushMovesObject) {
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
-  scene.dynamics.hold_time = 0.0;
+  scene.options.dynamics.hold_time = 0.0;
   // From above, 10 mm over the top face, shifted so that only finger f1 overlaps the cube.
   const Pose palm = PalmPose(Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(0.0, -0.065, 0.040));
   DynamicsOptions options;
   options.early_exit = false;
   const DynamicResult weak = SimulateGrasp(scene, palm, options);
   Print("push 1 N", weak);
-  scene.quasistatic.unbalanced_threshold = 50.0;
+  scene.options.quasistatic.unbalanced_threshold = 50.0;
   const DynamicResult strong = SimulateGrasp(scene, palm, options);
   Print("push 50 N", strong);
   EXPECT_GT(weak.close_displacement, 0.01);
@@ -260,7 +260,7 @@ TEST(DynamicGraspTest, UnbalancedPushMovesObject) {
 // On a table the cube waits for the fingers under gravity, then is held when the table goes.
 TEST(DynamicGraspTest, TableSupport) {
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
-  scene.dynamics.support = Support::kTable;
+  scene.options.dynamics.support = Support::kTable;
   scene.object.pose.translation() = Vec3(0.3, -0.2, 0.5);
   // From above, the palm on the top face.
   const Pose palm = PalmPose(Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(0.0, 0.0, 0.030));
@@ -273,8 +273,8 @@ TEST(DynamicGraspTest, TableSupport) {
 // SimulateCandidate places the hand with core's Place, exactly as the analyzer does.
 TEST(DynamicGraspTest, CandidateUsesCorePlacement) {
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
-  scene.dynamics.close_time = 0.2;
-  scene.dynamics.hold_time = 0.1;
+  scene.options.dynamics.close_time = 0.2;
+  scene.options.dynamics.hold_time = 0.1;
   const std::vector<Candidate> candidates = GenerateCandidates(scene);
   ASSERT_FALSE(candidates.empty());
   const Candidate& c = candidates[candidates.size() / 2];
@@ -299,8 +299,8 @@ TEST(DynamicGraspTest, CandidateUsesCorePlacement) {
 TEST(DynamicGraspTest, RepeatableRuns) {
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   if (Sanitized()) {
-    scene.dynamics.close_time = 0.2;
-    scene.dynamics.hold_time = 0.1;
+    scene.options.dynamics.close_time = 0.2;
+    scene.options.dynamics.hold_time = 0.1;
   }
   GraspSimulator sim(scene);
   const DynamicResult a = sim.Simulate(SidePinchPose());
@@ -323,8 +323,8 @@ namespace {
 // Simulators on different threads are independent: the same grasp gives the same answer.
 TEST(DynamicGraspTest, ThreadsAreIndependent) {
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
-  scene.dynamics.close_time = 0.2;
-  scene.dynamics.hold_time = 0.1;
+  scene.options.dynamics.close_time = 0.2;
+  scene.options.dynamics.hold_time = 0.1;
   const DynamicResult alone = SimulateGrasp(scene, SidePinchPose());
   DynamicResult a, b;
   std::thread ta([&] { a = SimulateGrasp(scene, SidePinchPose()); });

@@ -25,13 +25,13 @@ Pose SidePinchPose() { return PalmPose(Vec3::UnitX(), Vec3::UnitY(), Vec3(-0.030
 TEST(EngineChoiceTest, NamesParseAndRoundTrip) {
   for (DynamicsEngine e : {DynamicsEngine::kBullet, DynamicsEngine::kMujoco, DynamicsEngine::kBoth}) {
     DynamicsEngine back = DynamicsEngine::kBullet;
-    EXPECT_TRUE(ParseDynamicsEngine(DynamicsEngineName(e), &back));
+    EXPECT_TRUE(StringToOption(OptionToString(e), &back));
     EXPECT_EQ(back, e);
   }
   DynamicsEngine e = DynamicsEngine::kMujoco;
-  EXPECT_FALSE(ParseDynamicsEngine("dart", &e));
+  EXPECT_FALSE(StringToOption("dart", &e));
   EXPECT_EQ(e, DynamicsEngine::kMujoco);
-  EXPECT_EQ(Scene().dynamics.engine, DynamicsEngine::kBullet) << "the default keeps Bullet's results";
+  EXPECT_EQ(Scene().options.dynamics.engine, DynamicsEngine::kBullet) << "the default keeps Bullet's results";
   EXPECT_STREQ(VerdictName(Verdict::kUncertain), "uncertain");
 }
 
@@ -65,7 +65,7 @@ TEST(EngineChoiceTest, BothHoldOnlyWhenBothHold) {
 TEST(EngineChoiceTest, MujocoWorldMatchesCoreModel) {
   Hand hand = MakeSdmHand();
   Scene scene = MakeTwoBoxScene(hand);
-  scene.dynamics.engine = DynamicsEngine::kMujoco;
+  scene.options.dynamics.engine = DynamicsEngine::kMujoco;
   GraspSimulator sim(scene);
   const Pose palm = PalmPose(Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(0.02, 0.01, 0.2));
   const VecX q = hand.FreePosture(15.0);
@@ -78,7 +78,7 @@ TEST(EngineChoiceTest, MujocoWorldMatchesCoreModel) {
   EXPECT_LT((info.q - q).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_NEAR(info.object_mass, 0.3, 1e-12);
   EXPECT_LT((info.object_body_in_object.translation() - scene.object.mass_properties.com).norm(), 1e-9);
-  scene.dynamics.engine = DynamicsEngine::kBullet;
+  scene.options.dynamics.engine = DynamicsEngine::kBullet;
   GraspSimulator bullet(scene);
   const DynamicsWorldInfo bi = bullet.Inspect(palm, q);
   EXPECT_LT((info.object_body_in_object.matrix() - bi.object_body_in_object.matrix()).cwiseAbs().maxCoeff(), 1e-9)
@@ -89,9 +89,9 @@ TEST(EngineChoiceTest, MujocoWorldMatchesCoreModel) {
 // independent (model loads are serialised; each simulator has its own model).
 TEST(EngineChoiceTest, MujocoRunsRepeatableAndThreadsIndependent) {
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
-  scene.dynamics.engine = DynamicsEngine::kMujoco;
-  scene.dynamics.close_time = 0.4;
-  scene.dynamics.hold_time = 0.3;
+  scene.options.dynamics.engine = DynamicsEngine::kMujoco;
+  scene.options.dynamics.close_time = 0.4;
+  scene.options.dynamics.hold_time = 0.3;
   GraspSimulator sim(scene);
   const DynamicResult a = sim.Simulate(SidePinchPose());
   const DynamicResult b = sim.Simulate(SidePinchPose());
@@ -112,9 +112,9 @@ TEST(EngineChoiceTest, MujocoRunsRepeatableAndThreadsIndependent) {
 // Engine both runs each engine on the same placement and keeps both results.
 TEST(EngineChoiceTest, BothKeepsEachEnginesResult) {
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
-  scene.dynamics.close_time = 0.4;
-  scene.dynamics.hold_time = 0.3;
-  scene.dynamics.engine = DynamicsEngine::kBoth;
+  scene.options.dynamics.close_time = 0.4;
+  scene.options.dynamics.hold_time = 0.3;
+  scene.options.dynamics.engine = DynamicsEngine::kBoth;
   GraspSimulator sim(scene);
   const DynamicResult r = sim.Simulate(SidePinchPose());
   ASSERT_EQ(r.engines.size(), 2u);

@@ -43,7 +43,7 @@ TEST(TendonsDynamicsTest, FreeClosingSettlesAtEachTendonsMaximum) {
   // all inside the limits. Nothing in reach; the joint axes are vertical, so gravity gives no torque.
   Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   scene.hand = WithTendonPerFinger(scene.hand, {10.0, 10.0, 20.0, 20.0});
-  scene.quasistatic.tendon_force = 20.0;
+  scene.options.quasistatic.tendon_force = 20.0;
   const Actuation actuation = SceneActuation(scene);
   ASSERT_EQ(actuation.NumTendons(), 4);
   const Pose far = PalmPose(Vec3::UnitX(), Vec3::UnitY(), Vec3(-1.0, 0.0, 0.0));

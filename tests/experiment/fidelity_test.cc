@@ -1,5 +1,5 @@
 // The model variants of the fidelity report (experiment/fidelity.h): the table's names and what
-// each variant's scene resolves to, the overrides the table may not hold, and which misses the
+// each variant's options resolve to, the overrides the table may not hold, and which misses the
 // report lists.
 #include <gtest/gtest.h>
 
@@ -12,60 +12,60 @@
 namespace graspsim {
 namespace {
 
-TEST(FidelityTest, TheVariantsAndWhatTheirScenesResolveTo) {
+TEST(FidelityTest, TheVariantsAndWhatTheirOptionsResolveTo) {
   std::vector<std::string> names;
   for (const ModelVariant& v : ModelVariants()) names.push_back(v.name);
   EXPECT_EQ(names, (std::vector<std::string>{"paper", "review", "+pose", "+weight", "+weight balanced", "robust",
                                              "review+patches", "robust+patches"}));
-  Scene scene;  // the defaults: the paper model
-  scene.quasistatic.tendon_force = 30.0;
-  const Scene paper = VariantScene(scene, ModelVariants()[0]);
-  const Scene review = VariantScene(scene, ModelVariants()[1]);
-  const Scene pose = VariantScene(scene, ModelVariants()[2]);
-  const Scene weight = VariantScene(scene, ModelVariants()[3]);
-  const Scene weight_balanced = VariantScene(scene, ModelVariants()[4]);
-  const Scene robust = VariantScene(scene, ModelVariants()[5]);
-  const Scene review_patches = VariantScene(scene, ModelVariants()[6]);
-  const Scene robust_patches = VariantScene(scene, ModelVariants()[7]);
-  EXPECT_TRUE(ResolveModel(weight_balanced.quasistatic).weight_hold);
-  EXPECT_TRUE(ResolveModel(weight_balanced.quasistatic).weight_where_balanced);
-  EXPECT_FALSE(ResolveModel(weight.quasistatic).weight_where_balanced);
-  EXPECT_EQ(ResolveModel(weight_balanced.quasistatic).pose_samples, 0);
-  EXPECT_FALSE(ResolveModel(review.quasistatic).patches);
-  EXPECT_FALSE(ResolveModel(robust.quasistatic).patches);
-  EXPECT_TRUE(ResolveModel(review_patches.quasistatic).patches);
-  EXPECT_TRUE(ResolveModel(review_patches.quasistatic).rank_by_force);
-  EXPECT_EQ(ResolveModel(review_patches.quasistatic).pose_samples, 0);
-  EXPECT_TRUE(ResolveModel(robust_patches.quasistatic).patches);
-  EXPECT_EQ(ResolveModel(robust_patches.quasistatic).pose_samples, 16);
-  EXPECT_TRUE(UsesRobustRanking(robust_patches));
-  EXPECT_TRUE(ResolveModel(weight.quasistatic).weight_hold);  // review + the weight stage
-  EXPECT_TRUE(ResolveModel(weight.quasistatic).rank_by_force);
-  EXPECT_FALSE(ResolveModel(review.quasistatic).weight_hold);
-  EXPECT_FALSE(ResolveModel(robust.quasistatic).weight_hold);
-  EXPECT_EQ(ResolveModel(paper.quasistatic).pose_samples, 0);
-  EXPECT_FALSE(UsesRobustRanking(paper));
-  EXPECT_TRUE(ResolveModel(review.quasistatic).rank_by_force);
-  EXPECT_EQ(ResolveModel(review.quasistatic).pose_samples, 0);
-  EXPECT_EQ(ResolveModel(pose.quasistatic).pose_samples, 16);
-  EXPECT_FALSE(UsesRobustRanking(pose));  // +pose ranks as the review model
-  EXPECT_EQ(ResolveModel(robust.quasistatic).pose_samples, 16);
-  EXPECT_TRUE(UsesRobustRanking(robust));
+  RunOptions options;  // the defaults: the paper model
+  options.quasistatic.tendon_force = 30.0;
+  const RunOptions paper = VariantOptions(options, ModelVariants()[0]);
+  const RunOptions review = VariantOptions(options, ModelVariants()[1]);
+  const RunOptions pose = VariantOptions(options, ModelVariants()[2]);
+  const RunOptions weight = VariantOptions(options, ModelVariants()[3]);
+  const RunOptions weight_balanced = VariantOptions(options, ModelVariants()[4]);
+  const RunOptions robust = VariantOptions(options, ModelVariants()[5]);
+  const RunOptions review_patches = VariantOptions(options, ModelVariants()[6]);
+  const RunOptions robust_patches = VariantOptions(options, ModelVariants()[7]);
+  EXPECT_TRUE(weight_balanced.quasistatic.Resolve().weight_hold);
+  EXPECT_TRUE(weight_balanced.quasistatic.Resolve().weight_where_balanced);
+  EXPECT_FALSE(weight.quasistatic.Resolve().weight_where_balanced);
+  EXPECT_EQ(weight_balanced.quasistatic.Resolve().pose_samples, 0);
+  EXPECT_FALSE(review.quasistatic.Resolve().patches);
+  EXPECT_FALSE(robust.quasistatic.Resolve().patches);
+  EXPECT_TRUE(review_patches.quasistatic.Resolve().patches);
+  EXPECT_TRUE(review_patches.quasistatic.Resolve().rank_by_force);
+  EXPECT_EQ(review_patches.quasistatic.Resolve().pose_samples, 0);
+  EXPECT_TRUE(robust_patches.quasistatic.Resolve().patches);
+  EXPECT_EQ(robust_patches.quasistatic.Resolve().pose_samples, 16);
+  EXPECT_TRUE(robust_patches.planner.RobustRanking(robust_patches.quasistatic.model));
+  EXPECT_TRUE(weight.quasistatic.Resolve().weight_hold);  // review + the weight stage
+  EXPECT_TRUE(weight.quasistatic.Resolve().rank_by_force);
+  EXPECT_FALSE(review.quasistatic.Resolve().weight_hold);
+  EXPECT_FALSE(robust.quasistatic.Resolve().weight_hold);
+  EXPECT_EQ(paper.quasistatic.Resolve().pose_samples, 0);
+  EXPECT_FALSE(paper.planner.RobustRanking(paper.quasistatic.model));
+  EXPECT_TRUE(review.quasistatic.Resolve().rank_by_force);
+  EXPECT_EQ(review.quasistatic.Resolve().pose_samples, 0);
+  EXPECT_EQ(pose.quasistatic.Resolve().pose_samples, 16);
+  EXPECT_FALSE(pose.planner.RobustRanking(pose.quasistatic.model));  // +pose ranks as the review model
+  EXPECT_EQ(robust.quasistatic.Resolve().pose_samples, 16);
+  EXPECT_TRUE(robust.planner.RobustRanking(robust.quasistatic.model));
   // Everything not overridden is the scene's.
   EXPECT_EQ(robust.quasistatic.tendon_force, 30.0);
 }
 
 TEST(FidelityTest, OnlyQuasistaticKeysAndTheRankingMayBeOverridden) {
-  const Scene scene;
-  EXPECT_EQ(VariantScene(scene, {"r", {{"ranking", "robust"}}}).planner.ranking, "robust");
-  EXPECT_EQ(VariantScene(scene, {"w", {{"threshold_weight_fraction", "0.5"}}}).quasistatic.threshold_weight_fraction,
+  const RunOptions options;
+  EXPECT_EQ(VariantOptions(options, {"r", {{"ranking", "robust"}}}).planner.ranking, PlannerRanking::kRobust);
+  EXPECT_EQ(VariantOptions(options, {"w", {{"threshold_weight_fraction", "0.5"}}}).quasistatic.threshold_weight_fraction,
             0.5);
-  EXPECT_THROW(VariantScene(scene, {"x", {{"friction", "0.5"}}}), std::logic_error);  // not quasistatic
-  EXPECT_THROW(VariantScene(scene, {"x", {{"contact_tolerance", "0.001"}}}), std::logic_error);  // moves placements
-  EXPECT_THROW(VariantScene(scene, {"x", {{"model", "mine"}}}), std::logic_error);
-  EXPECT_THROW(VariantScene(scene, {"x", {{"pose_samples", "-2"}}}), std::logic_error);
-  EXPECT_THROW(VariantScene(scene, {"x", {{"pose_error_mm", "many"}}}), std::logic_error);
-  EXPECT_THROW(VariantScene(scene, {"x", {{"pose_samples", "1.5"}}}), std::logic_error);
+  EXPECT_THROW(VariantOptions(options, {"x", {{"friction", "0.5"}}}), std::logic_error);  // not quasistatic
+  EXPECT_THROW(VariantOptions(options, {"x", {{"contact_tolerance", "0.001"}}}), std::logic_error);  // moves placements
+  EXPECT_THROW(VariantOptions(options, {"x", {{"model", "mine"}}}), std::logic_error);
+  EXPECT_THROW(VariantOptions(options, {"x", {{"pose_samples", "-2"}}}), std::logic_error);
+  EXPECT_THROW(VariantOptions(options, {"x", {{"pose_error_mm", "many"}}}), std::logic_error);
+  EXPECT_THROW(VariantOptions(options, {"x", {{"pose_samples", "1.5"}}}), std::logic_error);
 }
 
 // Records 0-7 with hand-chosen verdicts: the misses are picked by hand from the table below.

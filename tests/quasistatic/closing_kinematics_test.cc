@@ -32,7 +32,7 @@ TEST(ClosingKinematicsTest, AFreeTwoLinkFingerSettlesWhereEachJointsOwnTorquesBa
   // r1 = 10 mm, k1 = 0.1 N m/rad; r2 = 6 mm, k2 = 0.06 N m/rad; alpha = 5 N, no object in reach.
   Scene scene = test::FingerScene(true, Vec3(1.0, 1.0, 1.0), Vec3(1.1, 1.1, 1.1), 5.0);
   QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
   // By hand: theta1 = 0.010 * 5 / 0.1 = 0.5 rad, theta2 = 0.006 * 5 / 0.06 = 0.5 rad.
   EXPECT_NEAR(r.final_q[0], 0.5, 1e-12);
   EXPECT_NEAR(r.final_q[1], 0.5, 1e-12);

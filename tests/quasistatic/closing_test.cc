@@ -22,7 +22,7 @@ TEST(ClosingTest, OneJointFingerStopsWhereTheWallIs) {
   const double R = std::hypot(0.005, 0.1);
   const double t_contact = std::asin(0.05 / R) - std::atan2(0.005, 0.1);
   QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
   ASSERT_GE(r.events.size(), 2u) << r.message;
   // Contact tolerance 0.1 mm at a 0.1 m lever: within 1e-3 rad, i.e. 0.01 N of tendon force.
   EXPECT_NEAR(r.final_q[0], t_contact, 1.5e-3);
@@ -49,7 +49,7 @@ TEST(ClosingTest, ContactOnTheProximalLinkLeavesTheDistalJointFree) {
   const double R = std::hypot(0.02, 0.04);
   const double t_contact = std::atan2(0.02, 0.04) + std::asin(-0.005 / R);
   QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
   ASSERT_FALSE(r.events.empty()) << r.message;
   // Stopping within the contact tolerance (0.1 mm) at a 44 mm lever: within 2.3e-3 rad.
   EXPECT_NEAR(r.final_q[0], t_contact, 2.5e-3);
@@ -63,7 +63,7 @@ TEST(ClosingTest, ContactOnTheDistalLinkBlocksTheWholeFinger) {
   // A wall at x = -0.08 that only the distal link reaches: both joints freeze at the contact.
   const Scene scene = FingerScene(true, Vec3(-0.2, -0.05, -0.05), Vec3(-0.08, 0.05, 0.3), 8.0);
   QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
   ASSERT_FALSE(r.events.empty()) << r.message;
   ASSERT_EQ(r.events[0].new_links.size(), 1u);
   EXPECT_EQ(scene.hand.links[r.events[0].new_links[0]].name, "distal");
@@ -82,7 +82,7 @@ TEST(ClosingTest, ContactOnTheDistalLinkBlocksTheWholeFinger) {
 TEST(ClosingTest, NoObjectInReachLeavesTheFingerFree) {
   const Scene scene = FingerScene(true, Vec3(1.0, 1.0, 1.0), Vec3(1.1, 1.1, 1.1), 8.0);
   QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
   EXPECT_NEAR(r.final_q[0], 0.8, 1e-9);
   EXPECT_NEAR(r.final_q[1], 0.8, 1e-9);
   EXPECT_EQ(r.outcome, QsOutcome::kTooFewContacts);
@@ -127,7 +127,7 @@ TEST(ClosingTest, AFingerInACupTouchesItsInnerWall) {
   obj.convex_parts = false;
   obj.surface = mesh.parts[0];
   QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
   ASSERT_FALSE(r.contacts.empty()) << r.message;
   // Where the circle would be met: the tip's corners (x -0.005, y +-0.005, z 0.1 in the link)
   // meet the inner circle at x = 0.02 - sqrt(0.05^2 - 0.005^2) = -0.02975 when

@@ -51,8 +51,8 @@ inline Scene FingerSceneOfBoxes(bool two_joints, const std::vector<std::pair<Vec
     object.parts.push_back(box.parts[0]);
   }
   scene.object = MakeSceneObject(object, 0.2, "box");
-  scene.quasistatic.tendon_force = tendon_force;
-  scene.quasistatic.unbalanced_threshold = 100.0;  // these tests look at the closing geometry
+  scene.options.quasistatic.tendon_force = tendon_force;
+  scene.options.quasistatic.unbalanced_threshold = 100.0;  // these tests look at the closing geometry
   return scene;
 }
 

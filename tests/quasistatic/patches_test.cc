@@ -130,9 +130,9 @@ TEST(PatchesTest, AFingerClosingOntoAWallStopsWhereItDidWithItsLineContactAsTwoP
   // angle are those of one point; the contacts are the line's two ends.
   Scene scene = test::FingerScene(false, Vec3(-0.2, -0.05, -0.05), Vec3(-0.05, 0.05, 0.3), 8.0);
   auto close = [&](const char* patches) {
-    scene.quasistatic.patches = patches;
+    EXPECT_TRUE(StringToOption(patches, &scene.options.quasistatic.patches));
     QsWorkspace ws(scene);
-    return Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+    return Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
   };
   const QsResult off = close("off"), on = close("on");
   ASSERT_EQ(off.events.size(), on.events.size());

@@ -10,6 +10,7 @@
 #include "core/candidates.h"
 #include "core/mesh.h"
 #include "core/scene.h"
+#include "quasistatic/analysis_stage.h"
 #include "quasistatic/pose_robustness.h"
 #include "quasistatic/qs_model.h"
 
@@ -89,9 +90,9 @@ TopGrasp TopOfBox(double dx, const Vec3& size = Vec3(0.06, 0.06, 0.06)) {
   Mesh box;
   box.parts.push_back(MakeBoxPart(size));
   g.scene.object = MakeSceneObject(box, 0.2, "box");
-  g.scene.quasistatic.model = "robust";
-  g.scene.planner.faces = {"+z"};
-  g.scene.planner.rolls_deg = {0.0};
+  g.scene.options.quasistatic.model = AnalysisModel::kRobust;
+  g.scene.options.planner.faces = {"+z"};
+  g.scene.options.planner.rolls_deg = {0.0};
   g.candidate = GenerateCandidates(g.scene).at(0);
   const Vec3 shift(dx - g.candidate.face_point.x(), -g.candidate.face_point.y(), 0.0);
   g.candidate.start.translation() += shift;
@@ -102,8 +103,8 @@ TopGrasp TopOfBox(double dx, const Vec3& size = Vec3(0.06, 0.06, 0.06)) {
 QsResult AnalyzeWithRobustness(const TopGrasp& g) {
   QsWorkspace ws(g.scene);
   const Placement placement = Place(g.scene, g.candidate, ws.world());
-  QsResult r = Analyze(g.scene, placement, SceneActuation(g.scene), &ws);
-  AddPoseRobustness(g.scene, g.candidate, placement, SceneActuation(g.scene), &ws, &r);
+  const QsResult r =
+      AnalyzePlaced(g.scene, g.scene.options.quasistatic, g.candidate, placement, SceneActuation(g.scene), &ws);
   return r;
 }
 
@@ -146,15 +147,15 @@ TEST(PoseRobustnessTest, AFingertipPinchStableOnlyBySymmetryHasRobustnessZero) {
 
 TEST(PoseRobustnessTest, NotComputedWithoutPoseSamples) {
   TopGrasp g = TopOfBox(0.0);
-  g.scene.quasistatic.model = "review";  // the review model has no pose samples
-  EXPECT_EQ(ResolveModel(g.scene.quasistatic).pose_samples, 0);
+  g.scene.options.quasistatic.model = AnalysisModel::kReview;  // the review model has no pose samples
+  EXPECT_EQ(g.scene.options.quasistatic.Resolve().pose_samples, 0);
   EXPECT_LT(AnalyzeWithRobustness(g).robustness, 0.0);
-  g.scene.quasistatic.pose_samples = 4;  // an explicit count overrides the model
-  EXPECT_EQ(ResolveModel(g.scene.quasistatic).pose_samples, 4);
+  g.scene.options.quasistatic.pose_samples = 4;  // an explicit count overrides the model
+  EXPECT_EQ(g.scene.options.quasistatic.Resolve().pose_samples, 4);
   const double r = AnalyzeWithRobustness(g).robustness;
   EXPECT_EQ(r, 1.0);  // the first four samples of the centred grasp above
-  g.scene.quasistatic.model = "robust";
-  g.scene.quasistatic.pose_samples = 0;
+  g.scene.options.quasistatic.model = AnalysisModel::kRobust;
+  g.scene.options.quasistatic.pose_samples = 0;
   EXPECT_LT(AnalyzeWithRobustness(g).robustness, 0.0);
 }
 

@@ -111,17 +111,17 @@ TEST(RankingTest, TheSceneChoosesTheRankingAndKeepsItsTop) {
   std::vector<const QsResult*> pointers;
   for (const QsResult& r : results) pointers.push_back(&r);
   Scene scene;
-  scene.planner.top = 2;
-  EXPECT_EQ(TopStable(scene, pointers), (std::vector<int>{0, 3}));
-  scene.quasistatic.model = "review";
-  EXPECT_EQ(TopStable(scene, pointers), (std::vector<int>{0, 3}));
-  scene.quasistatic.model = "robust";
-  EXPECT_EQ(TopStable(scene, pointers), (std::vector<int>{2, 3}));
-  scene.planner.ranking = "paper";  // the model's keys under the robust model
-  EXPECT_EQ(TopStable(scene, pointers), (std::vector<int>{0, 3}));
-  scene.quasistatic.model = "paper";
-  scene.planner.ranking = "robust";
-  EXPECT_EQ(TopStable(scene, pointers), (std::vector<int>{2, 3}));
+  scene.options.planner.top = 2;
+  EXPECT_EQ(TopStable(scene.options.quasistatic, scene.options.planner, pointers), (std::vector<int>{0, 3}));
+  scene.options.quasistatic.model = AnalysisModel::kReview;
+  EXPECT_EQ(TopStable(scene.options.quasistatic, scene.options.planner, pointers), (std::vector<int>{0, 3}));
+  scene.options.quasistatic.model = AnalysisModel::kRobust;
+  EXPECT_EQ(TopStable(scene.options.quasistatic, scene.options.planner, pointers), (std::vector<int>{2, 3}));
+  scene.options.planner.ranking = PlannerRanking::kPaper;  // the model's keys under the robust model
+  EXPECT_EQ(TopStable(scene.options.quasistatic, scene.options.planner, pointers), (std::vector<int>{0, 3}));
+  scene.options.quasistatic.model = AnalysisModel::kPaper;
+  scene.options.planner.ranking = PlannerRanking::kRobust;
+  EXPECT_EQ(TopStable(scene.options.quasistatic, scene.options.planner, pointers), (std::vector<int>{2, 3}));
 }
 
 }  // namespace

@@ -21,51 +21,51 @@ using test::FingerSceneOfBoxes;
 
 QsResult Close(const Scene& scene) {
   QsWorkspace ws(scene);
-  return Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  return Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
 }
 
 TEST(ReviewModelTest, TheModelSetsEverySwitchAndASwitchOverridesIt) {
-  QuasistaticParams p;
-  QsModel m = ResolveModel(p);
+  QuasistaticOptions p;
+  QsSwitches m = p.Resolve();
   EXPECT_FALSE(m.rank_by_force);
   EXPECT_FALSE(m.links_before_final_qp);
-  EXPECT_EQ(m.threshold, QsModel::Threshold::kFixed);
+  EXPECT_EQ(m.threshold, ClosingThresholdRule::kFixed);
   EXPECT_TRUE(m.palm_in_qp);
   EXPECT_FALSE(m.block_on_opposing);
   // The review model, and the robust model: the review's switches and 16 pose samples.
   for (const auto& [model, pose_samples] : {std::pair<std::string, int>{"review", 0}, {"robust", 16}}) {
-    p.model = model;
-    m = ResolveModel(p);
+    EXPECT_TRUE(StringToOption(model, &p.model));
+    m = p.Resolve();
     EXPECT_TRUE(m.rank_by_force) << model;
     EXPECT_TRUE(m.links_before_final_qp) << model;
-    EXPECT_EQ(m.threshold, QsModel::Threshold::kOff) << model;  // as GraspIt!, chosen by measurement
+    EXPECT_EQ(m.threshold, ClosingThresholdRule::kOff) << model;  // as GraspIt!, chosen by measurement
     EXPECT_TRUE(m.palm_in_qp) << model;                           // the better physics stays
     EXPECT_FALSE(m.block_on_opposing) << model;
     EXPECT_FALSE(m.weight_hold) << model;
     EXPECT_EQ(m.pose_samples, pose_samples) << model;
   }
-  p.model = "review";
-  p.outcome_order = "final_qp_first";
-  p.palm_contacts = "ignored";
-  p.closing_threshold = "weight";
-  p.blocking = "opposing";
-  m = ResolveModel(p);
+  p.model = AnalysisModel::kReview;
+  p.outcome_order = OutcomeOrder::kFinalQpFirst;
+  p.palm_contacts = PalmContacts::kIgnored;
+  p.closing_threshold = ClosingThresholdRule::kWeight;
+  p.blocking = Blocking::kOpposing;
+  m = p.Resolve();
   EXPECT_FALSE(m.links_before_final_qp);
   EXPECT_FALSE(m.palm_in_qp);
-  EXPECT_EQ(m.threshold, QsModel::Threshold::kWeight);
+  EXPECT_EQ(m.threshold, ClosingThresholdRule::kWeight);
   EXPECT_TRUE(m.block_on_opposing);
 }
 
 TEST(ReviewModelTest, TheClosingThresholdIsFixedOffOrAShareOfTheWeight) {
   Scene scene = FingerScene(false, Vec3(-0.15, -0.05, -0.05), Vec3(-0.05, 0.05, 0.2), 10.0);  // 0.2 kg
-  scene.quasistatic.unbalanced_threshold = 1.0;
-  scene.quasistatic.closing_threshold = "fixed";
-  EXPECT_DOUBLE_EQ(ClosingThreshold(scene, ResolveModel(scene.quasistatic)), 1.0);
-  scene.quasistatic.closing_threshold = "off";
-  EXPECT_EQ(ClosingThreshold(scene, ResolveModel(scene.quasistatic)), std::numeric_limits<double>::infinity());
-  scene.quasistatic.closing_threshold = "weight";
-  scene.quasistatic.threshold_weight_fraction = 0.5;
-  EXPECT_NEAR(ClosingThreshold(scene, ResolveModel(scene.quasistatic)), 0.5 * 0.2 * 9.81, 1e-12);
+  scene.options.quasistatic.unbalanced_threshold = 1.0;
+  scene.options.quasistatic.closing_threshold = ClosingThresholdRule::kFixed;
+  EXPECT_DOUBLE_EQ(ClosingThreshold(scene.options.quasistatic, scene.options.quasistatic.Resolve(), scene.object.mass), 1.0);
+  scene.options.quasistatic.closing_threshold = ClosingThresholdRule::kOff;
+  EXPECT_EQ(ClosingThreshold(scene.options.quasistatic, scene.options.quasistatic.Resolve(), scene.object.mass), std::numeric_limits<double>::infinity());
+  scene.options.quasistatic.closing_threshold = ClosingThresholdRule::kWeight;
+  scene.options.quasistatic.threshold_weight_fraction = 0.5;
+  EXPECT_NEAR(ClosingThreshold(scene.options.quasistatic, scene.options.quasistatic.Resolve(), scene.object.mass), 0.5 * 0.2 * 9.81, 1e-12);
 }
 
 TEST(ReviewModelTest, AFingerAloneIsTooFewContactsNotFinalSlip) {
@@ -79,7 +79,7 @@ TEST(ReviewModelTest, AFingerAloneIsTooFewContactsNotFinalSlip) {
   const QsResult paper = Close(scene);
   EXPECT_EQ(paper.outcome, QsOutcome::kFinalSlip) << paper.message;
   EXPECT_EQ(paper.num_links, 1);
-  scene.quasistatic.model = "review";
+  scene.options.quasistatic.model = AnalysisModel::kReview;
   const QsResult review = Close(scene);
   EXPECT_EQ(review.outcome, QsOutcome::kTooFewContacts) << review.message;
   EXPECT_EQ(review.num_links, 1);
@@ -99,7 +99,7 @@ TEST(ReviewModelTest, IgnoredPalmContactsLeaveTheFingersForceUnbalanced) {
                                    10.0);
   scene.contact.friction = 0.001;
   const QsResult in_qp = Close(scene);
-  scene.quasistatic.palm_contacts = "ignored";
+  scene.options.quasistatic.palm_contacts = PalmContacts::kIgnored;
   const QsResult ignored = Close(scene);
   ASSERT_EQ(ignored.num_links, 2) << ignored.message;
   const QsContact* finger = nullptr;
@@ -120,7 +120,7 @@ TEST(ReviewModelTest, ALinkTouchedOnItsBackKeepsClosingWhenOnlyOpposingContactsB
   Scene scene = FingerScene(false, Vec3(0.00505, -0.05, 0.02), Vec3(0.05, 0.05, 0.08), 10.0);
   const QsResult any = Close(scene);
   EXPECT_NEAR(any.final_q[0], 0.0, 1e-12);
-  scene.quasistatic.blocking = "opposing";
+  scene.options.quasistatic.blocking = Blocking::kOpposing;
   const QsResult opposing = Close(scene);
   EXPECT_NEAR(opposing.final_q[0], 1.0, 1e-9) << opposing.message;
   EXPECT_TRUE(opposing.contacts.empty());
@@ -130,7 +130,7 @@ TEST(ReviewModelTest, AContactTheLinkMovesIntoStillBlocks) {
   // The distal tip meets a wall it moves into: with either rule both joints stop at the contact.
   Scene scene = FingerScene(true, Vec3(-0.2, -0.05, -0.05), Vec3(-0.08, 0.05, 0.3), 8.0);
   const QsResult any = Close(scene);
-  scene.quasistatic.blocking = "opposing";
+  scene.options.quasistatic.blocking = Blocking::kOpposing;
   const QsResult opposing = Close(scene);
   ASSERT_FALSE(opposing.events.empty());
   EXPECT_EQ(scene.hand.links[opposing.events[0].new_links.at(0)].name, "distal");

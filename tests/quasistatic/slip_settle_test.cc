@@ -86,9 +86,9 @@ Scene Wedge(double mu) {
 
 QsResult AnalyzeWedge(const char* slip, double mu) {
   Scene scene = Wedge(mu);
-  scene.quasistatic.slip = slip;
+  EXPECT_TRUE(StringToOption(slip, &scene.options.quasistatic.slip));
   QsWorkspace ws(scene);
-  return Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  return Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
 }
 
 TEST(SlipSettleTest, FingertipSlidesDownTheWedgeIntoTheCornerAndHolds) {
@@ -141,13 +141,13 @@ TEST(SlipSettleTest, OnTheSlopeAloneFrictionBalancesTheFingerPartWay) {
   // The slope without the floor, mu = 0.2: the finger slips where it lands, slides down the slope
   // and balances on it once the springs have turned the force it needs into the friction cone.
   Scene scene = FingerBeforeTiltedBoxes({{Vec3(0.1, 0.1, 0.1), Vec3(-0.12, 0, 0.02), kPi / 4}}, 10.0, 0.2);
-  scene.quasistatic.slip = "reject";
+  scene.options.quasistatic.slip = Slip::kReject;
   QsWorkspace ws(scene);
-  const QsResult rejected = Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  const QsResult rejected = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
   EXPECT_EQ(rejected.outcome, QsOutcome::kFinalSlip);
   ASSERT_EQ(rejected.contacts.size(), 1u);
-  scene.quasistatic.slip = "settle";
-  const QsResult r = Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  scene.options.quasistatic.slip = Slip::kSettle;
+  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
   EXPECT_EQ(r.outcome, QsOutcome::kTooFewContacts) << r.message;
   ASSERT_EQ(r.contacts.size(), 1u);
   const Vec3 p = r.contacts[0].point, p0 = rejected.contacts[0].point;

@@ -10,6 +10,7 @@
 #include "core/hand_io.h"
 #include "core/placement.h"
 #include "core/scene.h"
+#include "quasistatic/analysis_stage.h"
 #include "quasistatic/grasp_analysis.h"
 
 namespace graspsim {
@@ -49,8 +50,8 @@ TEST(TendonsClosingTest, TheFingerOfTheWeakTendonStopsAndTheOtherClosesOn) {
   b.moment_arm[jb] = 0.010;
   scene.hand.tendons = {a, b};
   scene.hand.max_force = 10.0;
-  scene.quasistatic.tendon_force = 10.0;
-  scene.quasistatic.unbalanced_threshold = 100.0;  // the closing geometry is what is looked at
+  scene.options.quasistatic.tendon_force = 10.0;
+  scene.options.quasistatic.unbalanced_threshold = 100.0;  // the closing geometry is what is looked at
   Mesh wall;
   wall.parts.push_back(MakeBoxPart(Vec3(0.10, 0.06, 0.25)));
   Pose at = Pose::Identity();
@@ -59,7 +60,7 @@ TEST(TendonsClosingTest, TheFingerOfTheWeakTendonStopsAndTheOtherClosesOn) {
   scene.object = MakeSceneObject(wall, 0.2, "wall");
 
   QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
   ASSERT_GE(r.events.size(), 1u) << r.message;
   // Finger a: its tendon stops at 2 N, it touches nothing: clamp(0 + 0.010 * 2 / 0.1) = 0.2 rad.
   EXPECT_NEAR(r.final_q[ja], 0.2, 1e-12);
@@ -99,8 +100,8 @@ TEST(TendonsClosingTest, TheWeakTendonsFingerTouchesAndIsBlocked) {
   b.moment_arm[jb] = 0.010;
   scene.hand.tendons = {a, b};
   scene.hand.max_force = 10.0;
-  scene.quasistatic.tendon_force = 10.0;
-  scene.quasistatic.unbalanced_threshold = 100.0;
+  scene.options.quasistatic.tendon_force = 10.0;
+  scene.options.quasistatic.unbalanced_threshold = 100.0;
   Mesh wall;
   wall.parts.push_back(MakeBoxPart(Vec3(0.10, 0.06, 0.25)));
   Pose at = Pose::Identity();
@@ -108,7 +109,7 @@ TEST(TendonsClosingTest, TheWeakTendonsFingerTouchesAndIsBlocked) {
   TransformMesh(at, 1.0, &wall);
   scene.object = MakeSceneObject(wall, 0.2, "wall");
   QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
   ASSERT_GE(r.events.size(), 1u) << r.message;
   const double t_contact = std::asin(0.05 / std::hypot(0.005, 0.1)) - std::atan2(0.005, 0.1);
   EXPECT_NEAR(r.final_q[ja], t_contact, 1.5e-3);
@@ -128,14 +129,14 @@ TEST(TendonsClosingTest, FourTendonsAtOneForceEqualTheOneTendonHand) {
   const Scene four = LoadScene(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug_tendons.yaml");
   ASSERT_TRUE(one.hand.tendons.empty());
   ASSERT_EQ(four.hand.tendons.size(), 4u);
-  EXPECT_DOUBLE_EQ(four.quasistatic.tendon_force, 40.0);
+  EXPECT_DOUBLE_EQ(four.options.quasistatic.tendon_force, 40.0);
   const std::vector<Candidate> candidates = GenerateCandidates(one);
   ASSERT_EQ(GenerateCandidates(four).size(), candidates.size());
   QsWorkspace ws_one(one), ws_four(four);
   int stable = 0, compared = 0;
   for (size_t i = 0; i < candidates.size(); i += 3) {
-    const QsResult a = AnalyzeCandidate(one, candidates[i], &ws_one);
-    const QsResult b = AnalyzeCandidate(four, candidates[i], &ws_four);
+    const QsResult a = AnalyzeCandidate(one, one.options.quasistatic, candidates[i], SceneActuation(one), &ws_one).result;
+    const QsResult b = AnalyzeCandidate(four, four.options.quasistatic, candidates[i], SceneActuation(four), &ws_four).result;
     ++compared;
     stable += IsStable(a);
     EXPECT_EQ(OutcomeName(a.outcome), std::string(OutcomeName(b.outcome))) << "candidate " << i;

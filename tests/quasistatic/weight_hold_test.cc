@@ -7,6 +7,7 @@
 
 #include "core/candidates.h"
 #include "core/scene.h"
+#include "quasistatic/analysis_stage.h"
 #include "quasistatic/grasp_analysis.h"
 #include "quasistatic/qs_model.h"
 #include "quasistatic/weight_hold.h"
@@ -229,22 +230,22 @@ TEST(WeightHoldTest, ContactsThatWouldHaveToPullOpen) {
 TEST(WeightHoldTest, TheSwitchKeepsEveryOtherOutcomeAndRejectsOnlyStableGraspsThatDropTheirWeight) {
   // Off by default under both models; on, a grasp is stable exactly when it was stable without the
   // weight and its margin is at least 1; every other outcome is unchanged.
-  QuasistaticParams params;
-  EXPECT_FALSE(ResolveModel(params).weight_hold);
-  params.model = "review";
-  EXPECT_FALSE(ResolveModel(params).weight_hold);
-  params.weight = "on";
-  EXPECT_TRUE(ResolveModel(params).weight_hold);
+  QuasistaticOptions params;
+  EXPECT_FALSE(params.Resolve().weight_hold);
+  params.model = AnalysisModel::kReview;
+  EXPECT_FALSE(params.Resolve().weight_hold);
+  params.weight = WeightStage::kOn;
+  EXPECT_TRUE(params.Resolve().weight_hold);
 
   Scene off = LoadScene(test::SourcePath("scenes/mug.yaml"));
   Scene on = off;
-  on.quasistatic.weight = "on";
+  on.options.quasistatic.weight = WeightStage::kOn;
   QsWorkspace ws_off(off), ws_on(on);
   const std::vector<Candidate> candidates = GenerateCandidates(off);
   int stable = 0, dropped = 0;
   for (size_t i = 0; i < candidates.size() && i < 80; ++i) {
-    const QsResult a = AnalyzeCandidate(off, candidates[i], &ws_off);
-    const QsResult b = AnalyzeCandidate(on, candidates[i], &ws_on);
+    const QsResult a = AnalyzeCandidate(off, off.options.quasistatic, candidates[i], SceneActuation(off), &ws_off).result;
+    const QsResult b = AnalyzeCandidate(on, on.options.quasistatic, candidates[i], SceneActuation(on), &ws_on).result;
     EXPECT_EQ(a.weight_margin, -1.0);
     if (a.outcome != QsOutcome::kStable) {
       EXPECT_EQ(b.outcome, a.outcome) << i;
@@ -263,24 +264,24 @@ TEST(WeightHoldTest, TheSwitchKeepsEveryOtherOutcomeAndRejectsOnlyStableGraspsTh
 TEST(WeightHoldTest, BalancedJudgesOnlyTheGraspsWhoseFinalQpBalancesTheObject) {
   // weight: balanced is weight: on for a grasp whose final QP leaves at most unbalanced_threshold
   // of force (and threshold x rho of torque) on the object, and weight: off for every other.
-  QuasistaticParams params;
-  params.weight = "balanced";
-  EXPECT_TRUE(ResolveModel(params).weight_hold);
-  EXPECT_TRUE(ResolveModel(params).weight_where_balanced);
+  QuasistaticOptions params;
+  params.weight = WeightStage::kBalanced;
+  EXPECT_TRUE(params.Resolve().weight_hold);
+  EXPECT_TRUE(params.Resolve().weight_where_balanced);
 
   Scene off = LoadScene(test::SourcePath("scenes/mug.yaml"));
-  off.quasistatic.model = "review";  // no closing threshold: stable grasps that push the object too
+  off.options.quasistatic.model = AnalysisModel::kReview;  // no closing threshold: stable grasps that push the object too
   Scene on = off, balanced = off;
-  on.quasistatic.weight = "on";
-  balanced.quasistatic.weight = "balanced";
+  on.options.quasistatic.weight = WeightStage::kOn;
+  balanced.options.quasistatic.weight = WeightStage::kBalanced;
   QsWorkspace ws_off(off), ws_on(on), ws_balanced(balanced);
   const std::vector<Candidate> candidates = GenerateCandidates(off);
-  const double limit = off.quasistatic.unbalanced_threshold;
+  const double limit = off.options.quasistatic.unbalanced_threshold;
   int judged = 0, not_judged = 0;
   for (size_t i = 0; i < candidates.size() && i < 80; ++i) {
-    const QsResult a = AnalyzeCandidate(off, candidates[i], &ws_off);
-    const QsResult b = AnalyzeCandidate(on, candidates[i], &ws_on);
-    const QsResult c = AnalyzeCandidate(balanced, candidates[i], &ws_balanced);
+    const QsResult a = AnalyzeCandidate(off, off.options.quasistatic, candidates[i], SceneActuation(off), &ws_off).result;
+    const QsResult b = AnalyzeCandidate(on, on.options.quasistatic, candidates[i], SceneActuation(on), &ws_on).result;
+    const QsResult c = AnalyzeCandidate(balanced, balanced.options.quasistatic, candidates[i], SceneActuation(balanced), &ws_balanced).result;
     if (a.outcome != QsOutcome::kStable) {
       EXPECT_EQ(c.outcome, a.outcome) << i;
       continue;

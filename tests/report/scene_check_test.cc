@@ -26,7 +26,7 @@ TEST(SceneCheckTest, TheCheckPrinterPrintsEveryParameterWithItsUnit) {
   for (const ParamSection& section : SceneParamSections()) {
     EXPECT_NE(text.find("\n" + section.name + ":\n"), std::string::npos) << section.name << "\n" << text;
     for (const SceneParam& p : section.params) {
-      const std::string value = ParamValueText(p.get(scene)) + (p.unit.empty() ? "" : " " + p.unit);
+      const std::string value = ParamValueText(p.get(scene.contact, scene.options)) + (p.unit.empty() ? "" : " " + p.unit);
       const std::regex line("\n  " + p.key + " +" + std::regex_replace(value, std::regex(R"([\[\]+.])"), R"(\$&)") +
                             " +" + std::regex_replace(p.meaning, std::regex(R"([|()+.\[\]])"), R"(\$&)") + "\n");
       EXPECT_TRUE(std::regex_search(text, line)) << p.key << " (" << value << ")\n" << text;

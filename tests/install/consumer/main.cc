@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     const graspsim::Scene scene = graspsim::LoadScene(path);
     const std::vector<graspsim::Candidate> candidates = graspsim::GenerateCandidates(scene);
     graspsim::QsWorkspace workspace(scene);
-    const graspsim::QsResult r = graspsim::AnalyzeCandidate(scene, candidates.at(id), &workspace);
+    const graspsim::QsResult r = graspsim::AnalyzeCandidate(scene, scene.options.quasistatic, candidates.at(id), SceneActuation(scene), &workspace).result;
     std::printf("%s: %zu candidates; candidate %d: %s, quality %.6g, epsilon %.6g, %zu contacts\n", path.c_str(),
                 candidates.size(), id, graspsim::OutcomeName(r.outcome), r.quality, r.epsilon, r.contacts.size());
     return 0;

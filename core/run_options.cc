@@ -1,0 +1,232 @@
+#include "core/run_options.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace graspsim {
+
+template <>
+const std::vector<OptionName<AnalysisModel>>& OptionNames<AnalysisModel>() {
+  static const std::vector<OptionName<AnalysisModel>> names = {
+      {AnalysisModel::kPaper, "paper"}, {AnalysisModel::kReview, "review"}, {AnalysisModel::kRobust, "robust"}};
+  return names;
+}
+
+template <>
+const std::vector<OptionName<RankingKeys>>& OptionNames<RankingKeys>() {
+  static const std::vector<OptionName<RankingKeys>> names = {
+      {RankingKeys::kModel, "model"}, {RankingKeys::kQuality, "quality"}, {RankingKeys::kForce, "force"}};
+  return names;
+}
+
+template <>
+const std::vector<OptionName<OutcomeOrder>>& OptionNames<OutcomeOrder>() {
+  static const std::vector<OptionName<OutcomeOrder>> names = {{OutcomeOrder::kModel, "model"},
+                                                               {OutcomeOrder::kFinalQpFirst, "final_qp_first"},
+                                                               {OutcomeOrder::kLinksFirst, "links_first"}};
+  return names;
+}
+
+template <>
+const std::vector<OptionName<ClosingThresholdRule>>& OptionNames<ClosingThresholdRule>() {
+  static const std::vector<OptionName<ClosingThresholdRule>> names = {{ClosingThresholdRule::kModel, "model"},
+                                                                       {ClosingThresholdRule::kFixed, "fixed"},
+                                                                       {ClosingThresholdRule::kOff, "off"},
+                                                                       {ClosingThresholdRule::kWeight, "weight"}};
+  return names;
+}
+
+template <>
+const std::vector<OptionName<PalmContacts>>& OptionNames<PalmContacts>() {
+  static const std::vector<OptionName<PalmContacts>> names = {
+      {PalmContacts::kModel, "model"}, {PalmContacts::kInQp, "in_qp"}, {PalmContacts::kIgnored, "ignored"}};
+  return names;
+}
+
+template <>
+const std::vector<OptionName<Blocking>>& OptionNames<Blocking>() {
+  static const std::vector<OptionName<Blocking>> names = {
+      {Blocking::kModel, "model"}, {Blocking::kAnyTouch, "any_touch"}, {Blocking::kOpposing, "opposing"}};
+  return names;
+}
+
+template <>
+const std::vector<OptionName<Patches>>& OptionNames<Patches>() {
+  static const std::vector<OptionName<Patches>> names = {
+      {Patches::kModel, "model"}, {Patches::kOff, "off"}, {Patches::kOn, "on"}};
+  return names;
+}
+
+template <>
+const std::vector<OptionName<WeightStage>>& OptionNames<WeightStage>() {
+  static const std::vector<OptionName<WeightStage>> names = {{WeightStage::kModel, "model"},
+                                                              {WeightStage::kOff, "off"},
+                                                              {WeightStage::kOn, "on"},
+                                                              {WeightStage::kBalanced, "balanced"}};
+  return names;
+}
+
+template <>
+const std::vector<OptionName<WeightResidual>>& OptionNames<WeightResidual>() {
+  static const std::vector<OptionName<WeightResidual>> names = {{WeightResidual::kLoad, "load"},
+                                                                 {WeightResidual::kSupported, "supported"}};
+  return names;
+}
+
+template <>
+const std::vector<OptionName<Slip>>& OptionNames<Slip>() {
+  static const std::vector<OptionName<Slip>> names = {
+      {Slip::kModel, "model"}, {Slip::kReject, "reject"}, {Slip::kSettle, "settle"}};
+  return names;
+}
+
+template <>
+const std::vector<OptionName<PlannerRanking>>& OptionNames<PlannerRanking>() {
+  static const std::vector<OptionName<PlannerRanking>> names = {
+      {PlannerRanking::kModel, "model"}, {PlannerRanking::kPaper, "paper"}, {PlannerRanking::kRobust, "robust"}};
+  return names;
+}
+
+template <>
+const std::vector<OptionName<Support>>& OptionNames<Support>() {
+  static const std::vector<OptionName<Support>> names = {{Support::kVirtual, "virtual"}, {Support::kTable, "table"}};
+  return names;
+}
+
+template <>
+const std::vector<OptionName<DynamicsEngine>>& OptionNames<DynamicsEngine>() {
+  static const std::vector<OptionName<DynamicsEngine>> names = {
+      {DynamicsEngine::kBullet, "bullet"}, {DynamicsEngine::kMujoco, "mujoco"}, {DynamicsEngine::kBoth, "both"}};
+  return names;
+}
+
+template <>
+const std::vector<OptionName<HoldTest>>& OptionNames<HoldTest>() {
+  static const std::vector<OptionName<HoldTest>> names = {{HoldTest::kGravity, "gravity"},
+                                                           {HoldTest::kDirections, "directions"}};
+  return names;
+}
+
+// The file's yes/no switches (dynamics.early_end, early_end_closing) are written true / false.
+template <>
+const std::vector<OptionName<bool>>& OptionNames<bool>() {
+  static const std::vector<OptionName<bool>> names = {{true, "true"}, {false, "false"}};
+  return names;
+}
+
+namespace {
+
+// The switch's own choice, or the model's when it says kModel.
+template <typename E>
+E Pick(E value, bool review, E paper_value, E review_value) {
+  if (value != E::kModel) return value;
+  return review ? review_value : paper_value;
+}
+
+// A named value of switch E (not a cast of an unnamed integer).
+template <typename E>
+bool Named(E value) {
+  const auto& names = OptionNames<E>();
+  return std::any_of(names.begin(), names.end(), [&](const OptionName<E>& n) { return n.value == value; });
+}
+
+// Sets *error to "<key> <what>" and returns false.
+bool Fail(std::string* error, const std::string& key, const std::string& what) {
+  if (error) *error = key + " " + what;
+  return false;
+}
+
+bool Positive(double v) { return v > 0.0 && std::isfinite(v); }
+bool NonNegative(double v) { return v >= 0.0 && std::isfinite(v); }
+
+}  // namespace
+
+bool QsSwitches::operator==(const QsSwitches& o) const {
+  return rank_by_force == o.rank_by_force && links_before_final_qp == o.links_before_final_qp &&
+         threshold == o.threshold && palm_in_qp == o.palm_in_qp && block_on_opposing == o.block_on_opposing &&
+         patches == o.patches && weight_hold == o.weight_hold && weight_where_balanced == o.weight_where_balanced &&
+         slip_settles == o.slip_settles && pose_samples == o.pose_samples;
+}
+
+QsSwitches QuasistaticOptions::Resolve() const {
+  const bool review = model == AnalysisModel::kReview || model == AnalysisModel::kRobust;
+  QsSwitches s;
+  s.rank_by_force = Pick(ranking_keys, review, RankingKeys::kQuality, RankingKeys::kForce) == RankingKeys::kForce;
+  s.links_before_final_qp =
+      Pick(outcome_order, review, OutcomeOrder::kFinalQpFirst, OutcomeOrder::kLinksFirst) == OutcomeOrder::kLinksFirst;
+  s.threshold = Pick(closing_threshold, review, ClosingThresholdRule::kFixed, ClosingThresholdRule::kOff);
+  s.palm_in_qp = Pick(palm_contacts, review, PalmContacts::kInQp, PalmContacts::kInQp) == PalmContacts::kInQp;
+  s.block_on_opposing = Pick(blocking, review, Blocking::kAnyTouch, Blocking::kAnyTouch) == Blocking::kOpposing;
+  s.patches = Pick(patches, review, Patches::kOff, Patches::kOff) == Patches::kOn;
+  const WeightStage w = Pick(weight, review, WeightStage::kOff, WeightStage::kOff);
+  s.weight_hold = w == WeightStage::kOn || w == WeightStage::kBalanced;
+  s.weight_where_balanced = w == WeightStage::kBalanced;
+  s.slip_settles = Pick(slip, review, Slip::kReject, Slip::kReject) == Slip::kSettle;
+  s.pose_samples = pose_samples >= 0 ? pose_samples : (model == AnalysisModel::kRobust ? kRobustPoseSamples : 0);
+  return s;
+}
+
+bool QuasistaticOptions::IsValid(std::string* error) const {
+  const std::string k = "quasistatic.";
+  if (!Positive(tendon_force)) return Fail(error, k + "tendon_force", "must be positive");
+  if (!Positive(unbalanced_threshold)) return Fail(error, k + "unbalanced_threshold", "must be positive");
+  if (!NonNegative(epsilon_min)) return Fail(error, k + "epsilon_min", "must be non-negative");
+  if (!Positive(contact_tolerance)) return Fail(error, k + "contact_tolerance", "must be positive");
+  if (!Positive(threshold_weight_fraction)) return Fail(error, k + "threshold_weight_fraction", "must be positive");
+  if (!Positive(weight_contact_stiffness)) return Fail(error, k + "weight_contact_stiffness", "must be positive");
+  if (pose_samples < -1) return Fail(error, k + "pose_samples", "must be at least -1");
+  if (!NonNegative(pose_error_mm)) return Fail(error, k + "pose_error_mm", "must be non-negative");
+  if (!NonNegative(pose_error_deg)) return Fail(error, k + "pose_error_deg", "must be non-negative");
+  if (max_advance_steps < 1) return Fail(error, "max_advance_steps", "must be at least 1");
+  if (!Named(model) || !Named(ranking_keys) || !Named(outcome_order) || !Named(closing_threshold) ||
+      !Named(palm_contacts) || !Named(blocking) || !Named(patches) || !Named(weight) || !Named(weight_residual) ||
+      !Named(slip))
+    return Fail(error, k + "switches", "hold a value without a name");
+  return true;
+}
+
+const std::vector<std::string>& PlannerFaces() {
+  static const std::vector<std::string> faces = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  return faces;
+}
+
+bool PlannerOptions::RobustRanking(AnalysisModel model) const {
+  if (ranking != PlannerRanking::kModel) return ranking == PlannerRanking::kRobust;
+  return model == AnalysisModel::kRobust;
+}
+
+bool PlannerOptions::IsValid(std::string* error) const {
+  if (!Positive(spacing)) return Fail(error, "planner.spacing", "must be positive");
+  if (rolls_deg.empty()) return Fail(error, "planner.rolls_deg", "must not be empty");
+  for (const std::string& f : faces)
+    if (std::find(PlannerFaces().begin(), PlannerFaces().end(), f) == PlannerFaces().end())
+      return Fail(error, "planner.faces", "has an unknown face '" + f + "'");
+  if (top < 1) return Fail(error, "planner.top", "must be at least 1");
+  if (!Positive(standoff)) return Fail(error, "planner.standoff", "must be positive");
+  if (!Named(ranking)) return Fail(error, "planner.ranking", "holds a value without a name");
+  return true;
+}
+
+bool DynamicsParams::IsValid(std::string* error) const {
+  if (!Positive(timestep)) return Fail(error, "dynamics.timestep", "must be positive");
+  if (!Positive(close_time)) return Fail(error, "dynamics.close_time", "must be positive");
+  if (!Positive(ramp_time)) return Fail(error, "dynamics.ramp_time", "must be positive");
+  if (!Positive(hold_time)) return Fail(error, "dynamics.hold_time", "must be positive");
+  if (solver_iterations < 1) return Fail(error, "dynamics.solver_iterations", "must be at least 1");
+  if (!NonNegative(joint_damping)) return Fail(error, "dynamics.joint_damping", "must be non-negative");
+  if (!Named(support) || !Named(engine) || !Named(hold_test))
+    return Fail(error, "dynamics switches", "hold a value without a name");
+  return true;
+}
+
+bool RenderSize::IsValid(std::string* error) const {
+  if (width < 16 || width > 8192 || height < 16 || height > 8192)
+    return Fail(error, "render", "image size must be within 16..8192 pixels");
+  return true;
+}
+
+bool RunOptions::IsValid(std::string* error) const {
+  return quasistatic.IsValid(error) && planner.IsValid(error) && dynamics.IsValid(error) && render.IsValid(error);
+}
+
+}  // namespace graspsim

@@ -1,0 +1,151 @@
+// The run's options (docs/design.md section 4): what a scene file says beside the hand and the
+// object, one struct per stage, every switch an enum named by core/option_names.h. The scene
+// reader converts the file's strings once into these; no stage compares option strings. Each
+// struct's IsValid checks what the reader checks, for options built in code.
+//
+// Keys read by both analyses: quasistatic.tendon_force (the actuation's final force,
+// core/actuation.h), quasistatic.contact_tolerance (the placement's gap, core/placement.h) and
+// quasistatic.unbalanced_threshold (the virtual support's force bound of the dynamic check,
+// DynamicsParams::SupportForce) live in QuasistaticOptions, where the file puts them; the other
+// stages take them from there by name, explicitly.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/option_names.h"
+
+namespace graspsim {
+
+// quasistatic.model (docs/design.md section 14, "The review model"): "paper" is the analysis as
+// the tree first shipped it; "review" settles what a review against the paper and GraspIt!
+// found; "robust" is the review's switches with pose samples and the robust ranking.
+enum class AnalysisModel { kPaper, kReview, kRobust };
+// Each switch below is kModel (follow `model`) or one explicit choice, for ablations.
+enum class RankingKeys { kModel, kQuality, kForce };            // |o| (ties 1e-9) | |o_f| then epsilon
+enum class OutcomeOrder { kModel, kFinalQpFirst, kLinksFirst };
+enum class ClosingThresholdRule { kModel, kFixed, kOff, kWeight };  // unbalanced_threshold | none | a share of m g
+enum class PalmContacts { kModel, kInQp, kIgnored };            // ignored: left out of the QP, kept for epsilon
+enum class Blocking { kModel, kAnyTouch, kOpposing };           // opposing: only a contact the link moves into
+enum class Patches { kModel, kOff, kOn };                       // on: the contact polygon's corners
+// The weight through the compliance (section 14): kOn makes a grasp stable only when it also
+// holds its weight; kBalanced judges only the grasps whose final QP balances the object within
+// unbalanced_threshold (force, and torque over rho); kModel is off under every model.
+enum class WeightStage { kModel, kOff, kOn, kBalanced };
+enum class WeightResidual { kLoad, kSupported };                // the final QP's unbalanced wrench
+// Slip that settles (section 14): kSettle lets a finger that slips move until it balances again
+// or leaves the object; kReject ends the analysis at the slip (the paper's rule).
+enum class Slip { kModel, kReject, kSettle };
+// planner.ranking: the model's keys, or weight margin, robustness, epsilon first (quasistatic/ranking.h).
+enum class PlannerRanking { kModel, kPaper, kRobust };
+
+// The switches of QuasistaticOptions resolved by the model: what the analysis uses.
+struct QsSwitches {
+  bool rank_by_force{false};          // rank by |o_f| then epsilon, ties at the QP's accuracy
+  bool links_before_final_qp{false};  // fewer than two touching links ends before the final QP
+  ClosingThresholdRule threshold{ClosingThresholdRule::kFixed};  // never kModel
+  bool palm_in_qp{true};              // palm contacts enter the contact-force QP
+  bool block_on_opposing{false};      // a contact blocks its finger only when it opposes the motion
+  bool patches{false};                // convex-part contacts are their contact polygons' corners
+  bool weight_hold{false};            // a stable grasp must also hold its weight (weight_hold.h)
+  bool weight_where_balanced{false};  // ... judged only where the final QP balances the object
+  bool slip_settles{false};           // a slipping finger slides until it balances (slip_settle.h)
+  int pose_samples{0};                // perturbed palm poses per stable grasp (0: no robustness)
+  bool operator==(const QsSwitches& o) const;
+  bool operator!=(const QsSwitches& o) const { return !(*this == o); }
+};
+
+// The pose samples of the robust model when quasistatic.pose_samples follows the model.
+inline constexpr int kRobustPoseSamples = 16;
+
+// The quasistatic stage (section `quasistatic:` of a scene file, and what no file says).
+struct QuasistaticOptions {
+  double tendon_force{40.0};         // final actuator force alpha (N)
+  double unbalanced_threshold{1.0};  // |o_f| above which a closing contact pushes the object (N)
+  double epsilon_min{0.05};          // GWS epsilon below which a final grasp is pruned
+  double contact_tolerance{1e-4};    // distance at which a link touches the object (m)
+  AnalysisModel model{AnalysisModel::kPaper};
+  RankingKeys ranking_keys{RankingKeys::kModel};
+  OutcomeOrder outcome_order{OutcomeOrder::kModel};
+  ClosingThresholdRule closing_threshold{ClosingThresholdRule::kModel};
+  double threshold_weight_fraction{1.0};  // closing threshold per weight m g under kWeight (-)
+  PalmContacts palm_contacts{PalmContacts::kModel};
+  Blocking blocking{Blocking::kModel};
+  Patches patches{Patches::kModel};
+  WeightStage weight{WeightStage::kModel};
+  double weight_contact_stiffness{1e4};  // contact spring of the weight stage (N/m)
+  WeightResidual weight_residual{WeightResidual::kLoad};
+  Slip slip{Slip::kModel};
+  // Pose-error robustness of the stable grasps (docs/design.md section 14, "Pose error").
+  int pose_samples{-1};              // perturbed palm poses per stable grasp; 0 off; -1 the model's (robust 16, else 0)
+  double pose_error_mm{5.0};         // bound of each palm translation component (mm, as written in the file)
+  double pose_error_deg{5.0};        // bound of each palm rotation-vector component (deg, as written in the file)
+  // Not in a scene file:
+  std::string dump_qp_dir;           // when set, every QP is written there as JSON
+  int max_advance_steps{400};        // conservative-advancement iterations per event before giving up
+
+  // The switches as used: each kModel resolved by `model` (the robust model has the review
+  // model's switches, and pose samples).
+  QsSwitches Resolve() const;
+  bool IsValid(std::string* error) const;
+};
+
+// The candidate planner and the ranking (section `planner:`).
+struct PlannerOptions {
+  double spacing{0.015};                          // grid spacing over a bounding-box face (m)
+  std::vector<double> rolls_deg{0.0, 90.0};       // hand roll about the approach (deg)
+  std::vector<std::string> faces{"+x", "-x", "+y", "-y", "+z", "-z"};  // box faces to approach
+  int top{10};                                    // number of best grasps kept
+  double standoff{0.02};                          // start distance outside the box (m)
+  PlannerRanking ranking{PlannerRanking::kModel}; // kModel: robust under quasistatic.model robust
+
+  // planner.ranking resolved: true for the robust ranking under `model`.
+  bool RobustRanking(AnalysisModel model) const;
+  bool IsValid(std::string* error) const;
+};
+
+// The bounding-box faces a candidate may approach, in the planner's order.
+const std::vector<std::string>& PlannerFaces();
+
+enum class Support { kVirtual, kTable };
+// The physics engine(s) of the dynamic check (docs/design.md section 7a); kBoth runs both and
+// calls a grasp held only when both hold it.
+enum class DynamicsEngine { kBullet, kMujoco, kBoth };
+// The hold of the dynamic check (docs/design.md section 7): gravity along world -z, or that and
+// then gravity along each of the six hand axes, each hold from the end of the same closing.
+enum class HoldTest { kGravity, kDirections };
+
+// The dynamic check as the scene file says it (section `dynamics:`); dynamics/dynamics_options.h
+// holds what no file says.
+struct DynamicsParams {
+  double timestep{0.001};      // s
+  double close_time{1.0};      // s, the closing (at most, with early_end_closing)
+  double ramp_time{1.0};       // s, tendon ramp 0 -> tendon_force (capped at close_time)
+  double hold_time{1.5};       // s, gravity on, support off
+  Support support{Support::kVirtual};
+  int solver_iterations{50};
+  double joint_damping{0.002}; // N m s / rad
+  DynamicsEngine engine{DynamicsEngine::kBullet};
+  bool early_end{true};        // end the hold once the verdict is settled
+  bool early_end_closing{true};  // end the closing once the ramp is over and the grasp has settled
+  HoldTest hold_test{HoldTest::kGravity};
+  bool IsValid(std::string* error) const;
+};
+
+// The picture size (section `render:`).
+struct RenderSize {
+  int width{800};              // pixels
+  int height{600};
+  bool IsValid(std::string* error) const;
+};
+
+// Everything a scene file says beside the hand, the object and the contact.
+struct RunOptions {
+  QuasistaticOptions quasistatic;
+  PlannerOptions planner;
+  DynamicsParams dynamics;
+  RenderSize render;
+  bool IsValid(std::string* error) const;
+};
+
+}  // namespace graspsim
