@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <thread>
 
 #include "core/error.h"
@@ -86,6 +87,8 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
   const int threads = options.threads > 0 ? options.threads
                                           : std::max(1u, std::thread::hardware_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  std::string error;
+  if (!scene.options.IsValid(&error)) throw std::invalid_argument(scene.path + ": " + error);
   if (!options.dump_qp_dir.empty()) std::filesystem::create_directories(options.dump_qp_dir);
   SceneRun run;
   run.name = scene.name;

@@ -300,6 +300,9 @@ PYBIND11_MODULE(graspsim, m) {
       .def_readonly("message", &QsResult::message, "Why the analysis ended as it did.")
       .def_readonly("weight_margin", &QsResult::weight_margin,
                     "Largest multiple of the weight held through the compliance (-1 when not computed).")
+      .def_readonly("robustness", &QsResult::robustness,
+                    "Share of the perturbed palm poses that stay stable, in [0, 1] (-1 when not computed: "
+                    "not stable, or no pose samples).")
       .def_property_readonly("palm", [](const QsResult& r) { return PoseMatrix(r.palm_in_object); },
                              "Palm pose in the object frame after the placement, 4 x 4.")
       .def_property_readonly("final_q", [](const QsResult& r) -> VecX { return r.final_q; },
@@ -319,7 +322,7 @@ PYBIND11_MODULE(graspsim, m) {
       .def_readonly("rho", &QsResult::rho, "Torque scale: largest com-vertex distance (m).")
       .def_readonly("num_qps", &QsResult::num_qps, "QPs solved.")
       .def_readonly("num_distance_queries", &QsResult::num_distance_queries, "Link-object distance queries.")
-      .def_readonly("seconds", &QsResult::seconds, "Time of the placement and the analysis in C++ (s).")
+      .def_readonly("seconds", &QsResult::seconds, "Time of the placement, the analysis and the pose robustness in C++ (s).")
       .def_readonly("qp_seconds", &QsResult::qp_seconds, "Of which in the QP solver (s).")
       .def("__repr__", [](const QsResult& r) {
         return "<graspsim.QsResult " + std::string(OutcomeName(r.outcome)) + ", quality " +
@@ -470,7 +473,8 @@ PYBIND11_MODULE(graspsim, m) {
       },
       py::arg("scene"), py::arg("candidate"), py::arg("design") = py::none(),
       "The quasistatic analysis of one candidate (a Candidate or its id): the placement, then "
-      "Algorithm 1 and the GWS epsilon, as `simulate` does it. `design` = (torque_ratio, "
+      "Algorithm 1, the GWS epsilon and, for a stable grasp under pose samples (the robust "
+      "model), its pose robustness, as `simulate` does it (one function for both). `design` = (torque_ratio, "
       "stiffness_ratio) analyses the hand with those design ratios instead of its file's. "
       "Returns a graspsim.QsResult.");
 

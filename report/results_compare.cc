@@ -11,8 +11,11 @@ namespace {
 
 using nlohmann::json;
 
-// Keys whose values are not results: timings and the software that wrote the file.
-bool Ignored(const std::string& key) { return key == "timing" || key == "software"; }
+// Keys whose values are not results: timings and the software that wrote the file; at the top,
+// the run's options as given and as used (results_io.h), which "parameters" already holds.
+bool Ignored(const std::string& path, const std::string& key) {
+  return key == "timing" || key == "software" || (path.empty() && key == "options");
+}
 
 struct Comparer {
   double tolerance;
@@ -45,7 +48,7 @@ struct Comparer {
       for (auto it = e.begin(); it != e.end(); ++it) keys.insert(it.key());
       for (auto it = a.begin(); it != a.end(); ++it) keys.insert(it.key());
       for (const std::string& k : keys) {
-        if (Ignored(k)) continue;
+        if (Ignored(path, k)) continue;
         const bool in_e = e.contains(k), in_a = a.contains(k);
         if (in_e && in_a) Compare(e[k], a[k], path + "/" + k);
         else if (in_e) Report(path + "/" + k + ": missing");

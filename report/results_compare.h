@@ -1,7 +1,8 @@
 // Comparing two results.json files: what a change meant to leave results alone must leave the
-// same (docs/design.md section 15). Timings and the software version are not compared, and the
-// "parameters" object may gain keys; everything else must be equal, numbers to within a
-// relative tolerance (0: bit-identical).
+// same (docs/design.md section 15). Timings, the software version and the top-level "options"
+// block (the run's options given and used) are not compared, and the "parameters" object may
+// gain keys; everything else must be equal, numbers to within a relative tolerance (0:
+// bit-identical).
 #pragma once
 
 #include <string>

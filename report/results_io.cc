@@ -106,6 +106,38 @@ json ParametersJson(const Scene& scene, const PipelineOptions& options, const ch
   return out;
 }
 
+// The run's options (beside "parameters", which results.json has always written): "given", each
+// section's keys as the scene file has them (its defaults filled in), and "used", the switches
+// the analysis and the ranking ran with once the model resolved every "model" (a reader needs
+// no model table to know what ran).
+json OptionsJson(const Scene& scene, const RunOptions& options) {
+  json given = json::object();
+  for (const ParamSection& section : SceneParamSections()) {
+    if (section.name == "contact") continue;  // the scene's, not an option
+    json keys = json::object();
+    for (const SceneParam& p : section.params) keys[p.key] = ToJson(p.get(scene.contact, options));
+    given[section.name] = keys;
+  }
+  const QsSwitches s = options.quasistatic.Resolve();
+  json used = {
+      {"model", OptionToString(options.quasistatic.model)},
+      {"ranking_keys", OptionToString(s.rank_by_force ? RankingKeys::kForce : RankingKeys::kQuality)},
+      {"outcome_order",
+       OptionToString(s.links_before_final_qp ? OutcomeOrder::kLinksFirst : OutcomeOrder::kFinalQpFirst)},
+      {"closing_threshold", OptionToString(s.threshold)},
+      {"palm_contacts", OptionToString(s.palm_in_qp ? PalmContacts::kInQp : PalmContacts::kIgnored)},
+      {"blocking", OptionToString(s.block_on_opposing ? Blocking::kOpposing : Blocking::kAnyTouch)},
+      {"patches", OptionToString(s.patches ? Patches::kOn : Patches::kOff)},
+      {"weight", OptionToString(!s.weight_hold              ? WeightStage::kOff
+                                : s.weight_where_balanced ? WeightStage::kBalanced
+                                                          : WeightStage::kOn)},
+      {"slip", OptionToString(s.slip_settles ? Slip::kSettle : Slip::kReject)},
+      {"pose_samples", s.pose_samples},
+      {"ranking", OptionToString(options.planner.RobustRanking(options.quasistatic.model) ? PlannerRanking::kRobust
+                                                                                          : PlannerRanking::kPaper)}};
+  return {{"given", given}, {"used", used}};
+}
+
 json ConfusionJson(const ConfusionMatrix& c) {
   return {{"stable_held", c.stable_held}, {"stable_not_held", c.stable_dropped},
           {"unstable_held", c.unstable_held}, {"unstable_not_held", c.unstable_dropped},
@@ -174,6 +206,7 @@ std::string ResultsJson(const Scene& scene, const SceneRun& run, const PipelineO
       {"software", {{"name", "graspsim"}, {"version", GRASPSIM_VERSION}}},
       {"scene", {{"name", scene.name}, {"path", scene.path}, {"files", scene.files_read}}},
       {"parameters", ParametersJson(scene, options, mode)},
+      {"options", OptionsJson(scene, scene.options)},
       {"object", object},
       {"summary",
        {{"generated", run.num_generated}, {"analysed", static_cast<int>(run.records.size())},
