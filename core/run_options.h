@@ -3,11 +3,11 @@
 // reader converts the file's strings once into these; no stage compares option strings. Each
 // struct's IsValid checks what the reader checks, for options built in code.
 //
-// Keys read by both analyses: quasistatic.tendon_force (the actuation's final force,
-// core/actuation.h), quasistatic.contact_tolerance (the placement's gap, core/placement.h) and
-// quasistatic.unbalanced_threshold (the virtual support's force bound of the dynamic check,
-// DynamicsParams::SupportForce) live in QuasistaticOptions, where the file puts them; the other
-// stages take them from there by name, explicitly.
+// Keys read by both analyses live in QuasistaticOptions, where the file puts them, and each other
+// reader names them: quasistatic.tendon_force is the actuation's final force (SceneActuation,
+// core/actuation.h), quasistatic.contact_tolerance the placement's gap (PlacementGap,
+// core/placement.h) and quasistatic.unbalanced_threshold the force bound of the dynamic check's
+// virtual support (dynamics/protocol.cc).
 #pragma once
 
 #include <string>

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/atomic_file.h"
+#include "experiment/pipeline.h"
 
 namespace graspsim {
 namespace {
@@ -129,8 +130,11 @@ CorpusTotals WriteCorpusSummary(const Manifest& manifest, const std::string& dir
                     {"objects", rows},
                     {"totals", jtotals}};
 
-  const bool with_dynamics = dynamics != "none";
-  const bool dynamics_all = dynamics == "all";
+  // The objects' results.json name the run's dynamics mode; read back through its name table.
+  PipelineOptions::DynamicsMode mode = PipelineOptions::DynamicsMode::kNone;
+  StringToOption(dynamics, &mode);
+  const bool with_dynamics = mode != PipelineOptions::DynamicsMode::kNone;
+  const bool dynamics_all = mode == PipelineOptions::DynamicsMode::kAll;
   std::ostringstream md;
   md << "# Corpus " << manifest.name << ": " << totals.objects << " objects, " << loaded << " loaded, "
      << totals.failed << " failed\n\n"
