@@ -9,7 +9,8 @@
 #include "core/candidates.h"
 #include "core/error.h"
 #include "core/scene.h"
-#include "quasistatic/grasp_analysis.h"
+#include "core/actuation.h"
+#include "quasistatic/analysis_stage.h"
 
 int main(int argc, char** argv) {
   const int id = argc > 1 ? std::atoi(argv[1]) : 12;
@@ -18,7 +19,9 @@ int main(int argc, char** argv) {
     const graspsim::Scene scene = graspsim::LoadScene(path);
     const std::vector<graspsim::Candidate> candidates = graspsim::GenerateCandidates(scene);
     graspsim::QsWorkspace workspace(scene);
-    const graspsim::QsResult r = graspsim::AnalyzeCandidate(scene, scene.options.quasistatic, candidates.at(id), SceneActuation(scene), &workspace).result;
+    const graspsim::QsResult r = graspsim::AnalyzeCandidate(scene, scene.options.quasistatic, candidates.at(id),
+                                                            graspsim::SceneActuation(scene), &workspace)
+                                     .result;
     std::printf("%s: %zu candidates; candidate %d: %s, quality %.6g, epsilon %.6g, %zu contacts\n", path.c_str(),
                 candidates.size(), id, graspsim::OutcomeName(r.outcome), r.quality, r.epsilon, r.contacts.size());
     return 0;
