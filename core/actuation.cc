@@ -59,8 +59,8 @@ Actuation HandActuation(const Hand& hand, double tendon_force, double default_da
   return a;
 }
 
-Actuation SceneActuation(const Scene& scene) {
-  return HandActuation(scene.hand, scene.options.quasistatic.tendon_force, scene.options.dynamics.joint_damping);
+Actuation SceneActuation(const Scene& scene, const RunOptions& options) {
+  return HandActuation(scene.hand, options.quasistatic.tendon_force, options.dynamics.joint_damping);
 }
 
 Actuation WithDesignRatios(const Hand& hand, Actuation actuation, double torque_ratio,

@@ -17,6 +17,7 @@
 namespace graspsim {
 
 struct Scene;
+struct RunOptions;  // core/run_options.h
 
 struct Actuation {
   MatX moment_arms;           // R: r_jt (m), joints x tendons
@@ -44,8 +45,9 @@ struct Actuation {
 // `tendons` gets one tendon of max force `tendon_force` with its joints' moment arms; a hand with
 // them ignores `tendon_force`.
 Actuation HandActuation(const Hand& hand, double tendon_force, double default_damping = 0.0);
-// The scene's actuation: its hand's, its quasistatic.tendon_force, its dynamics.joint_damping.
-Actuation SceneActuation(const Scene& scene);
+// The scene's actuation under the run's options: its hand's, quasistatic.tendon_force (the final
+// force of both analyses) and dynamics.joint_damping.
+Actuation SceneActuation(const Scene& scene, const RunOptions& options);
 
 // r_jt = torque_ratio r_root,t (for every tendon t) and k_j = stiffness_ratio k_root for every
 // joint of a finger after its first (docs/design.md section 3's design ratios).

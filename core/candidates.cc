@@ -29,13 +29,13 @@ std::vector<double> GridOffsets(double extent, double spacing) {
 
 }  // namespace
 
-std::vector<Candidate> GenerateCandidates(const Scene& scene) {
+std::vector<Candidate> GenerateCandidates(const Scene& scene, const PlannerOptions& planner) {
   const BoundingBox& box = scene.object.bbox;
   const Vec3 centre = box.Center();
   const Vec3 size = box.Size();
-  const double back = RestReach(scene.hand) + scene.options.planner.standoff;
+  const double back = RestReach(scene.hand) + planner.standoff;
   std::vector<Candidate> out;
-  for (const std::string& face : scene.options.planner.faces) {
+  for (const std::string& face : planner.faces) {
     const int axis = face[1] - 'x';
     const double sign = face[0] == '+' ? 1.0 : -1.0;
     // The two in-face axes, in cyclic order after the face's own axis.
@@ -43,7 +43,7 @@ std::vector<Candidate> GenerateCandidates(const Scene& scene) {
     const Vec3 approach = -sign * Vec3::Unit(axis);  // inward normal of the face
     Vec3 face_centre = centre;
     face_centre[axis] = sign > 0 ? box.max[axis] : box.min[axis];
-    for (double roll_deg : scene.options.planner.rolls_deg) {
+    for (double roll_deg : planner.rolls_deg) {
       const double roll = Deg2Rad(roll_deg);
       const Vec3 u = Vec3::Unit(u_axis);
       const Vec3 x_axis = std::cos(roll) * u + std::sin(roll) * approach.cross(u);
@@ -51,8 +51,8 @@ std::vector<Candidate> GenerateCandidates(const Scene& scene) {
       start.linear().col(0) = x_axis;
       start.linear().col(1) = approach.cross(x_axis);
       start.linear().col(2) = approach;
-      for (double du : GridOffsets(size[u_axis], scene.options.planner.spacing))
-        for (double dv : GridOffsets(size[v_axis], scene.options.planner.spacing)) {
+      for (double du : GridOffsets(size[u_axis], planner.spacing))
+        for (double dv : GridOffsets(size[v_axis], planner.spacing)) {
           Candidate c;
           c.id = static_cast<int>(out.size());
           c.face = face;
@@ -61,7 +61,7 @@ std::vector<Candidate> GenerateCandidates(const Scene& scene) {
           c.face_point = face_centre + du * Vec3::Unit(u_axis) + dv * Vec3::Unit(v_axis);
           c.start = start;
           c.start.translation() = c.face_point - back * approach;
-          c.standoff = scene.options.planner.standoff;
+          c.standoff = planner.standoff;
           out.push_back(c);
         }
     }

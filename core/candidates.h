@@ -22,6 +22,6 @@ struct Candidate {
 // Deterministic candidate list for the scene: for each face in planner.faces, each roll, each
 // grid point (spacing planner.spacing, centred on the face), the hand placed `standoff` outside
 // the box with its +z along the approach and its +x along one face axis rotated by the roll.
-std::vector<Candidate> GenerateCandidates(const Scene& scene);
+std::vector<Candidate> GenerateCandidates(const Scene& scene, const PlannerOptions& planner);
 
 }  // namespace graspsim

@@ -5,14 +5,14 @@
 
 namespace graspsim {
 
-Placement Place(const Scene& scene, const Candidate& candidate, CollisionWorld* world) {
-  const double gap = PlacementGap(scene);
+Placement Place(const Scene& scene, const Candidate& candidate, double contact_tolerance, CollisionWorld* world) {
+  const double gap = PlacementGap(contact_tolerance);
   const VecX rest = scene.hand.RestPosture();
   const Vec3 dir = candidate.start.linear().col(2);
   // Far enough to cross the whole box from the start point.
   const double reach = (scene.object.bbox.Size().norm()) +
                        (candidate.face_point - candidate.start.translation()).norm();
-  const double tolerance = 0.25 * scene.options.quasistatic.contact_tolerance;
+  const double tolerance = 0.25 * contact_tolerance;
   Placement result;
   result.palm_in_object = candidate.start;
   result.q = rest;

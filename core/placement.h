@@ -17,13 +17,14 @@ struct Placement {
 };
 
 // The gap the placement leaves between the first link and the object: half the contact
-// tolerance, so that the first link is in contact (m).
-inline double PlacementGap(const Scene& scene) { return 0.5 * scene.options.quasistatic.contact_tolerance; }
+// tolerance (quasistatic.contact_tolerance, m), so that the first link is in contact (m).
+inline double PlacementGap(double contact_tolerance) { return 0.5 * contact_tolerance; }
 
 // Advances the rest-posture hand from candidate.start along its +z by conservative advancement
-// on distances until a link is within PlacementGap(scene); contact = false when nothing is
-// touched within reach or the start already penetrates.
-Placement Place(const Scene& scene, const Candidate& candidate, CollisionWorld* world);
+// on distances until a link is within PlacementGap(contact_tolerance); contact = false when
+// nothing is touched within reach or the start already penetrates. `contact_tolerance` is
+// quasistatic.contact_tolerance (m), for both analyses.
+Placement Place(const Scene& scene, const Candidate& candidate, double contact_tolerance, CollisionWorld* world);
 
 // A placement given directly: the palm at `palm_in_object`, the hand at rest (tests, poses of
 // the user's own).

@@ -207,15 +207,40 @@ bool PlannerOptions::IsValid(std::string* error) const {
   return true;
 }
 
-bool DynamicsParams::IsValid(std::string* error) const {
+bool DynamicsOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& what) {
+    if (error) *error = "DynamicsOptions: " + what;
+    return false;
+  };
   if (!Positive(timestep)) return Fail(error, "dynamics.timestep", "must be positive");
-  if (!Positive(close_time)) return Fail(error, "dynamics.close_time", "must be positive");
-  if (!Positive(ramp_time)) return Fail(error, "dynamics.ramp_time", "must be positive");
-  if (!Positive(hold_time)) return Fail(error, "dynamics.hold_time", "must be positive");
+  // A scene file's times are positive; in code a closing or a hold may be left out (0).
+  if (!NonNegative(close_time)) return Fail(error, "dynamics.close_time", "must be non-negative");
+  if (!NonNegative(ramp_time)) return Fail(error, "dynamics.ramp_time", "must be non-negative");
+  if (!NonNegative(hold_time)) return Fail(error, "dynamics.hold_time", "must be non-negative");
   if (solver_iterations < 1) return Fail(error, "dynamics.solver_iterations", "must be at least 1");
   if (!NonNegative(joint_damping)) return Fail(error, "dynamics.joint_damping", "must be non-negative");
   if (!Named(support) || !Named(engine) || !Named(hold_test))
     return Fail(error, "dynamics switches", "hold a value without a name");
+  if (!(gravity >= 0.0)) return fail("gravity must be >= 0");
+  if (!(held_displacement > 0.0)) return fail("held_displacement must be > 0");
+  if (!(held_rotation_deg > 0.0)) return fail("held_rotation_deg must be > 0");
+  if (held_min_links < 0) return fail("held_min_links must be >= 0");
+  if (!(eject_displacement > 0.0)) return fail("eject_displacement must be > 0");
+  if (!(drop_displacement >= held_displacement)) return fail("drop_displacement must be >= held_displacement");
+  if (!(max_penetration > 0.0)) return fail("max_penetration must be > 0");
+  if (!(slip_window > 0.0)) return fail("slip_window must be > 0");
+  if (!(contact_distance >= 0.0)) return fail("contact_distance must be >= 0");
+  if (!(support_travel > 0.0)) return fail("support_travel must be > 0");
+  if (!(table_friction >= 0.0)) return fail("table_friction must be >= 0");
+  if (!(solver_residual >= 0.0)) return fail("solver_residual must be >= 0");
+  if (!(contact_processing_threshold >= 0.0)) return fail("contact_processing_threshold must be >= 0");
+  if (!(settle_window > 0.0)) return fail("settle_window must be > 0");
+  if (!(settle_speed >= 0.0) || !(settle_speed_change >= 0.0) || !(settle_angular_speed >= 0.0) ||
+      !(settle_angular_change >= 0.0))
+    return fail("settle speeds must be >= 0");
+  if (!(settle_margin > 0.0 && settle_margin <= 1.0)) return fail("settle_margin must be in (0, 1]");
+  if (!(settle_outside >= 1.0)) return fail("settle_outside must be >= 1");
+  if (!(close_joint_speed >= 0.0)) return fail("close_joint_speed must be >= 0");
   return true;
 }
 

@@ -3,17 +3,19 @@
 // reader converts the file's strings once into these; no stage compares option strings. Each
 // struct's IsValid checks what the reader checks, for options built in code.
 //
-// Keys read by both analyses live in QuasistaticOptions, where the file puts them, and each other
-// reader names them: quasistatic.tendon_force is the actuation's final force (SceneActuation,
-// core/actuation.h), quasistatic.contact_tolerance the placement's gap (PlacementGap,
+// The options travel beside the scene (core/scene.h, SceneFile) and every stage takes them
+// explicitly. Keys read by both analyses live in QuasistaticOptions, where the file puts them, and
+// each other reader names them: quasistatic.tendon_force is the actuation's final force
+// (SceneActuation, core/actuation.h), quasistatic.contact_tolerance the placement's gap (Place,
 // core/placement.h) and quasistatic.unbalanced_threshold the force bound of the dynamic check's
-// virtual support (dynamics/protocol.cc).
+// virtual support (GraspSimulator, dynamics/dynamic_grasp.h).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "core/option_names.h"
+#include "core/types.h"
 
 namespace graspsim {
 
@@ -115,9 +117,10 @@ enum class DynamicsEngine { kBullet, kMujoco, kBoth };
 // then gravity along each of the six hand axes, each hold from the end of the same closing.
 enum class HoldTest { kGravity, kDirections };
 
-// The dynamic check as the scene file says it (section `dynamics:`); dynamics/dynamics_options.h
-// holds what no file says.
-struct DynamicsParams {
+// The dynamic check (section `dynamics:` of a scene file, and what no file says: verdict
+// thresholds and modelling details; SI units).
+struct DynamicsOptions {
+  // The scene file's keys:
   double timestep{0.001};      // s
   double close_time{1.0};      // s, the closing (at most, with early_end_closing)
   double ramp_time{1.0};       // s, tendon ramp 0 -> tendon_force (capped at close_time)
@@ -129,6 +132,43 @@ struct DynamicsParams {
   bool early_end{true};        // end the hold once the verdict is settled
   bool early_end_closing{true};  // end the closing once the ramp is over and the grasp has settled
   HoldTest hold_test{HoldTest::kGravity};
+  // Not in a scene file:
+  double gravity{kStandardGravity};  // m/s^2, along world -z (hold; closing too on a table)
+  double held_displacement{0.02};    // m, com motion relative to the palm over the hold
+  double held_rotation_deg{20.0};    // deg, rotation relative to the palm over the hold
+  int held_min_links{2};             // hand links (palm included) touching at the end
+  double eject_displacement{0.05};   // m, com motion relative to the palm while closing
+  double drop_displacement{0.05};    // m, the hold stops early once the object moved this far
+  double max_penetration{0.01};      // m, deeper hand-object penetration is a kSimError
+  double slip_window{0.5};           // s, slip speed measured over the last slip_window
+  double contact_distance{0.001};    // m, a link touches the object at a contact this close
+  double support_travel{0.002};      // m, offset at which the virtual support saturates
+  double table_friction{0.5};        // table-object Coulomb friction (kTable)
+  double solver_residual{0.0};       // Bullet's least-squares residual to stop iterating early
+                                     // (squared impulse, (N s)^2); 0: always solver_iterations
+  // Bullet only (docs/design.md section 7, "The collision side"). m, a hand-object or
+  // table-object contact point farther apart than this is kept in its manifold (and counts for
+  // touching) but gives the solver no rows; infinity (Bullet's default): every point of the
+  // manifold, out to the contact breaking threshold.
+  double contact_processing_threshold{1e-4};
+  // Bullet only: box-hull pairs that a separating axis proves farther apart than Bullet would
+  // report a contact skip its GJK for the step; the contacts, and so the run, are the same.
+  bool separation_pretest{true};
+  bool early_exit{true};             // stop once ejected or dropped
+  // Early end of a settled hold (scene key dynamics.early_end; docs/design.md section 7).
+  double settle_window{0.1};         // s, window over which the object must rest
+  double settle_speed{0.001};        // m/s, com speed relative to the palm in each half-window
+  double settle_speed_change{0.0005};// m/s, change of that speed between the halves
+  double settle_angular_speed{0.0175};   // rad/s (1 deg/s), the same for the rotation
+  double settle_angular_change{0.00873}; // rad/s (0.5 deg/s)
+  double settle_margin{0.5};         // extrapolated motion must stay below this share of the held limits
+  double settle_outside{1.2};        // ... or the motion less its extrapolation above this multiple of them
+  // Early end of a settled closing (scene key dynamics.early_end_closing; docs/design.md section 7):
+  // over the last settle_window with the tendon at its full force, the object rests as in the hold
+  // (settle_speed, settle_angular_speed and their changes), every joint turns slower than
+  // close_joint_speed over each half-window and the set of touching links does not change.
+  double close_joint_speed{0.1};     // rad/s (5.7 deg/s), every joint's mean rate over each half-window
+
   bool IsValid(std::string* error) const;
 };
 
@@ -143,7 +183,7 @@ struct RenderSize {
 struct RunOptions {
   QuasistaticOptions quasistatic;
   PlannerOptions planner;
-  DynamicsParams dynamics;
+  DynamicsOptions dynamics;
   RenderSize render;
   bool IsValid(std::string* error) const;
 };

@@ -225,11 +225,13 @@ ParamValue ReadParam(const YamlReader& r, const SceneParam& p, const ParamValue&
   r.Fail(p.key, "unsupported parameter kind");
 }
 
-void ReadSection(const YamlReader& r, const ParamSection& section, Scene* scene) {
+void ReadSection(const YamlReader& r, const ParamSection& section, SceneFile* file) {
   std::set<std::string> keys;
   for (const SceneParam& p : section.params) keys.insert(p.key);
   r.AllowOnly(keys);
-  for (const SceneParam& p : section.params) p.set(&scene->contact, &scene->options, ReadParam(r, p, p.get(scene->contact, scene->options)));
+  ContactParams& contact = file->scene.contact;
+  for (const SceneParam& p : section.params)
+    p.set(&contact, &file->options, ReadParam(r, p, p.get(contact, file->options)));
 }
 
 // Parts with more triangles than this are tested for convexity against their hull (the direct
@@ -359,9 +361,11 @@ SceneObject MakeSceneObject(Mesh mesh, double mass, const std::string& source, c
   return obj;
 }
 
-Scene LoadScene(const std::string& path, const WarningSink& warn) {
+SceneFile LoadSceneFile(const std::string& path, const WarningSink& warn) {
   const YAML::Node root = LoadYamlFile(path);
-  Scene scene;
+  SceneFile file;
+  Scene& scene = file.scene;
+  QuasistaticOptions& qs = file.options.quasistatic;
   scene.path = path;
   scene.files_read.push_back(path);
   const YamlReader r(root, path, "");
@@ -379,17 +383,29 @@ Scene LoadScene(const std::string& path, const WarningSink& warn) {
   scene.hand = LoadHand(Resolve(dir, r.String("hand")), &scene.files_read, keep);
   ReadObject(r.Child("object"), dir, keep, &scene);
   for (const ParamSection& section : SceneParamSections())
-    if (r.Has(section.name)) ReadSection(r.Child(section.name), section, &scene);
+    if (r.Has(section.name)) ReadSection(r.Child(section.name), section, &file);
   if (!scene.hand.tendons.empty()) {
     // Each tendon has its own max_force; the ramp ends at the largest (docs/design.md section 4).
     if (r.Has("quasistatic") && r.Child("quasistatic").Has("tendon_force"))
       r.Child("quasistatic").Fail("tendon_force", "is set by the hand's tendons (each its own max_force); remove it");
-    scene.options.quasistatic.tendon_force = scene.hand.max_force;
+    qs.tendon_force = scene.hand.max_force;
   }
-  if (scene.options.quasistatic.tendon_force > scene.hand.max_force + 1e-9)
+  if (qs.tendon_force > scene.hand.max_force + 1e-9)
     r.Fail("quasistatic", "tendon_force exceeds the hand's max_force (" +
                               std::to_string(scene.hand.max_force) + " N)");
-  return scene;
+  return file;
+}
+
+Scene LoadScene(const std::string& path, const WarningSink& warn) { return LoadSceneFile(path, warn).scene; }
+
+RunOptions HandRunOptions(const Hand& hand, const std::string& source) {
+  RunOptions options;
+  QuasistaticOptions& qs = options.quasistatic;
+  if (!hand.tendons.empty()) qs.tendon_force = hand.max_force;  // the ramp's end
+  if (qs.tendon_force > hand.max_force + 1e-9)
+    throw InputError(source, "the default tendon_force (" + std::to_string(qs.tendon_force) +
+                                 " N) exceeds the hand's max_force (" + std::to_string(hand.max_force) + " N)");
+  return options;
 }
 
 }  // namespace graspsim

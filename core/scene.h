@@ -1,6 +1,8 @@
-// The immutable, validated scene: a hand, an object, the contact and the run options
-// (docs/design.md section 4). Every field maps to one YAML key; defaults are the documented ones.
-// The run parameters' keys, units, meanings and checks are described in core/scene_params.h.
+// The immutable, validated scene: what is simulated, a hand, an object and their contact
+// (docs/design.md section 4). A scene file also gives the run's options (core/run_options.h),
+// which travel beside the scene (SceneFile) and which every stage takes explicitly. Every field
+// maps to one YAML key; defaults are the documented ones. The run parameters' keys, units,
+// meanings and checks are described in core/scene_params.h.
 #pragma once
 
 #include <string>
@@ -46,12 +48,25 @@ struct Scene {
   Hand hand;
   SceneObject object;
   ContactParams contact;
-  RunOptions options;                 // the file's run options (core/run_options.h)
   std::vector<std::string> warnings;  // every warning given while loading, in order
 };
 
-// Loads a scene YAML and all it names; bad input throws InputError (file, line), warnings go to `warn` and `warnings`.
+// A scene file read: the scene and the run's options it gives.
+struct SceneFile {
+  Scene scene;
+  RunOptions options;
+};
+
+// Loads a scene YAML and all it names; bad input throws InputError (file, line), warnings go to
+// `warn` and `warnings`. With tendons, quasistatic.tendon_force is the hand's largest max_force.
+SceneFile LoadSceneFile(const std::string& path, const WarningSink& warn = {});
+// LoadSceneFile's scene alone, for callers that need no options.
 Scene LoadScene(const std::string& path, const WarningSink& warn = {});
+
+// The options of a scene given without a file (defaults) for `hand`: with tendons,
+// tendon_force is the hand's largest max_force; InputError naming `source` when the default
+// tendon_force exceeds the hand's max_force.
+RunOptions HandRunOptions(const Hand& hand, const std::string& source);
 
 // Builds a scene object from a mesh in memory (tests, generated objects). A mesh of closed convex
 // parts keeps its parts; any other is repaired into one surface (RepairSurface), with warnings

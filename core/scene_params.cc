@@ -95,7 +95,7 @@ std::vector<ParamSection> MakeSections() {
   using C = ContactParams;
   using Q = QuasistaticOptions;
   using P = PlannerOptions;
-  using D = DynamicsParams;
+  using D = DynamicsOptions;
   using R = RenderSize;
   return {
       {"contact",

@@ -37,9 +37,9 @@ void RunCorpusShard(const CorpusJob& job, int shard, int shards,
       const nlohmann::json j = {{"object", entry.name}, {"mesh", entry.mesh}, {"message", error}};
       WriteFileAtomic(dir + "/error.json", j.dump(1) + "\n");
     } else {
-      const SceneRun run = RunScene(scene, job.options);
+      const SceneRun run = RunScene(scene, job.templ.options, job.options);
       fs::remove(dir + "/error.json");
-      WriteSceneOutputs(scene, run, job.options, dir);
+      WriteSceneOutputs(scene, job.templ.options, run, job.options, dir);
     }
     if (on_object) on_object(entry.name, error);
   }

@@ -14,7 +14,9 @@ CorpusTemplate LoadCorpusTemplate(const std::string& hand_path, const std::strin
   CorpusTemplate t;
   if (!template_path.empty()) {
     t.path = template_path;
-    t.scene = LoadScene(template_path, warn);
+    SceneFile file = LoadSceneFile(template_path, warn);
+    t.scene = std::move(file.scene);
+    t.options = file.options;
     // The template's own object is not part of any corpus scene.
     std::vector<std::string>& files = t.scene.files_read;
     files.erase(std::remove(files.begin(), files.end(), t.scene.object.mesh_path), files.end());
@@ -24,11 +26,12 @@ CorpusTemplate LoadCorpusTemplate(const std::string& hand_path, const std::strin
   }
   t.path = hand_path;
   t.scene.hand = LoadHand(hand_path, &t.scene.files_read);
-  if (!t.scene.hand.tendons.empty()) t.scene.options.quasistatic.tendon_force = t.scene.hand.max_force;  // the ramp's end
-  if (t.scene.options.quasistatic.tendon_force > t.scene.hand.max_force + 1e-9) {
+  QuasistaticOptions& qs = t.options.quasistatic;
+  if (!t.scene.hand.tendons.empty()) qs.tendon_force = t.scene.hand.max_force;  // the ramp's end
+  if (qs.tendon_force > t.scene.hand.max_force + 1e-9) {
     char message[160];
     std::snprintf(message, sizeof(message), "the default tendon_force (%g N) exceeds the hand's max_force (%g N)",
-                  t.scene.options.quasistatic.tendon_force, t.scene.hand.max_force);
+                  qs.tendon_force, t.scene.hand.max_force);
     throw InputError(hand_path, message);
   }
   return t;

@@ -11,8 +11,9 @@
 namespace graspsim {
 
 struct CorpusTemplate {
-  Scene scene;       // the hand and the run parameters; its object is replaced for each entry
-  std::string path;  // the template scene, or the hand file
+  Scene scene;         // the hand; its object is replaced for each entry
+  RunOptions options;  // the run options of every corpus scene
+  std::string path;    // the template scene, or the hand file
 };
 
 // From `hand_path` (a hand YAML, default run parameters) or `template_path` (a scene YAML whose

@@ -71,7 +71,7 @@ int SweepCorpus(const CorpusFlags& flags, SweepOptions options) {
         ratios.emplace_back(units[mine[k]].torque_ratio, units[mine[k]].stiffness_ratio);
       const ManifestEntry& entry = manifest.entries[object];
       try {
-        const Scene scene = CorpusScene(templ, entry);
+        const SceneFile scene{CorpusScene(templ, entry), templ.options};
         for (const SweepCell& c : RunCells(scene, options, ratios)) cells.push_back(json::parse(CellJsonText(c)));
       } catch (const InputError& e) {
         failed.push_back({{"object", entry.name}, {"message", e.what()}});
@@ -129,11 +129,11 @@ int SweepCorpus(const CorpusFlags& flags, SweepOptions options) {
     }
   }
   // Locally: the objects that load, through RunSweep (resumable), the others recorded.
-  std::vector<Scene> scenes;
+  std::vector<SceneFile> scenes;
   std::vector<SweepFailure> failed;
   for (const ManifestEntry& e : manifest.entries) {
     try {
-      scenes.push_back(CorpusScene(templ, e));
+      scenes.push_back({CorpusScene(templ, e), templ.options});
     } catch (const InputError& ex) {
       std::cerr << "sweep: warning: " << e.name << " not run: " << ex.what() << "\n";
       failed.push_back({e.name, ex.what()});

@@ -176,8 +176,8 @@ BulletWorld::BulletWorld(const SceneGeometry& geometry, const DynamicsOptions& o
       world_(&dispatcher_, &broadphase_, &solver_, config) {
   world_.setGravity(btVector3(0, 0, 0));
   btContactSolverInfo& info = world_.getSolverInfo();
-  info.m_numIterations = std::max(1, scene_.options.dynamics.solver_iterations);
-  info.m_timeStep = scene_.options.dynamics.timestep;
+  info.m_numIterations = std::max(1, options_.solver_iterations);
+  info.m_timeStep = options_.timestep;
   info.m_leastSquaresResidualThreshold = options.solver_residual;
   if (options.separation_pretest) {
     pretest_ = std::make_unique<PretestCreateFunc>(
@@ -229,7 +229,7 @@ void BulletWorld::ApplyObjectWrench(const Vec3& force, const Vec3& torque) {
 }
 
 bool BulletWorld::Step() {
-  const double dt = scene_.options.dynamics.timestep;
+  const double dt = options_.timestep;
   world_.stepSimulation(dt, 0, dt);
   const btTransform& t = object_->getCenterOfMassTransform();
   const btVector3& o = t.getOrigin();
@@ -299,7 +299,7 @@ Vec3 BulletWorld::HandForceOnObject() const {
       total += (object_a ? 1.0 : -1.0) * FromBt(j);
     }
   }
-  return total / scene_.options.dynamics.timestep;
+  return total / options_.timestep;
 }
 
 void BulletWorld::SetupCollider(btMultiBodyLinkCollider* col, btCollisionShape* shape, int hand_link) {

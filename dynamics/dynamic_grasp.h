@@ -60,37 +60,40 @@ struct DynamicsWorldInfo {
 // counters, nothing else.
 class GraspSimulator {
  public:
-  GraspSimulator(const Scene& scene, std::shared_ptr<const SceneGeometry> geometry,
-                 const DynamicsOptions& options = {});
+  // `options`: the run's; the check reads options.dynamics, and of the quasistatic section
+  // tendon_force (the actuation), contact_tolerance (the placement) and unbalanced_threshold
+  // (the virtual support's force bound).
+  GraspSimulator(const Scene& scene, std::shared_ptr<const SceneGeometry> geometry, const RunOptions& options);
   // Builds the scene's geometry for this simulator alone.
-  explicit GraspSimulator(const Scene& scene, const DynamicsOptions& options = {});
+  GraspSimulator(const Scene& scene, const RunOptions& options);
   ~GraspSimulator();
   GraspSimulator(const GraspSimulator&) = delete;
   GraspSimulator& operator=(const GraspSimulator&) = delete;
 
   // The dynamic stage of one candidate, the one every caller uses (the simulate pipeline, the
   // Python module): the protocol from a placement (palm pose and starting joint angles) with
-  // `actuation`, on the scene's dynamics.engine (both: each engine, then the combined verdict);
+  // `actuation`, on options.dynamics.engine (both: each engine, then the combined verdict);
   // kNoContact, without a run, for a placement that touches nothing.
   DynamicResult Simulate(const Placement& placement, const Actuation& actuation);
-  // The same on one engine (kBullet or kMujoco), whatever the scene says.
+  // The same on one engine (kBullet or kMujoco), whatever the options say.
   DynamicResult SimulateWith(DynamicsEngine engine, const Placement& placement, const Actuation& actuation);
   // The same from the palm pose `palm_in_object` (object frame), the hand at rest, with the
-  // scene's own actuation.
+  // scene's actuation under the options (SceneActuation).
   DynamicResult Simulate(const Pose& palm_in_object);
-  // Places the hand with core's Place, then Simulate.
+  // Places the hand with core's Place (at quasistatic.contact_tolerance), then Simulate.
   // `collision` may be null (one is built over the simulator's geometry for the call).
   DynamicResult SimulateCandidate(const Candidate& candidate, CollisionWorld* collision);
   // Builds the world with the palm at `palm_in_object` and the joints at `q`, and reads it back
-  // (the MuJoCo world when the scene's engine is mujoco: link poses, q, object mass and frame).
+  // (the MuJoCo world when options.dynamics.engine is mujoco: link poses, q, object mass and frame).
   DynamicsWorldInfo Inspect(const Pose& palm_in_object, const VecX& q);
 
-  const DynamicsOptions& options() const { return options_; }
+  const DynamicsOptions& options() const { return run_.dynamics; }
 
  private:
   const Scene& scene_;
   std::shared_ptr<const SceneGeometry> geometry_;
-  DynamicsOptions options_;
+  RunOptions run_;
+  const DynamicsOptions& options_;  // run_.dynamics
   struct Engine;                    // Bullet state reused by every world (collision configuration)
   std::unique_ptr<Engine> engine_;
 };
@@ -110,9 +113,8 @@ const std::vector<HoldDirection>& HoldDirections();
 DynamicResult CombineEngines(const DynamicResult& bullet, const DynamicResult& mujoco);
 
 // One-shot forms of the above (each builds the scene's geometry anew).
-DynamicResult SimulateGrasp(const Scene& scene, const Pose& palm_in_object,
-                            const DynamicsOptions& options = {});
-DynamicResult SimulateCandidate(const Scene& scene, const Candidate& candidate,
-                                CollisionWorld* collision, const DynamicsOptions& options = {});
+DynamicResult SimulateGrasp(const Scene& scene, const RunOptions& options, const Pose& palm_in_object);
+DynamicResult SimulateCandidate(const Scene& scene, const RunOptions& options, const Candidate& candidate,
+                                CollisionWorld* collision);
 
 }  // namespace graspsim

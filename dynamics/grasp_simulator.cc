@@ -66,18 +66,17 @@ struct GraspSimulator::Engine {
 };
 
 GraspSimulator::GraspSimulator(const Scene& scene, std::shared_ptr<const SceneGeometry> geometry,
-                               const DynamicsOptions& options)
-    : scene_(scene), geometry_(std::move(geometry)), options_(options) {
+                               const RunOptions& options)
+    : scene_(scene), geometry_(std::move(geometry)), run_(options), options_(run_.dynamics) {
   std::string error;
-  if (!options.IsValid(&error)) throw std::invalid_argument(error);
-  if (!(scene.options.dynamics.timestep > 0.0)) throw std::invalid_argument("SimulateGrasp: dynamics.timestep must be > 0");
+  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
   if (!geometry_ || &geometry_->scene() != &scene)
     throw std::invalid_argument("GraspSimulator: the geometry was not built for this scene");
   engine_ = std::make_unique<Engine>(*geometry_, options_);
-  if (scene.options.dynamics.engine != DynamicsEngine::kBullet) engine_->worlds.PrepareMujoco();
+  if (options_.engine != DynamicsEngine::kBullet) engine_->worlds.PrepareMujoco();
 }
 
-GraspSimulator::GraspSimulator(const Scene& scene, const DynamicsOptions& options)
+GraspSimulator::GraspSimulator(const Scene& scene, const RunOptions& options)
     : GraspSimulator(scene, BuildSceneGeometry(scene), options) {}
 
 GraspSimulator::~GraspSimulator() = default;
@@ -86,7 +85,7 @@ DynamicsWorldInfo GraspSimulator::Inspect(const Pose& palm_in_object, const VecX
   DynamicsWorldInfo info;
   const Pose world_to_object = scene_.object.pose.inverse();
   const int n = scene_.hand.NumJoints();
-  if (scene_.options.dynamics.engine == DynamicsEngine::kMujoco) {
+  if (options_.engine == DynamicsEngine::kMujoco) {
     const std::unique_ptr<EngineWorld> world =
         engine_->worlds.Make(DynamicsEngine::kMujoco, palm_in_object, q, /*with_table=*/false);
     const MujocoWorld& mw = dynamic_cast<const MujocoWorld&>(*world);
@@ -120,7 +119,7 @@ DynamicsWorldInfo GraspSimulator::Inspect(const Pose& palm_in_object, const VecX
 }
 
 DynamicResult GraspSimulator::Simulate(const Pose& palm_in_object) {
-  return Simulate(PlacementAt(scene_, palm_in_object), SceneActuation(scene_));
+  return Simulate(PlacementAt(scene_, palm_in_object), SceneActuation(scene_, run_));
 }
 
 DynamicResult GraspSimulator::SimulateWith(DynamicsEngine engine, const Placement& placement,
@@ -130,17 +129,19 @@ DynamicResult GraspSimulator::SimulateWith(DynamicsEngine engine, const Placemen
   auto run = [&](const Vec3& direction, bool in_hand) {
     const auto wall_start = std::chrono::steady_clock::now();
     const double cpu_start = ThreadCpuSeconds();
-    const bool table = scene_.options.dynamics.support == Support::kTable;
+    const bool table = options_.support == Support::kTable;
     const std::unique_ptr<EngineWorld> world = engine_->worlds.Make(engine, placement.palm_in_object, placement.q, table);
     const Vec3 g = options_.gravity * (in_hand ? Vec3(world->palm_in_world().linear() * direction) : direction);
-    DynamicResult result = JudgeHold(RunProtocol(world.get(), *geometry_, options_, actuation, table, g), options_);
+    DynamicResult result = JudgeHold(
+        RunProtocol(world.get(), *geometry_, options_, actuation, table, g, run_.quasistatic.unbalanced_threshold),
+        options_);
     result.engine = OptionToString(engine);
     result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     result.cpu_seconds = ThreadCpuSeconds() - cpu_start;
     return result;
   };
   DynamicResult result = run(Vec3(0.0, 0.0, -1.0), false);
-  if (scene_.options.dynamics.hold_test != HoldTest::kDirections || result.verdict != DynamicResult::Verdict::kHeld)
+  if (options_.hold_test != HoldTest::kDirections || result.verdict != DynamicResult::Verdict::kHeld)
     return result;
 
   // hold_test directions (docs/design.md section 7): the same closing (runs are repeatable, so
@@ -178,7 +179,7 @@ DynamicResult GraspSimulator::Simulate(const Placement& placement, const Actuati
     result.final_q = placement.q;
     return result;
   }
-  const DynamicsEngine engine = scene_.options.dynamics.engine;
+  const DynamicsEngine engine = options_.engine;
   if (engine != DynamicsEngine::kBoth) return SimulateWith(engine, placement, actuation);
   return CombineEngines(SimulateWith(DynamicsEngine::kBullet, placement, actuation),
                         SimulateWith(DynamicsEngine::kMujoco, placement, actuation));
@@ -190,7 +191,7 @@ DynamicResult GraspSimulator::SimulateCandidate(const Candidate& candidate, Coll
     own = std::make_unique<CollisionWorld>(scene_, geometry_);
     collision = own.get();
   }
-  return Simulate(Place(scene_, candidate, collision), SceneActuation(scene_));
+  return Simulate(Place(scene_, candidate, run_.quasistatic.contact_tolerance, collision), SceneActuation(scene_, run_));
 }
 
 }  // namespace graspsim

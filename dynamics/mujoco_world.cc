@@ -118,7 +118,7 @@ const std::vector<MeshPart>& ObjectPieces(const SceneGeometry& geometry) {
 
 std::string MakeMjcf(const SceneGeometry& geometry, const DynamicsOptions& options, double* table_z) {
   const Scene& scene = geometry.scene();
-  const DynamicsParams& dp = scene.options.dynamics;
+  const DynamicsOptions& dp = options;
   const double mu = scene.contact.friction;
   Mjcf x;
   x.body << "<body name=\"link0\" pos=\"0 0 0\">\n";

@@ -15,10 +15,10 @@ double Clamp(double x, double lo, double hi) { return std::min(std::max(x, lo), 
 
 // The virtual support at the object body's start pose (docs/design.md section 7).
 VirtualSupport SupportAtStart(const SceneGeometry& geometry, const BodyState& body,
-                              const DynamicsOptions& options, double dt) {
+                              const DynamicsOptions& options, double support_force, double dt) {
   const Scene& scene = geometry.scene();
   return MakeVirtualSupport(body.com, body.rotation, scene.object.mass_properties.mass,
-                            geometry.object_body().frame.moments, scene.options.quasistatic.unbalanced_threshold,
+                            geometry.object_body().frame.moments, support_force,
                             scene.object.rho, options.support_travel, dt);
 }
 
@@ -32,9 +32,9 @@ void ApplySupport(const VirtualSupport& support, EngineWorld* world) {
 }  // namespace
 
 HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const DynamicsOptions& opt,
-                           const Actuation& actuation, bool table, const Vec3& hold_gravity) {
+                           const Actuation& actuation, bool table, const Vec3& hold_gravity, double support_force) {
   const Scene& scene = geometry.scene();
-  const DynamicsParams& dp = scene.options.dynamics;
+  const DynamicsOptions& dp = opt;
   const int n = scene.hand.NumJoints();
   const double dt = dp.timestep;
   const double tendon = actuation.RampEnd();  // every tendon at its maximum
@@ -42,7 +42,7 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
 
   VirtualSupport support;
   if (table) w->SetGravity(opt.gravity);
-  else support = SupportAtStart(geometry, w->ObjectBody(), opt, dt);
+  else support = SupportAtStart(geometry, w->ObjectBody(), opt, support_force, dt);
 
   HoldTrajectory run;
   run.dt = dt;

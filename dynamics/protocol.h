@@ -13,8 +13,9 @@
 namespace graspsim::internal {
 
 // Closing, then the hold with gravity `hold_gravity` (world, m/s^2); `table` closes on the table
-// with gravity on instead of the virtual support.
+// with gravity on instead of the virtual support, whose force is clamped to `support_force` (N;
+// quasistatic.unbalanced_threshold) and its torque to support_force * rho.
 HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const DynamicsOptions& opt,
-                           const Actuation& actuation, bool table, const Vec3& hold_gravity);
+                           const Actuation& actuation, bool table, const Vec3& hold_gravity, double support_force);
 
 }  // namespace graspsim::internal

@@ -31,21 +31,23 @@ using Workspaces = tbb::enumerable_thread_specific<std::unique_ptr<QsWorkspace>>
 // whatever the model): the robustness would not change the count.
 struct SweepObject {
   const Scene* scene{nullptr};
-  QuasistaticOptions options;
+  RunOptions options;
   std::vector<Candidate> candidates;
   std::vector<Placement> placements;
   std::shared_ptr<const SceneGeometry> geometry;
   Workspaces workspaces;
 
-  void Prepare(const Scene& s, int count) {
+  void Prepare(const SceneFile& file, int count) {
+    const Scene& s = file.scene;
     scene = &s;
-    options = s.options.quasistatic;
-    options.pose_samples = 0;
-    candidates = SweepCandidates(s, count);
+    options = file.options;
+    options.quasistatic.pose_samples = 0;
+    candidates = SweepCandidates(s, options.planner, count);
     geometry = BuildSceneGeometry(s);
     CollisionWorld world(s, geometry);
     placements.clear();
-    for (const Candidate& c : candidates) placements.push_back(Place(s, c, &world));
+    for (const Candidate& c : candidates)
+      placements.push_back(Place(s, c, options.quasistatic.contact_tolerance, &world));
   }
 };
 
@@ -53,13 +55,13 @@ struct SweepObject {
 SweepCell RunCell(SweepObject* object, double tr, double sr) {
   const auto t0 = std::chrono::steady_clock::now();
   const Scene& scene = *object->scene;
-  const Actuation actuation = WithDesignRatios(scene.hand, SceneActuation(scene), tr, sr);
+  const Actuation actuation = WithDesignRatios(scene.hand, SceneActuation(scene, object->options), tr, sr);
   std::vector<char> stable(object->candidates.size(), 0);
   tbb::parallel_for(size_t{0}, object->candidates.size(), [&](size_t i) {
     if (!object->placements[i].contact) return;
     std::unique_ptr<QsWorkspace>& ws = object->workspaces.local();
     if (!ws) ws = std::make_unique<QsWorkspace>(scene, object->geometry);
-    stable[i] = IsStable(AnalyzePlaced(scene, object->options, object->candidates[i], object->placements[i],
+    stable[i] = IsStable(AnalyzePlaced(scene, object->options.quasistatic, object->candidates[i], object->placements[i],
                                        actuation, ws.get()));
   });
   SweepCell cell;
@@ -102,13 +104,13 @@ RatioRange ParseRatioRange(const std::string& text) {
   return r;
 }
 
-std::vector<Candidate> SweepCandidates(const Scene& scene, int count) {
-  std::vector<Candidate> all = GenerateCandidates(scene);
+std::vector<Candidate> SweepCandidates(const Scene& scene, const PlannerOptions& planner, int count) {
+  std::vector<Candidate> all = GenerateCandidates(scene, planner);
   // Too few on the scene's grid: refine the grid (spacing x 0.8 each time) until there are enough.
-  Scene finer = scene;
+  PlannerOptions finer = planner;
   for (int i = 0; i < 12 && static_cast<int>(all.size()) < count; ++i) {
-    finer.options.planner.spacing *= 0.8;
-    all = GenerateCandidates(finer);
+    finer.spacing *= 0.8;
+    all = GenerateCandidates(scene, finer);
   }
   if (static_cast<int>(all.size()) <= count) return all;
   std::vector<Candidate> out;
@@ -116,31 +118,32 @@ std::vector<Candidate> SweepCandidates(const Scene& scene, int count) {
   return out;
 }
 
-std::vector<SweepCell> RunSweep(const std::vector<Scene>& scenes, const SweepOptions& options,
+std::vector<SweepCell> RunSweep(const std::vector<SceneFile>& scenes, const SweepOptions& options,
                                 const std::function<void(const SweepCell&)>& on_cell) {
   const int threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   std::filesystem::create_directories(options.out_dir);
   RemoveStaleTemporaries(options.out_dir);
   std::vector<const Scene*> pointers;
-  for (const Scene& s : scenes) pointers.push_back(&s);
+  for (const SceneFile& s : scenes) pointers.push_back(&s.scene);
   SweepState state(pointers, options);
   state.Load();
   const std::vector<double> trs = options.torque.Values(), srs = options.stiffness.Values();
   int todo = 0;
-  for (const Scene& s : scenes)
+  for (const SceneFile& s : scenes)
     for (double tr : trs)
-      for (double sr : srs) todo += !state.Has(CellKey(s.name, tr, sr));
+      for (double sr : srs) todo += !state.Has(CellKey(s.scene.name, tr, sr));
   Progress progress("sweep cells", todo, options.quiet);
   std::vector<SweepCell> out;
-  for (const Scene& scene : scenes) {
+  for (const SceneFile& file : scenes) {
+    const Scene& scene = file.scene;
     SweepObject object;
     bool prepared = false;
     for (double tr : trs)
       for (double sr : srs) {
         const std::string key = CellKey(scene.name, tr, sr);
         if (!state.Has(key)) {
-          if (!prepared) object.Prepare(scene, options.candidates);
+          if (!prepared) object.Prepare(file, options.candidates);
           prepared = true;
           state.Put(key, RunCell(&object, tr, sr));
           state.Save();
@@ -154,7 +157,7 @@ std::vector<SweepCell> RunSweep(const std::vector<Scene>& scenes, const SweepOpt
   return out;
 }
 
-std::vector<SweepCell> RunCells(const Scene& scene, const SweepOptions& options,
+std::vector<SweepCell> RunCells(const SceneFile& scene, const SweepOptions& options,
                                 const std::vector<std::pair<double, double>>& ratios) {
   const int threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);

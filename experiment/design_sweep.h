@@ -31,7 +31,7 @@ RatioRange ParseRatioRange(const std::string& text);
 // `count` candidates chosen evenly over the scene's candidate set (index floor(i * N / count));
 // when the scene's grid has fewer than `count`, over a finer grid (spacing x 0.8, repeated) that
 // has enough. Deterministic; the same for every cell.
-std::vector<Candidate> SweepCandidates(const Scene& scene, int count);
+std::vector<Candidate> SweepCandidates(const Scene& scene, const PlannerOptions& planner, int count);
 
 struct SweepCell {
   std::string object;
@@ -55,12 +55,12 @@ struct SweepOptions {
 // Runs the cells not yet in `out_dir`'s saved state (same arguments), saving after each one.
 // `on_cell` is called for every cell finished in this run. Returns all cells, object-major,
 // torque then stiffness.
-std::vector<SweepCell> RunSweep(const std::vector<Scene>& scenes, const SweepOptions& options,
+std::vector<SweepCell> RunSweep(const std::vector<SceneFile>& scenes, const SweepOptions& options,
                                 const std::function<void(const SweepCell&)>& on_cell = nullptr);
 
 // The cells (torque ratio, stiffness ratio) of one scene, in the order given, its candidates
 // placed once; nothing saved. What a Slurm shard of a corpus sweep runs (the same counts as RunSweep).
-std::vector<SweepCell> RunCells(const Scene& scene, const SweepOptions& options,
+std::vector<SweepCell> RunCells(const SceneFile& scene, const SweepOptions& options,
                                 const std::vector<std::pair<double, double>>& ratios);
 
 

@@ -170,7 +170,7 @@ std::vector<VariantScore> ScoreVariants(const Scene& scene, const RunOptions& op
       Analysed& a = done.emplace_back();
       a.options = vo;
       a.results.resize(records.size());
-      const Actuation actuation = SceneActuation(scene);
+      const Actuation actuation = SceneActuation(scene, a.options);
       tbb::parallel_for(size_t{0}, records.size(), [&](size_t i) {
         std::unique_ptr<QsWorkspace>& ws = workspaces.local();
         if (!ws) ws = std::make_unique<QsWorkspace>(scene, geometry);

@@ -44,14 +44,14 @@ void AnalyzeAll(const Scene& scene, const std::shared_ptr<const SceneGeometry>& 
   progress.Done();
 }
 
-void SimulateAll(const Scene& scene, const std::shared_ptr<const SceneGeometry>& geometry,
+void SimulateAll(const Scene& scene, const RunOptions& run, const std::shared_ptr<const SceneGeometry>& geometry,
                  const Actuation& actuation, const std::vector<int>& which, const PipelineOptions& options,
                  std::vector<CandidateRecord>* records) {
   tbb::enumerable_thread_specific<std::unique_ptr<GraspSimulator>> simulators;
   Progress progress(scene.name + ": dynamics", static_cast<int>(which.size()), options.quiet);
   tbb::parallel_for(size_t{0}, which.size(), [&](size_t k) {
     std::unique_ptr<GraspSimulator>& sim = simulators.local();
-    if (!sim) sim = std::make_unique<GraspSimulator>(scene, geometry);
+    if (!sim) sim = std::make_unique<GraspSimulator>(scene, geometry, run);
     CandidateRecord& r = (*records)[which[k]];
     r.dyn = sim->Simulate(r.placement, actuation);
     r.has_dynamics = true;
@@ -83,17 +83,17 @@ double SceneRun::GSuccess() const { return num_dyn_checked > 0 ? double(num_dyn_
 
 double SceneRun::QsSuccess() const { return top.empty() ? 0.0 : double(num_top_held) / top.size(); }
 
-SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
+SceneRun RunScene(const Scene& scene, const RunOptions& run_options, const PipelineOptions& options) {
   const int threads = options.threads > 0 ? options.threads
                                           : std::max(1u, std::thread::hardware_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   std::string error;
-  if (!scene.options.IsValid(&error)) throw std::invalid_argument(scene.path + ": " + error);
+  if (!run_options.IsValid(&error)) throw std::invalid_argument(scene.path + ": " + error);
   if (!options.dump_qp_dir.empty()) std::filesystem::create_directories(options.dump_qp_dir);
   SceneRun run;
   run.name = scene.name;
   run.threads = threads;
-  std::vector<Candidate> candidates = GenerateCandidates(scene);
+  std::vector<Candidate> candidates = GenerateCandidates(scene, run_options.planner);
   run.num_generated = static_cast<int>(candidates.size());
   if (options.limit >= 0 && options.limit < static_cast<int>(candidates.size())) candidates.resize(options.limit);
   if (options.only_candidate >= 0) {
@@ -117,8 +117,8 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
     run.decomposition_from_cache = d->from_cache;
     run.decomposition_seconds = d->seconds;
   }
-  const Actuation actuation = SceneActuation(scene);
-  QuasistaticOptions qs_options = scene.options.quasistatic;
+  const Actuation actuation = SceneActuation(scene, run_options);
+  QuasistaticOptions qs_options = run_options.quasistatic;
   qs_options.dump_qp_dir = options.dump_qp_dir;
   auto t0 = std::chrono::steady_clock::now();
   AnalyzeAll(scene, geometry, qs_options, actuation, options, &run.records);
@@ -133,7 +133,7 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
   // robustness and epsilon first (ranking.h).
   std::vector<const QsResult*> results;
   for (const CandidateRecord& r : run.records) results.push_back(&r.qs);
-  run.top = TopStable(scene.options.quasistatic, scene.options.planner, results);
+  run.top = TopStable(run_options.quasistatic, run_options.planner, results);
   for (size_t i = 0; i < run.top.size(); ++i) run.records[run.top[i]].rank = static_cast<int>(i) + 1;
   run.qs_seconds = Since(t0);
 
@@ -145,7 +145,7 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
     to_simulate = run.top;
   }
   t0 = std::chrono::steady_clock::now();
-  if (!to_simulate.empty()) SimulateAll(scene, geometry, actuation, to_simulate, options, &run.records);
+  if (!to_simulate.empty()) SimulateAll(scene, run_options, geometry, actuation, to_simulate, options, &run.records);
   run.dyn_seconds = Since(t0);
 
   for (const CandidateRecord& r : run.records) {
@@ -170,7 +170,7 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
     else (held ? run.confusion.unstable_held : run.confusion.unstable_dropped)++;
   }
   if (options.variants && options.dynamics == PipelineOptions::DynamicsMode::kAll)
-    run.variants = ScoreVariants(scene, scene.options, geometry, run.records);
+    run.variants = ScoreVariants(scene, run_options, geometry, run.records);
   return run;
 }
 

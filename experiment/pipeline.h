@@ -121,8 +121,9 @@ struct SceneRun {
   double QsSuccess() const;              // %QS-S as a fraction
 };
 
-// Runs the experiment on one scene. Throws on internal failure; a failed candidate (solver or
-// simulation error) is recorded as such.
-SceneRun RunScene(const Scene& scene, const PipelineOptions& options);
+// Runs the experiment on one scene under the run's options (`run`, e.g. a SceneFile's). Throws
+// std::invalid_argument for options that are not valid, and on internal failure; a failed
+// candidate (solver or simulation error) is recorded as such.
+SceneRun RunScene(const Scene& scene, const RunOptions& run, const PipelineOptions& options);
 
 }  // namespace graspsim

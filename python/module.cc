@@ -420,7 +420,7 @@ PYBIND11_MODULE(graspsim, m) {
                                py::dict out;
                                for (const ParamSection& section : SceneParamSections()) {
                                  py::dict d;
-                                 for (const SceneParam& p : section.params) d[p.key.c_str()] = ParamToPython(p.get(s.scene().contact, s.scene().options));
+                                 for (const SceneParam& p : section.params) d[p.key.c_str()] = ParamToPython(p.get(s.scene().contact, s.options()));
                                  out[section.name.c_str()] = d;
                                }
                                return out;
@@ -590,7 +590,7 @@ PYBIND11_MODULE(graspsim, m) {
         "and the tool's outputs (sweep.csv, sweep.json, heatmaps, best.txt) are written there; "
         "without it a temporary folder is used and removed. Returns a graspsim.SweepResult.");
 
-  m.def("sweep_candidates", [](const SceneRef& s, int count) { return SweepCandidates(s->scene(), count); },
+  m.def("sweep_candidates", [](const SceneRef& s, int count) { return SweepCandidates(s->scene(), s->options().planner, count); },
         py::arg("scene"), py::arg("count"),
         "The `count` candidates the sweep analyses for this scene (evenly chosen, from a finer grid "
         "when the scene's has fewer).");

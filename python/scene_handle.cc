@@ -27,16 +27,18 @@ void InArena(int threads, const std::function<void()>& body) {
   arena.execute(body);
 }
 
-SceneHandle::SceneHandle(Scene scene, std::string cache_dir)
+SceneHandle::SceneHandle(Scene scene, RunOptions options, std::string cache_dir)
     : scene_(std::make_shared<const Scene>(std::move(scene))),
+      options_(std::move(options)),
       cache_dir_(std::move(cache_dir)),
-      candidates_(GenerateCandidates(*scene_)),
+      candidates_(GenerateCandidates(*scene_, options_.planner)),
       workspaces_([this] { return std::make_unique<QsWorkspace>(*scene_, geometry()); }),
-      simulators_([this] { return std::make_unique<GraspSimulator>(*scene_, geometry()); }) {}
+      simulators_([this] { return std::make_unique<GraspSimulator>(*scene_, geometry(), options_); }) {}
 
 std::shared_ptr<SceneHandle> SceneHandle::Load(const std::string& path, const std::string& cache_dir,
                                                std::vector<std::string>* warnings) {
-  return std::make_shared<SceneHandle>(LoadScene(path, Collect(warnings)), cache_dir);
+  SceneFile file = LoadSceneFile(path, Collect(warnings));
+  return std::make_shared<SceneHandle>(std::move(file.scene), std::move(file.options), cache_dir);
 }
 
 std::shared_ptr<SceneHandle> SceneHandle::FromFiles(const std::string& hand_path, const std::string& mesh_path,
@@ -51,11 +53,7 @@ std::shared_ptr<SceneHandle> SceneHandle::FromFiles(const std::string& hand_path
     throw InputError(mesh_path, "the scene name must be non-empty and without '/'");
   scene.path = mesh_path;
   scene.hand = LoadHand(hand_path, &scene.files_read);
-  if (!scene.hand.tendons.empty()) scene.options.quasistatic.tendon_force = scene.hand.max_force;  // the ramp's end
-  if (scene.options.quasistatic.tendon_force > scene.hand.max_force + 1e-9)
-    throw InputError(hand_path, "the default tendon_force (" + std::to_string(scene.options.quasistatic.tendon_force) +
-                                    " N) exceeds the hand's max_force (" + std::to_string(scene.hand.max_force) +
-                                    " N)");
+  RunOptions options = HandRunOptions(scene.hand, hand_path);
   Mesh mesh = LoadMesh(mesh_path, scale);
   scene.files_read.push_back(mesh_path);
   const WarningSink keep = [&](const std::string& message) {
@@ -65,7 +63,7 @@ std::shared_ptr<SceneHandle> SceneHandle::FromFiles(const std::string& hand_path
   scene.object = MakeSceneObject(std::move(mesh), mass, mesh_path, keep);
   scene.object.mesh_path = mesh_path;
   scene.object.scale = scale;
-  return std::make_shared<SceneHandle>(std::move(scene), cache_dir);
+  return std::make_shared<SceneHandle>(std::move(scene), std::move(options), cache_dir);
 }
 
 const Candidate& SceneHandle::CandidateById(int id) const {
@@ -85,19 +83,19 @@ std::shared_ptr<const SceneGeometry> SceneHandle::geometry() {
 }
 
 Actuation SceneHandle::ActuationFor(const std::pair<double, double>* ratios) const {
-  const Actuation actuation = SceneActuation(*scene_);
+  const Actuation actuation = SceneActuation(*scene_, options_);
   if (!ratios) return actuation;
   return WithDesignRatios(scene_->hand, actuation, ratios->first, ratios->second);
 }
 
 Placement SceneHandle::Place(const Candidate& candidate) {
   auto ws = workspaces_.Take();
-  return graspsim::Place(*scene_, candidate, ws->world());
+  return graspsim::Place(*scene_, candidate, options_.quasistatic.contact_tolerance, ws->world());
 }
 
 QsResult SceneHandle::Analyze(const Candidate& candidate, const Actuation& actuation) {
   auto ws = workspaces_.Take();
-  return AnalyzeCandidate(*scene_, scene_->options.quasistatic, candidate, actuation, ws.get()).result;
+  return AnalyzeCandidate(*scene_, options_.quasistatic, candidate, actuation, ws.get()).result;
 }
 
 std::vector<QsResult> SceneHandle::AnalyzeAll(const std::vector<Candidate>& candidates, const Actuation& actuation,
@@ -128,8 +126,8 @@ std::vector<DynamicResult> SceneHandle::SimulateAll(const std::vector<Candidate>
 
 Image SceneHandle::Render(const Candidate& candidate, const QsResult& analysed, const GraspView& view) {
   RenderOptions options;
-  options.width = view.width > 0 ? view.width : scene_->options.render.width;
-  options.height = view.height > 0 ? view.height : scene_->options.render.height;
+  options.width = view.width > 0 ? view.width : options_.render.width;
+  options.height = view.height > 0 ? view.height : options_.render.height;
   ObjectPool<Renderer>* pool = nullptr;
   {
     std::lock_guard<std::mutex> lock(renderers_mutex_);
@@ -150,8 +148,8 @@ Image SceneHandle::Render(const Candidate& candidate, const QsResult& analysed, 
 }
 
 std::vector<SweepCell> RunSweep(const std::vector<std::shared_ptr<SceneHandle>>& scenes, const SweepOptions& options) {
-  std::vector<Scene> copies;
-  for (const std::shared_ptr<SceneHandle>& s : scenes) copies.push_back(s->scene());
+  std::vector<SceneFile> copies;
+  for (const std::shared_ptr<SceneHandle>& s : scenes) copies.push_back({s->scene(), s->options()});
   return RunSweep(copies, options);
 }
 

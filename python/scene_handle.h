@@ -38,12 +38,13 @@ struct GraspView {
 
 class SceneHandle {
  public:
-  // `cache_dir`: where a surface object's convex decomposition is cached (empty: none).
-  SceneHandle(Scene scene, std::string cache_dir);
+  // `options`: the run's options (the scene file's, converted once); `cache_dir`: where a surface
+  // object's convex decomposition is cached (empty: none).
+  SceneHandle(Scene scene, RunOptions options, std::string cache_dir);
   SceneHandle(const SceneHandle&) = delete;
   SceneHandle& operator=(const SceneHandle&) = delete;
 
-  // LoadScene(path); warnings are appended to `warnings`.
+  // LoadSceneFile(path); warnings are appended to `warnings`.
   static std::shared_ptr<SceneHandle> Load(const std::string& path, const std::string& cache_dir,
                                            std::vector<std::string>* warnings);
   // A scene of a hand YAML and an object mesh with every run parameter at its default; the
@@ -53,6 +54,7 @@ class SceneHandle {
                                                 const std::string& cache_dir, std::vector<std::string>* warnings);
 
   const Scene& scene() const { return *scene_; }
+  const RunOptions& options() const { return options_; }
   const std::vector<Candidate>& candidates() const { return candidates_; }
   // The candidate with this id; InputError naming the scene file when there is none.
   const Candidate& CandidateById(int id) const;
@@ -79,6 +81,7 @@ class SceneHandle {
 
  private:
   std::shared_ptr<const Scene> scene_;
+  RunOptions options_;
   std::string cache_dir_;
   std::vector<Candidate> candidates_;
   std::once_flag geometry_once_;

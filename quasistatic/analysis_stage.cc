@@ -25,7 +25,7 @@ CandidateAnalysis AnalyzeCandidate(const Scene& scene, const QuasistaticOptions&
                                    const Actuation& actuation, QsWorkspace* workspace) {
   const auto t0 = std::chrono::steady_clock::now();
   CandidateAnalysis a;
-  a.placement = Place(scene, candidate, workspace->world());
+  a.placement = Place(scene, candidate, options.contact_tolerance, workspace->world());
   a.result = AnalyzeFrom(scene, options, candidate, a.placement, actuation, workspace);
   a.result.seconds = Since(t0);
   return a;

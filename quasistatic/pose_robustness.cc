@@ -55,7 +55,7 @@ double PoseRobustness(const Scene& scene, const QuasistaticOptions& options, con
     Candidate perturbed = candidate;
     perturbed.start = PerturbPalm(placement.palm_in_object, p);
     perturbed.start.translation() -= back_off * perturbed.start.linear().col(2);
-    const Placement again = Place(scene, perturbed, workspace->world());
+    const Placement again = Place(scene, perturbed, options.contact_tolerance, workspace->world());
     if (IsStable(Analyze(scene, options, again, actuation, workspace, candidate.id))) ++stable;
   }
   return static_cast<double>(stable) / count;

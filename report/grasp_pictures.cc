@@ -133,10 +133,10 @@ Image RenderEndState(Renderer* renderer, const Scene& scene, const DynamicResult
 }
 }  // namespace
 
-PictureTimes WriteRunPictures(const Scene& scene, const SceneRun& run, const std::string& dir) {
+PictureTimes WriteRunPictures(const Scene& scene, const RenderSize& size, const SceneRun& run, const std::string& dir) {
   RenderOptions ro;
-  ro.width = scene.options.render.width;
-  ro.height = scene.options.render.height;
+  ro.width = size.width;
+  ro.height = size.height;
   Renderer renderer(ro);
   PictureTimes times;
   std::filesystem::create_directories(dir);

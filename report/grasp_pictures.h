@@ -42,6 +42,6 @@ struct PictureTimes {
 // Writes top_01.png ... (final posture of each top grasp), top_sheet.png (their contact sheet)
 // and candidates.png into `dir`; with engine both and disagreements, uncertain_sheet.png (the
 // first four, each engine's final state side by side).
-PictureTimes WriteRunPictures(const Scene& scene, const SceneRun& run, const std::string& dir);
+PictureTimes WriteRunPictures(const Scene& scene, const RenderSize& size, const SceneRun& run, const std::string& dir);
 
 }  // namespace graspsim

@@ -92,13 +92,14 @@ json ToJson(const ParamValue& v) {
 }
 
 // Every described scene parameter, flat by key, and the hand's design ratios and the run's options.
-json ParametersJson(const Scene& scene, const PipelineOptions& options, const char* mode) {
+json ParametersJson(const Scene& scene, const RunOptions& run_options, const PipelineOptions& options,
+                    const char* mode) {
   json out = {{"torque_ratio", scene.hand.torque_ratio}, {"stiffness_ratio", scene.hand.stiffness_ratio},
               {"dynamics", mode}, {"limit", options.limit}};
   for (const ParamSection& section : SceneParamSections())
-    for (const SceneParam& p : section.params) out[p.key] = ToJson(p.get(scene.contact, scene.options));
+    for (const SceneParam& p : section.params) out[p.key] = ToJson(p.get(scene.contact, run_options));
   // The actuators of A alpha: the hand's tendons, or the one tendon at quasistatic.tendon_force.
-  const Actuation actuation = SceneActuation(scene);
+  const Actuation actuation = SceneActuation(scene, run_options);
   json tendons = json::array();
   for (int t = 0; t < actuation.NumTendons(); ++t)
     tendons.push_back({{"name", actuation.tendon_names[t]}, {"max_force", actuation.max_forces[t]}});
@@ -167,7 +168,8 @@ PaperRow PaperTable2(const std::string& object) {
   return it == rows.end() ? PaperRow{} : it->second;
 }
 
-std::string ResultsJson(const Scene& scene, const SceneRun& run, const PipelineOptions& options) {
+std::string ResultsJson(const Scene& scene, const RunOptions& run_options, const SceneRun& run,
+                        const PipelineOptions& options) {
   json candidates = json::array();
   for (const CandidateRecord& r : run.records) {
     json c = {{"id", r.candidate.id}, {"face", r.candidate.face}, {"roll_deg", r.candidate.roll_deg},
@@ -205,8 +207,8 @@ std::string ResultsJson(const Scene& scene, const SceneRun& run, const PipelineO
   json out = {
       {"software", {{"name", "graspsim"}, {"version", GRASPSIM_VERSION}}},
       {"scene", {{"name", scene.name}, {"path", scene.path}, {"files", scene.files_read}}},
-      {"parameters", ParametersJson(scene, options, mode)},
-      {"options", OptionsJson(scene, scene.options)},
+      {"parameters", ParametersJson(scene, run_options, options, mode)},
+      {"options", OptionsJson(scene, run_options)},
       {"object", object},
       {"summary",
        {{"generated", run.num_generated}, {"analysed", static_cast<int>(run.records.size())},
@@ -338,10 +340,10 @@ std::string Table2Markdown(const std::vector<const SceneRun*>& runs, bool dynami
   return s.str();
 }
 
-void WriteSceneOutputs(const Scene& scene, const SceneRun& run, const PipelineOptions& options,
-                       const std::string& dir) {
+void WriteSceneOutputs(const Scene& scene, const RunOptions& run_options, const SceneRun& run,
+                       const PipelineOptions& options, const std::string& dir) {
   const bool all = options.dynamics == PipelineOptions::DynamicsMode::kAll;
-  WriteFileAtomic(dir + "/results.json", ResultsJson(scene, run, options));
+  WriteFileAtomic(dir + "/results.json", ResultsJson(scene, run_options, run, options));
   WriteFileAtomic(dir + "/candidates.csv", CandidatesCsv(scene, run));
   WriteFileAtomic(dir + "/table2.md", Table2Markdown({&run}, all));
 }

@@ -21,13 +21,15 @@ struct PaperRow {
 };
 PaperRow PaperTable2(const std::string& object);
 
-std::string ResultsJson(const Scene& scene, const SceneRun& run, const PipelineOptions& options);
+// results.json of `run`, a run of `scene` under `run_options`.
+std::string ResultsJson(const Scene& scene, const RunOptions& run_options, const SceneRun& run,
+                        const PipelineOptions& options);
 std::string CandidatesCsv(const Scene& scene, const SceneRun& run);
 // Table II (ours beside the paper's), timings and the confusion matrices, for one or more scenes.
 std::string Table2Markdown(const std::vector<const SceneRun*>& runs, bool dynamics_all);
 
 // Writes results.json, candidates.csv and table2.md into `dir`.
-void WriteSceneOutputs(const Scene& scene, const SceneRun& run, const PipelineOptions& options,
-                       const std::string& dir);
+void WriteSceneOutputs(const Scene& scene, const RunOptions& run_options, const SceneRun& run,
+                       const PipelineOptions& options, const std::string& dir);
 
 }  // namespace graspsim

@@ -21,7 +21,8 @@ std::string Format(const char* fmt, ...) {
 
 }  // namespace
 
-void PrintSceneCheck(const Scene& scene, std::ostream& out, const Decomposition* decomposition) {
+void PrintSceneCheck(const Scene& scene, const RunOptions& options, std::ostream& out,
+                     const Decomposition* decomposition) {
   const Hand& hand = scene.hand;
   const SceneObject& obj = scene.object;
   out << "scene " << scene.name << " (" << scene.path << "): OK\n";
@@ -36,7 +37,7 @@ void PrintSceneCheck(const Scene& scene, std::ostream& out, const Decomposition*
                 "rest", "moment_arm", "stiffness", "free@alpha");
   out << Format("  %-14s %-12s %9s %9s %9s %12s %14s %12s\n", "", "", "(deg)", "(deg)", "(deg)", "(mm)",
                 "(N m/rad)", "(deg)");
-  const VecX free_q = hand.FreePosture(scene.options.quasistatic.tendon_force);
+  const VecX free_q = hand.FreePosture(options.quasistatic.tendon_force);
   for (int j = 0; j < hand.NumJoints(); ++j) {
     const Joint& jt = hand.joints[j];
     out << Format("  %-14s %-12s %9.1f %9.1f %9.1f %12.2f %14.4f %12.1f\n", jt.name.c_str(),
@@ -44,7 +45,7 @@ void PrintSceneCheck(const Scene& scene, std::ostream& out, const Decomposition*
                   Rad2Deg(jt.rest), jt.moment_arm * 1e3, jt.stiffness, Rad2Deg(free_q[j]));
   }
   out << Format("  (free@alpha: the unobstructed posture at the tendon force %.1f N)\n",
-                scene.options.quasistatic.tendon_force);
+                options.quasistatic.tendon_force);
   for (const Tendon& t : hand.tendons) {
     std::string arms;
     for (int j = 0; j < hand.NumJoints(); ++j)
@@ -77,7 +78,7 @@ void PrintSceneCheck(const Scene& scene, std::ostream& out, const Decomposition*
   for (const ParamSection& section : SceneParamSections()) {
     out << section.name << ":\n";
     for (const SceneParam& p : section.params) {
-      const std::string value = ParamValueText(p.get(scene.contact, scene.options)) + (p.unit.empty() ? "" : " " + p.unit);
+      const std::string value = ParamValueText(p.get(scene.contact, options)) + (p.unit.empty() ? "" : " " + p.unit);
       out << Format("  %-22s %-28s %s\n", p.key.c_str(), value.c_str(), p.meaning.c_str());
     }
   }

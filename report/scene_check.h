@@ -11,6 +11,7 @@ namespace graspsim {
 // Prints the files read, hand joints, design ratios, object, run parameters with units, and
 // warnings; for a one-surface object also its convex decomposition (`decomposition`, when given:
 // parts, deviation, computed or from the cache).
-void PrintSceneCheck(const Scene& scene, std::ostream& out, const Decomposition* decomposition = nullptr);
+void PrintSceneCheck(const Scene& scene, const RunOptions& options, std::ostream& out,
+                     const Decomposition* decomposition = nullptr);
 
 }  // namespace graspsim

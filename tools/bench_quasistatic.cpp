@@ -38,17 +38,17 @@ double Percentile(std::vector<double> v, double p) {
 
 // Analyses every candidate of `scene` `repeat` times on one thread and prints the figures; returns
 // the median and the mean processor time per candidate (s).
-std::pair<double, double> Bench(const Scene& scene, int repeat) {
-  const std::vector<Candidate> candidates = GenerateCandidates(scene);
+std::pair<double, double> Bench(const Scene& scene, const RunOptions& options, int repeat) {
+  const std::vector<Candidate> candidates = GenerateCandidates(scene, options.planner);
   QsWorkspace ws(scene);
-  const Actuation actuation = SceneActuation(scene);
+  const Actuation actuation = SceneActuation(scene, options);
   std::vector<double> per_candidate, per_candidate_cpu, per_qp, qps, stable_times;
   std::map<std::string, int> outcomes;
   double total = 0.0, qp_total = 0.0, queries = 0.0;
   for (int pass = 0; pass < repeat; ++pass)
     for (const Candidate& c : candidates) {
       const double cpu0 = ThreadSeconds();
-      const QsResult r = AnalyzeCandidate(scene, scene.options.quasistatic, c, actuation, &ws).result;
+      const QsResult r = AnalyzeCandidate(scene, options.quasistatic, c, actuation, &ws).result;
       per_candidate_cpu.push_back(ThreadSeconds() - cpu0);
       per_candidate.push_back(r.seconds);
       qps.push_back(r.num_qps);
@@ -60,7 +60,7 @@ std::pair<double, double> Bench(const Scene& scene, int repeat) {
       if (pass == 0) outcomes[OutcomeName(r.outcome)]++;
     }
   std::printf("scene %s, model %s (%s, %d triangles): %zu candidates x %d pass(es), one thread\n",
-              scene.name.c_str(), OptionToString(scene.options.quasistatic.model),
+              scene.name.c_str(), OptionToString(options.quasistatic.model),
               scene.object.convex_parts ? "convex parts" : "one surface", scene.object.mesh.NumTriangles(),
               candidates.size(), repeat);
   std::printf("per candidate: median %.2f ms, p90 %.2f ms, mean %.2f ms, max %.2f ms\n",
@@ -93,21 +93,21 @@ int Main(int argc, char** argv) {
       ->check(CLI::IsMember(OptionChoices<AnalysisModel>()));
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   if (scene_paths.empty()) scene_paths.push_back(ShippedScene(FindScenesDir(""), "mug"));
-  std::vector<Scene> scenes;
-  for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path, StderrWarnings("bench_quasistatic")));
+  std::vector<SceneFile> scenes;
+  for (const std::string& path : scene_paths) scenes.push_back(LoadSceneFile(path, StderrWarnings("bench_quasistatic")));
   if (models.empty()) models.push_back("");
   for (size_t i = 0; i < scenes.size(); ++i) {
     if (i > 0) std::printf("\n");
     std::vector<std::pair<double, double>> times;
     for (const std::string& model : models) {
-      Scene scene = scenes[i];
-      if (!model.empty()) StringToOption(model, &scene.options.quasistatic.model);
-      times.push_back(Bench(scene, repeat));
+      RunOptions options = scenes[i].options;
+      if (!model.empty()) StringToOption(model, &options.quasistatic.model);
+      times.push_back(Bench(scenes[i].scene, options, repeat));
     }
     for (size_t m = 1; m < models.size(); ++m)
       std::printf("%s: processor time per candidate, %s / %s: median %.2f / %.2f ms = %.2fx, mean %.2f / %.2f ms = "
                   "%.2fx\n",
-                  scenes[i].name.c_str(), models[m].c_str(), models[0].c_str(), 1e3 * times[m].first,
+                  scenes[i].scene.name.c_str(), models[m].c_str(), models[0].c_str(), 1e3 * times[m].first,
                   1e3 * times[0].first, times[0].first > 0.0 ? times[m].first / times[0].first : 0.0,
                   1e3 * times[m].second, 1e3 * times[0].second,
                   times[0].second > 0.0 ? times[m].second / times[0].second : 0.0);

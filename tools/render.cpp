@@ -71,7 +71,8 @@ int Main(int argc, char** argv) {
   }
   if (scene_path.empty() || !scenes_dir.empty()) scenes_dir = FindScenesDir(scenes_dir);
   if (scene_path.empty()) scene_path = ShippedScene(scenes_dir, "mug");
-  const Scene scene = LoadScene(scene_path, StderrWarnings("render"));
+  const SceneFile file = LoadSceneFile(scene_path, StderrWarnings("render"));
+  const Scene& scene = file.scene;
 
   // The dynamics body, when asked for: a surface object's decomposition, or the convex parts.
   GeometryOptions geometry_options;
@@ -91,8 +92,8 @@ int Main(int argc, char** argv) {
   }
 
   RenderOptions ro;
-  ro.width = width > 0 ? width : scene.options.render.width;
-  ro.height = height > 0 ? height : scene.options.render.height;
+  ro.width = width > 0 ? width : file.options.render.width;
+  ro.height = height > 0 ? height : file.options.render.height;
   Renderer renderer(ro);
   GraspPictureOptions o;
   o.view = view;
@@ -106,7 +107,7 @@ int Main(int argc, char** argv) {
     img = RenderGrasp(&renderer, scene, Pose::Identity(), scene.hand.RestPosture(), {}, o);
     what = parts_label;
   } else {
-    const std::vector<Candidate> candidates = GenerateCandidates(scene);
+    const std::vector<Candidate> candidates = GenerateCandidates(scene, file.options.planner);
     if (candidate_id >= static_cast<int>(candidates.size())) {
       std::cerr << "render: error: " << scene_path << " has " << candidates.size() << " candidates (0.."
                 << candidates.size() - 1 << "), not " << candidate_id << "\n";
@@ -115,9 +116,9 @@ int Main(int argc, char** argv) {
     const Candidate& c = candidates[candidate_id];
     QsWorkspace ws(scene, geometry);
     // The picture shows the closing only: no pose samples.
-    QuasistaticOptions options = scene.options.quasistatic;
+    QuasistaticOptions options = file.options.quasistatic;
     options.pose_samples = 0;
-    const QsResult r = AnalyzeCandidate(scene, options, c, SceneActuation(scene), &ws).result;
+    const QsResult r = AnalyzeCandidate(scene, options, c, SceneActuation(scene, file.options), &ws).result;
     const bool final_posture = posture == "final";
     o.label = scene.name + "  candidate " + std::to_string(c.id) + " (" + c.face + ", roll " +
               std::to_string(static_cast<int>(c.roll_deg)) + ")  " + posture + "\nquasistatic: " +

@@ -123,17 +123,18 @@ int Main(int argc, char** argv) {
   }
   if (scene_paths.empty()) scene_paths.push_back(ShippedScene(scenes_dir, "mug"));
 
-  std::vector<Scene> scenes;  // all loaded before any work starts: bad input writes nothing
-  for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path, StderrWarnings("simulate")));
+  std::vector<SceneFile> scenes;  // all loaded before any work starts: bad input writes nothing
+  for (const std::string& path : scene_paths) scenes.push_back(LoadSceneFile(path, StderrWarnings("simulate")));
   if (!engine.empty())
-    for (Scene& scene : scenes) StringToOption(engine, &scene.options.dynamics.engine);
+    for (SceneFile& file : scenes) StringToOption(engine, &file.options.dynamics.engine);
   if (check) {
-    for (const Scene& scene : scenes) {
+    for (const auto& [scene, run_options] : scenes) {
       // A one-surface object's decomposition (from the cache, or computed and cached).
       GeometryOptions geometry_options;
       geometry_options.decomposition_cache_dir = cache;
       const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene, geometry_options);
-      PrintSceneCheck(scene, std::cout, scene.object.convex_parts ? nullptr : ObjectDecomposition(*geometry));
+      PrintSceneCheck(scene, run_options, std::cout,
+                      scene.object.convex_parts ? nullptr : ObjectDecomposition(*geometry));
     }
     return 0;
   }
@@ -150,16 +151,16 @@ int Main(int argc, char** argv) {
   std::vector<SceneRun> runs;
   runs.reserve(scenes.size());
   std::vector<ReportScene> reports;
-  for (const Scene& scene : scenes) {
+  for (const auto& [scene, run_options] : scenes) {
     const std::string dir = out_dir + "/" + scene.name;
     RemoveStaleTemporaries(dir);
-    runs.push_back(RunScene(scene, options));
+    runs.push_back(RunScene(scene, run_options, options));
     const SceneRun& run = runs.back();
-    WriteSceneOutputs(scene, run, options, dir);
+    WriteSceneOutputs(scene, run_options, run, options, dir);
     PrintSummary(run, std::cout);
     ReportScene report{&scene, &run, {}};
     if (!no_render) {
-      report.pictures = WriteRunPictures(scene, run, dir);
+      report.pictures = WriteRunPictures(scene, run_options.render, run, dir);
       WriteFileAtomic(dir + "/report.html", SceneReportHtml(report, dynamics_all));
       std::printf("  %d pictures in %.2f s (at most %.2f s each)\n", report.pictures.pictures,
                   report.pictures.seconds, report.pictures.max_seconds);

@@ -69,8 +69,8 @@ int Main(int argc, char** argv) {
     std::cerr << "sweep: error: give --scene FILE (one or more) or --all\n";
     return 2;
   }
-  std::vector<Scene> scenes;
-  for (const std::string& path : scene_paths) scenes.push_back(LoadScene(path, StderrWarnings("sweep")));
+  std::vector<SceneFile> scenes;
+  for (const std::string& path : scene_paths) scenes.push_back(LoadSceneFile(path, StderrWarnings("sweep")));
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<SweepCell> cells = RunSweep(scenes, options);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -112,7 +112,7 @@ class DartWorld : public EngineWorld {
     const Hand& hand = scene.hand;
     const double mu = scene.contact.friction;
     world_ = dart::simulation::World::create("graspsim");
-    world_->setTimeStep(scene.options.dynamics.timestep);
+    world_->setTimeStep(opt.timestep);
     world_->setGravity(Eigen::Vector3d::Zero());
     auto* solver = world_->getConstraintSolver();
     switch (setting.collider) {
@@ -379,15 +379,16 @@ struct DartRun {
 };
 
 // GraspSimulator::Simulate (hold_test gravity) on DART.
-DartRun Simulate(const Scene& scene, const DartSetting& setting, const Placement& placement) {
-  const DynamicsOptions opt;
-  const bool table = scene.options.dynamics.support == Support::kTable;
+DartRun Simulate(const SceneFile& file, const DartSetting& setting, const Placement& placement) {
+  const Scene& scene = file.scene;
+  const DynamicsOptions& opt = file.options.dynamics;
+  const bool table = opt.support == Support::kTable;
   const double cpu0 = ThreadCpuSeconds();
   const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene);
   DartWorld world(scene, opt, setting, placement.palm_in_object, placement.q, table);
   DartRun r;
-  r.result = JudgeHold(internal::RunProtocol(&world, *geometry, opt, SceneActuation(scene), table,
-                                             Vec3(0, 0, -opt.gravity)),
+  r.result = JudgeHold(internal::RunProtocol(&world, *geometry, opt, SceneActuation(scene, file.options), table,
+                                             Vec3(0, 0, -opt.gravity), file.options.quasistatic.unbalanced_threshold),
                        opt);
   r.result.engine = "dart";
   r.cpu_per_step = world.step_cpu() / std::max(1, world.steps());
@@ -406,7 +407,7 @@ using testing_dyn::kPinchMass;
 using testing_dyn::MakePadHand;
 using testing_dyn::TendonFor;
 const Vec3 kPinchBox = testing_dyn::PinchBox();
-Placement At(const Scene& scene, const Pose& palm) { return testing_dyn::PadPlacement(scene, palm); }
+Placement At(const SceneFile& scene, const Pose& palm) { return testing_dyn::PadPlacement(scene.scene, palm); }
 
 struct Row {
   std::string name, expected, figure;
@@ -430,7 +431,7 @@ std::string Fmt(const char* f, double a, double b = 0.0, double c = 0.0, double 
 std::vector<Row> RunCases(const DartSetting& setting, bool sdm) {
   std::vector<Row> rows;
   auto pinch = [&](double mu, double force, bool early_end = true) {
-    Scene scene = testing_dyn::MakeBoxScene(MakePadHand(2, false), kPinchBox, kPinchMass, mu);
+    SceneFile scene = testing_dyn::MakeBoxScene(MakePadHand(2, false), kPinchBox, kPinchMass, mu);
     scene.options.dynamics.early_end = early_end;
     scene.options.quasistatic.tendon_force = TendonFor(force);
     const Pose palm = testing_dyn::PalmPose(-Vec3::UnitY(), Vec3::UnitX(), Vec3(0, kLever, 0));
@@ -505,7 +506,7 @@ std::vector<Row> RunCases(const DartSetting& setting, bool sdm) {
   // (c) the 200 g box in the palm at mu = 0.
   {
     const Vec3 size(kPinchBox.x(), 0.04, 0.12);
-    Scene scene = testing_dyn::MakeBoxScene(MakePadHand(2, true), size, 0.2, 0.0);
+    SceneFile scene = testing_dyn::MakeBoxScene(MakePadHand(2, true), size, 0.2, 0.0);
     scene.options.quasistatic.tendon_force = TendonFor(1.0);
     const Pose palm = testing_dyn::PalmPose(Vec3::UnitZ(), Vec3::UnitX(), Vec3(0, 0, -0.5 * size.z()));
     const DartRun r = Simulate(scene, setting, At(scene, palm));
@@ -517,10 +518,10 @@ std::vector<Row> RunCases(const DartSetting& setting, bool sdm) {
   }
   // (d) one lever pushing the 1 kg box on the table, frictionless pad: F = r alpha / L.
   {
-    const Scene scene = testing_dyn::MakeBoxScene(MakePadHand(1, false), Vec3(0.06, 0.06, 0.06), 1.0, 0.0);
+    const SceneFile scene = testing_dyn::MakeBoxScene(MakePadHand(1, false), Vec3(0.06, 0.06, 0.06), 1.0, 0.0);
     const DynamicsOptions opt;
     const Pose palm = testing_dyn::PalmPose(Vec3::UnitZ(), Vec3::UnitX(), Vec3(0.03 + kPadRadius - kJointX, 0, -kLever));
-    DartWorld world(scene, opt, setting, palm, VecX::Zero(1), /*with_table=*/true);
+    DartWorld world(scene.scene, opt, setting, palm, VecX::Zero(1), /*with_table=*/true);
     world.SetGravity(kG);
     const double alpha = TendonFor(2.0), expected = kMomentArm * alpha / kLever;
     const double dt = scene.options.dynamics.timestep;
@@ -542,10 +543,10 @@ std::vector<Row> RunCases(const DartSetting& setting, bool sdm) {
   }
   // (e) the box rests on the table, then falls freely once it is taken away.
   {
-    const Scene scene = testing_dyn::MakeBoxScene(MakePadHand(2, true), Vec3(0.05, 0.05, 0.05), 0.3, 0.5);
+    const SceneFile scene = testing_dyn::MakeBoxScene(MakePadHand(2, true), Vec3(0.05, 0.05, 0.05), 0.3, 0.5);
     const DynamicsOptions opt;
     const Pose palm = testing_dyn::PalmPose(Vec3::UnitZ(), Vec3::UnitX(), Vec3(1.0, 1.0, 1.0));
-    DartWorld world(scene, opt, setting, palm, VecX::Zero(2), /*with_table=*/true);
+    DartWorld world(scene.scene, opt, setting, palm, VecX::Zero(2), /*with_table=*/true);
     world.SetGravity(kG);
     const double dt = scene.options.dynamics.timestep;
     const int steps = static_cast<int>(std::lround(0.2 / dt));
@@ -576,8 +577,8 @@ std::vector<Row> RunCases(const DartSetting& setting, bool sdm) {
     std::string fig;
     bool pass = true;
     for (double mu : {0.04, 0.15, 0.3}) {
-      Scene scene = testing_dyn::MakeBoxScene(testing_dyn::MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, mu);
-      const DartRun r = Simulate(scene, setting, PlacementAt(scene, testing_dyn::PalmPose(Vec3::UnitX(), Vec3::UnitY(),
+      SceneFile scene = testing_dyn::MakeBoxScene(testing_dyn::MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, mu);
+      const DartRun r = Simulate(scene, setting, PlacementAt(scene.scene, testing_dyn::PalmPose(Vec3::UnitX(), Vec3::UnitY(),
                                                                                           Vec3(-0.030, 0, 0))));
       std::printf("  side pinch of the cube at mu %.2f: %s, %s; %d contacts\n", mu, VerdictName(r.result.verdict),
                   r.result.message.c_str(), r.contacts);
@@ -588,8 +589,8 @@ std::vector<Row> RunCases(const DartSetting& setting, bool sdm) {
     // Where it starts to hold: mu = 0.05 .. 0.14 in steps of 0.01 (Bullet holds from 0.10, MuJoCo from 0.08).
     double holds_from = -1.0;
     for (int k = 14; k >= 5; --k) {
-      Scene scene = testing_dyn::MakeBoxScene(testing_dyn::MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 0.01 * k);
-      const DartRun r = Simulate(scene, setting, PlacementAt(scene, testing_dyn::PalmPose(Vec3::UnitX(), Vec3::UnitY(),
+      SceneFile scene = testing_dyn::MakeBoxScene(testing_dyn::MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 0.01 * k);
+      const DartRun r = Simulate(scene, setting, PlacementAt(scene.scene, testing_dyn::PalmPose(Vec3::UnitX(), Vec3::UnitY(),
                                                                                           Vec3(-0.030, 0, 0))));
       if (r.result.verdict != Verdict::kHeld) break;
       holds_from = 0.01 * k;
@@ -607,16 +608,16 @@ void PrintProductEngines() {
   std::printf("\n## The same pinch on the product's engines (2 mu*, full hold, best of 3)\n\n"
               "| engine | verdict | creep | CPU per step (whole run) |\n|---|---|---|---|\n");
   for (DynamicsEngine e : {DynamicsEngine::kBullet, DynamicsEngine::kMujoco}) {
-    Scene scene = testing_dyn::MakeBoxScene(MakePadHand(2, false), kPinchBox, kPinchMass, mu);
+    SceneFile scene = testing_dyn::MakeBoxScene(MakePadHand(2, false), kPinchBox, kPinchMass, mu);
     scene.options.quasistatic.tendon_force = TendonFor(2.0);
     scene.options.dynamics.early_end = false;
     scene.options.dynamics.engine = e;
-    GraspSimulator sim(scene);
+    GraspSimulator sim(scene.scene, scene.options);
     const Placement p = At(scene, testing_dyn::PalmPose(-Vec3::UnitY(), Vec3::UnitX(), Vec3(0, kLever, 0)));
     double best = 1e9;
     DynamicResult r;
     for (int k = 0; k < 3; ++k) {
-      r = sim.Simulate(p, SceneActuation(scene));
+      r = sim.Simulate(p, SceneActuation(scene.scene, scene.options));
       best = std::min(best, r.cpu_seconds / std::max(1, r.steps));
     }
     std::printf("| %s | %s | %.4f mm/s | %.1f us (%d steps) |\n", OptionToString(e), VerdictName(r.verdict),

@@ -67,19 +67,22 @@ int main(int argc, char** argv) {
     else { Usage(); return 2; }
   }
 
-  Scene scene = LoadScene(scene_path, [](const std::string& w) { std::fprintf(stderr, "bench_dynamics: warning: %s\n", w.c_str()); });
-  if (iterations > 0) scene.options.dynamics.solver_iterations = iterations;
-  if (timestep > 0.0) scene.options.dynamics.timestep = timestep;
-  if (engine_given) scene.options.dynamics.engine = engine;
-  const std::vector<Candidate> candidates = GenerateCandidates(scene);
+  SceneFile file = LoadSceneFile(scene_path, [](const std::string& w) { std::fprintf(stderr, "bench_dynamics: warning: %s\n", w.c_str()); });
+  const Scene& scene = file.scene;
+  RunOptions& run = file.options;
+  run.dynamics.solver_residual = options.solver_residual;
+  if (iterations > 0) run.dynamics.solver_iterations = iterations;
+  if (timestep > 0.0) run.dynamics.timestep = timestep;
+  if (engine_given) run.dynamics.engine = engine;
+  const std::vector<Candidate> candidates = GenerateCandidates(scene, run.planner);
   std::printf("scene %s: %zu candidates; protocol %.2f s close + %.2f s hold at %.4f s, %d iterations, %s contacts, engine %s\n",
-              scene.name.c_str(), candidates.size(), scene.options.dynamics.close_time, scene.options.dynamics.hold_time,
-              scene.options.dynamics.timestep, scene.options.dynamics.solver_iterations,
-              geometry_options.polyhedral_contacts ? "polyhedral" : "GJK", OptionToString(scene.options.dynamics.engine));
+              scene.name.c_str(), candidates.size(), run.dynamics.close_time, run.dynamics.hold_time,
+              run.dynamics.timestep, run.dynamics.solver_iterations,
+              geometry_options.polyhedral_contacts ? "polyhedral" : "GJK", OptionToString(run.dynamics.engine));
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto geometry = BuildSceneGeometry(scene, geometry_options);
-  GraspSimulator sim(scene, geometry, options);
+  GraspSimulator sim(scene, geometry, run);
   CollisionWorld collision(scene, geometry);
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

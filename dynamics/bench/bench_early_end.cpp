@@ -214,38 +214,39 @@ int main(int argc, char** argv) {
   const size_t np = protocols.size();
   std::vector<std::vector<Totals>> all(engines.size(), std::vector<Totals>(np));
   for (const std::string& path : scenes) {
-    Scene base;
+    SceneFile base;
     try {
-      base = LoadScene(path, [](const std::string&) {});
+      base = LoadSceneFile(path, [](const std::string&) {});
     } catch (const InputError& e) {
       std::fprintf(stderr, "bench_early_end: %s\n", e.what());
       return 2;
     }
     base.options.dynamics.hold_test = hold_test;
-    std::vector<Scene> variant(np, base);
+    std::vector<Scene> variant(np, base.scene);  // one scene per protocol: each its own geometry
     std::vector<std::shared_ptr<const SceneGeometry>> geometry(np);
-    std::vector<DynamicsOptions> options(np);
+    std::vector<RunOptions> options(np, base.options);
     for (size_t p = 0; p < np; ++p) {
       const Protocol& pr = protocols[p];
-      variant[p].options.dynamics.early_end = pr.early_end;
-      variant[p].options.dynamics.early_end_closing = pr.early_end_closing;
+      DynamicsOptions& d = options[p].dynamics;
+      d.early_end = pr.early_end;
+      d.early_end_closing = pr.early_end_closing;
       const double close = base.options.dynamics.close_time;
-      variant[p].options.dynamics.ramp_time = pr.ramp == Ramp::kShort   ? ramp
-                                      : pr.ramp == Ramp::kNudge ? close - base.options.dynamics.timestep
-                                                                : close;
-      options[p].settle_window *= pr.window_factor;
-      options[p].settle_speed *= pr.speed_factor;
-      options[p].settle_speed_change *= pr.speed_factor;
-      options[p].settle_angular_speed *= pr.speed_factor;
-      options[p].settle_angular_change *= pr.speed_factor;
-      if (pr.processing_threshold != kKeep) options[p].contact_processing_threshold = pr.processing_threshold;
-      if (pr.pretest >= 0) options[p].separation_pretest = pr.pretest == 1;
+      d.ramp_time = pr.ramp == Ramp::kShort   ? ramp
+                    : pr.ramp == Ramp::kNudge ? close - base.options.dynamics.timestep
+                                              : close;
+      d.settle_window *= pr.window_factor;
+      d.settle_speed *= pr.speed_factor;
+      d.settle_speed_change *= pr.speed_factor;
+      d.settle_angular_speed *= pr.speed_factor;
+      d.settle_angular_change *= pr.speed_factor;
+      if (pr.processing_threshold != kKeep) d.contact_processing_threshold = pr.processing_threshold;
+      if (pr.pretest >= 0) d.separation_pretest = pr.pretest == 1;
       GeometryOptions shapes;
       shapes.polyhedral_contacts = pr.polyhedral;
       shapes.dynamics_margin *= pr.margin_factor;
       geometry[p] = BuildSceneGeometry(variant[p], shapes);
     }
-    const std::vector<Candidate> candidates = GenerateCandidates(base);
+    const std::vector<Candidate> candidates = GenerateCandidates(base.scene, base.options.planner);
     std::vector<size_t> picked;
     for (size_t c = 0; c < candidates.size(); c += stride) picked.push_back(c);
     // results[e][k][p]: engine e, candidate k, protocol p; empty when the placement touched nothing.
@@ -257,9 +258,10 @@ int main(int argc, char** argv) {
       std::vector<std::unique_ptr<GraspSimulator>> sims;
       for (size_t p = 0; p < np; ++p) sims.push_back(std::make_unique<GraspSimulator>(variant[p], geometry[p], options[p]));
       CollisionWorld collision(variant[0], geometry[0]);
-      const Actuation actuation = SceneActuation(variant[0]);
+      const Actuation actuation = SceneActuation(variant[0], options[0]);
       for (size_t k = next_index++; k < picked.size(); k = next_index++) {
-        const Placement placement = Place(variant[0], candidates[picked[k]], &collision);
+        const Placement placement =
+            Place(variant[0], candidates[picked[k]], options[0].quasistatic.contact_tolerance, &collision);
         if (!placement.contact) continue;
         for (size_t e = 0; e < engines.size(); ++e)
           for (size_t p = 0; p < np; ++p) results[e][k].push_back(sims[p]->SimulateWith(engines[e], placement, actuation));
@@ -269,9 +271,9 @@ int main(int argc, char** argv) {
     for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
     for (std::thread& t : pool) t.join();
 
-    std::printf("%s: %zu candidates, %zu run (stride %d), hold_test %s, short ramp %.3f s; %s\n", base.name.c_str(),
+    std::printf("%s: %zu candidates, %zu run (stride %d), hold_test %s, short ramp %.3f s; %s\n", base.scene.name.c_str(),
                 candidates.size(), picked.size(), stride, hold_test == HoldTest::kDirections ? "directions" : "gravity",
-                ramp, PartStats(base).c_str());
+                ramp, PartStats(base.scene).c_str());
     for (size_t e = 0; e < engines.size(); ++e) {
       std::vector<Totals> scene_totals(np);
       for (const auto& r : results[e])

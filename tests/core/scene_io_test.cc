@@ -39,11 +39,11 @@ std::string MugLine(const std::string& mass = "0.2") {
   return "object: {mesh: " + SourcePath("tests/data/scenes/box.obj") + ", mass: " + mass + "}";
 }
 
-// Expects LoadScene(path) to throw an InputError naming `file` and matching `pattern`.
+// Expects LoadSceneFile(path) to throw an InputError naming `file` and matching `pattern`.
 void ExpectSceneError(const std::string& path, const std::string& file, const std::string& pattern,
                       int line = -1) {
   try {
-    LoadScene(path);
+    LoadSceneFile(path);
     FAIL() << "no error for " << path;
   } catch (const InputError& e) {
     const std::string what = e.what();
@@ -56,30 +56,30 @@ void ExpectSceneError(const std::string& path, const std::string& file, const st
 TEST(SceneIoTest, LoadsTheMugSceneWithDefaults) {
   TempDir dir;
   const std::string path = dir.Write("s.yaml", SceneText(MugLine()));
-  const Scene scene = LoadScene(path);
-  EXPECT_EQ(scene.name, "test");
-  EXPECT_EQ(scene.hand.NumJoints(), 8);
-  EXPECT_DOUBLE_EQ(scene.contact.friction, 1.0);
-  EXPECT_EQ(scene.contact.friction_edges, 8);
+  const SceneFile scene = LoadSceneFile(path);
+  EXPECT_EQ(scene.scene.name, "test");
+  EXPECT_EQ(scene.scene.hand.NumJoints(), 8);
+  EXPECT_DOUBLE_EQ(scene.scene.contact.friction, 1.0);
+  EXPECT_EQ(scene.scene.contact.friction_edges, 8);
   EXPECT_DOUBLE_EQ(scene.options.quasistatic.tendon_force, 40.0);
   EXPECT_DOUBLE_EQ(scene.options.planner.spacing, 0.015);
   EXPECT_EQ(scene.options.planner.faces.size(), 6u);
   EXPECT_EQ(scene.options.dynamics.support, Support::kVirtual);
   EXPECT_EQ(scene.options.render.width, 800);
-  EXPECT_GT(scene.object.rho, 0.05);
-  EXPECT_GE(scene.files_read.size(), 4u);  // scene, hand yaml, urdf, mesh
+  EXPECT_GT(scene.scene.object.rho, 0.05);
+  EXPECT_GE(scene.scene.files_read.size(), 4u);  // scene, hand yaml, urdf, mesh
 }
 
 TEST(SceneIoTest, EveryRepositorySceneLoads) {
   for (const char* name : {"mug", "glass", "flask", "phone", "plane"}) {
-    const Scene scene = LoadScene(SourcePath(std::string("scenes/") + name + ".yaml"));
-    EXPECT_EQ(scene.name, name);
-    EXPECT_GT(scene.object.mesh.parts.size(), 1u) << name;
-    EXPECT_TRUE(scene.object.convex_parts) << name;
-    EXPECT_EQ(scene.object.mass_source, "mesh") << name;
-    EXPECT_TRUE(scene.object.surface.triangles.empty()) << name;
-    EXPECT_EQ(scene.object.repair.input_triangles, 0) << name;
-    EXPECT_TRUE(scene.warnings.empty()) << name;
+    const SceneFile scene = LoadSceneFile(SourcePath(std::string("scenes/") + name + ".yaml"));
+    EXPECT_EQ(scene.scene.name, name);
+    EXPECT_GT(scene.scene.object.mesh.parts.size(), 1u) << name;
+    EXPECT_TRUE(scene.scene.object.convex_parts) << name;
+    EXPECT_EQ(scene.scene.object.mass_source, "mesh") << name;
+    EXPECT_TRUE(scene.scene.object.surface.triangles.empty()) << name;
+    EXPECT_EQ(scene.scene.object.repair.input_triangles, 0) << name;
+    EXPECT_TRUE(scene.scene.warnings.empty()) << name;
   }
 }
 
@@ -271,8 +271,8 @@ TEST(SceneIoTest, PartsNotAllConvexBecomeOneSurfaceWithAWarning) {
   const std::string mesh = dir.Write("parts.obj", ThreePartObj());
   const std::string path = dir.Write("s.yaml", SceneText("object: {mesh: parts.obj, mass: 0.3}"));
   std::vector<std::string> given;
-  const Scene scene = LoadScene(path, [&](const std::string& w) { given.push_back(w); });
-  const SceneObject& obj = scene.object;
+  const SceneFile scene = LoadSceneFile(path, [&](const std::string& w) { given.push_back(w); });
+  const SceneObject& obj = scene.scene.object;
   EXPECT_FALSE(obj.convex_parts);
   ASSERT_EQ(obj.mesh.parts.size(), 1u);
   EXPECT_EQ(obj.mesh.parts[0].triangles, obj.surface.triangles);
@@ -284,17 +284,17 @@ TEST(SceneIoTest, PartsNotAllConvexBecomeOneSurfaceWithAWarning) {
   EXPECT_EQ(obj.mass_source, "mesh");
   const std::vector<std::string> expected = {mesh + ": part 'l_a' is not convex; the 3 parts are used as one surface"};
   EXPECT_EQ(given, expected);
-  EXPECT_EQ(scene.warnings, expected);
+  EXPECT_EQ(scene.scene.warnings, expected);
   // Without a sink the warnings are kept all the same.
-  EXPECT_EQ(LoadScene(path).warnings, expected);
+  EXPECT_EQ(LoadSceneFile(path).scene.warnings, expected);
 }
 
 TEST(SceneIoTest, ConvexPartsGiveNoWarning) {
   TempDir dir;
   int calls = 0;
-  const Scene scene = LoadScene(dir.Write("s.yaml", SceneText(MugLine())), [&](const std::string&) { ++calls; });
+  const SceneFile scene = LoadSceneFile(dir.Write("s.yaml", SceneText(MugLine())), [&](const std::string&) { ++calls; });
   EXPECT_EQ(calls, 0);
-  EXPECT_TRUE(scene.warnings.empty());
+  EXPECT_TRUE(scene.scene.warnings.empty());
 }
 
 TEST(SceneIoTest, MakeSceneObjectWarnsThroughTheSink) {
@@ -375,13 +375,13 @@ void ExpectBoxMass(const SceneObject& obj) {
 }
 
 struct Loaded {
-  Scene scene;
+  SceneFile scene;
   std::vector<std::string> given;
 };
 
 Loaded LoadWithWarnings(const std::string& path) {
   Loaded out;
-  out.scene = LoadScene(path, [&](const std::string& w) { out.given.push_back(w); });
+  out.scene = LoadSceneFile(path, [&](const std::string& w) { out.given.push_back(w); });
   return out;
 }
 
@@ -392,7 +392,7 @@ TEST(SurfaceObjectTest, UnweldedCubeSoupLoadsAsAClosedSurfaceWithTheBoxMass) {
   TempDir dir;
   const std::string mesh = dir.Write("soup.obj", BoxSoupObj(kBox, {1, 4, 7}, {}, std::ldexp(1.0, -21)));
   const Loaded l = LoadWithWarnings(dir.Write("s.yaml", SceneText("object: {mesh: soup.obj, mass: 0.6}")));
-  const SceneObject& obj = l.scene.object;
+  const SceneObject& obj = l.scene.scene.object;
   EXPECT_FALSE(obj.convex_parts);
   EXPECT_EQ(obj.repair.input_vertices, 36);
   EXPECT_EQ(obj.repair.input_triangles, 12);
@@ -409,7 +409,7 @@ TEST(SurfaceObjectTest, UnweldedCubeSoupLoadsAsAClosedSurfaceWithTheBoxMass) {
       mesh + ": repaired: welded 28 vertices, 0 degenerate, 0 duplicate, 3 flipped, 0 holes, 0 non-manifold edges, "
              "1 component"};
   EXPECT_EQ(l.given, expected);
-  EXPECT_EQ(l.scene.warnings, expected);
+  EXPECT_EQ(l.scene.scene.warnings, expected);
 }
 
 // In STL every facet has its own corners; the loader joins those at exactly one position, so the
@@ -418,7 +418,7 @@ TEST(SurfaceObjectTest, StlSoupWithInwardFacetsIsTurned) {
   TempDir dir;
   const std::string mesh = dir.Write("soup.stl", BoxSoupStl(kBox, {0, 11}));
   const Loaded l = LoadWithWarnings(dir.Write("s.yaml", SceneText("object: {mesh: soup.stl, mass: 0.6}")));
-  const SceneObject& obj = l.scene.object;
+  const SceneObject& obj = l.scene.scene.object;
   EXPECT_FALSE(obj.convex_parts);
   EXPECT_EQ(obj.repair.input_vertices, 8);
   EXPECT_EQ(obj.repair.welded_vertices, 0);
@@ -431,10 +431,10 @@ TEST(SurfaceObjectTest, StlSoupWithInwardFacetsIsTurned) {
   // Wound outward throughout, the same STL is one closed convex part: today's path, no warning.
   const std::string ok = dir.Write("ok.stl", BoxSoupStl(kBox, {}));
   const Loaded k = LoadWithWarnings(dir.Write("k.yaml", SceneText("object: {mesh: ok.stl, mass: 0.6}")));
-  EXPECT_TRUE(k.scene.object.convex_parts);
+  EXPECT_TRUE(k.scene.scene.object.convex_parts);
   EXPECT_TRUE(k.given.empty());
-  EXPECT_TRUE(k.scene.object.surface.triangles.empty());
-  ExpectBoxMass(k.scene.object);
+  EXPECT_TRUE(k.scene.scene.object.surface.triangles.empty());
+  ExpectBoxMass(k.scene.scene.object);
 }
 
 // The box without its +z face (MakeBoxPart's triangles 2 and 3): one hole of 4 edges; the filled
@@ -443,7 +443,7 @@ TEST(SurfaceObjectTest, OpenCubeLoadsWithMassPropertiesFromTheFilledCopy) {
   TempDir dir;
   const std::string mesh = dir.Write("open.obj", BoxSoupObj(kBox, {}, {2, 3}));
   const Loaded l = LoadWithWarnings(dir.Write("s.yaml", SceneText("object: {mesh: open.obj, mass: 0.6}")));
-  const SceneObject& obj = l.scene.object;
+  const SceneObject& obj = l.scene.scene.object;
   EXPECT_FALSE(obj.convex_parts);
   EXPECT_EQ(obj.repair.holes, 1);
   EXPECT_EQ(obj.repair.boundary_edges, 4);
@@ -469,7 +469,7 @@ TEST(SurfaceObjectTest, TwoCubesSharingAnEdgeWarnOfTheNonManifoldEdge) {
   const std::string path = dir.path() + "/two.obj";
   WriteObj(mesh, path);
   const Loaded l = LoadWithWarnings(dir.Write("s.yaml", SceneText("object: {mesh: two.obj, mass: 2.0}")));
-  const SceneObject& obj = l.scene.object;
+  const SceneObject& obj = l.scene.scene.object;
   EXPECT_FALSE(obj.convex_parts);
   EXPECT_EQ(obj.repair.non_manifold_edges, 1);
   EXPECT_EQ(obj.repair.components, 1);
@@ -488,8 +488,8 @@ std::string BoxLine(const std::string& extra) {
 // The 60 mm box of 0.2 kg centred on the origin: com 0, I = m a^2 / 6 = 1.2e-4 kg m^2 on each axis.
 TEST(SceneIoTest, ComAndInertiaKeysOverrideTheComputedOnes) {
   TempDir dir;
-  const SceneObject both = LoadScene(dir.Write("b.yaml", SceneText(BoxLine(
-      ", com: [0.01, -0.02, 0.005], inertia: [2e-4, 3e-4, 4e-4, 1e-5, -2e-5, 3e-5]")))).object;
+  const SceneObject both = LoadSceneFile(dir.Write("b.yaml", SceneText(BoxLine(
+      ", com: [0.01, -0.02, 0.005], inertia: [2e-4, 3e-4, 4e-4, 1e-5, -2e-5, 3e-5]")))).scene.object;
   EXPECT_TRUE(both.convex_parts);
   EXPECT_EQ(both.mass_source, "scene");
   EXPECT_EQ(both.mass_properties.com, Vec3(0.01, -0.02, 0.005));
@@ -500,16 +500,16 @@ TEST(SceneIoTest, ComAndInertiaKeysOverrideTheComputedOnes) {
   EXPECT_NEAR(both.rho, std::sqrt(0.04 * 0.04 + 0.05 * 0.05 + 0.035 * 0.035), 1e-8);  // single-precision mesh
 
   // The other one stays computed.
-  const SceneObject computed = LoadScene(dir.Write("n.yaml", SceneText(BoxLine("")))).object;
+  const SceneObject computed = LoadSceneFile(dir.Write("n.yaml", SceneText(BoxLine("")))).scene.object;
   EXPECT_EQ(computed.mass_source, "mesh");
   EXPECT_LT((computed.mass_properties.inertia - 1.2e-4 * Mat3::Identity()).norm(), 1e-10);  // single-precision mesh
   EXPECT_LT(computed.mass_properties.com.norm(), 1e-9);
-  const SceneObject com_only = LoadScene(dir.Write("c.yaml", SceneText(BoxLine(", com: [0, 0, 0.01]")))).object;
+  const SceneObject com_only = LoadSceneFile(dir.Write("c.yaml", SceneText(BoxLine(", com: [0, 0, 0.01]")))).scene.object;
   EXPECT_EQ(com_only.mass_source, "scene");
   EXPECT_EQ(com_only.mass_properties.com, Vec3(0, 0, 0.01));
   EXPECT_EQ(com_only.mass_properties.inertia, computed.mass_properties.inertia);
   const SceneObject inertia_only =
-      LoadScene(dir.Write("i.yaml", SceneText(BoxLine(", inertia: [1e-4, 1e-4, 1e-4, 0, 0, 0]")))).object;
+      LoadSceneFile(dir.Write("i.yaml", SceneText(BoxLine(", inertia: [1e-4, 1e-4, 1e-4, 0, 0, 0]")))).scene.object;
   EXPECT_EQ(inertia_only.mass_source, "scene");
   EXPECT_EQ(inertia_only.mass_properties.com, computed.mass_properties.com);
   EXPECT_EQ(inertia_only.mass_properties.inertia, 1e-4 * Mat3::Identity());
@@ -540,11 +540,11 @@ TEST(SceneIoTest, DecompositionKeysSetTheSurfaceObjectsOptions) {
   TempDir dir;
   dir.Write("open.obj", BoxSoupObj(kBox, {}, {2, 3}));
   const DecompositionOptions defaults;
-  const SceneObject plain = LoadScene(dir.Write("p.yaml", SceneText("object: {mesh: open.obj, mass: 0.6}"))).object;
+  const SceneObject plain = LoadSceneFile(dir.Write("p.yaml", SceneText("object: {mesh: open.obj, mass: 0.6}"))).scene.object;
   EXPECT_EQ(plain.decomposition.concavity, defaults.concavity);
   EXPECT_EQ(plain.decomposition.min_clusters, defaults.min_clusters);
-  const SceneObject set = LoadScene(dir.Write("s.yaml", SceneText(
-      "object: {mesh: open.obj, mass: 0.6, decomposition: {concavity: 2.5, min_clusters: 7}}"))).object;
+  const SceneObject set = LoadSceneFile(dir.Write("s.yaml", SceneText(
+      "object: {mesh: open.obj, mass: 0.6, decomposition: {concavity: 2.5, min_clusters: 7}}"))).scene.object;
   EXPECT_FALSE(set.convex_parts);
   EXPECT_EQ(set.decomposition.concavity, 2.5);
   EXPECT_EQ(set.decomposition.min_clusters, 7);
@@ -560,7 +560,7 @@ TEST(SceneIoTest, DecompositionKeysSetTheSurfaceObjectsOptions) {
   expect("{depth: 3}", "depth");
   // A union of convex parts is used as it is: the key is ignored, with a warning.
   const Loaded convex = LoadWithWarnings(dir.Write("c.yaml", SceneText(BoxLine(", decomposition: {concavity: 2}"))));
-  EXPECT_TRUE(convex.scene.object.convex_parts);
+  EXPECT_TRUE(convex.scene.scene.object.convex_parts);
   ASSERT_EQ(convex.given.size(), 1u);
   EXPECT_NE(convex.given[0].find("object.decomposition ignored"), std::string::npos) << convex.given[0];
 }

@@ -34,7 +34,7 @@ void ExpectError(const std::string& extra, const std::string& pattern) {
   TempDir dir;
   const std::string path = dir.Write("s.yaml", SceneText(extra));
   try {
-    LoadScene(path);
+    LoadSceneFile(path);
     FAIL() << "no error for " << extra;
   } catch (const InputError& e) {
     EXPECT_TRUE(std::regex_search(std::string(e.what()), std::regex(pattern))) << e.what() << " !~ " << pattern;
@@ -82,9 +82,9 @@ TEST(SceneParamsTest, UnitsOfTheDimensionedParameters) {
 
 TEST(SceneParamsTest, EveryKeyReadsIntoItsFieldAndRoundTrips) {
   TempDir dir;
-  const Scene scene = LoadScene(dir.Write("s.yaml", SceneText(kAllKeys)));
-  EXPECT_DOUBLE_EQ(scene.contact.friction, 0.7);
-  EXPECT_EQ(scene.contact.friction_edges, 6);
+  const SceneFile scene = LoadSceneFile(dir.Write("s.yaml", SceneText(kAllKeys)));
+  EXPECT_DOUBLE_EQ(scene.scene.contact.friction, 0.7);
+  EXPECT_EQ(scene.scene.contact.friction_edges, 6);
   EXPECT_DOUBLE_EQ(scene.options.quasistatic.tendon_force, 30.0);
   EXPECT_DOUBLE_EQ(scene.options.quasistatic.unbalanced_threshold, 0.5);
   EXPECT_DOUBLE_EQ(scene.options.quasistatic.epsilon_min, 0.02);
@@ -123,20 +123,20 @@ TEST(SceneParamsTest, EveryKeyReadsIntoItsFieldAndRoundTrips) {
   EXPECT_EQ(scene.options.render.width, 320);
   EXPECT_EQ(scene.options.render.height, 240);
 
-  const Scene defaults;
+  const SceneFile defaults;
   for (const ParamSection& section : SceneParamSections())
     for (const SceneParam& p : section.params) {
-      const ParamValue read = p.get(scene.contact, scene.options);
-      EXPECT_NE(read, p.get(defaults.contact, defaults.options)) << section.name << "." << p.key << " kept its default";
-      Scene copy;
-      p.set(&copy.contact, &copy.options, read);
-      EXPECT_EQ(p.get(copy.contact, copy.options), read) << p.key;
+      const ParamValue read = p.get(scene.scene.contact, scene.options);
+      EXPECT_NE(read, p.get(defaults.scene.contact, defaults.options)) << section.name << "." << p.key << " kept its default";
+      SceneFile copy;
+      p.set(&copy.scene.contact, &copy.options, read);
+      EXPECT_EQ(p.get(copy.scene.contact, copy.options), read) << p.key;
       // results.json's types: integers stay integers, the support is its name.
       const bool integer = p.check.kind == ParamCheck::Kind::kIntegerAtLeast ||
                            p.check.kind == ParamCheck::Kind::kIntegerWithin;
       EXPECT_EQ(std::holds_alternative<int>(read), integer) << p.key;
     }
-  EXPECT_EQ(std::get<std::string>(Described("support").get(scene.contact, scene.options)), "table");
+  EXPECT_EQ(std::get<std::string>(Described("support").get(scene.scene.contact, scene.options)), "table");
 }
 
 TEST(SceneParamsTest, AnUndescribedKeyIsRejectedWithTheDescribedOnesListed) {

@@ -163,15 +163,15 @@ TEST(TendonsTest, SceneTendonForceBesideTendons) {
 )"));
   const std::string object = "object: {mesh: " + test::SourcePath("scenes/objects/mug.obj") + ", mass: 0.2}\n";
   // Without quasistatic.tendon_force: the ramp ends at the largest maximum, 25 N.
-  const Scene scene = LoadScene(dir.Write("ok.yaml", "name: t\nhand: hand.yaml\n" + object));
+  const SceneFile scene = LoadSceneFile(dir.Write("ok.yaml", "name: t\nhand: hand.yaml\n" + object));
   EXPECT_DOUBLE_EQ(scene.options.quasistatic.tendon_force, 25.0);
-  const Actuation a = SceneActuation(scene);
+  const Actuation a = SceneActuation(scene.scene, scene.options);
   EXPECT_DOUBLE_EQ(a.max_forces[0], 12.0);
   EXPECT_DOUBLE_EQ(a.max_forces[1], 25.0);
   // With it: refused, naming the scene file and the key.
   const std::string bad = dir.Write("bad.yaml", "name: t\nhand: hand.yaml\n" + object + "quasistatic: {tendon_force: 20}\n");
   try {
-    LoadScene(bad);
+    LoadSceneFile(bad);
     ADD_FAILURE() << "loaded";
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), bad);

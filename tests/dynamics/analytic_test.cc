@@ -37,8 +37,8 @@ using testing_dyn::TendonFor;
 using Verdict = DynamicResult::Verdict;
 
 constexpr double kG = 9.81;
-Scene BoxScene(const Hand& hand, const Vec3& size, double mass, double mu, DynamicsEngine engine) {
-  Scene scene = testing_dyn::MakeBoxScene(hand, size, mass, mu);
+SceneFile BoxScene(const Hand& hand, const Vec3& size, double mass, double mu, DynamicsEngine engine) {
+  SceneFile scene = testing_dyn::MakeBoxScene(hand, size, mass, mu);
   scene.options.dynamics.engine = engine;
   return scene;
 }
@@ -48,10 +48,10 @@ class AnalyticTest : public ::testing::TestWithParam<DynamicsEngine> {
   const char* engine() const { return OptionToString(GetParam()); }
 
   DynamicResult Pinch(double mu, double pad_force) {
-    Scene scene = BoxScene(MakePadHand(2, false), PinchBox(), kPinchMass, mu, GetParam());
+    SceneFile scene = BoxScene(MakePadHand(2, false), PinchBox(), kPinchMass, mu, GetParam());
     scene.options.quasistatic.tendon_force = TendonFor(pad_force);
-    GraspSimulator sim(scene);
-    const DynamicResult r = sim.Simulate(testing_dyn::PadPlacement(scene, PinchPalm()), SceneActuation(scene));
+    GraspSimulator sim(scene.scene, scene.options);
+    const DynamicResult r = sim.Simulate(testing_dyn::PadPlacement(scene.scene, PinchPalm()), SceneActuation(scene.scene, scene.options));
     std::printf("[%s] pinch mu %.4f F %.2f N: %s, %s; pen %.3f mm\n", engine(), mu, pad_force, VerdictName(r.verdict),
                 r.message.c_str(), r.max_penetration * 1e3);
     return r;
@@ -92,11 +92,11 @@ TEST_P(AnalyticTest, HeldPinchCreepsBelowTenthMillimetrePerSecond) {
 // A box resting in the palm (approach from below) needs no friction.
 TEST_P(AnalyticTest, BoxInPalmHeldWithoutFriction) {
   const Vec3 size(PinchBox().x(), 0.04, 0.12);
-  Scene scene = BoxScene(MakePadHand(2, true), size, 0.2, 0.0, GetParam());
+  SceneFile scene = BoxScene(MakePadHand(2, true), size, 0.2, 0.0, GetParam());
   scene.options.quasistatic.tendon_force = TendonFor(1.0);
-  GraspSimulator sim(scene);
+  GraspSimulator sim(scene.scene, scene.options);
   const Pose palm = PalmPose(Vec3::UnitZ(), Vec3::UnitX(), Vec3(0, 0, -0.5 * size.z()));
-  const DynamicResult r = sim.Simulate(testing_dyn::PadPlacement(scene, palm), SceneActuation(scene));
+  const DynamicResult r = sim.Simulate(testing_dyn::PadPlacement(scene.scene, palm), SceneActuation(scene.scene, scene.options));
   std::printf("[%s] box in the palm at mu = 0: %s, %s\n", engine(), VerdictName(r.verdict), r.message.c_str());
   EXPECT_EQ(r.verdict, Verdict::kHeld) << r.message;
   ASSERT_FALSE(r.touching_links.empty());
@@ -109,12 +109,12 @@ TEST_P(AnalyticTest, BoxInPalmHeldWithoutFriction) {
 // first direction tried drops it.
 TEST_P(AnalyticTest, BoxInPalmFailsTheDirectionsTest) {
   const Vec3 size(PinchBox().x(), 0.04, 0.12);
-  Scene scene = BoxScene(MakePadHand(2, true), size, 0.2, 0.0, GetParam());
+  SceneFile scene = BoxScene(MakePadHand(2, true), size, 0.2, 0.0, GetParam());
   scene.options.quasistatic.tendon_force = TendonFor(1.0);
   scene.options.dynamics.hold_test = HoldTest::kDirections;
-  GraspSimulator sim(scene);
+  GraspSimulator sim(scene.scene, scene.options);
   const Pose palm = PalmPose(Vec3::UnitZ(), Vec3::UnitX(), Vec3(0, 0, -0.5 * size.z()));
-  const DynamicResult r = sim.Simulate(testing_dyn::PadPlacement(scene, palm), SceneActuation(scene));
+  const DynamicResult r = sim.Simulate(testing_dyn::PadPlacement(scene.scene, palm), SceneActuation(scene.scene, scene.options));
   std::printf("[%s] box in the palm, directions: %s, %s (%d steps)\n", engine(), VerdictName(r.verdict),
               r.message.c_str(), r.steps);
   EXPECT_EQ(r.verdict, Verdict::kDropped) << r.message;
@@ -122,8 +122,8 @@ TEST_P(AnalyticTest, BoxInPalmFailsTheDirectionsTest) {
   EXPECT_EQ(r.message.rfind("gravity along +approach: ", 0), 0u) << r.message;
   // The steps of both runs: each closes for 1000 steps; the second hold ends once 5 cm away.
   scene.options.dynamics.hold_test = HoldTest::kGravity;
-  GraspSimulator plain(scene);
-  const DynamicResult g = plain.Simulate(testing_dyn::PadPlacement(scene, palm), SceneActuation(scene));
+  GraspSimulator plain(scene.scene, scene.options);
+  const DynamicResult g = plain.Simulate(testing_dyn::PadPlacement(scene.scene, palm), SceneActuation(scene.scene, scene.options));
   EXPECT_EQ(g.verdict, Verdict::kHeld) << g.message;
   EXPECT_GT(r.steps, g.steps + 1000);
 }
@@ -133,9 +133,9 @@ TEST_P(AnalyticTest, BoxInPalmFailsTheDirectionsTest) {
 // (With friction on the pad, the tangential force the box's settling leaves is indeterminate,
 // and it acts on the lever at the sphere's radius.)
 TEST_P(AnalyticTest, FingerPushAppliesTorqueOverLever) {
-  const Scene scene = BoxScene(MakePadHand(1, false), Vec3(0.06, 0.06, 0.06), 1.0, 0.0, GetParam());
+  const SceneFile scene = BoxScene(MakePadHand(1, false), Vec3(0.06, 0.06, 0.06), 1.0, 0.0, GetParam());
   const DynamicsOptions options;
-  const auto geometry = BuildSceneGeometry(scene);
+  const auto geometry = BuildSceneGeometry(scene.scene);
   internal::WorldFactory worlds(*geometry, options);
   // Hand x, z = world x, z; the pad's sphere centres at x = 0.03 + radius, z = 0.
   const Pose palm = PalmPose(Vec3::UnitZ(), Vec3::UnitX(), Vec3(0.03 + kPadRadius - kJointX, 0, -kLever));
@@ -165,9 +165,9 @@ TEST_P(AnalyticTest, FingerPushAppliesTorqueOverLever) {
 // Away from the hand, the object rests on the table, and once the table is taken away it falls
 // with g: v = g t and z = g t^2 / 2 (to the integrator's one step).
 TEST_P(AnalyticTest, FreeObjectFallsWithG) {
-  const Scene scene = BoxScene(MakePadHand(2, true), Vec3(0.05, 0.05, 0.05), 0.3, 0.5, GetParam());
+  const SceneFile scene = BoxScene(MakePadHand(2, true), Vec3(0.05, 0.05, 0.05), 0.3, 0.5, GetParam());
   const DynamicsOptions options;
-  const auto geometry = BuildSceneGeometry(scene);
+  const auto geometry = BuildSceneGeometry(scene.scene);
   internal::WorldFactory worlds(*geometry, options);
   const Pose palm = PalmPose(Vec3::UnitZ(), Vec3::UnitX(), Vec3(1.0, 1.0, 1.0));
   auto world = worlds.Make(GetParam(), palm, VecX::Zero(2), /*with_table=*/true);
@@ -207,9 +207,9 @@ TEST_P(AnalyticTest, FreeObjectFallsWithG) {
 // mu = 0.3.
 TEST_P(AnalyticTest, SidePinchOfACubeHoldsAboveItsFrictionLimit) {
   for (double mu : {0.04, 0.15, 0.3}) {
-    Scene scene = testing_dyn::MakeBoxScene(testing_dyn::MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, mu);
+    SceneFile scene = testing_dyn::MakeBoxScene(testing_dyn::MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, mu);
     scene.options.dynamics.engine = GetParam();
-    GraspSimulator sim(scene);
+    GraspSimulator sim(scene.scene, scene.options);
     const DynamicResult r = sim.Simulate(PalmPose(Vec3::UnitX(), Vec3::UnitY(), Vec3(-0.030, 0, 0)));
     std::printf("[%s] side pinch of the cube at mu %.2f: %s, %s\n", engine(), mu, VerdictName(r.verdict),
                 r.message.c_str());

@@ -77,18 +77,18 @@ TEST(CollisionPretestTest, HullFaceNormalBoundsTheDistance) {
 // same steps and, bit for bit, the same final object pose and joint angles (mug candidates 16,
 // held, and 248, dropped, both with the boxes of the fingers around the mug's convex parts).
 TEST(CollisionPretestTest, RunsAreTheSameBitForBit) {
-  Scene scene = LoadScene(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug.yaml");
+  SceneFile scene = LoadSceneFile(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug.yaml");
   if (testing_dyn::Sanitized()) {
     scene.options.dynamics.close_time = 0.2;
     scene.options.dynamics.hold_time = 0.1;
   }
-  const std::vector<Candidate> candidates = GenerateCandidates(scene);
+  const std::vector<Candidate> candidates = GenerateCandidates(scene.scene, scene.options.planner);
   ASSERT_GT(candidates.size(), 248u);
-  DynamicsOptions with, without;
-  with.separation_pretest = true;
-  without.separation_pretest = false;
-  GraspSimulator sim_with(scene, with), sim_without(scene, without);
-  CollisionWorld collision(scene);
+  RunOptions with = scene.options, without = scene.options;
+  with.dynamics.separation_pretest = true;
+  without.dynamics.separation_pretest = false;
+  GraspSimulator sim_with(scene.scene, with), sim_without(scene.scene, without);
+  CollisionWorld collision(scene.scene);
   for (int c : {16, 248}) {
     const DynamicResult a = sim_with.SimulateCandidate(candidates[c], &collision);
     const DynamicResult b = sim_without.SimulateCandidate(candidates[c], &collision);

@@ -54,8 +54,10 @@ TEST(DynamicGraspTest, OptionsValidate) {
   options.held_displacement = 0.0;
   EXPECT_FALSE(options.IsValid(&error));
   EXPECT_NE(error.find("held_displacement"), std::string::npos);
-  const Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
-  EXPECT_THROW(GraspSimulator(scene, options), std::invalid_argument);
+  const SceneFile scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  RunOptions run;
+  run.dynamics = options;
+  EXPECT_THROW(GraspSimulator(scene.scene, run), std::invalid_argument);
   options = DynamicsOptions{};
   options.settle_margin = 1.5;  // the extrapolated motion could pass the held limit
   EXPECT_FALSE(options.IsValid(&error));
@@ -68,10 +70,10 @@ TEST(DynamicGraspTest, OptionsValidate) {
   geometry.dynamics_margin = 0.0;
   EXPECT_FALSE(geometry.IsValid(&error));
   EXPECT_NE(error.find("margin"), std::string::npos);
-  EXPECT_THROW(BuildSceneGeometry(scene, geometry), std::invalid_argument);
+  EXPECT_THROW(BuildSceneGeometry(scene.scene, geometry), std::invalid_argument);
   // A simulator takes only a geometry built for its own scene.
-  const Scene other = scene;
-  EXPECT_THROW(GraspSimulator(scene, BuildSceneGeometry(other)), std::invalid_argument);
+  const SceneFile other = scene;
+  EXPECT_THROW(GraspSimulator(scene.scene, BuildSceneGeometry(other.scene), scene.options), std::invalid_argument);
 }
 
 // The in-code hand has the numbers of the hand file the scenes use.
@@ -102,10 +104,10 @@ TEST(DynamicGraspTest, TestHandMatchesSdmFile) {
 TEST(DynamicGraspTest, WorldMatchesCoreModel) {
   Hand hand = MakeSdmHand();
   // An object whose frame is neither at its com nor along its principal axes: two boxes, turned.
-  Scene scene = MakeTwoBoxScene(hand);
-  const MassProperties& mp = scene.object.mass_properties;
+  SceneFile scene = MakeTwoBoxScene(hand);
+  const MassProperties& mp = scene.scene.object.mass_properties;
 
-  GraspSimulator sim(scene);
+  GraspSimulator sim(scene.scene, scene.options);
   const Pose palm = PalmPose(Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(0.02, 0.01, 0.2));
   const VecX q = hand.FreePosture(15.0);
   const DynamicsWorldInfo info = sim.Inspect(palm, q);
@@ -135,33 +137,32 @@ TEST(DynamicGraspTest, WorldMatchesCoreModel) {
 // With nothing to touch, every joint settles at clamp(theta0 + r alpha / k): the posture
 // Hand::FreePosture(alpha) predicts. The joint axes are vertical, so gravity gives no torque.
 TEST(DynamicGraspTest, FreeClosingSettlesAtFreePosture) {
-  const Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  SceneFile scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   const Pose far = PalmPose(Vec3::UnitX(), Vec3::UnitY(), Vec3(-1.0, 0.0, 0.0));
-  DynamicsOptions options;
-  options.early_exit = false;
-  const DynamicResult r = SimulateGrasp(scene, far, options);
+  scene.options.dynamics.early_exit = false;
+  const DynamicResult r = SimulateGrasp(scene.scene, scene.options, far);
   Print("free", r);
   EXPECT_EQ(r.links_touching, 0);
   EXPECT_NE(r.verdict, Verdict::kHeld);
-  const VecX expected = scene.hand.FreePosture(scene.options.quasistatic.tendon_force);
+  const VecX expected = scene.scene.hand.FreePosture(scene.options.quasistatic.tendon_force);
   ASSERT_EQ(r.final_q.size(), expected.size());
   for (int j = 0; j < expected.size(); ++j) {
-    std::printf("  %s: %.4f deg (free posture %.4f)\n", scene.hand.joints[j].name.c_str(),
+    std::printf("  %s: %.4f deg (free posture %.4f)\n", scene.scene.hand.joints[j].name.c_str(),
                 Rad2Deg(r.final_q[j]), Rad2Deg(expected[j]));
-    EXPECT_NEAR(Rad2Deg(r.final_q[j]), Rad2Deg(expected[j]), 1.0) << scene.hand.joints[j].name;
+    EXPECT_NEAR(Rad2Deg(r.final_q[j]), Rad2Deg(expected[j]), 1.0) << scene.scene.hand.joints[j].name;
   }
 }
 
 TEST(DynamicGraspTest, PinchedCubeHeldWithFrictionDroppedWithout) {
-  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
-  const DynamicResult grip = SimulateGrasp(scene, SidePinchPose());
+  SceneFile scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  const DynamicResult grip = SimulateGrasp(scene.scene, scene.options, SidePinchPose());
   Print("mu 1.0", grip);
   EXPECT_EQ(grip.verdict, Verdict::kHeld) << grip.message;
   EXPECT_GE(grip.links_touching, 2);
   EXPECT_LT(grip.max_penetration, 0.002);
 
-  scene.contact.friction = 0.05;
-  const DynamicResult slip = SimulateGrasp(scene, SidePinchPose());
+  scene.scene.contact.friction = 0.05;
+  const DynamicResult slip = SimulateGrasp(scene.scene, scene.options, SidePinchPose());
   Print("mu 0.05", slip);
   EXPECT_EQ(slip.verdict, Verdict::kDropped) << slip.message;
 }
@@ -170,11 +171,11 @@ TEST(DynamicGraspTest, PinchedCubeHeldWithFrictionDroppedWithout) {
 // 1000 closing steps and at least one 100-step window of the hold, instead of all 2500 steps,
 // and the verdict is the full hold's.
 TEST(DynamicGraspTest, SettledPinchEndsEarlyWithTheFullHoldsVerdict) {
-  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  SceneFile scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   scene.options.dynamics.early_end = false;
-  const DynamicResult full = SimulateGrasp(scene, SidePinchPose());
+  const DynamicResult full = SimulateGrasp(scene.scene, scene.options, SidePinchPose());
   scene.options.dynamics.early_end = true;
-  const DynamicResult early = SimulateGrasp(scene, SidePinchPose());
+  const DynamicResult early = SimulateGrasp(scene.scene, scene.options, SidePinchPose());
   Print("full hold", full);
   Print("early end", early);
   EXPECT_EQ(full.verdict, Verdict::kHeld) << full.message;
@@ -192,13 +193,13 @@ TEST(DynamicGraspTest, SettledPinchEndsEarlyWithTheFullHoldsVerdict) {
 // 100-step window after the ramp at the soonest, so the closing takes 600 to 999 steps, and the
 // cube is held either way.
 TEST(DynamicGraspTest, SettledClosingEndsEarlyOnlyAfterAShorterRamp) {
-  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  SceneFile scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   ASSERT_TRUE(scene.options.dynamics.early_end_closing);
-  const DynamicResult full_ramp = SimulateGrasp(scene, SidePinchPose());
+  const DynamicResult full_ramp = SimulateGrasp(scene.scene, scene.options, SidePinchPose());
   scene.options.dynamics.ramp_time = 0.5;
-  const DynamicResult short_ramp = SimulateGrasp(scene, SidePinchPose());
+  const DynamicResult short_ramp = SimulateGrasp(scene.scene, scene.options, SidePinchPose());
   scene.options.dynamics.early_end_closing = false;
-  const DynamicResult short_ramp_full_closing = SimulateGrasp(scene, SidePinchPose());
+  const DynamicResult short_ramp_full_closing = SimulateGrasp(scene.scene, scene.options, SidePinchPose());
   Print("ramp 1 s", full_ramp);
   Print("ramp 0.5 s, early end", short_ramp);
   Print("ramp 0.5 s, whole closing", short_ramp_full_closing);
@@ -214,11 +215,11 @@ TEST(DynamicGraspTest, SettledClosingEndsEarlyOnlyAfterAShorterRamp) {
 // solver iterates more (here from ~1 mm/s at 10 iterations to ~0.01 mm/s at 100).
 TEST(DynamicGraspTest, CreepShrinksWithSolverIterations) {
   if (Sanitized()) GTEST_SKIP() << "the longest run (100 iterations); skipped under sanitizers";
-  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  SceneFile scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   scene.options.dynamics.solver_iterations = 10;
-  const DynamicResult few = SimulateGrasp(scene, SidePinchPose());
+  const DynamicResult few = SimulateGrasp(scene.scene, scene.options, SidePinchPose());
   scene.options.dynamics.solver_iterations = 100;
-  const DynamicResult many = SimulateGrasp(scene, SidePinchPose());
+  const DynamicResult many = SimulateGrasp(scene.scene, scene.options, SidePinchPose());
   Print("10 iterations", few);
   Print("100 iterations", many);
   ASSERT_EQ(few.verdict, Verdict::kHeld);
@@ -229,11 +230,11 @@ TEST(DynamicGraspTest, CreepShrinksWithSolverIterations) {
 
 // The fingers pass beside the cube: the palm alone cannot hold it.
 TEST(DynamicGraspTest, MissedGraspNotHeld) {
-  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  SceneFile scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   // From above, the palm on the top face, shifted 77 mm along the fingers' width: the
   // fingers close beside the cube and only a 3 mm strip of the palm touches it.
   const Pose palm = PalmPose(Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(0.0, -0.077, 0.030));
-  const DynamicResult r = SimulateGrasp(scene, palm);
+  const DynamicResult r = SimulateGrasp(scene.scene, scene.options, palm);
   Print("miss", r);
   EXPECT_NE(r.verdict, Verdict::kHeld) << r.message;
   EXPECT_NE(r.verdict, Verdict::kSimError) << r.message;
@@ -242,16 +243,15 @@ TEST(DynamicGraspTest, MissedGraspNotHeld) {
 // One finger pushes the cube sideways with nothing to oppose it: the virtual support gives way
 // at unbalanced_threshold, and holds it in place when its limit is large.
 TEST(DynamicGraspTest, UnbalancedPushMovesObject) {
-  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  SceneFile scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   scene.options.dynamics.hold_time = 0.0;
   // From above, 10 mm over the top face, shifted so that only finger f1 overlaps the cube.
   const Pose palm = PalmPose(Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(0.0, -0.065, 0.040));
-  DynamicsOptions options;
-  options.early_exit = false;
-  const DynamicResult weak = SimulateGrasp(scene, palm, options);
+  scene.options.dynamics.early_exit = false;
+  const DynamicResult weak = SimulateGrasp(scene.scene, scene.options, palm);
   Print("push 1 N", weak);
   scene.options.quasistatic.unbalanced_threshold = 50.0;
-  const DynamicResult strong = SimulateGrasp(scene, palm, options);
+  const DynamicResult strong = SimulateGrasp(scene.scene, scene.options, palm);
   Print("push 50 N", strong);
   EXPECT_GT(weak.close_displacement, 0.01);
   EXPECT_LT(strong.close_displacement, 0.002);
@@ -259,12 +259,12 @@ TEST(DynamicGraspTest, UnbalancedPushMovesObject) {
 
 // On a table the cube waits for the fingers under gravity, then is held when the table goes.
 TEST(DynamicGraspTest, TableSupport) {
-  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  SceneFile scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   scene.options.dynamics.support = Support::kTable;
-  scene.object.pose.translation() = Vec3(0.3, -0.2, 0.5);
+  scene.scene.object.pose.translation() = Vec3(0.3, -0.2, 0.5);
   // From above, the palm on the top face.
   const Pose palm = PalmPose(Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(0.0, 0.0, 0.030));
-  const DynamicResult r = SimulateGrasp(scene, palm);
+  const DynamicResult r = SimulateGrasp(scene.scene, scene.options, palm);
   Print("table", r);
   EXPECT_EQ(r.verdict, Verdict::kHeld) << r.message;
   EXPECT_LT(r.close_displacement, 0.002);
@@ -272,18 +272,18 @@ TEST(DynamicGraspTest, TableSupport) {
 
 // SimulateCandidate places the hand with core's Place, exactly as the analyzer does.
 TEST(DynamicGraspTest, CandidateUsesCorePlacement) {
-  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  SceneFile scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   scene.options.dynamics.close_time = 0.2;
   scene.options.dynamics.hold_time = 0.1;
-  const std::vector<Candidate> candidates = GenerateCandidates(scene);
+  const std::vector<Candidate> candidates = GenerateCandidates(scene.scene, scene.options.planner);
   ASSERT_FALSE(candidates.empty());
   const Candidate& c = candidates[candidates.size() / 2];
-  CollisionWorld collision(scene);
-  GraspSimulator sim(scene);
+  CollisionWorld collision(scene.scene);
+  GraspSimulator sim(scene.scene, scene.options);
   const DynamicResult via_candidate = sim.SimulateCandidate(c, &collision);
-  const Placement placement = Place(scene, c, &collision);
+  const Placement placement = Place(scene.scene, c, scene.options.quasistatic.contact_tolerance, &collision);
   ASSERT_TRUE(placement.contact);
-  const DynamicResult direct = sim.Simulate(placement, SceneActuation(scene));
+  const DynamicResult direct = sim.Simulate(placement, SceneActuation(scene.scene, scene.options));
   EXPECT_EQ(via_candidate.verdict, direct.verdict);
   EXPECT_EQ((via_candidate.final_object_in_palm.matrix() - direct.final_object_in_palm.matrix()).norm(), 0.0);
 
@@ -297,15 +297,15 @@ TEST(DynamicGraspTest, CandidateUsesCorePlacement) {
 }
 
 TEST(DynamicGraspTest, RepeatableRuns) {
-  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  SceneFile scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   if (Sanitized()) {
     scene.options.dynamics.close_time = 0.2;
     scene.options.dynamics.hold_time = 0.1;
   }
-  GraspSimulator sim(scene);
+  GraspSimulator sim(scene.scene, scene.options);
   const DynamicResult a = sim.Simulate(SidePinchPose());
   const DynamicResult b = sim.Simulate(SidePinchPose());
-  const DynamicResult c = SimulateGrasp(scene, SidePinchPose());
+  const DynamicResult c = SimulateGrasp(scene.scene, scene.options, SidePinchPose());
   EXPECT_EQ(a.verdict, b.verdict);
   EXPECT_EQ(a.verdict, c.verdict);
   EXPECT_EQ(a.steps, b.steps);
@@ -322,13 +322,13 @@ namespace {
 
 // Simulators on different threads are independent: the same grasp gives the same answer.
 TEST(DynamicGraspTest, ThreadsAreIndependent) {
-  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  SceneFile scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   scene.options.dynamics.close_time = 0.2;
   scene.options.dynamics.hold_time = 0.1;
-  const DynamicResult alone = SimulateGrasp(scene, SidePinchPose());
+  const DynamicResult alone = SimulateGrasp(scene.scene, scene.options, SidePinchPose());
   DynamicResult a, b;
-  std::thread ta([&] { a = SimulateGrasp(scene, SidePinchPose()); });
-  std::thread tb([&] { b = SimulateGrasp(scene, SidePinchPose()); });
+  std::thread ta([&] { a = SimulateGrasp(scene.scene, scene.options, SidePinchPose()); });
+  std::thread tb([&] { b = SimulateGrasp(scene.scene, scene.options, SidePinchPose()); });
   ta.join();
   tb.join();
   EXPECT_EQ((a.final_object_in_palm.matrix() - alone.final_object_in_palm.matrix()).norm(), 0.0);

@@ -31,7 +31,7 @@ TEST(EngineChoiceTest, NamesParseAndRoundTrip) {
   DynamicsEngine e = DynamicsEngine::kMujoco;
   EXPECT_FALSE(StringToOption("dart", &e));
   EXPECT_EQ(e, DynamicsEngine::kMujoco);
-  EXPECT_EQ(Scene().options.dynamics.engine, DynamicsEngine::kBullet) << "the default keeps Bullet's results";
+  EXPECT_EQ(SceneFile().options.dynamics.engine, DynamicsEngine::kBullet) << "the default keeps Bullet's results";
   EXPECT_STREQ(VerdictName(Verdict::kUncertain), "uncertain");
 }
 
@@ -64,9 +64,9 @@ TEST(EngineChoiceTest, BothHoldOnlyWhenBothHold) {
 // com and the principal frame the Bullet world uses.
 TEST(EngineChoiceTest, MujocoWorldMatchesCoreModel) {
   Hand hand = MakeSdmHand();
-  Scene scene = MakeTwoBoxScene(hand);
+  SceneFile scene = MakeTwoBoxScene(hand);
   scene.options.dynamics.engine = DynamicsEngine::kMujoco;
-  GraspSimulator sim(scene);
+  GraspSimulator sim(scene.scene, scene.options);
   const Pose palm = PalmPose(Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(0.02, 0.01, 0.2));
   const VecX q = hand.FreePosture(15.0);
   const DynamicsWorldInfo info = sim.Inspect(palm, q);
@@ -77,9 +77,9 @@ TEST(EngineChoiceTest, MujocoWorldMatchesCoreModel) {
     EXPECT_LT((info.link_poses[l].matrix() - expected[l].matrix()).cwiseAbs().maxCoeff(), 1e-9) << hand.links[l].name;
   EXPECT_LT((info.q - q).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_NEAR(info.object_mass, 0.3, 1e-12);
-  EXPECT_LT((info.object_body_in_object.translation() - scene.object.mass_properties.com).norm(), 1e-9);
+  EXPECT_LT((info.object_body_in_object.translation() - scene.scene.object.mass_properties.com).norm(), 1e-9);
   scene.options.dynamics.engine = DynamicsEngine::kBullet;
-  GraspSimulator bullet(scene);
+  GraspSimulator bullet(scene.scene, scene.options);
   const DynamicsWorldInfo bi = bullet.Inspect(palm, q);
   EXPECT_LT((info.object_body_in_object.matrix() - bi.object_body_in_object.matrix()).cwiseAbs().maxCoeff(), 1e-9)
       << "the same principal frame";
@@ -88,11 +88,11 @@ TEST(EngineChoiceTest, MujocoWorldMatchesCoreModel) {
 // Runs are repeatable (the model's data is reset) and simulators on different threads are
 // independent (model loads are serialised; each simulator has its own model).
 TEST(EngineChoiceTest, MujocoRunsRepeatableAndThreadsIndependent) {
-  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  SceneFile scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   scene.options.dynamics.engine = DynamicsEngine::kMujoco;
   scene.options.dynamics.close_time = 0.4;
   scene.options.dynamics.hold_time = 0.3;
-  GraspSimulator sim(scene);
+  GraspSimulator sim(scene.scene, scene.options);
   const DynamicResult a = sim.Simulate(SidePinchPose());
   const DynamicResult b = sim.Simulate(SidePinchPose());
   EXPECT_EQ(a.engine, "mujoco");
@@ -101,8 +101,8 @@ TEST(EngineChoiceTest, MujocoRunsRepeatableAndThreadsIndependent) {
   EXPECT_EQ((a.final_object_in_palm.matrix() - b.final_object_in_palm.matrix()).norm(), 0.0);
   EXPECT_EQ((a.final_q - b.final_q).norm(), 0.0);
   DynamicResult ta_r, tb_r;
-  std::thread ta([&] { ta_r = SimulateGrasp(scene, SidePinchPose()); });
-  std::thread tb([&] { tb_r = SimulateGrasp(scene, SidePinchPose()); });
+  std::thread ta([&] { ta_r = SimulateGrasp(scene.scene, scene.options, SidePinchPose()); });
+  std::thread tb([&] { tb_r = SimulateGrasp(scene.scene, scene.options, SidePinchPose()); });
   ta.join();
   tb.join();
   EXPECT_EQ((ta_r.final_object_in_palm.matrix() - a.final_object_in_palm.matrix()).norm(), 0.0);
@@ -111,18 +111,18 @@ TEST(EngineChoiceTest, MujocoRunsRepeatableAndThreadsIndependent) {
 
 // Engine both runs each engine on the same placement and keeps both results.
 TEST(EngineChoiceTest, BothKeepsEachEnginesResult) {
-  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  SceneFile scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
   scene.options.dynamics.close_time = 0.4;
   scene.options.dynamics.hold_time = 0.3;
   scene.options.dynamics.engine = DynamicsEngine::kBoth;
-  GraspSimulator sim(scene);
+  GraspSimulator sim(scene.scene, scene.options);
   const DynamicResult r = sim.Simulate(SidePinchPose());
   ASSERT_EQ(r.engines.size(), 2u);
   EXPECT_EQ(r.engine, "both");
   EXPECT_EQ(r.engines[0].engine, "bullet");
   EXPECT_EQ(r.engines[1].engine, "mujoco");
-  const DynamicResult alone = sim.SimulateWith(DynamicsEngine::kMujoco, PlacementAt(scene, SidePinchPose()),
-                                               SceneActuation(scene));
+  const DynamicResult alone = sim.SimulateWith(DynamicsEngine::kMujoco, PlacementAt(scene.scene, SidePinchPose()),
+                                               SceneActuation(scene.scene, scene.options));
   EXPECT_EQ((alone.final_q - r.engines[1].final_q).norm(), 0.0);
   std::printf("side pinch, 0.4 s + 0.3 s: bullet %s (%s), mujoco %s (%s)\n", VerdictName(r.engines[0].verdict),
               r.engines[0].message.c_str(), VerdictName(r.engines[1].verdict), r.engines[1].message.c_str());

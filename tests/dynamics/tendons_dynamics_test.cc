@@ -41,22 +41,21 @@ TEST(TendonsDynamicsTest, FreeClosingSettlesAtEachTendonsMaximum) {
   //   10 N: proximal -35 + 22.92 = -12.08 deg, distal 45 + 22.92 = 67.92 deg
   //   20 N: proximal -35 + 45.84 =  10.84 deg, distal 45 + 45.84 = 90.84 deg
   // all inside the limits. Nothing in reach; the joint axes are vertical, so gravity gives no torque.
-  Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
-  scene.hand = WithTendonPerFinger(scene.hand, {10.0, 10.0, 20.0, 20.0});
+  SceneFile scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  scene.scene.hand = WithTendonPerFinger(scene.scene.hand, {10.0, 10.0, 20.0, 20.0});
   scene.options.quasistatic.tendon_force = 20.0;
-  const Actuation actuation = SceneActuation(scene);
+  const Actuation actuation = SceneActuation(scene.scene, scene.options);
   ASSERT_EQ(actuation.NumTendons(), 4);
   const Pose far = PalmPose(Vec3::UnitX(), Vec3::UnitY(), Vec3(-1.0, 0.0, 0.0));
-  DynamicsOptions options;
-  options.early_exit = false;
-  GraspSimulator sim(scene, options);
+  scene.options.dynamics.early_exit = false;
+  GraspSimulator sim(scene.scene, scene.options);
   for (DynamicsEngine engine : kEngines) {
-    const DynamicResult r = sim.SimulateWith(engine, PlacementAt(scene, far), actuation);
+    const DynamicResult r = sim.SimulateWith(engine, PlacementAt(scene.scene, far), actuation);
     EXPECT_EQ(r.links_touching, 0) << r.engine;
     ASSERT_EQ(r.final_q.size(), 8);
     for (int f = 0; f < 4; ++f) {
       const double force = f < 2 ? 10.0 : 20.0;
-      const int p = scene.hand.fingers[f].joints[0], d = scene.hand.fingers[f].joints[1];
+      const int p = scene.scene.hand.fingers[f].joints[0], d = scene.scene.hand.fingers[f].joints[1];
       EXPECT_NEAR(Rad2Deg(r.final_q[p]), -35.0 + Rad2Deg(0.04 * force), 1.0) << r.engine << " finger " << f;
       EXPECT_NEAR(Rad2Deg(r.final_q[d]), 45.0 + Rad2Deg(0.04 * force), 1.0) << r.engine << " finger " << f;
     }
@@ -66,14 +65,14 @@ TEST(TendonsDynamicsTest, FreeClosingSettlesAtEachTendonsMaximum) {
 TEST(TendonsDynamicsTest, FourTendonsAtOneForceRunAsTheOneTendonHand) {
   // The side pinch of a 60 mm cube (dynamic_grasp_test's): one tendon at 40 N, then one tendon
   // per finger at 40 N. The joint torques are the same numbers, so is every step of the run.
-  const Scene one = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
-  Scene four = one;
-  four.hand = WithTendonPerFinger(one.hand, {40.0, 40.0, 40.0, 40.0});
+  const SceneFile one = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  SceneFile four = one;
+  four.scene.hand = WithTendonPerFinger(one.scene.hand, {40.0, 40.0, 40.0, 40.0});
   const Pose pinch = PalmPose(Vec3::UnitX(), Vec3::UnitY(), Vec3(-0.030, 0, 0));
-  GraspSimulator sim_one(one), sim_four(four);
+  GraspSimulator sim_one(one.scene, one.options), sim_four(four.scene, four.options);
   for (DynamicsEngine engine : kEngines) {
-    const DynamicResult a = sim_one.SimulateWith(engine, PlacementAt(one, pinch), SceneActuation(one));
-    const DynamicResult b = sim_four.SimulateWith(engine, PlacementAt(four, pinch), SceneActuation(four));
+    const DynamicResult a = sim_one.SimulateWith(engine, PlacementAt(one.scene, pinch), SceneActuation(one.scene, one.options));
+    const DynamicResult b = sim_four.SimulateWith(engine, PlacementAt(four.scene, pinch), SceneActuation(four.scene, four.options));
     EXPECT_EQ(a.verdict, DynamicResult::Verdict::kHeld) << a.engine << ": " << a.message;
     EXPECT_EQ(a.verdict, b.verdict) << a.engine;
     EXPECT_EQ(a.steps, b.steps) << a.engine;

@@ -83,14 +83,14 @@ inline Hand MakeSdmHand() {
 
 // A scene with `hand` and a box object of `size` and `mass` (object frame at the box centre,
 // object pose the identity), friction `mu`, the default protocol.
-inline Scene MakeBoxScene(const Hand& hand, const Vec3& size, double mass, double mu) {
-  Scene scene;
-  scene.name = "box_test";
-  scene.hand = hand;
+inline SceneFile MakeBoxScene(const Hand& hand, const Vec3& size, double mass, double mu) {
+  SceneFile scene;
+  scene.scene.name = "box_test";
+  scene.scene.hand = hand;
   Mesh mesh;
   mesh.parts.push_back(MakeBoxPart(size));
-  scene.object = MakeSceneObject(mesh, mass, "box_test");
-  scene.contact.friction = mu;
+  scene.scene.object = MakeSceneObject(mesh, mass, "box_test");
+  scene.scene.contact.friction = mu;
   return scene;
 }
 
@@ -98,17 +98,17 @@ inline Scene MakeBoxScene(const Hand& hand, const Vec3& size, double mass, doubl
 // palm origin at `origin`.
 // A scene whose object frame is neither at its com nor along its principal axes: two boxes
 // (40 x 60 x 100 mm and 20 x 20 x 50 mm beside it), turned and moved, 0.3 kg, posed in the world.
-inline Scene MakeTwoBoxScene(const Hand& hand) {
+inline SceneFile MakeTwoBoxScene(const Hand& hand) {
   Mesh mesh;
   mesh.parts.push_back(MakeBoxPart(Vec3(0.04, 0.06, 0.10), "a"));
   MeshPart b = MakeBoxPart(Vec3(0.02, 0.02, 0.05), "b");
   for (Vec3& v : b.vertices) v += Vec3(0.03, 0.0, 0.02);
   mesh.parts.push_back(b);
   TransformMesh(PoseFromXyzRpy(Vec3(0.01, -0.02, 0.03), Vec3(0.3, -0.5, 0.8)), 1.0, &mesh);
-  Scene scene;
-  scene.hand = hand;
-  scene.object = MakeSceneObject(mesh, 0.3, "two_boxes");
-  scene.object.pose = PoseFromXyzRpy(Vec3(0.1, 0.2, 0.3), Vec3(0.1, 0.2, -0.4));
+  SceneFile scene;
+  scene.scene.hand = hand;
+  scene.scene.object = MakeSceneObject(mesh, 0.3, "two_boxes");
+  scene.scene.object.pose = PoseFromXyzRpy(Vec3(0.1, 0.2, 0.3), Vec3(0.1, 0.2, -0.4));
   return scene;
 }
 

@@ -30,14 +30,14 @@ double Gradient(double k, double r, double alpha, double theta) { return k * the
 
 TEST(ClosingKinematicsTest, AFreeTwoLinkFingerSettlesWhereEachJointsOwnTorquesBalance) {
   // r1 = 10 mm, k1 = 0.1 N m/rad; r2 = 6 mm, k2 = 0.06 N m/rad; alpha = 5 N, no object in reach.
-  Scene scene = test::FingerScene(true, Vec3(1.0, 1.0, 1.0), Vec3(1.1, 1.1, 1.1), 5.0);
-  QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  SceneFile scene = test::FingerScene(true, Vec3(1.0, 1.0, 1.0), Vec3(1.1, 1.1, 1.1), 5.0);
+  QsWorkspace ws(scene.scene);
+  const QsResult r = Analyze(scene.scene, scene.options.quasistatic, PlacementAt(scene.scene, Pose::Identity()), SceneActuation(scene.scene, scene.options), &ws);
   // By hand: theta1 = 0.010 * 5 / 0.1 = 0.5 rad, theta2 = 0.006 * 5 / 0.06 = 0.5 rad.
   EXPECT_NEAR(r.final_q[0], 0.5, 1e-12);
   EXPECT_NEAR(r.final_q[1], 0.5, 1e-12);
   // Each joint's own torque vanishes there, and so does the gradient of U.
-  const VecX tau = ActuationTorque(SceneActuation(scene), 5.0, r.final_q);
+  const VecX tau = ActuationTorque(SceneActuation(scene.scene, scene.options), 5.0, r.final_q);
   EXPECT_NEAR(tau[0], 0.0, 1e-12);
   EXPECT_NEAR(tau[1], 0.0, 1e-12);
   EXPECT_NEAR(Gradient(0.1, 0.010, 5.0, r.final_q[0]), 0.0, 1e-12);

@@ -18,11 +18,11 @@ TEST(ClosingTest, OneJointFingerStopsWhereTheWallIs) {
   // Wall x = -0.05. The link's inner tip corner (-0.005, 0, 0.1) in the link frame reaches
   // x = -0.005 cos t - 0.1 sin t, so contact at 0.005 cos t + 0.1 sin t = 0.05:
   // t = asin(0.05 / R) - atan2(0.005, 0.1), R = |(0.005, 0.1)|.
-  const Scene scene = FingerScene(false, Vec3(-0.15, -0.05, -0.05), Vec3(-0.05, 0.05, 0.2), 10.0);
+  const SceneFile scene = FingerScene(false, Vec3(-0.15, -0.05, -0.05), Vec3(-0.05, 0.05, 0.2), 10.0);
   const double R = std::hypot(0.005, 0.1);
   const double t_contact = std::asin(0.05 / R) - std::atan2(0.005, 0.1);
-  QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  QsWorkspace ws(scene.scene);
+  const QsResult r = Analyze(scene.scene, scene.options.quasistatic, PlacementAt(scene.scene, Pose::Identity()), SceneActuation(scene.scene, scene.options), &ws);
   ASSERT_GE(r.events.size(), 2u) << r.message;
   // Contact tolerance 0.1 mm at a 0.1 m lever: within 1e-3 rad, i.e. 0.01 N of tendon force.
   EXPECT_NEAR(r.final_q[0], t_contact, 1.5e-3);
@@ -45,28 +45,28 @@ TEST(ClosingTest, OneJointFingerStopsWhereTheWallIs) {
 TEST(ClosingTest, ContactOnTheProximalLinkLeavesTheDistalJointFree) {
   // A low block whose corner (x, z) = (-0.02, 0.04) meets the proximal inner face
   // {p : p . (cos t, sin t) = -0.005} at -0.02 cos t + 0.04 sin t = -0.005.
-  const Scene scene = FingerScene(true, Vec3(-0.1, -0.05, -0.05), Vec3(-0.02, 0.05, 0.04), 8.0);
+  const SceneFile scene = FingerScene(true, Vec3(-0.1, -0.05, -0.05), Vec3(-0.02, 0.05, 0.04), 8.0);
   const double R = std::hypot(0.02, 0.04);
   const double t_contact = std::atan2(0.02, 0.04) + std::asin(-0.005 / R);
-  QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  QsWorkspace ws(scene.scene);
+  const QsResult r = Analyze(scene.scene, scene.options.quasistatic, PlacementAt(scene.scene, Pose::Identity()), SceneActuation(scene.scene, scene.options), &ws);
   ASSERT_FALSE(r.events.empty()) << r.message;
   // Stopping within the contact tolerance (0.1 mm) at a 44 mm lever: within 2.3e-3 rad.
   EXPECT_NEAR(r.final_q[0], t_contact, 2.5e-3);
   ASSERT_EQ(r.events[0].new_links.size(), 1u);
-  EXPECT_EQ(scene.hand.links[r.events[0].new_links[0]].name, "proximal");
+  EXPECT_EQ(scene.scene.hand.links[r.events[0].new_links[0]].name, "proximal");
   // The distal joint is not blocked: it ends at its free angle at 8 N, 0.1 rad/N * 8 = 0.8 rad.
   EXPECT_NEAR(r.final_q[1], 0.8, 1e-9);
 }
 
 TEST(ClosingTest, ContactOnTheDistalLinkBlocksTheWholeFinger) {
   // A wall at x = -0.08 that only the distal link reaches: both joints freeze at the contact.
-  const Scene scene = FingerScene(true, Vec3(-0.2, -0.05, -0.05), Vec3(-0.08, 0.05, 0.3), 8.0);
-  QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  const SceneFile scene = FingerScene(true, Vec3(-0.2, -0.05, -0.05), Vec3(-0.08, 0.05, 0.3), 8.0);
+  QsWorkspace ws(scene.scene);
+  const QsResult r = Analyze(scene.scene, scene.options.quasistatic, PlacementAt(scene.scene, Pose::Identity()), SceneActuation(scene.scene, scene.options), &ws);
   ASSERT_FALSE(r.events.empty()) << r.message;
   ASSERT_EQ(r.events[0].new_links.size(), 1u);
-  EXPECT_EQ(scene.hand.links[r.events[0].new_links[0]].name, "distal");
+  EXPECT_EQ(scene.scene.hand.links[r.events[0].new_links[0]].name, "distal");
   const double alpha_contact = r.events[0].alpha;
   EXPECT_LT(alpha_contact, 8.0);
   // Both joints stayed where they were at the contact (free angles at alpha_contact).
@@ -80,9 +80,9 @@ TEST(ClosingTest, ContactOnTheDistalLinkBlocksTheWholeFinger) {
 }
 
 TEST(ClosingTest, NoObjectInReachLeavesTheFingerFree) {
-  const Scene scene = FingerScene(true, Vec3(1.0, 1.0, 1.0), Vec3(1.1, 1.1, 1.1), 8.0);
-  QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  const SceneFile scene = FingerScene(true, Vec3(1.0, 1.0, 1.0), Vec3(1.1, 1.1, 1.1), 8.0);
+  QsWorkspace ws(scene.scene);
+  const QsResult r = Analyze(scene.scene, scene.options.quasistatic, PlacementAt(scene.scene, Pose::Identity()), SceneActuation(scene.scene, scene.options), &ws);
   EXPECT_NEAR(r.final_q[0], 0.8, 1e-9);
   EXPECT_NEAR(r.final_q[1], 0.8, 1e-9);
   EXPECT_EQ(r.outcome, QsOutcome::kTooFewContacts);
@@ -116,18 +116,18 @@ TEST(ClosingTest, AFingerInACupTouchesItsInnerWall) {
   // axis at x = 20 mm): flexing toward -x, its tip meets the inner wall near x = -30 mm, inside
   // the cup's convex hull (radius 60 mm), where a hull would have stopped nothing: the finger
   // starts inside the hull.
-  Scene scene = FingerScene(false, Vec3(-0.15, -0.05, -0.05), Vec3(-0.05, 0.05, 0.2), 10.0);
+  SceneFile scene = FingerScene(false, Vec3(-0.15, -0.05, -0.05), Vec3(-0.05, 0.05, 0.2), 10.0);
   Mesh mesh;
   mesh.parts.push_back(CupSurface(0.06, 0.05, 0.16, 0.01, 0.02, -0.04));
-  SceneObject& obj = scene.object;
+  SceneObject& obj = scene.scene.object;
   obj.mesh = mesh;
   obj.mass_properties = ComputeMassProperties(mesh, 0.2, "cup");
   obj.bbox = ComputeBoundingBox(mesh);
   obj.rho = MaxVertexDistance(mesh, obj.mass_properties.com);
   obj.convex_parts = false;
   obj.surface = mesh.parts[0];
-  QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  QsWorkspace ws(scene.scene);
+  const QsResult r = Analyze(scene.scene, scene.options.quasistatic, PlacementAt(scene.scene, Pose::Identity()), SceneActuation(scene.scene, scene.options), &ws);
   ASSERT_FALSE(r.contacts.empty()) << r.message;
   // Where the circle would be met: the tip's corners (x -0.005, y +-0.005, z 0.1 in the link)
   // meet the inner circle at x = 0.02 - sqrt(0.05^2 - 0.005^2) = -0.02975 when

@@ -30,17 +30,17 @@ inline std::string FingerUrdf(bool two_joints) {
 
 // The finger of FingerUrdf before an object made of axis-aligned boxes {min, max} (one convex part
 // each, 0.2 kg in all), at tendon force `tendon_force`.
-inline Scene FingerSceneOfBoxes(bool two_joints, const std::vector<std::pair<Vec3, Vec3>>& boxes, double tendon_force) {
-  Scene scene;
-  scene.name = "finger";
-  scene.hand = ParseUrdf(FingerUrdf(two_joints), "finger.urdf", "palm", ".");
-  for (Joint& jt : scene.hand.joints) {
+inline SceneFile FingerSceneOfBoxes(bool two_joints, const std::vector<std::pair<Vec3, Vec3>>& boxes, double tendon_force) {
+  SceneFile scene;
+  scene.scene.name = "finger";
+  scene.scene.hand = ParseUrdf(FingerUrdf(two_joints), "finger.urdf", "palm", ".");
+  for (Joint& jt : scene.scene.hand.joints) {
     const bool proximal = jt.name == "j_proximal";
     jt.moment_arm = proximal ? 0.010 : 0.006;
     jt.stiffness = proximal ? 0.1 : 0.06;
     jt.rest = 0.0;
   }
-  scene.hand.max_force = tendon_force;
+  scene.scene.hand.max_force = tendon_force;
   Mesh object;
   for (const auto& [box_min, box_max] : boxes) {
     Mesh box;
@@ -50,14 +50,14 @@ inline Scene FingerSceneOfBoxes(bool two_joints, const std::vector<std::pair<Vec
     TransformMesh(shift, 1.0, &box);
     object.parts.push_back(box.parts[0]);
   }
-  scene.object = MakeSceneObject(object, 0.2, "box");
+  scene.scene.object = MakeSceneObject(object, 0.2, "box");
   scene.options.quasistatic.tendon_force = tendon_force;
   scene.options.quasistatic.unbalanced_threshold = 100.0;  // these tests look at the closing geometry
   return scene;
 }
 
 // FingerSceneOfBoxes with one box.
-inline Scene FingerScene(bool two_joints, const Vec3& box_min, const Vec3& box_max, double tendon_force) {
+inline SceneFile FingerScene(bool two_joints, const Vec3& box_min, const Vec3& box_max, double tendon_force) {
   return FingerSceneOfBoxes(two_joints, {{box_min, box_max}}, tendon_force);
 }
 

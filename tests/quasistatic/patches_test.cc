@@ -24,8 +24,8 @@ constexpr double kMu = 0.5;
 constexpr int kEdges = 8;
 
 // A palm carrying the given box pads (poses in the palm frame), over the 50 mm cube.
-Scene PadScene(const std::vector<Pose>& pads, const Vec3& size) {
-  Scene scene;
+SceneFile PadScene(const std::vector<Pose>& pads, const Vec3& size) {
+  SceneFile scene;
   Link palm;
   palm.name = "palm";
   for (const Pose& p : pads) {
@@ -35,10 +35,10 @@ Scene PadScene(const std::vector<Pose>& pads, const Vec3& size) {
     s.origin = p;
     palm.shapes.push_back(s);
   }
-  scene.hand.links.push_back(palm);
+  scene.scene.hand.links.push_back(palm);
   Mesh cube;
   cube.parts.push_back(MakeBoxPart(Vec3(2 * kHalf, 2 * kHalf, 2 * kHalf)));
-  scene.object = MakeSceneObject(cube, 0.1, "cube");
+  scene.scene.object = MakeSceneObject(cube, 0.1, "cube");
   return scene;
 }
 
@@ -82,8 +82,8 @@ TEST(PatchesTest, APadOnAFaceResistsATwistUpToMuNTimesItsCornerRadius) {
   // 45 deg: the tangent perpendicular to each corner's radius is an edge), so the twist is at most
   // sum r mu f_n = mu N r, reached with N / 4 on each corner and each friction force perpendicular
   // to its radius (their sum is zero). N = 2 N: T_max = 0.5 * 2 * 0.014142 = 0.014142 N m.
-  const Scene scene = PadScene({Pose::Identity()}, Vec3(0.02, 0.02, 0.01));
-  CollisionWorld world(scene);
+  const SceneFile scene = PadScene({Pose::Identity()}, Vec3(0.02, 0.02, 0.01));
+  CollisionWorld world(scene.scene);
   world.SetHandState(At(Vec3(0.0, 0.0, kHalf + 0.005 + kGap)), VecX());
   const std::vector<ContactPoint> patch = world.LinkContacts(0, kTol, true);
   const std::vector<ContactPoint> point = world.LinkContacts(0, kTol, false);
@@ -107,8 +107,8 @@ TEST(PatchesTest, TwoPadsPinchingACubeSpanEveryWrench) {
   // line through them, so their wrenches span at most 5 dimensions and epsilon is 0; the two
   // patches (4 corners each, friction on every corner) span all 6 with the origin inside.
   const double c = kHalf + 0.005 + kGap;  // pads 10 mm thick along x
-  const Scene scene = PadScene({At(Vec3(-c, 0.0, 0.0)), At(Vec3(c, 0.0, 0.0))}, Vec3(0.01, 0.02, 0.02));
-  CollisionWorld world(scene);
+  const SceneFile scene = PadScene({At(Vec3(-c, 0.0, 0.0)), At(Vec3(c, 0.0, 0.0))}, Vec3(0.01, 0.02, 0.02));
+  CollisionWorld world(scene.scene);
   world.SetHandState(Pose::Identity(), VecX());
   auto epsilon = [&](bool patches) {
     std::vector<GwsContact> gws;
@@ -128,11 +128,11 @@ TEST(PatchesTest, AFingerClosingOntoAWallStopsWhereItDidWithItsLineContactAsTwoP
   // 0.8 rad): a line contact 10 mm long, y = -5 to 5 mm.
   // Patches only add points to a link that touches, so the events, their alpha and the final
   // angle are those of one point; the contacts are the line's two ends.
-  Scene scene = test::FingerScene(false, Vec3(-0.2, -0.05, -0.05), Vec3(-0.05, 0.05, 0.3), 8.0);
+  SceneFile scene = test::FingerScene(false, Vec3(-0.2, -0.05, -0.05), Vec3(-0.05, 0.05, 0.3), 8.0);
   auto close = [&](const char* patches) {
     EXPECT_TRUE(StringToOption(patches, &scene.options.quasistatic.patches));
-    QsWorkspace ws(scene);
-    return Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+    QsWorkspace ws(scene.scene);
+    return Analyze(scene.scene, scene.options.quasistatic, PlacementAt(scene.scene, Pose::Identity()), SceneActuation(scene.scene, scene.options), &ws);
   };
   const QsResult off = close("off"), on = close("on");
   ASSERT_EQ(off.events.size(), on.events.size());

@@ -80,20 +80,20 @@ TEST(PoseSamplesTest, APerturbationMovesThePalmInItsOwnFrame) {
 // given) approaching the top face with roll 0, its palm centre shifted `dx` along x from the
 // face's centre; the robust model (16 samples, +-5 mm, +-5 deg).
 struct TopGrasp {
-  Scene scene;
+  SceneFile scene;
   Candidate candidate;
 };
 
 TopGrasp TopOfBox(double dx, const Vec3& size = Vec3(0.06, 0.06, 0.06)) {
   TopGrasp g;
-  g.scene = LoadScene(std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/scenes/box.yaml");
+  g.scene = LoadSceneFile(std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/scenes/box.yaml");
   Mesh box;
   box.parts.push_back(MakeBoxPart(size));
-  g.scene.object = MakeSceneObject(box, 0.2, "box");
+  g.scene.scene.object = MakeSceneObject(box, 0.2, "box");
   g.scene.options.quasistatic.model = AnalysisModel::kRobust;
   g.scene.options.planner.faces = {"+z"};
   g.scene.options.planner.rolls_deg = {0.0};
-  g.candidate = GenerateCandidates(g.scene).at(0);
+  g.candidate = GenerateCandidates(g.scene.scene, g.scene.options.planner).at(0);
   const Vec3 shift(dx - g.candidate.face_point.x(), -g.candidate.face_point.y(), 0.0);
   g.candidate.start.translation() += shift;
   g.candidate.face_point += shift;
@@ -101,10 +101,10 @@ TopGrasp TopOfBox(double dx, const Vec3& size = Vec3(0.06, 0.06, 0.06)) {
 }
 
 QsResult AnalyzeWithRobustness(const TopGrasp& g) {
-  QsWorkspace ws(g.scene);
-  const Placement placement = Place(g.scene, g.candidate, ws.world());
+  QsWorkspace ws(g.scene.scene);
+  const Placement placement = Place(g.scene.scene, g.candidate, g.scene.options.quasistatic.contact_tolerance, ws.world());
   const QsResult r =
-      AnalyzePlaced(g.scene, g.scene.options.quasistatic, g.candidate, placement, SceneActuation(g.scene), &ws);
+      AnalyzePlaced(g.scene.scene, g.scene.options.quasistatic, g.candidate, placement, SceneActuation(g.scene.scene, g.scene.options), &ws);
   return r;
 }
 

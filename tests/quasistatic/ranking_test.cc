@@ -110,7 +110,7 @@ TEST(RankingTest, TheSceneChoosesTheRankingAndKeepsItsTop) {
   results[1].outcome = QsOutcome::kSlip;
   std::vector<const QsResult*> pointers;
   for (const QsResult& r : results) pointers.push_back(&r);
-  Scene scene;
+  SceneFile scene;
   scene.options.planner.top = 2;
   EXPECT_EQ(TopStable(scene.options.quasistatic, scene.options.planner, pointers), (std::vector<int>{0, 3}));
   scene.options.quasistatic.model = AnalysisModel::kReview;

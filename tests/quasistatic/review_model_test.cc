@@ -19,9 +19,9 @@ namespace {
 using test::FingerScene;
 using test::FingerSceneOfBoxes;
 
-QsResult Close(const Scene& scene) {
-  QsWorkspace ws(scene);
-  return Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+QsResult Close(const SceneFile& scene) {
+  QsWorkspace ws(scene.scene);
+  return Analyze(scene.scene, scene.options.quasistatic, PlacementAt(scene.scene, Pose::Identity()), SceneActuation(scene.scene, scene.options), &ws);
 }
 
 TEST(ReviewModelTest, TheModelSetsEverySwitchAndASwitchOverridesIt) {
@@ -57,15 +57,15 @@ TEST(ReviewModelTest, TheModelSetsEverySwitchAndASwitchOverridesIt) {
 }
 
 TEST(ReviewModelTest, TheClosingThresholdIsFixedOffOrAShareOfTheWeight) {
-  Scene scene = FingerScene(false, Vec3(-0.15, -0.05, -0.05), Vec3(-0.05, 0.05, 0.2), 10.0);  // 0.2 kg
+  SceneFile scene = FingerScene(false, Vec3(-0.15, -0.05, -0.05), Vec3(-0.05, 0.05, 0.2), 10.0);  // 0.2 kg
   scene.options.quasistatic.unbalanced_threshold = 1.0;
   scene.options.quasistatic.closing_threshold = ClosingThresholdRule::kFixed;
-  EXPECT_DOUBLE_EQ(ClosingThreshold(scene.options.quasistatic, scene.options.quasistatic.Resolve(), scene.object.mass), 1.0);
+  EXPECT_DOUBLE_EQ(ClosingThreshold(scene.options.quasistatic, scene.options.quasistatic.Resolve(), scene.scene.object.mass), 1.0);
   scene.options.quasistatic.closing_threshold = ClosingThresholdRule::kOff;
-  EXPECT_EQ(ClosingThreshold(scene.options.quasistatic, scene.options.quasistatic.Resolve(), scene.object.mass), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(ClosingThreshold(scene.options.quasistatic, scene.options.quasistatic.Resolve(), scene.scene.object.mass), std::numeric_limits<double>::infinity());
   scene.options.quasistatic.closing_threshold = ClosingThresholdRule::kWeight;
   scene.options.quasistatic.threshold_weight_fraction = 0.5;
-  EXPECT_NEAR(ClosingThreshold(scene.options.quasistatic, scene.options.quasistatic.Resolve(), scene.object.mass), 0.5 * 0.2 * 9.81, 1e-12);
+  EXPECT_NEAR(ClosingThreshold(scene.options.quasistatic, scene.options.quasistatic.Resolve(), scene.scene.object.mass), 0.5 * 0.2 * 9.81, 1e-12);
 }
 
 TEST(ReviewModelTest, AFingerAloneIsTooFewContactsNotFinalSlip) {
@@ -74,8 +74,8 @@ TEST(ReviewModelTest, AFingerAloneIsTooFewContactsNotFinalSlip) {
   // must be balanced by one contact force along the normal: two equations, one unknown, so the
   // final QP is infeasible. The paper model solves it first (final_slip); the review model sees
   // one link touching first (too_few_contacts).
-  Scene scene = FingerScene(true, Vec3(-0.2, -0.05, -0.05), Vec3(-0.08, 0.05, 0.3), 8.0);
-  scene.contact.friction = 0.001;
+  SceneFile scene = FingerScene(true, Vec3(-0.2, -0.05, -0.05), Vec3(-0.08, 0.05, 0.3), 8.0);
+  scene.scene.contact.friction = 0.001;
   const QsResult paper = Close(scene);
   EXPECT_EQ(paper.outcome, QsOutcome::kFinalSlip) << paper.message;
   EXPECT_EQ(paper.num_links, 1);
@@ -93,11 +93,11 @@ TEST(ReviewModelTest, IgnoredPalmContactsLeaveTheFingersForceUnbalanced) {
   // height over the joint axis, tau = r alpha - k theta). In the QP the palm balances it
   // (|o_f| << f); left out of the QP the finger's force is the whole unbalanced force. The palm
   // still counts as a touching link.
-  Scene scene = FingerSceneOfBoxes(false,
+  SceneFile scene = FingerSceneOfBoxes(false,
                                    {{Vec3(-0.15, -0.05, -0.05), Vec3(-0.05, 0.05, 0.2)},
                                     {Vec3(0.11005, -0.05, -0.06), Vec3(0.2, 0.05, 0.0)}},
                                    10.0);
-  scene.contact.friction = 0.001;
+  scene.scene.contact.friction = 0.001;
   const QsResult in_qp = Close(scene);
   scene.options.quasistatic.palm_contacts = PalmContacts::kIgnored;
   const QsResult ignored = Close(scene);
@@ -117,7 +117,7 @@ TEST(ReviewModelTest, ALinkTouchedOnItsBackKeepsClosingWhenOnlyOpposingContactsB
   // toward -x, away from it. Any touch blocks: the finger never moves. Blocking on opposing
   // contacts: the back contact does not oppose the motion, the finger closes freely to
   // theta = r alpha / k = 0.01 * 10 / 0.1 = 1.0 rad.
-  Scene scene = FingerScene(false, Vec3(0.00505, -0.05, 0.02), Vec3(0.05, 0.05, 0.08), 10.0);
+  SceneFile scene = FingerScene(false, Vec3(0.00505, -0.05, 0.02), Vec3(0.05, 0.05, 0.08), 10.0);
   const QsResult any = Close(scene);
   EXPECT_NEAR(any.final_q[0], 0.0, 1e-12);
   scene.options.quasistatic.blocking = Blocking::kOpposing;
@@ -128,12 +128,12 @@ TEST(ReviewModelTest, ALinkTouchedOnItsBackKeepsClosingWhenOnlyOpposingContactsB
 
 TEST(ReviewModelTest, AContactTheLinkMovesIntoStillBlocks) {
   // The distal tip meets a wall it moves into: with either rule both joints stop at the contact.
-  Scene scene = FingerScene(true, Vec3(-0.2, -0.05, -0.05), Vec3(-0.08, 0.05, 0.3), 8.0);
+  SceneFile scene = FingerScene(true, Vec3(-0.2, -0.05, -0.05), Vec3(-0.08, 0.05, 0.3), 8.0);
   const QsResult any = Close(scene);
   scene.options.quasistatic.blocking = Blocking::kOpposing;
   const QsResult opposing = Close(scene);
   ASSERT_FALSE(opposing.events.empty());
-  EXPECT_EQ(scene.hand.links[opposing.events[0].new_links.at(0)].name, "distal");
+  EXPECT_EQ(scene.scene.hand.links[opposing.events[0].new_links.at(0)].name, "distal");
   EXPECT_NEAR(opposing.final_q[0], any.final_q[0], 1e-12);
   EXPECT_NEAR(opposing.final_q[1], any.final_q[1], 1e-12);
 }

@@ -15,8 +15,8 @@ namespace {
 // The two-joint finger of finger_scene.h before a union of boxes, each {size, centre, rotation
 // about the y axis (rad)}.
 struct TiltedBox { Vec3 size; Vec3 centre; double angle; };
-Scene FingerBeforeTiltedBoxes(const std::vector<TiltedBox>& boxes, double tendon_force, double mu) {
-  Scene scene = test::FingerScene(true, Vec3(-0.3, -0.05, -0.3), Vec3(-0.29, 0.05, -0.29), tendon_force);
+SceneFile FingerBeforeTiltedBoxes(const std::vector<TiltedBox>& boxes, double tendon_force, double mu) {
+  SceneFile scene = test::FingerScene(true, Vec3(-0.3, -0.05, -0.3), Vec3(-0.29, 0.05, -0.29), tendon_force);
   Mesh object;
   for (const TiltedBox& b : boxes) {
     Mesh box;
@@ -27,8 +27,8 @@ Scene FingerBeforeTiltedBoxes(const std::vector<TiltedBox>& boxes, double tendon
     TransformMesh(pose, 1.0, &box);
     object.parts.push_back(box.parts[0]);
   }
-  scene.object = MakeSceneObject(object, 0.2, "wedge");
-  scene.contact.friction = mu;
+  scene.scene.object = MakeSceneObject(object, 0.2, "wedge");
+  scene.scene.contact.friction = mu;
   return scene;
 }
 
@@ -77,7 +77,7 @@ TEST(SlipSettleTest, ProjectionByHand) {
 // face normal (1, 0, 1)/sqrt 2) meeting a floor {z = 0.0808} that ends at x = -0.106, so the
 // two make a concave corner at x = -0.110. The two-joint finger of finger_scene.h (flexing toward
 // -x) lands with its distal tip on the slope at 10 N.
-Scene Wedge(double mu) {
+SceneFile Wedge(double mu) {
   const double vx = -0.110, vz = -0.0292 - vx;
   return FingerBeforeTiltedBoxes({{Vec3(0.1, 0.1, 0.1), Vec3(-0.12, 0, 0.02), kPi / 4},
                                   {Vec3(0.024, 0.1, 0.05), Vec3(vx - 0.008, 0, vz - 0.025), 0.0}},
@@ -85,10 +85,10 @@ Scene Wedge(double mu) {
 }
 
 QsResult AnalyzeWedge(const char* slip, double mu) {
-  Scene scene = Wedge(mu);
+  SceneFile scene = Wedge(mu);
   EXPECT_TRUE(StringToOption(slip, &scene.options.quasistatic.slip));
-  QsWorkspace ws(scene);
-  return Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  QsWorkspace ws(scene.scene);
+  return Analyze(scene.scene, scene.options.quasistatic, PlacementAt(scene.scene, Pose::Identity()), SceneActuation(scene.scene, scene.options), &ws);
 }
 
 TEST(SlipSettleTest, FingertipSlidesDownTheWedgeIntoTheCornerAndHolds) {
@@ -123,13 +123,13 @@ TEST(SlipSettleTest, FingertipSlidesDownTheWedgeIntoTheCornerAndHolds) {
   EXPECT_NEAR(floor->point.z(), 0.0808, 1e-6);
   // Independent check of the balance without friction: the two normal forces lambda solve
   // [J^T n_slope, J^T n_floor] lambda = tau (two joints, two unknowns) with lambda >= 0.
-  const Scene scene = Wedge(0.0);
+  const SceneFile scene = Wedge(0.0);
   std::vector<Pose> poses;
-  ForwardKinematics(scene.hand, Pose::Identity(), settled.final_q, &poses);
-  const int distal = scene.hand.LinkIndex("distal");
+  ForwardKinematics(scene.scene.hand, Pose::Identity(), settled.final_q, &poses);
+  const int distal = scene.scene.hand.LinkIndex("distal");
   Eigen::Matrix2d a;
-  a.col(0) = (PointJacobian(scene.hand, poses, distal, slope->point).transpose() * slope->normal).head<2>();
-  a.col(1) = (PointJacobian(scene.hand, poses, distal, floor->point).transpose() * floor->normal).head<2>();
+  a.col(0) = (PointJacobian(scene.scene.hand, poses, distal, slope->point).transpose() * slope->normal).head<2>();
+  a.col(1) = (PointJacobian(scene.scene.hand, poses, distal, floor->point).transpose() * floor->normal).head<2>();
   const Eigen::Vector2d tau(0.010 * 10.0 - 0.1 * settled.final_q[0], 0.006 * 10.0 - 0.06 * settled.final_q[1]);
   const Eigen::Vector2d lambda = a.fullPivLu().solve(tau);
   EXPECT_LT((a * lambda - tau).norm(), 1e-9 * tau.norm());
@@ -140,14 +140,14 @@ TEST(SlipSettleTest, FingertipSlidesDownTheWedgeIntoTheCornerAndHolds) {
 TEST(SlipSettleTest, OnTheSlopeAloneFrictionBalancesTheFingerPartWay) {
   // The slope without the floor, mu = 0.2: the finger slips where it lands, slides down the slope
   // and balances on it once the springs have turned the force it needs into the friction cone.
-  Scene scene = FingerBeforeTiltedBoxes({{Vec3(0.1, 0.1, 0.1), Vec3(-0.12, 0, 0.02), kPi / 4}}, 10.0, 0.2);
+  SceneFile scene = FingerBeforeTiltedBoxes({{Vec3(0.1, 0.1, 0.1), Vec3(-0.12, 0, 0.02), kPi / 4}}, 10.0, 0.2);
   scene.options.quasistatic.slip = Slip::kReject;
-  QsWorkspace ws(scene);
-  const QsResult rejected = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  QsWorkspace ws(scene.scene);
+  const QsResult rejected = Analyze(scene.scene, scene.options.quasistatic, PlacementAt(scene.scene, Pose::Identity()), SceneActuation(scene.scene, scene.options), &ws);
   EXPECT_EQ(rejected.outcome, QsOutcome::kFinalSlip);
   ASSERT_EQ(rejected.contacts.size(), 1u);
   scene.options.quasistatic.slip = Slip::kSettle;
-  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  const QsResult r = Analyze(scene.scene, scene.options.quasistatic, PlacementAt(scene.scene, Pose::Identity()), SceneActuation(scene.scene, scene.options), &ws);
   EXPECT_EQ(r.outcome, QsOutcome::kTooFewContacts) << r.message;
   ASSERT_EQ(r.contacts.size(), 1u);
   const Vec3 p = r.contacts[0].point, p0 = rejected.contacts[0].point;

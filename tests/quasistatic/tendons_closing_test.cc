@@ -36,20 +36,20 @@ TEST(TendonsClosingTest, TheFingerOfTheWeakTendonStopsAndTheOtherClosesOn) {
   // r = 10 mm and k = 0.1 N m/rad at both joints (0.1 rad per N), rest 0. Tendon a (finger a)
   // pulls at most 2 N, tendon b (finger b) at most 10 N. A wall x <= -0.05 spans y in
   // [-0.08, -0.02]: only finger b can reach it.
-  Scene scene;
-  scene.name = "two_fingers";
-  scene.hand = ParseUrdf(TwoFingerUrdf(), "two_fingers.urdf", "palm", ".");
-  ASSERT_EQ(scene.hand.NumJoints(), 2);
-  const int ja = scene.hand.JointIndex("a_joint"), jb = scene.hand.JointIndex("b_joint");
-  for (Joint& jt : scene.hand.joints) {
+  SceneFile scene;
+  scene.scene.name = "two_fingers";
+  scene.scene.hand = ParseUrdf(TwoFingerUrdf(), "two_fingers.urdf", "palm", ".");
+  ASSERT_EQ(scene.scene.hand.NumJoints(), 2);
+  const int ja = scene.scene.hand.JointIndex("a_joint"), jb = scene.scene.hand.JointIndex("b_joint");
+  for (Joint& jt : scene.scene.hand.joints) {
     jt.stiffness = 0.1;
     jt.rest = 0.0;
   }
   Tendon a{"a", 2.0, VecX::Zero(2)}, b{"b", 10.0, VecX::Zero(2)};
   a.moment_arm[ja] = 0.010;
   b.moment_arm[jb] = 0.010;
-  scene.hand.tendons = {a, b};
-  scene.hand.max_force = 10.0;
+  scene.scene.hand.tendons = {a, b};
+  scene.scene.hand.max_force = 10.0;
   scene.options.quasistatic.tendon_force = 10.0;
   scene.options.quasistatic.unbalanced_threshold = 100.0;  // the closing geometry is what is looked at
   Mesh wall;
@@ -57,10 +57,10 @@ TEST(TendonsClosingTest, TheFingerOfTheWeakTendonStopsAndTheOtherClosesOn) {
   Pose at = Pose::Identity();
   at.translation() = Vec3(-0.10, -0.05, 0.075);
   TransformMesh(at, 1.0, &wall);
-  scene.object = MakeSceneObject(wall, 0.2, "wall");
+  scene.scene.object = MakeSceneObject(wall, 0.2, "wall");
 
-  QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  QsWorkspace ws(scene.scene);
+  const QsResult r = Analyze(scene.scene, scene.options.quasistatic, PlacementAt(scene.scene, Pose::Identity()), SceneActuation(scene.scene, scene.options), &ws);
   ASSERT_GE(r.events.size(), 1u) << r.message;
   // Finger a: its tendon stops at 2 N, it touches nothing: clamp(0 + 0.010 * 2 / 0.1) = 0.2 rad.
   EXPECT_NEAR(r.final_q[ja], 0.2, 1e-12);
@@ -73,7 +73,7 @@ TEST(TendonsClosingTest, TheFingerOfTheWeakTendonStopsAndTheOtherClosesOn) {
   EXPECT_NEAR(r.final_q[jb], t_contact, 1.5e-3);
   EXPECT_EQ(r.events[0].stage, QsStage::kClosing);
   ASSERT_EQ(r.events[0].new_links.size(), 1u);
-  EXPECT_EQ(scene.hand.links[r.events[0].new_links[0]].name, "b_link");
+  EXPECT_EQ(scene.scene.hand.links[r.events[0].new_links[0]].name, "b_link");
   EXPECT_NEAR(r.events[0].alpha, t_contact / 0.1, 1.5e-2);
   EXPECT_GT(r.events[0].alpha, 2.0);
   // The final QP at both maxima: tendon forces (2, 10) N; one link touching is not a grasp.
@@ -90,16 +90,16 @@ TEST(TendonsClosingTest, TheWeakTendonsFingerTouchesAndIsBlocked) {
   // The same hand with the wall moved to finger a's side, y in [0.02, 0.08], and tendon a at 5 N:
   // finger a touches at 4.730 N (its tendon then rises on to 5 N against the contact), finger b
   // closes free to clamp(0.010 * 10 / 0.1) = 1.0 rad.
-  Scene scene;
-  scene.name = "two_fingers";
-  scene.hand = ParseUrdf(TwoFingerUrdf(), "two_fingers.urdf", "palm", ".");
-  const int ja = scene.hand.JointIndex("a_joint"), jb = scene.hand.JointIndex("b_joint");
-  for (Joint& jt : scene.hand.joints) jt.stiffness = 0.1;
+  SceneFile scene;
+  scene.scene.name = "two_fingers";
+  scene.scene.hand = ParseUrdf(TwoFingerUrdf(), "two_fingers.urdf", "palm", ".");
+  const int ja = scene.scene.hand.JointIndex("a_joint"), jb = scene.scene.hand.JointIndex("b_joint");
+  for (Joint& jt : scene.scene.hand.joints) jt.stiffness = 0.1;
   Tendon a{"a", 5.0, VecX::Zero(2)}, b{"b", 10.0, VecX::Zero(2)};
   a.moment_arm[ja] = 0.010;
   b.moment_arm[jb] = 0.010;
-  scene.hand.tendons = {a, b};
-  scene.hand.max_force = 10.0;
+  scene.scene.hand.tendons = {a, b};
+  scene.scene.hand.max_force = 10.0;
   scene.options.quasistatic.tendon_force = 10.0;
   scene.options.quasistatic.unbalanced_threshold = 100.0;
   Mesh wall;
@@ -107,13 +107,13 @@ TEST(TendonsClosingTest, TheWeakTendonsFingerTouchesAndIsBlocked) {
   Pose at = Pose::Identity();
   at.translation() = Vec3(-0.10, 0.05, 0.075);
   TransformMesh(at, 1.0, &wall);
-  scene.object = MakeSceneObject(wall, 0.2, "wall");
-  QsWorkspace ws(scene);
-  const QsResult r = Analyze(scene, scene.options.quasistatic, PlacementAt(scene, Pose::Identity()), SceneActuation(scene), &ws);
+  scene.scene.object = MakeSceneObject(wall, 0.2, "wall");
+  QsWorkspace ws(scene.scene);
+  const QsResult r = Analyze(scene.scene, scene.options.quasistatic, PlacementAt(scene.scene, Pose::Identity()), SceneActuation(scene.scene, scene.options), &ws);
   ASSERT_GE(r.events.size(), 1u) << r.message;
   const double t_contact = std::asin(0.05 / std::hypot(0.005, 0.1)) - std::atan2(0.005, 0.1);
   EXPECT_NEAR(r.final_q[ja], t_contact, 1.5e-3);
-  EXPECT_EQ(scene.hand.links[r.events[0].new_links[0]].name, "a_link");
+  EXPECT_EQ(scene.scene.hand.links[r.events[0].new_links[0]].name, "a_link");
   EXPECT_NEAR(r.final_q[jb], 1.0, 1e-12);
   EXPECT_DOUBLE_EQ(r.tendon_forces[0], 5.0);
   EXPECT_DOUBLE_EQ(r.tendon_forces[1], 10.0);
@@ -125,18 +125,18 @@ TEST(TendonsClosingTest, FourTendonsAtOneForceEqualTheOneTendonHand) {
   // scenes/mug_tendons.yaml is mug.yaml with one tendon per finger, each at 40 N and with the
   // one-tendon hand's arms: every tendon pulls what the one tendon pulls, so the joint torques
   // and therefore every figure of Algorithm 1 are the same.
-  const Scene one = LoadScene(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug.yaml");
-  const Scene four = LoadScene(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug_tendons.yaml");
-  ASSERT_TRUE(one.hand.tendons.empty());
-  ASSERT_EQ(four.hand.tendons.size(), 4u);
+  const SceneFile one = LoadSceneFile(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug.yaml");
+  const SceneFile four = LoadSceneFile(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug_tendons.yaml");
+  ASSERT_TRUE(one.scene.hand.tendons.empty());
+  ASSERT_EQ(four.scene.hand.tendons.size(), 4u);
   EXPECT_DOUBLE_EQ(four.options.quasistatic.tendon_force, 40.0);
-  const std::vector<Candidate> candidates = GenerateCandidates(one);
-  ASSERT_EQ(GenerateCandidates(four).size(), candidates.size());
-  QsWorkspace ws_one(one), ws_four(four);
+  const std::vector<Candidate> candidates = GenerateCandidates(one.scene, one.options.planner);
+  ASSERT_EQ(GenerateCandidates(four.scene, four.options.planner).size(), candidates.size());
+  QsWorkspace ws_one(one.scene), ws_four(four.scene);
   int stable = 0, compared = 0;
   for (size_t i = 0; i < candidates.size(); i += 3) {
-    const QsResult a = AnalyzeCandidate(one, one.options.quasistatic, candidates[i], SceneActuation(one), &ws_one).result;
-    const QsResult b = AnalyzeCandidate(four, four.options.quasistatic, candidates[i], SceneActuation(four), &ws_four).result;
+    const QsResult a = AnalyzeCandidate(one.scene, one.options.quasistatic, candidates[i], SceneActuation(one.scene, one.options), &ws_one).result;
+    const QsResult b = AnalyzeCandidate(four.scene, four.options.quasistatic, candidates[i], SceneActuation(four.scene, four.options), &ws_four).result;
     ++compared;
     stable += IsStable(a);
     EXPECT_EQ(OutcomeName(a.outcome), std::string(OutcomeName(b.outcome))) << "candidate " << i;

@@ -237,15 +237,15 @@ TEST(WeightHoldTest, TheSwitchKeepsEveryOtherOutcomeAndRejectsOnlyStableGraspsTh
   params.weight = WeightStage::kOn;
   EXPECT_TRUE(params.Resolve().weight_hold);
 
-  Scene off = LoadScene(test::SourcePath("scenes/mug.yaml"));
-  Scene on = off;
+  SceneFile off = LoadSceneFile(test::SourcePath("scenes/mug.yaml"));
+  SceneFile on = off;
   on.options.quasistatic.weight = WeightStage::kOn;
-  QsWorkspace ws_off(off), ws_on(on);
-  const std::vector<Candidate> candidates = GenerateCandidates(off);
+  QsWorkspace ws_off(off.scene), ws_on(on.scene);
+  const std::vector<Candidate> candidates = GenerateCandidates(off.scene, off.options.planner);
   int stable = 0, dropped = 0;
   for (size_t i = 0; i < candidates.size() && i < 80; ++i) {
-    const QsResult a = AnalyzeCandidate(off, off.options.quasistatic, candidates[i], SceneActuation(off), &ws_off).result;
-    const QsResult b = AnalyzeCandidate(on, on.options.quasistatic, candidates[i], SceneActuation(on), &ws_on).result;
+    const QsResult a = AnalyzeCandidate(off.scene, off.options.quasistatic, candidates[i], SceneActuation(off.scene, off.options), &ws_off).result;
+    const QsResult b = AnalyzeCandidate(on.scene, on.options.quasistatic, candidates[i], SceneActuation(on.scene, on.options), &ws_on).result;
     EXPECT_EQ(a.weight_margin, -1.0);
     if (a.outcome != QsOutcome::kStable) {
       EXPECT_EQ(b.outcome, a.outcome) << i;
@@ -269,24 +269,24 @@ TEST(WeightHoldTest, BalancedJudgesOnlyTheGraspsWhoseFinalQpBalancesTheObject) {
   EXPECT_TRUE(params.Resolve().weight_hold);
   EXPECT_TRUE(params.Resolve().weight_where_balanced);
 
-  Scene off = LoadScene(test::SourcePath("scenes/mug.yaml"));
+  SceneFile off = LoadSceneFile(test::SourcePath("scenes/mug.yaml"));
   off.options.quasistatic.model = AnalysisModel::kReview;  // no closing threshold: stable grasps that push the object too
-  Scene on = off, balanced = off;
+  SceneFile on = off, balanced = off;
   on.options.quasistatic.weight = WeightStage::kOn;
   balanced.options.quasistatic.weight = WeightStage::kBalanced;
-  QsWorkspace ws_off(off), ws_on(on), ws_balanced(balanced);
-  const std::vector<Candidate> candidates = GenerateCandidates(off);
+  QsWorkspace ws_off(off.scene), ws_on(on.scene), ws_balanced(balanced.scene);
+  const std::vector<Candidate> candidates = GenerateCandidates(off.scene, off.options.planner);
   const double limit = off.options.quasistatic.unbalanced_threshold;
   int judged = 0, not_judged = 0;
   for (size_t i = 0; i < candidates.size() && i < 80; ++i) {
-    const QsResult a = AnalyzeCandidate(off, off.options.quasistatic, candidates[i], SceneActuation(off), &ws_off).result;
-    const QsResult b = AnalyzeCandidate(on, on.options.quasistatic, candidates[i], SceneActuation(on), &ws_on).result;
-    const QsResult c = AnalyzeCandidate(balanced, balanced.options.quasistatic, candidates[i], SceneActuation(balanced), &ws_balanced).result;
+    const QsResult a = AnalyzeCandidate(off.scene, off.options.quasistatic, candidates[i], SceneActuation(off.scene, off.options), &ws_off).result;
+    const QsResult b = AnalyzeCandidate(on.scene, on.options.quasistatic, candidates[i], SceneActuation(on.scene, on.options), &ws_on).result;
+    const QsResult c = AnalyzeCandidate(balanced.scene, balanced.options.quasistatic, candidates[i], SceneActuation(balanced.scene, balanced.options), &ws_balanced).result;
     if (a.outcome != QsOutcome::kStable) {
       EXPECT_EQ(c.outcome, a.outcome) << i;
       continue;
     }
-    if (a.final_unbalanced_force <= limit && a.final_unbalanced_torque <= limit * off.object.rho) {
+    if (a.final_unbalanced_force <= limit && a.final_unbalanced_torque <= limit * off.scene.object.rho) {
       ++judged;
       EXPECT_EQ(c.outcome, b.outcome) << i;
       EXPECT_EQ(c.weight_margin, b.weight_margin) << i;

@@ -19,14 +19,14 @@ using test::TempDir;
 
 TEST(SceneCheckTest, TheCheckPrinterPrintsEveryParameterWithItsUnit) {
   TempDir dir;
-  const Scene scene = LoadScene(dir.Write("s.yaml", SceneText(kAllKeys)));
+  const SceneFile scene = LoadSceneFile(dir.Write("s.yaml", SceneText(kAllKeys)));
   std::ostringstream out;
-  PrintSceneCheck(scene, out);
+  PrintSceneCheck(scene.scene, scene.options, out);
   const std::string text = out.str();
   for (const ParamSection& section : SceneParamSections()) {
     EXPECT_NE(text.find("\n" + section.name + ":\n"), std::string::npos) << section.name << "\n" << text;
     for (const SceneParam& p : section.params) {
-      const std::string value = ParamValueText(p.get(scene.contact, scene.options)) + (p.unit.empty() ? "" : " " + p.unit);
+      const std::string value = ParamValueText(p.get(scene.scene.contact, scene.options)) + (p.unit.empty() ? "" : " " + p.unit);
       const std::regex line("\n  " + p.key + " +" + std::regex_replace(value, std::regex(R"([\[\]+.])"), R"(\$&)") +
                             " +" + std::regex_replace(p.meaning, std::regex(R"([|()+.\[\]])"), R"(\$&)") + "\n");
       EXPECT_TRUE(std::regex_search(text, line)) << p.key << " (" << value << ")\n" << text;
@@ -37,10 +37,10 @@ TEST(SceneCheckTest, TheCheckPrinterPrintsEveryParameterWithItsUnit) {
 
 TEST(SceneCheckTest, TheCheckPrinterListsTheWarnings) {
   TempDir dir;
-  Scene scene = LoadScene(dir.Write("s.yaml", SceneText("")));
-  scene.warnings = {"a.obj: part 'x' is not convex; collisions and dynamics use its convex hull"};
+  SceneFile scene = LoadSceneFile(dir.Write("s.yaml", SceneText("")));
+  scene.scene.warnings = {"a.obj: part 'x' is not convex; collisions and dynamics use its convex hull"};
   std::ostringstream out;
-  PrintSceneCheck(scene, out);
+  PrintSceneCheck(scene.scene, scene.options, out);
   EXPECT_NE(out.str().find("\nwarnings:\n  a.obj: part 'x' is not convex"), std::string::npos) << out.str();
 }
 

@@ -28,26 +28,26 @@ std::string SceneYaml(const std::string& object) {
   return "name: test\nhand: " + SourcePath("scenes/hands/sdm.yaml") + "\nobject: " + object + "\n";
 }
 
-std::string Check(const Scene& scene) {
+std::string Check(const SceneFile& scene) {
   std::ostringstream out;
-  PrintSceneCheck(scene, out);
+  PrintSceneCheck(scene.scene, scene.options, out);
   return out.str();
 }
 
-json ObjectBlock(const Scene& scene) {
-  return json::parse(ResultsJson(scene, SceneRun{}, PipelineOptions{}))["object"];
+json ObjectBlock(const SceneFile& scene) {
+  return json::parse(ResultsJson(scene.scene, scene.options, SceneRun{}, PipelineOptions{}))["object"];
 }
 
 TEST(SurfaceObjectOutputTest, ConvexPartsAreDescribedAsBefore) {
   TempDir dir;
-  const Scene scene = LoadScene(dir.Write("s.yaml", test::SceneText("")));
+  const SceneFile scene = LoadSceneFile(dir.Write("s.yaml", test::SceneText("")));
   EXPECT_NE(Check(scene).find("\n  geometry: convex parts\n"), std::string::npos) << Check(scene);
   const json object = ObjectBlock(scene);
   EXPECT_EQ(object.size(), 5u) << object;  // mass, com, rho, bbox_min, bbox_max: nothing new
   EXPECT_FALSE(object.contains("geometry"));
   EXPECT_FALSE(object.contains("repair"));
 
-  const Scene given = LoadScene(dir.Write(
+  const SceneFile given = LoadSceneFile(dir.Write(
       "g.yaml", SceneYaml("{mesh: " + SourcePath("tests/data/scenes/box.obj") + ", mass: 0.2, com: [0, 0, 0.01]}")));
   EXPECT_NE(Check(given).find("\n  geometry: convex parts, mass properties from scene\n"), std::string::npos);
   EXPECT_EQ(ObjectBlock(given).size(), 5u);
@@ -56,7 +56,7 @@ TEST(SurfaceObjectOutputTest, ConvexPartsAreDescribedAsBefore) {
 TEST(SurfaceObjectOutputTest, ASurfaceObjectShowsItsRepairAndMassSource) {
   TempDir dir;
   dir.Write("open.obj", kOpenBoxObj);
-  const Scene scene = LoadScene(dir.Write("s.yaml", SceneYaml("{mesh: open.obj, mass: 0.6}")));
+  const SceneFile scene = LoadSceneFile(dir.Write("s.yaml", SceneYaml("{mesh: open.obj, mass: 0.6}")));
   const std::string text = Check(scene);
   EXPECT_NE(text.find("\n  geometry: one surface (welded 0 vertices, 0 degenerate, 0 duplicate, 0 flipped, 1 hole, "
                       "0 non-manifold edges, 1 component), mass properties from filled copy\n"),

@@ -32,8 +32,8 @@ SweepOptions SmallSweep(const std::string& dir) {
   return o;
 }
 
-const Scene& BoxScene() {
-  static const Scene scene = LoadScene(std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/scenes/box.yaml");
+const SceneFile& BoxScene() {
+  static const SceneFile scene = LoadSceneFile(std::string(GRASPSIM_SOURCE_DIR) + "/tests/data/scenes/box.yaml");
   return scene;
 }
 
@@ -46,32 +46,32 @@ TEST(SweepTest, RangesParseAndRejectNonsense) {
 }
 
 TEST(SweepTest, DesignRatiosSetTheDistalJointsExactly) {
-  const Scene scene = BoxScene();
-  const Actuation a = WithDesignRatios(scene.hand, SceneActuation(scene), 0.8, 0.3);
-  for (const Finger& f : scene.hand.fingers) {
+  const SceneFile scene = BoxScene();
+  const Actuation a = WithDesignRatios(scene.scene.hand, SceneActuation(scene.scene, scene.options), 0.8, 0.3);
+  for (const Finger& f : scene.scene.hand.fingers) {
     const int p = f.joints[0], d = f.joints[1];
     EXPECT_DOUBLE_EQ(a.moment_arms(p, 0), 0.010);
     EXPECT_DOUBLE_EQ(a.stiffness[p], 0.25);
     EXPECT_DOUBLE_EQ(a.moment_arms(d, 0), 0.8 * 0.010);
     EXPECT_DOUBLE_EQ(a.stiffness[d], 0.3 * 0.25);
-    EXPECT_DOUBLE_EQ(a.rest[d], scene.hand.joints[d].rest);
+    EXPECT_DOUBLE_EQ(a.rest[d], scene.scene.hand.joints[d].rest);
   }
   EXPECT_DOUBLE_EQ(a.torque_ratio, 0.8);
   EXPECT_DOUBLE_EQ(a.stiffness_ratio, 0.3);
   // The scene itself is not changed.
-  EXPECT_DOUBLE_EQ(SceneActuation(scene).moment_arms(scene.hand.fingers[0].joints[1], 0), 0.006);
+  EXPECT_DOUBLE_EQ(SceneActuation(scene.scene, scene.options).moment_arms(scene.scene.hand.fingers[0].joints[1], 0), 0.006);
 }
 
 // A hand of one tendon per finger (scenes/mug_tendons.yaml): the ratios apply within each finger
 // and per tendon, r_distal,t = ratio r_root,t, and a cell counts what the one-tendon mug's does
 // (both hands' tendons pull 40 N through the same arms).
 TEST(SweepTest, SeveralTendonHandTakesTheRatiosPerTendon) {
-  const Scene one = LoadScene(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug.yaml");
-  const Scene four = LoadScene(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug_tendons.yaml");
-  const Actuation a = WithDesignRatios(four.hand, SceneActuation(four), 0.4, 0.3);
+  const SceneFile one = LoadSceneFile(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug.yaml");
+  const SceneFile four = LoadSceneFile(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug_tendons.yaml");
+  const Actuation a = WithDesignRatios(four.scene.hand, SceneActuation(four.scene, four.options), 0.4, 0.3);
   ASSERT_EQ(a.NumTendons(), 4);
-  for (size_t f = 0; f < four.hand.fingers.size(); ++f) {
-    const int p = four.hand.fingers[f].joints[0], d = four.hand.fingers[f].joints[1];
+  for (size_t f = 0; f < four.scene.hand.fingers.size(); ++f) {
+    const int p = four.scene.hand.fingers[f].joints[0], d = four.scene.hand.fingers[f].joints[1];
     for (int t = 0; t < 4; ++t) {
       EXPECT_DOUBLE_EQ(a.moment_arms(p, t), t == static_cast<int>(f) ? 0.010 : 0.0);
       EXPECT_DOUBLE_EQ(a.moment_arms(d, t), t == static_cast<int>(f) ? 0.4 * 0.010 : 0.0);
@@ -91,14 +91,14 @@ TEST(SweepTest, SeveralTendonHandTakesTheRatiosPerTendon) {
 }
 
 TEST(SweepTest, CandidatesAreAFixedEvenlySpacedChoice) {
-  const std::vector<Candidate> a = SweepCandidates(BoxScene(), 12);
-  const std::vector<Candidate> b = SweepCandidates(BoxScene(), 12);
+  const std::vector<Candidate> a = SweepCandidates(BoxScene().scene, BoxScene().options.planner, 12);
+  const std::vector<Candidate> b = SweepCandidates(BoxScene().scene, BoxScene().options.planner, 12);
   ASSERT_EQ(a.size(), 12u);
   for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].id, b[i].id);
   EXPECT_EQ(a[0].id, 0);
   EXPECT_GT(a[11].id, 90);  // spread over the whole set of 108
   // More than the scene's grid holds: taken from a finer grid, still distinct and deterministic.
-  const std::vector<Candidate> many = SweepCandidates(BoxScene(), 150);
+  const std::vector<Candidate> many = SweepCandidates(BoxScene().scene, BoxScene().options.planner, 150);
   ASSERT_EQ(many.size(), 150u);
   for (size_t i = 1; i < many.size(); ++i) EXPECT_GT(many[i].id, many[i - 1].id);
 }
