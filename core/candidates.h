@@ -15,11 +15,13 @@ struct Candidate {
   Vec3 approach{Vec3::UnitZ()};   // unit approach direction, object frame (the face's inward normal)
   Vec3 face_point{Vec3::Zero()};  // grid point on the box face, object frame
   Pose start{Pose::Identity()};   // hand (palm) frame in the object frame, outside the box
+  double standoff{0.0};           // planner.standoff the start was backed off by (m); the pose
+                                  // samples of quasistatic/pose_robustness.h back off by it too
 };
 
 // Deterministic candidate list for the scene: for each face in planner.faces, each roll, each
 // grid point (spacing planner.spacing, centred on the face), the hand placed `standoff` outside
 // the box with its +z along the approach and its +x along one face axis rotated by the roll.
-std::vector<Candidate> GenerateCandidates(const Scene& scene);
+std::vector<Candidate> GenerateCandidates(const Scene& scene, const PlannerOptions& planner);
 
 }  // namespace graspsim

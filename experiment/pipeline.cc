@@ -9,10 +9,11 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <thread>
 
 #include "core/error.h"
-#include "quasistatic/pose_robustness.h"
+#include "quasistatic/analysis_stage.h"
 #include "experiment/fidelity.h"
 #include "experiment/progress.h"
 #include "quasistatic/ranking.h"
@@ -27,34 +28,30 @@ double Since(std::chrono::steady_clock::time_point t0) {
 bool Touches(const CandidateRecord& r) { return r.placement.contact; }
 
 void AnalyzeAll(const Scene& scene, const std::shared_ptr<const SceneGeometry>& geometry,
-                const Actuation& actuation, const PipelineOptions& options,
+                const QuasistaticOptions& qs_options, const Actuation& actuation, const PipelineOptions& options,
                 std::vector<CandidateRecord>* records) {
-  QsOptions qs_options;
-  qs_options.dump_qp_dir = options.dump_qp_dir;
   tbb::enumerable_thread_specific<std::unique_ptr<QsWorkspace>> workspaces;
   Progress progress(scene.name + ": quasistatic", static_cast<int>(records->size()), options.quiet);
   tbb::parallel_for(size_t{0}, records->size(), [&](size_t i) {
     std::unique_ptr<QsWorkspace>& ws = workspaces.local();
     if (!ws) ws = std::make_unique<QsWorkspace>(scene, geometry);
     CandidateRecord& r = (*records)[i];
-    const auto t0 = std::chrono::steady_clock::now();
-    r.placement = Place(scene, r.candidate, ws->world());
-    r.qs = Analyze(scene, r.placement, actuation, ws.get(), qs_options, r.candidate.id);
-    AddPoseRobustness(scene, r.candidate, r.placement, actuation, ws.get(), &r.qs);
-    r.qs.seconds = Since(t0);
+    CandidateAnalysis a = AnalyzeCandidate(scene, qs_options, r.candidate, actuation, ws.get());
+    r.placement = a.placement;
+    r.qs = std::move(a.result);
     progress.Tick();
   });
   progress.Done();
 }
 
-void SimulateAll(const Scene& scene, const std::shared_ptr<const SceneGeometry>& geometry,
+void SimulateAll(const Scene& scene, const RunOptions& run, const std::shared_ptr<const SceneGeometry>& geometry,
                  const Actuation& actuation, const std::vector<int>& which, const PipelineOptions& options,
                  std::vector<CandidateRecord>* records) {
   tbb::enumerable_thread_specific<std::unique_ptr<GraspSimulator>> simulators;
   Progress progress(scene.name + ": dynamics", static_cast<int>(which.size()), options.quiet);
   tbb::parallel_for(size_t{0}, which.size(), [&](size_t k) {
     std::unique_ptr<GraspSimulator>& sim = simulators.local();
-    if (!sim) sim = std::make_unique<GraspSimulator>(scene, geometry);
+    if (!sim) sim = std::make_unique<GraspSimulator>(scene, geometry, run);
     CandidateRecord& r = (*records)[which[k]];
     r.dyn = sim->Simulate(r.placement, actuation);
     r.has_dynamics = true;
@@ -64,6 +61,13 @@ void SimulateAll(const Scene& scene, const std::shared_ptr<const SceneGeometry>&
 }
 
 }  // namespace
+
+template <>
+const std::vector<OptionName<PipelineOptions::DynamicsMode>>& OptionNames<PipelineOptions::DynamicsMode>() {
+  using M = PipelineOptions::DynamicsMode;
+  static const std::vector<OptionName<M>> names = {{M::kAll, "all"}, {M::kTop, "top"}, {M::kNone, "none"}};
+  return names;
+}
 
 double ConfusionMatrix::Precision() const {
   const int p = stable_held + stable_dropped;
@@ -79,15 +83,17 @@ double SceneRun::GSuccess() const { return num_dyn_checked > 0 ? double(num_dyn_
 
 double SceneRun::QsSuccess() const { return top.empty() ? 0.0 : double(num_top_held) / top.size(); }
 
-SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
+SceneRun RunScene(const Scene& scene, const RunOptions& run_options, const PipelineOptions& options) {
   const int threads = options.threads > 0 ? options.threads
                                           : std::max(1u, std::thread::hardware_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  std::string error;
+  if (!run_options.IsValid(&error)) throw std::invalid_argument(scene.path + ": " + error);
   if (!options.dump_qp_dir.empty()) std::filesystem::create_directories(options.dump_qp_dir);
   SceneRun run;
   run.name = scene.name;
   run.threads = threads;
-  std::vector<Candidate> candidates = GenerateCandidates(scene);
+  std::vector<Candidate> candidates = GenerateCandidates(scene, run_options.planner);
   run.num_generated = static_cast<int>(candidates.size());
   if (options.limit >= 0 && options.limit < static_cast<int>(candidates.size())) candidates.resize(options.limit);
   if (options.only_candidate >= 0) {
@@ -111,9 +117,11 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
     run.decomposition_from_cache = d->from_cache;
     run.decomposition_seconds = d->seconds;
   }
-  const Actuation actuation = SceneActuation(scene);
+  const Actuation actuation = SceneActuation(scene, run_options);
+  QuasistaticOptions qs_options = run_options.quasistatic;
+  qs_options.dump_qp_dir = options.dump_qp_dir;
   auto t0 = std::chrono::steady_clock::now();
-  AnalyzeAll(scene, geometry, actuation, options, &run.records);
+  AnalyzeAll(scene, geometry, qs_options, actuation, options, &run.records);
   for (const CandidateRecord& r : run.records) {
     run.qs_cpu_seconds += r.qs.seconds;
     if (Touches(r)) run.num_touching++;
@@ -125,7 +133,7 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
   // robustness and epsilon first (ranking.h).
   std::vector<const QsResult*> results;
   for (const CandidateRecord& r : run.records) results.push_back(&r.qs);
-  run.top = TopStable(scene, results);
+  run.top = TopStable(run_options.quasistatic, run_options.planner, results);
   for (size_t i = 0; i < run.top.size(); ++i) run.records[run.top[i]].rank = static_cast<int>(i) + 1;
   run.qs_seconds = Since(t0);
 
@@ -137,7 +145,7 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
     to_simulate = run.top;
   }
   t0 = std::chrono::steady_clock::now();
-  if (!to_simulate.empty()) SimulateAll(scene, geometry, actuation, to_simulate, options, &run.records);
+  if (!to_simulate.empty()) SimulateAll(scene, run_options, geometry, actuation, to_simulate, options, &run.records);
   run.dyn_seconds = Since(t0);
 
   for (const CandidateRecord& r : run.records) {
@@ -162,7 +170,7 @@ SceneRun RunScene(const Scene& scene, const PipelineOptions& options) {
     else (held ? run.confusion.unstable_held : run.confusion.unstable_dropped)++;
   }
   if (options.variants && options.dynamics == PipelineOptions::DynamicsMode::kAll)
-    run.variants = ScoreVariants(scene, geometry, run.records);
+    run.variants = ScoreVariants(scene, run_options, geometry, run.records);
   return run;
 }
 

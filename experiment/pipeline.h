@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/candidates.h"
+#include "core/option_names.h"
 #include "core/scene.h"
 #include "dynamics/dynamic_grasp.h"
 #include "quasistatic/grasp_analysis.h"
@@ -15,7 +16,7 @@
 namespace graspsim {
 
 struct PipelineOptions {
-  enum class DynamicsMode { kNone, kTop, kAll };
+  enum class DynamicsMode { kNone, kTop, kAll };  // named "none", "top", "all" (--dynamics)
   DynamicsMode dynamics{DynamicsMode::kAll};  // kAll: every candidate (for %G-S), as the paper
   int threads{0};                             // 0: all cores
   int limit{-1};                              // analyse only the first `limit` candidates (-1: all)
@@ -27,6 +28,9 @@ struct PipelineOptions {
   bool variants{false};                       // with dynamics kAll: score the model variants of
                                               // experiment/fidelity.h against the dynamic verdicts
 };
+
+template <>
+const std::vector<OptionName<PipelineOptions::DynamicsMode>>& OptionNames<PipelineOptions::DynamicsMode>();
 
 struct CandidateRecord {
   Candidate candidate;
@@ -117,8 +121,9 @@ struct SceneRun {
   double QsSuccess() const;              // %QS-S as a fraction
 };
 
-// Runs the experiment on one scene. Throws on internal failure; a failed candidate (solver or
-// simulation error) is recorded as such.
-SceneRun RunScene(const Scene& scene, const PipelineOptions& options);
+// Runs the experiment on one scene under the run's options (`run`, e.g. a SceneFile's). Throws
+// std::invalid_argument for options that are not valid, and on internal failure; a failed
+// candidate (solver or simulation error) is recorded as such.
+SceneRun RunScene(const Scene& scene, const RunOptions& run, const PipelineOptions& options);
 
 }  // namespace graspsim

@@ -38,12 +38,13 @@ struct GraspView {
 
 class SceneHandle {
  public:
-  // `cache_dir`: where a surface object's convex decomposition is cached (empty: none).
-  SceneHandle(Scene scene, std::string cache_dir);
+  // `options`: the run's options (the scene file's, converted once); `cache_dir`: where a surface
+  // object's convex decomposition is cached (empty: none).
+  SceneHandle(Scene scene, RunOptions options, std::string cache_dir);
   SceneHandle(const SceneHandle&) = delete;
   SceneHandle& operator=(const SceneHandle&) = delete;
 
-  // LoadScene(path); warnings are appended to `warnings`.
+  // LoadSceneFile(path); warnings are appended to `warnings`.
   static std::shared_ptr<SceneHandle> Load(const std::string& path, const std::string& cache_dir,
                                            std::vector<std::string>* warnings);
   // A scene of a hand YAML and an object mesh with every run parameter at its default; the
@@ -53,6 +54,7 @@ class SceneHandle {
                                                 const std::string& cache_dir, std::vector<std::string>* warnings);
 
   const Scene& scene() const { return *scene_; }
+  const RunOptions& options() const { return options_; }
   const std::vector<Candidate>& candidates() const { return candidates_; }
   // The candidate with this id; InputError naming the scene file when there is none.
   const Candidate& CandidateById(int id) const;
@@ -63,13 +65,14 @@ class SceneHandle {
   Actuation ActuationFor(const std::pair<double, double>* ratios) const;
 
   Placement Place(const Candidate& candidate);
-  // Place then Algorithm 1 (as the pipeline: `seconds` is the time of both).
+  // The quasistatic stage of the candidate, the pipeline's (quasistatic/analysis_stage.h):
+  // placement, Algorithm 1 and pose robustness; `seconds` is the time of all.
   QsResult Analyze(const Candidate& candidate, const Actuation& actuation);
   // Analyze of every candidate on `threads` worker threads (0: all cores), in order.
   std::vector<QsResult> AnalyzeAll(const std::vector<Candidate>& candidates, const Actuation& actuation,
                                    int threads);
-  // Place then the dynamic check from that placement (as the pipeline); kNoContact when the
-  // approach touches nothing.
+  // Place then the dynamic stage from that placement, the pipeline's (GraspSimulator::Simulate);
+  // kNoContact when the approach touches nothing.
   DynamicResult Simulate(const Candidate& candidate, const Actuation& actuation);
   std::vector<DynamicResult> SimulateAll(const std::vector<Candidate>& candidates, const Actuation& actuation,
                                          int threads);
@@ -78,6 +81,7 @@ class SceneHandle {
 
  private:
   std::shared_ptr<const Scene> scene_;
+  RunOptions options_;
   std::string cache_dir_;
   std::vector<Candidate> candidates_;
   std::once_flag geometry_once_;

@@ -92,18 +92,51 @@ json ToJson(const ParamValue& v) {
 }
 
 // Every described scene parameter, flat by key, and the hand's design ratios and the run's options.
-json ParametersJson(const Scene& scene, const PipelineOptions& options, const char* mode) {
+json ParametersJson(const Scene& scene, const RunOptions& run_options, const PipelineOptions& options,
+                    const char* mode) {
   json out = {{"torque_ratio", scene.hand.torque_ratio}, {"stiffness_ratio", scene.hand.stiffness_ratio},
               {"dynamics", mode}, {"limit", options.limit}};
   for (const ParamSection& section : SceneParamSections())
-    for (const SceneParam& p : section.params) out[p.key] = ToJson(p.get(scene));
+    for (const SceneParam& p : section.params) out[p.key] = ToJson(p.get(scene.contact, run_options));
   // The actuators of A alpha: the hand's tendons, or the one tendon at quasistatic.tendon_force.
-  const Actuation actuation = SceneActuation(scene);
+  const Actuation actuation = SceneActuation(scene, run_options);
   json tendons = json::array();
   for (int t = 0; t < actuation.NumTendons(); ++t)
     tendons.push_back({{"name", actuation.tendon_names[t]}, {"max_force", actuation.max_forces[t]}});
   out["tendons"] = tendons;
   return out;
+}
+
+// The run's options (beside "parameters", which results.json has always written): "given", each
+// section's keys as the scene file has them (its defaults filled in), and "used", the switches
+// the analysis and the ranking ran with once the model resolved every "model" (a reader needs
+// no model table to know what ran).
+json OptionsJson(const Scene& scene, const RunOptions& options) {
+  json given = json::object();
+  for (const ParamSection& section : SceneParamSections()) {
+    if (section.name == "contact") continue;  // the scene's, not an option
+    json keys = json::object();
+    for (const SceneParam& p : section.params) keys[p.key] = ToJson(p.get(scene.contact, options));
+    given[section.name] = keys;
+  }
+  const QsSwitches s = options.quasistatic.Resolve();
+  json used = {
+      {"model", OptionToString(options.quasistatic.model)},
+      {"ranking_keys", OptionToString(s.rank_by_force ? RankingKeys::kForce : RankingKeys::kQuality)},
+      {"outcome_order",
+       OptionToString(s.links_before_final_qp ? OutcomeOrder::kLinksFirst : OutcomeOrder::kFinalQpFirst)},
+      {"closing_threshold", OptionToString(s.threshold)},
+      {"palm_contacts", OptionToString(s.palm_in_qp ? PalmContacts::kInQp : PalmContacts::kIgnored)},
+      {"blocking", OptionToString(s.block_on_opposing ? Blocking::kOpposing : Blocking::kAnyTouch)},
+      {"patches", OptionToString(s.patches ? Patches::kOn : Patches::kOff)},
+      {"weight", OptionToString(!s.weight_hold              ? WeightStage::kOff
+                                : s.weight_where_balanced ? WeightStage::kBalanced
+                                                          : WeightStage::kOn)},
+      {"slip", OptionToString(s.slip_settles ? Slip::kSettle : Slip::kReject)},
+      {"pose_samples", s.pose_samples},
+      {"ranking", OptionToString(options.planner.RobustRanking(options.quasistatic.model) ? PlannerRanking::kRobust
+                                                                                          : PlannerRanking::kPaper)}};
+  return {{"given", given}, {"used", used}};
 }
 
 json ConfusionJson(const ConfusionMatrix& c) {
@@ -135,7 +168,8 @@ PaperRow PaperTable2(const std::string& object) {
   return it == rows.end() ? PaperRow{} : it->second;
 }
 
-std::string ResultsJson(const Scene& scene, const SceneRun& run, const PipelineOptions& options) {
+std::string ResultsJson(const Scene& scene, const RunOptions& run_options, const SceneRun& run,
+                        const PipelineOptions& options) {
   json candidates = json::array();
   for (const CandidateRecord& r : run.records) {
     json c = {{"id", r.candidate.id}, {"face", r.candidate.face}, {"roll_deg", r.candidate.roll_deg},
@@ -146,8 +180,7 @@ std::string ResultsJson(const Scene& scene, const SceneRun& run, const PipelineO
   }
   json top = json::array();
   for (int i : run.top) top.push_back(run.records[i].candidate.id);
-  const char* mode = options.dynamics == PipelineOptions::DynamicsMode::kAll ? "all"
-                     : options.dynamics == PipelineOptions::DynamicsMode::kTop ? "top" : "none";
+  const char* mode = OptionToString(options.dynamics);
   json object = {{"mass", scene.object.mass}, {"com", ToJson(scene.object.mass_properties.com)},
                  {"rho", scene.object.rho}, {"bbox_min", ToJson(scene.object.bbox.min)},
                  {"bbox_max", ToJson(scene.object.bbox.max)}};
@@ -174,7 +207,8 @@ std::string ResultsJson(const Scene& scene, const SceneRun& run, const PipelineO
   json out = {
       {"software", {{"name", "graspsim"}, {"version", GRASPSIM_VERSION}}},
       {"scene", {{"name", scene.name}, {"path", scene.path}, {"files", scene.files_read}}},
-      {"parameters", ParametersJson(scene, options, mode)},
+      {"parameters", ParametersJson(scene, run_options, options, mode)},
+      {"options", OptionsJson(scene, run_options)},
       {"object", object},
       {"summary",
        {{"generated", run.num_generated}, {"analysed", static_cast<int>(run.records.size())},
@@ -306,10 +340,10 @@ std::string Table2Markdown(const std::vector<const SceneRun*>& runs, bool dynami
   return s.str();
 }
 
-void WriteSceneOutputs(const Scene& scene, const SceneRun& run, const PipelineOptions& options,
-                       const std::string& dir) {
+void WriteSceneOutputs(const Scene& scene, const RunOptions& run_options, const SceneRun& run,
+                       const PipelineOptions& options, const std::string& dir) {
   const bool all = options.dynamics == PipelineOptions::DynamicsMode::kAll;
-  WriteFileAtomic(dir + "/results.json", ResultsJson(scene, run, options));
+  WriteFileAtomic(dir + "/results.json", ResultsJson(scene, run_options, run, options));
   WriteFileAtomic(dir + "/candidates.csv", CandidatesCsv(scene, run));
   WriteFileAtomic(dir + "/table2.md", Table2Markdown({&run}, all));
 }

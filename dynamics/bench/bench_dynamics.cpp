@@ -60,25 +60,29 @@ int main(int argc, char** argv) {
     else if (a == "--residual") options.solver_residual = std::atof(next());
     else if (a == "--verbose") verbose = true;
     else if (a == "--engine") {
-      if (!ParseDynamicsEngine(next(), &engine)) { Usage(); return 2; }
+      if (!StringToOption(next(), &engine)) { Usage(); return 2; }
       engine_given = true;
     }
     else { Usage(); return 2; }
   }
 
-  Scene scene = LoadScene(scene_path, [](const std::string& w) { std::fprintf(stderr, "bench_dynamics: warning: %s\n", w.c_str()); });
-  if (iterations > 0) scene.dynamics.solver_iterations = iterations;
-  if (timestep > 0.0) scene.dynamics.timestep = timestep;
-  if (engine_given) scene.dynamics.engine = engine;
-  const std::vector<Candidate> candidates = GenerateCandidates(scene);
+  SceneFile file = LoadSceneFile(scene_path, [](const std::string& w) { std::fprintf(stderr, "bench_dynamics: warning: %s\n", w.c_str()); });
+  const Scene& scene = file.scene;
+  RunOptions& run = file.options;
+  run.dynamics.solver_residual = options.solver_residual;
+  run.dynamics.polyhedral_contacts = options.polyhedral_contacts;
+  if (iterations > 0) run.dynamics.solver_iterations = iterations;
+  if (timestep > 0.0) run.dynamics.timestep = timestep;
+  if (engine_given) run.dynamics.engine = engine;
+  const std::vector<Candidate> candidates = GenerateCandidates(scene, run.planner);
   std::printf("scene %s: %zu candidates; protocol %.2f s close + %.2f s hold at %.4f s, %d iterations, %s contacts, engine %s\n",
-              scene.name.c_str(), candidates.size(), scene.dynamics.close_time, scene.dynamics.hold_time,
-              scene.dynamics.timestep, scene.dynamics.solver_iterations,
-              options.polyhedral_contacts ? "polyhedral" : "GJK", DynamicsEngineName(scene.dynamics.engine));
+              scene.name.c_str(), candidates.size(), run.dynamics.close_time, run.dynamics.hold_time,
+              run.dynamics.timestep, run.dynamics.solver_iterations,
+              run.dynamics.polyhedral_contacts ? "polyhedral" : "GJK", OptionToString(run.dynamics.engine));
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto geometry = BuildSceneGeometry(scene);
-  GraspSimulator sim(scene, geometry, options);
+  GraspSimulator sim(scene, geometry, run);
   CollisionWorld collision(scene, geometry);
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

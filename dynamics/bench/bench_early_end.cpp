@@ -176,13 +176,12 @@ int main(int argc, char** argv) {
       if (!(ramp > 0.0)) { Usage(); return 2; }
     } else if (a == "--hold-test") {
       const std::string t = next();
-      if (t != "gravity" && t != "directions") { Usage(); return 2; }
-      hold_test = t == "directions" ? HoldTest::kDirections : HoldTest::kGravity;
+      if (!StringToOption(t, &hold_test)) { Usage(); return 2; }
     } else if (a == "--engines") {
       engines.clear();
       for (const std::string& name : Split(next())) {
         DynamicsEngine e;
-        if (!ParseDynamicsEngine(name, &e) || e == DynamicsEngine::kBoth) { Usage(); return 2; }
+        if (!StringToOption(name, &e) || e == DynamicsEngine::kBoth) { Usage(); return 2; }
         engines.push_back(e);
       }
     } else if (a == "--protocols") {
@@ -215,37 +214,38 @@ int main(int argc, char** argv) {
   const size_t np = protocols.size();
   std::vector<std::vector<Totals>> all(engines.size(), std::vector<Totals>(np));
   for (const std::string& path : scenes) {
-    Scene base;
+    SceneFile base;
     try {
-      base = LoadScene(path, [](const std::string&) {});
+      base = LoadSceneFile(path, [](const std::string&) {});
     } catch (const InputError& e) {
       std::fprintf(stderr, "bench_early_end: %s\n", e.what());
       return 2;
     }
-    base.dynamics.hold_test = hold_test;
-    std::vector<Scene> variant(np, base);
+    base.options.dynamics.hold_test = hold_test;
+    std::vector<Scene> variant(np, base.scene);  // one scene per protocol: each its own geometry
     std::vector<std::shared_ptr<const SceneGeometry>> geometry(np);
-    std::vector<DynamicsOptions> options(np);
+    std::vector<RunOptions> options(np, base.options);
     for (size_t p = 0; p < np; ++p) {
       const Protocol& pr = protocols[p];
-      variant[p].dynamics.early_end = pr.early_end;
-      variant[p].dynamics.early_end_closing = pr.early_end_closing;
-      const double close = base.dynamics.close_time;
-      variant[p].dynamics.ramp_time = pr.ramp == Ramp::kShort   ? ramp
-                                      : pr.ramp == Ramp::kNudge ? close - base.dynamics.timestep
-                                                                : close;
-      options[p].settle_window *= pr.window_factor;
-      options[p].settle_speed *= pr.speed_factor;
-      options[p].settle_speed_change *= pr.speed_factor;
-      options[p].settle_angular_speed *= pr.speed_factor;
-      options[p].settle_angular_change *= pr.speed_factor;
-      if (pr.processing_threshold != kKeep) options[p].contact_processing_threshold = pr.processing_threshold;
-      if (pr.pretest >= 0) options[p].separation_pretest = pr.pretest == 1;
-      options[p].polyhedral_contacts = pr.polyhedral;
-      options[p].dynamics_margin *= pr.margin_factor;
+      DynamicsOptions& d = options[p].dynamics;
+      d.early_end = pr.early_end;
+      d.early_end_closing = pr.early_end_closing;
+      const double close = base.options.dynamics.close_time;
+      d.ramp_time = pr.ramp == Ramp::kShort   ? ramp
+                    : pr.ramp == Ramp::kNudge ? close - base.options.dynamics.timestep
+                                              : close;
+      d.settle_window *= pr.window_factor;
+      d.settle_speed *= pr.speed_factor;
+      d.settle_speed_change *= pr.speed_factor;
+      d.settle_angular_speed *= pr.speed_factor;
+      d.settle_angular_change *= pr.speed_factor;
+      if (pr.processing_threshold != kKeep) d.contact_processing_threshold = pr.processing_threshold;
+      if (pr.pretest >= 0) d.separation_pretest = pr.pretest == 1;
+      d.polyhedral_contacts = pr.polyhedral;
+      d.dynamics_margin *= pr.margin_factor;
       geometry[p] = BuildSceneGeometry(variant[p]);
     }
-    const std::vector<Candidate> candidates = GenerateCandidates(base);
+    const std::vector<Candidate> candidates = GenerateCandidates(base.scene, base.options.planner);
     std::vector<size_t> picked;
     for (size_t c = 0; c < candidates.size(); c += stride) picked.push_back(c);
     // results[e][k][p]: engine e, candidate k, protocol p; empty when the placement touched nothing.
@@ -257,9 +257,10 @@ int main(int argc, char** argv) {
       std::vector<std::unique_ptr<GraspSimulator>> sims;
       for (size_t p = 0; p < np; ++p) sims.push_back(std::make_unique<GraspSimulator>(variant[p], geometry[p], options[p]));
       CollisionWorld collision(variant[0], geometry[0]);
-      const Actuation actuation = SceneActuation(variant[0]);
+      const Actuation actuation = SceneActuation(variant[0], options[0]);
       for (size_t k = next_index++; k < picked.size(); k = next_index++) {
-        const Placement placement = Place(variant[0], candidates[picked[k]], &collision);
+        const Placement placement =
+            Place(variant[0], candidates[picked[k]], options[0].quasistatic.contact_tolerance, &collision);
         if (!placement.contact) continue;
         for (size_t e = 0; e < engines.size(); ++e)
           for (size_t p = 0; p < np; ++p) results[e][k].push_back(sims[p]->SimulateWith(engines[e], placement, actuation));
@@ -269,21 +270,21 @@ int main(int argc, char** argv) {
     for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
     for (std::thread& t : pool) t.join();
 
-    std::printf("%s: %zu candidates, %zu run (stride %d), hold_test %s, short ramp %.3f s; %s\n", base.name.c_str(),
+    std::printf("%s: %zu candidates, %zu run (stride %d), hold_test %s, short ramp %.3f s; %s\n", base.scene.name.c_str(),
                 candidates.size(), picked.size(), stride, hold_test == HoldTest::kDirections ? "directions" : "gravity",
-                ramp, PartStats(base).c_str());
+                ramp, PartStats(base.scene).c_str());
     for (size_t e = 0; e < engines.size(); ++e) {
       std::vector<Totals> scene_totals(np);
       for (const auto& r : results[e])
         for (size_t p = 0; p < r.size(); ++p) scene_totals[p].Add(r[0], r[p]), all[e][p].Add(r[0], r[p]);
       const double ref_cpu = scene_totals[0].runs ? scene_totals[0].cpu / scene_totals[0].runs : 0.0;
-      for (size_t p = 0; p < np; ++p) scene_totals[p].Print(DynamicsEngineName(engines[e]), protocols[p].name, ref_cpu);
+      for (size_t p = 0; p < np; ++p) scene_totals[p].Print(OptionToString(engines[e]), protocols[p].name, ref_cpu);
       for (size_t k = 0; k < picked.size(); ++k)
         for (size_t p = 1; p < results[e][k].size(); ++p) {
           const DynamicResult &ref = results[e][k][0], &r = results[e][k][p];
           if (ref.verdict == r.verdict) continue;
           std::printf("    changed %s %s #%d %s roll %.0f: %s %s (%d steps; %s) -> %s (%d steps, closing %d; %s)\n",
-                      DynamicsEngineName(engines[e]), protocols[p].name, candidates[picked[k]].id,
+                      OptionToString(engines[e]), protocols[p].name, candidates[picked[k]].id,
                       candidates[picked[k]].face.c_str(), candidates[picked[k]].roll_deg, protocols[0].name,
                       VerdictName(ref.verdict),
                       ref.steps, ref.message.c_str(), VerdictName(r.verdict), r.steps, r.close_steps,
@@ -295,7 +296,7 @@ int main(int argc, char** argv) {
   std::printf("all scenes:\n");
   for (size_t e = 0; e < engines.size(); ++e) {
     const double ref_cpu = all[e][0].runs ? all[e][0].cpu / all[e][0].runs : 0.0;
-    for (size_t p = 0; p < np; ++p) all[e][p].Print(DynamicsEngineName(engines[e]), protocols[p].name, ref_cpu);
+    for (size_t p = 0; p < np; ++p) all[e][p].Print(OptionToString(engines[e]), protocols[p].name, ref_cpu);
   }
   return 0;
 }

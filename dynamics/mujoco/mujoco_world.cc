@@ -111,7 +111,7 @@ void EmitLink(const SceneGeometry& geometry, int l, Mjcf* x) {
 
 std::string MakeMjcf(const SceneGeometry& geometry, const DynamicsOptions& options, double* table_z) {
   const Scene& scene = geometry.scene();
-  const DynamicsParams& dp = scene.dynamics;
+  const DynamicsOptions& dp = options;
   const double mu = scene.contact.friction;
   Mjcf x;
   x.body << "<body name=\"link0\" pos=\"0 0 0\">\n";

@@ -16,7 +16,7 @@ using testing_dyn::MakeBoxScene;
 using testing_dyn::MakeSdmHand;
 
 TEST(BulletShapesTest, OnePerSettingShared) {
-  const Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0);
+  const Scene scene = MakeBoxScene(MakeSdmHand(), Vec3(0.06, 0.06, 0.06), 0.2, 1.0).scene;
   const auto geometry = BuildSceneGeometry(scene);
   DynamicsOptions options;
   const BulletShapes& a = BulletShapes::Of(*geometry, options);

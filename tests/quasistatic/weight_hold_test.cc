@@ -7,6 +7,7 @@
 
 #include "core/candidates.h"
 #include "core/scene.h"
+#include "quasistatic/analysis_stage.h"
 #include "quasistatic/grasp_analysis.h"
 #include "quasistatic/qs_model.h"
 #include "quasistatic/weight_hold.h"
@@ -229,22 +230,22 @@ TEST(WeightHoldTest, ContactsThatWouldHaveToPullOpen) {
 TEST(WeightHoldTest, TheSwitchKeepsEveryOtherOutcomeAndRejectsOnlyStableGraspsThatDropTheirWeight) {
   // Off by default under both models; on, a grasp is stable exactly when it was stable without the
   // weight and its margin is at least 1; every other outcome is unchanged.
-  QuasistaticParams params;
-  EXPECT_FALSE(ResolveModel(params).weight_hold);
-  params.model = "review";
-  EXPECT_FALSE(ResolveModel(params).weight_hold);
-  params.weight = "on";
-  EXPECT_TRUE(ResolveModel(params).weight_hold);
+  QuasistaticOptions params;
+  EXPECT_FALSE(params.Resolve().weight_hold);
+  params.model = AnalysisModel::kReview;
+  EXPECT_FALSE(params.Resolve().weight_hold);
+  params.weight = WeightStage::kOn;
+  EXPECT_TRUE(params.Resolve().weight_hold);
 
-  Scene off = LoadScene(test::SourcePath("scenes/mug.yaml"));
-  Scene on = off;
-  on.quasistatic.weight = "on";
-  QsWorkspace ws_off(off), ws_on(on);
-  const std::vector<Candidate> candidates = GenerateCandidates(off);
+  SceneFile off = LoadSceneFile(test::SourcePath("scenes/mug.yaml"));
+  SceneFile on = off;
+  on.options.quasistatic.weight = WeightStage::kOn;
+  QsWorkspace ws_off(off.scene), ws_on(on.scene);
+  const std::vector<Candidate> candidates = GenerateCandidates(off.scene, off.options.planner);
   int stable = 0, dropped = 0;
   for (size_t i = 0; i < candidates.size() && i < 80; ++i) {
-    const QsResult a = AnalyzeCandidate(off, candidates[i], &ws_off);
-    const QsResult b = AnalyzeCandidate(on, candidates[i], &ws_on);
+    const QsResult a = AnalyzeCandidate(off.scene, off.options.quasistatic, candidates[i], SceneActuation(off.scene, off.options), &ws_off).result;
+    const QsResult b = AnalyzeCandidate(on.scene, on.options.quasistatic, candidates[i], SceneActuation(on.scene, on.options), &ws_on).result;
     EXPECT_EQ(a.weight_margin, -1.0);
     if (a.outcome != QsOutcome::kStable) {
       EXPECT_EQ(b.outcome, a.outcome) << i;
@@ -263,29 +264,29 @@ TEST(WeightHoldTest, TheSwitchKeepsEveryOtherOutcomeAndRejectsOnlyStableGraspsTh
 TEST(WeightHoldTest, BalancedJudgesOnlyTheGraspsWhoseFinalQpBalancesTheObject) {
   // weight: balanced is weight: on for a grasp whose final QP leaves at most unbalanced_threshold
   // of force (and threshold x rho of torque) on the object, and weight: off for every other.
-  QuasistaticParams params;
-  params.weight = "balanced";
-  EXPECT_TRUE(ResolveModel(params).weight_hold);
-  EXPECT_TRUE(ResolveModel(params).weight_where_balanced);
+  QuasistaticOptions params;
+  params.weight = WeightStage::kBalanced;
+  EXPECT_TRUE(params.Resolve().weight_hold);
+  EXPECT_TRUE(params.Resolve().weight_where_balanced);
 
-  Scene off = LoadScene(test::SourcePath("scenes/mug.yaml"));
-  off.quasistatic.model = "review";  // no closing threshold: stable grasps that push the object too
-  Scene on = off, balanced = off;
-  on.quasistatic.weight = "on";
-  balanced.quasistatic.weight = "balanced";
-  QsWorkspace ws_off(off), ws_on(on), ws_balanced(balanced);
-  const std::vector<Candidate> candidates = GenerateCandidates(off);
-  const double limit = off.quasistatic.unbalanced_threshold;
+  SceneFile off = LoadSceneFile(test::SourcePath("scenes/mug.yaml"));
+  off.options.quasistatic.model = AnalysisModel::kReview;  // no closing threshold: stable grasps that push the object too
+  SceneFile on = off, balanced = off;
+  on.options.quasistatic.weight = WeightStage::kOn;
+  balanced.options.quasistatic.weight = WeightStage::kBalanced;
+  QsWorkspace ws_off(off.scene), ws_on(on.scene), ws_balanced(balanced.scene);
+  const std::vector<Candidate> candidates = GenerateCandidates(off.scene, off.options.planner);
+  const double limit = off.options.quasistatic.unbalanced_threshold;
   int judged = 0, not_judged = 0;
   for (size_t i = 0; i < candidates.size() && i < 80; ++i) {
-    const QsResult a = AnalyzeCandidate(off, candidates[i], &ws_off);
-    const QsResult b = AnalyzeCandidate(on, candidates[i], &ws_on);
-    const QsResult c = AnalyzeCandidate(balanced, candidates[i], &ws_balanced);
+    const QsResult a = AnalyzeCandidate(off.scene, off.options.quasistatic, candidates[i], SceneActuation(off.scene, off.options), &ws_off).result;
+    const QsResult b = AnalyzeCandidate(on.scene, on.options.quasistatic, candidates[i], SceneActuation(on.scene, on.options), &ws_on).result;
+    const QsResult c = AnalyzeCandidate(balanced.scene, balanced.options.quasistatic, candidates[i], SceneActuation(balanced.scene, balanced.options), &ws_balanced).result;
     if (a.outcome != QsOutcome::kStable) {
       EXPECT_EQ(c.outcome, a.outcome) << i;
       continue;
     }
-    if (a.final_unbalanced_force <= limit && a.final_unbalanced_torque <= limit * off.object.rho) {
+    if (a.final_unbalanced_force <= limit && a.final_unbalanced_torque <= limit * off.scene.object.rho) {
       ++judged;
       EXPECT_EQ(c.outcome, b.outcome) << i;
       EXPECT_EQ(c.weight_margin, b.weight_margin) << i;
