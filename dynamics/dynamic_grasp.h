@@ -1,5 +1,6 @@
 // The dynamic cross-check (docs/design.md section 7; paper section IV-A, "held against gravity"):
-// the scene's hand and object in a Bullet time-stepping world, the hand closed by the same
+// the scene's hand and object in a time-stepping world (Bullet, MuJoCo or both, as
+// dynamics.engine says), the hand closed by the same
 // tendon and springs as the quasistatic model, then the support taken away and gravity turned on.
 //
 // World: the object frame placed at scene.object.pose; world z up, gravity along world -z. The
@@ -46,19 +47,19 @@ namespace graspsim {
 
 // What a built world holds, read back from the engine (for tests and diagnostics).
 struct DynamicsWorldInfo {
-  double object_mass{0.0};                      // kg, btRigidBody::getMass()
+  double object_mass{0.0};                      // kg, the engine's body mass
   Vec3 object_inertia{Vec3::Zero()};            // kg m^2, principal (body-frame diagonal)
   Pose object_body_in_object{Pose::Identity()}; // body (com, principal axes) in the object frame
   std::vector<Pose> link_poses;                 // hand link frames, object frame (Hand order)
   std::vector<double> link_masses;              // kg (Hand order; [0] the fixed palm)
-  VecX q;                                       // Bullet's joint angles (Hand order)
+  VecX q;                                       // the engine's joint angles (Hand order)
 };
 
 // A workspace for many runs on one scene: the shapes are the scene's shared geometry (dynamics
-// role); every run builds a fresh Bullet world over them, so runs are independent and
+// role); every run builds a fresh engine world over them, so runs are independent and
 // repeatable. `scene` and the geometry must outlive the simulator. One simulator per thread:
-// simulators on different threads share the read-only geometry and Bullet's global statistics
-// counters, nothing else.
+// simulators on different threads share the read-only geometry, its engine shapes and Bullet's
+// global statistics counters, nothing else.
 class GraspSimulator {
  public:
   // `options`: the run's; the check reads options.dynamics, and of the quasistatic section

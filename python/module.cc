@@ -193,7 +193,7 @@ using namespace graspsim;
 PYBIND11_MODULE(graspsim, m) {
   m.doc() =
       "graspsim: quasistatic grasp analysis of underactuated compliant hands (Ipopt), checked "
-      "against a Bullet dynamic simulation, with off-screen pictures and the design sweep.\n\n"
+      "against a dynamic simulation (Bullet, MuJoCo or both), with off-screen pictures and the design sweep.\n\n"
       "    scene = graspsim.load_scene('scenes/mug.yaml')\n"
       "    r = graspsim.analyze(scene, scene.candidates()[12])\n"
       "    r.outcome, r.quality, r.epsilon, r.contacts.points\n\n"
@@ -329,7 +329,7 @@ PYBIND11_MODULE(graspsim, m) {
                std::to_string(r.quality) + ", epsilon " + std::to_string(r.epsilon) + ">";
       });
 
-  py::class_<DynamicResult>(m, "DynamicResult", "The dynamic check of one grasp in Bullet (docs/design.md section 7).")
+  py::class_<DynamicResult>(m, "DynamicResult", "The dynamic check of one grasp on the scene's engine(s) (docs/design.md sections 7 and 7a).")
       .def_property_readonly("verdict", [](const DynamicResult& r) { return std::string(VerdictName(r.verdict)); },
                              "'held', 'dropped', 'ejected', 'sim_error' or 'no_contact'.")
       .def_property_readonly("held", [](const DynamicResult& r) { return r.verdict == DynamicResult::Verdict::kHeld; },
@@ -500,7 +500,7 @@ PYBIND11_MODULE(graspsim, m) {
         return s->Simulate(c, actuation);
       },
       py::arg("scene"), py::arg("candidate"), py::arg("design") = py::none(),
-      "The dynamic check of one candidate in Bullet from its placement (as `simulate` does it): the "
+      "The dynamic check of one candidate on the scene's engine(s) from its placement (as `simulate` does it): the "
       "hand closes, then gravity is turned on. Returns a graspsim.DynamicResult (verdict 'held', "
       "'dropped', ...; 'no_contact' when the approach touches nothing).");
 

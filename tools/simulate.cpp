@@ -69,7 +69,7 @@ void PrintSummary(const SceneRun& run, std::ostream& out) {
 }
 
 int Main(int argc, char** argv) {
-  CLI::App app{"graspsim simulate: quasistatic grasp analysis checked against Bullet dynamics"};
+  CLI::App app{"graspsim simulate: quasistatic grasp analysis checked against a dynamic simulation (Bullet, MuJoCo or both)"};
   std::vector<std::string> scene_paths;
   bool all = false, check = false, no_dynamics = false, quiet = false, no_render = false, no_fidelity = false;
   std::string out_dir = "out", dynamics = "all", dump_qp, cache_dir, engine;
