@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "experiment/pipeline.h"
+#include "report/text_format.h"
 
 namespace graspsim {
 namespace {
@@ -25,12 +26,6 @@ json ReadJson(const std::string& path) {
   } catch (const json::exception& e) {
     throw std::runtime_error(path + ": not JSON (" + e.what() + ")");
   }
-}
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
 }
 
 std::string Percent(double f) { return Fixed(100.0 * f, 0) + "%"; }

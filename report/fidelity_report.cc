@@ -7,15 +7,10 @@
 
 #include "report/held_bins.h"
 #include "report/html_escape.h"
+#include "report/text_format.h"
 
 namespace graspsim {
 namespace {
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
 
 
 std::string Percent(int part, int whole) {

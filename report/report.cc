@@ -9,17 +9,12 @@
 #include "report/fidelity_report.h"
 #include "report/html_escape.h"
 #include "report/results_io.h"
+#include "report/text_format.h"
 
 namespace graspsim {
 namespace {
 
-std::string Num(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
-
-std::string Pct(double f) { return Num(100.0 * f, 0) + "%"; }
+std::string Pct(double f) { return Fixed(100.0 * f, 0) + "%"; }
 
 const char kStyle[] = R"(<style>
 body { font-family: DejaVu Sans, Helvetica, Arial, sans-serif; margin: 2em; color: #222; max-width: 1200px; }
@@ -52,8 +47,8 @@ std::string Table2Html(const std::vector<ReportScene>& scenes, bool dynamics_all
       << (dynamics_all ? Pct(r.GSuccess()) : "n/a") << paper(Pct(p.g_success)) << "</td><td>" << r.top.size()
       << paper(std::to_string(p.num_qs)) << "</td><td>"
       << (r.top.empty() || r.num_dyn_checked == 0 ? "n/a" : Pct(r.QsSuccess())) << paper(Pct(p.qs_success))
-      << "</td><td>" << Num(r.qs_seconds, 2) << " s" << paper(Num(p.qs_seconds, 2) + " s") << "</td><td>"
-      << Num(r.dyn_seconds, 1) << " s</td><td>" << r.num_stable << "</td></tr>\n";
+      << "</td><td>" << Fixed(r.qs_seconds, 2) << " s" << paper(Fixed(p.qs_seconds, 2) + " s") << "</td><td>"
+      << Fixed(r.dyn_seconds, 1) << " s</td><td>" << r.num_stable << "</td></tr>\n";
   }
   s << "</table><p class=\"paper\">Grey: the paper's Table II (GraspIt!, Core2 2.13 GHz, Mosek). #G: candidates "
        "touching the object; %G-S: share held against gravity in the dynamic check; #QS: best stable "
@@ -68,8 +63,8 @@ std::string ConfusionHtml(const std::vector<ReportScene>& scenes) {
   for (const ReportScene& rs : scenes) {
     const ConfusionMatrix& c = rs.run->confusion;
     s << "<tr><td>" << HtmlEscape(rs.run->name) << "</td><td>" << c.stable_held << "</td><td>" << c.stable_dropped
-      << "</td><td>" << c.unstable_held << "</td><td>" << c.unstable_dropped << "</td><td>" << Num(c.Precision(), 2)
-      << "</td><td>" << Num(c.Recall(), 2) << "</td></tr>\n";
+      << "</td><td>" << c.unstable_held << "</td><td>" << c.unstable_dropped << "</td><td>" << Fixed(c.Precision(), 2)
+      << "</td><td>" << Fixed(c.Recall(), 2) << "</td></tr>\n";
   }
   s << "</table>\n";
   return s.str();
@@ -88,8 +83,8 @@ std::string EnginesHtml(const std::vector<ReportScene>& scenes) {
     std::string ids;
     for (int id : e.uncertain) ids += (ids.empty() ? "" : " ") + std::to_string(id);
     s << "<tr><td>" << HtmlEscape(rs.run->name) << "</td><td>" << e.checked << "</td><td>" << e.held[0] << "</td><td>"
-      << e.held[1] << "</td><td>" << Num(100.0 * e.Rate(), 1) << "%</td><td>" << ids << "</td><td>"
-      << Num(e.cpu_seconds[0] / e.checked, 3) << "</td><td>" << Num(e.cpu_seconds[1] / e.checked, 3) << "</td></tr>\n";
+      << e.held[1] << "</td><td>" << Fixed(100.0 * e.Rate(), 1) << "%</td><td>" << ids << "</td><td>"
+      << Fixed(e.cpu_seconds[0] / e.checked, 3) << "</td><td>" << Fixed(e.cpu_seconds[1] / e.checked, 3) << "</td></tr>\n";
   }
   if (s.tellp() > 0) s << "</table>\n<p>Agreement: both engines hold, or neither; the others are <code>uncertain</code>.</p>\n";
   return s.str();
@@ -149,9 +144,9 @@ std::string SceneReportHtml(const ReportScene& rs, bool dynamics_all) {
     s << "<p><img src=\"uncertain_sheet.png\" alt=\"disagreements\"></p>\n";
   s << "<h2>Outcomes</h2>\n" << OutcomesHtml(run);
   s << "<h2>Timings</h2>\n<table><tr><th>stage</th><th>wall (s)</th><th>sum over candidates (s)</th></tr>"
-    << "<tr><td>quasistatic</td><td>" << Num(run.qs_seconds, 2) << "</td><td>" << Num(run.qs_cpu_seconds, 2)
-    << "</td></tr><tr><td>dynamics</td><td>" << Num(run.dyn_seconds, 2) << "</td><td>" << Num(run.dyn_cpu_seconds, 2)
-    << "</td></tr><tr><td>pictures (" << rs.pictures.pictures << ")</td><td>" << Num(rs.pictures.seconds, 2)
+    << "<tr><td>quasistatic</td><td>" << Fixed(run.qs_seconds, 2) << "</td><td>" << Fixed(run.qs_cpu_seconds, 2)
+    << "</td></tr><tr><td>dynamics</td><td>" << Fixed(run.dyn_seconds, 2) << "</td><td>" << Fixed(run.dyn_cpu_seconds, 2)
+    << "</td></tr><tr><td>pictures (" << rs.pictures.pictures << ")</td><td>" << Fixed(rs.pictures.seconds, 2)
     << "</td><td></td></tr></table>\n";
   if (!run.top.empty()) {
     s << "<h2>The top grasps</h2>\n<p><img src=\"top_sheet.png\" alt=\"top grasps\"></p>\n<div class=\"grid\">";

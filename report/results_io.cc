@@ -13,6 +13,7 @@
 #include "core/actuation.h"
 #include "core/atomic_file.h"
 #include "core/scene_params.h"
+#include "report/text_format.h"
 
 namespace graspsim {
 namespace {
@@ -148,12 +149,6 @@ json ConfusionJson(const ConfusionMatrix& c) {
 std::string Percent(double fraction) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.0f%%", 100.0 * fraction);
-  return buf;
-}
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
   return buf;
 }
 
