@@ -17,7 +17,6 @@ namespace {
 
 using Kind = ParamCheck::Kind;
 
-
 // The value text of `key` in the type its check gives, or std::logic_error.
 ParamValue ParseOverride(const SceneParam& p, const std::string& text) {
   const std::string what = "model variant: " + p.key + ": " + text;
@@ -47,7 +46,6 @@ ParamValue ParseOverride(const SceneParam& p, const std::string& text) {
   throw std::logic_error(what);
 }
 
-
 // Whether two variants' options analyse every candidate alike: the same resolved model switches
 // and the same numbers of the quasistatic section (the ranking may differ).
 bool SameAnalysis(const ContactParams& contact, const RunOptions& a, const RunOptions& b) {
@@ -61,9 +59,7 @@ bool SameAnalysis(const ContactParams& contact, const RunOptions& a, const RunOp
   return true;
 }
 
-
 bool Held(const CandidateRecord& r) { return r.has_dynamics && r.dyn.verdict == DynamicResult::Verdict::kHeld; }
-
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -71,7 +67,6 @@ double Median(std::vector<double> v) {
   const size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
-
 
 VariantScore Score(const std::string& name, const std::vector<const QsResult*>& results,
                    const std::vector<CandidateRecord>& records, const std::vector<int>& top) {
@@ -102,10 +97,8 @@ VariantScore Score(const std::string& name, const std::vector<const QsResult*>& 
   return s;
 }
 
-
 // The variant whose misses the report lists and draws: the model the verdict's targets concern.
 constexpr char kMissesVariant[] = "robust";
-
 
 int MissesVariantIndex() {
   const std::vector<ModelVariant>& v = ModelVariants();
@@ -113,7 +106,6 @@ int MissesVariantIndex() {
     if (v[i].name == kMissesVariant) return static_cast<int>(i);
   throw std::logic_error(std::string("no model variant ") + kMissesVariant);
 }
-
 
 }  // namespace
 
@@ -131,7 +123,6 @@ const std::vector<ModelVariant>& ModelVariants() {
   return variants;
 }
 
-
 RunOptions VariantOptions(const RunOptions& options, const ModelVariant& variant) {
   RunOptions out = options;
   for (const auto& [key, value] : variant.overrides) {
@@ -145,7 +136,6 @@ RunOptions VariantOptions(const RunOptions& options, const ModelVariant& variant
   }
   return out;
 }
-
 
 std::vector<VariantScore> ScoreVariants(const Scene& scene, const RunOptions& options,
                                         const std::shared_ptr<const SceneGeometry>& geometry,
@@ -189,12 +179,10 @@ std::vector<VariantScore> ScoreVariants(const Scene& scene, const RunOptions& op
   return scores;
 }
 
-
 const VariantScore* MissesScore(const SceneRun& run) {
   if (run.variants.size() != ModelVariants().size()) return nullptr;
   return &run.variants[MissesVariantIndex()];
 }
-
 
 void CollectVerdictMisses(const std::vector<const QsResult*>& results, const std::vector<CandidateRecord>& records,
                           const std::vector<int>& ranked, VariantScore* s) {
@@ -212,7 +200,6 @@ void CollectVerdictMisses(const std::vector<const QsResult*>& results, const std
     s->unstable_held.push_back({i, *results[i]});
   }
 }
-
 
 // The per-variant totals over all runs.
 VariantScore TotalScore(const std::vector<const SceneRun*>& runs, size_t v) {
@@ -239,7 +226,6 @@ VariantScore TotalScore(const std::vector<const SceneRun*>& runs, size_t v) {
   t.median_seconds = Median(medians);
   return t;
 }
-
 
 const char* MissesVariant() { return kMissesVariant; }
 

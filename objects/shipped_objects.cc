@@ -12,8 +12,6 @@
 namespace graspsim {
 namespace {
 
-
-
 // Angle of vertex k of a regular n-gon turned by `phase`; k is taken modulo n so that the last
 // segment ends on exactly the numbers the first one starts with.
 double PolygonAngle(int k, int n, double phase) { return phase + 2.0 * kPi * (k % n) / n; }
@@ -292,7 +290,6 @@ Mesh BuildPlane() {
 // Each is one welded triangle surface (one group): vertices are shared by index, every edge lies
 // in exactly two triangles that run along it in opposite directions, normals point outward.
 
-
 // Appends `segments` equal steps from the profile's last point to `to` (which ends exactly there).
 void LineTo(const Eigen::Vector2d& to, int segments, Profile* profile) {
   const Eigen::Vector2d from = profile->back();
@@ -322,7 +319,6 @@ void AddQuad(int a, int b, int c, int d, MeshPart* part) {  // a b c d counter-c
   part->triangles.emplace_back(a, b, c);
   part->triangles.emplace_back(a, c, d);
 }
-
 
 // Removes vertices no triangle uses, keeping the order of the others.
 void DropUnusedVertices(MeshPart* part) {
@@ -464,8 +460,6 @@ void RoundToNanometres(Mesh* mesh) {
     }
   }
 }
-
-
 
 // A surface object: one closed, consistently oriented part of the given genus with positive
 // volume (normals outward), the box as required (0.1 mm). Returns the first problem, or "".

@@ -12,19 +12,16 @@
 namespace graspsim {
 namespace {
 
-
 std::string Percent(int part, int whole) {
   if (whole == 0) return "-";
   return Fixed(100.0 * part / whole, 0) + "% (" + std::to_string(part) + "/" + std::to_string(whole) + ")";
 }
-
 
 std::string Overrides(const ModelVariant& v) {
   std::string out;
   for (const auto& [key, value] : v.overrides) out += (out.empty() ? "" : ", ") + key + ": " + value;
   return out;
 }
-
 
 // One row of the scores table: the cells after the variant's and object's names.
 std::vector<std::string> Cells(const VariantScore& s) {
@@ -41,10 +38,8 @@ std::vector<std::string> Cells(const VariantScore& s) {
           Fixed(s.qs_cpu_seconds, 1) + " s" + (s.reused ? "*" : "")};
 }
 
-
 const char* kColumns[] = {"variant", "object", "stable", "TP / FP / FN / TN", "precision", "recall", "accuracy",
                           "%QS-S", "held of robustness 1", "median/candidate", "QS CPU"};
-
 
 bool HaveVariants(const std::vector<const SceneRun*>& runs) {
   if (runs.empty()) return false;
@@ -52,7 +47,6 @@ bool HaveVariants(const std::vector<const SceneRun*>& runs) {
     if (r->variants.size() != ModelVariants().size()) return false;
   return true;
 }
-
 
 // The rows of the scores table: per variant, each run and (with several) all of them.
 std::vector<std::vector<std::string>> ScoreRows(const std::vector<const SceneRun*>& runs) {
@@ -72,12 +66,10 @@ std::vector<std::vector<std::string>> ScoreRows(const std::vector<const SceneRun
   return rows;
 }
 
-
 // The bins of the held-fraction charts: the weight margin (a multiple of the weight, capped at
 // 10 by the weight stage) and the robustness (a share of 16 samples).
 const std::vector<double> kMarginEdges = {0.0, 0.5, 1.0, 2.0, 4.0, 10.0};
 const std::vector<double> kRobustnessEdges = {0.0, 0.25, 0.5, 0.75, 0.999, 1.0};
-
 
 // Per variant whose analysis computed the figure (the first such variant of each analysis), the
 // held fraction binned over all runs: (variant name, figure name, bins).
@@ -103,22 +95,18 @@ std::vector<HeldChart> HeldCharts(const std::vector<const SceneRun*>& runs) {
   return charts;
 }
 
-
 const char kChartsLegend[] =
     "Over all objects, the candidates where the figure was computed (the weight margin on the grasps that pass "
     "every other test of the variant, the robustness on its stable grasps) and that have a dynamic verdict; the "
     "last robustness bin holds the grasps whose every sample stayed stable.";
-
 
 const char kNeedsAll[] =
     "The fidelity report needs the dynamic check of every candidate (`--dynamics all`, the default, "
     "as in `simulate --all`) and its model variants (not `--no-fidelity`); this run had not both, so no "
     "variant was scored.";
 
-
 const char* kMissColumns[] = {"object", "miss", "candidate", "face", "outcome", "epsilon", "final unbalanced force",
                               "robustness", "links", "dynamic verdict", "moved in the hold"};
-
 
 // The misses table's rows of one run: its stable-but-dropped grasps, then its held-but-unstable ones.
 std::vector<std::vector<std::string>> MissRows(const SceneRun& run) {
@@ -137,7 +125,6 @@ std::vector<std::vector<std::string>> MissRows(const SceneRun& run) {
   return rows;
 }
 
-
 const char kMissesLegend[] =
     "The first grasps the variant's verdict gets wrong on each object: stable but not held in the variant's "
     "ranking order (the ones that would enter its Table II first), then held but not stable from the firmest "
@@ -145,7 +132,6 @@ const char kMissesLegend[] =
     "robustness and touching links (palm included) are the variant's; the motion is the dynamic check's over the "
     "hold. Each object's misses_sheet.png draws them: the variant's closed grasp (left) and the hand where the "
     "dynamic check ended, relative to the object (right).";
-
 
 const char kLegend[] =
     "Stable: the variant's quasistatic outcome `stable`; held: the run's dynamic verdict (one dynamic check, "
@@ -157,9 +143,7 @@ const char kLegend[] =
     "analysis (pose samples included), its median and its sum; * the run's own analysis, placement included; "
     "the others reuse its placements.";
 
-
 using Rows = std::vector<std::vector<std::string>>;
-
 
 // A table with one header row of `columns`, as Markdown and as HTML (cells escaped).
 template <typename Columns>
@@ -192,7 +176,6 @@ std::string HtmlTable(const Columns& columns, const Rows& rows) {
   return s.str();
 }
 
-
 // The misses table's rows over every run.
 Rows AllMissRows(const std::vector<const SceneRun*>& runs) {
   Rows rows;
@@ -200,7 +183,6 @@ Rows AllMissRows(const std::vector<const SceneRun*>& runs) {
     for (std::vector<std::string>& row : MissRows(*r)) rows.push_back(std::move(row));
   return rows;
 }
-
 
 }  // namespace
 
@@ -237,7 +219,6 @@ std::string FidelityMarkdown(const std::vector<const SceneRun*>& runs) {
   return s.str();
 }
 
-
 std::string FidelityHtml(const std::vector<const SceneRun*>& runs) {
   std::ostringstream s;
   s << "<h2>Fidelity of the quasistatic verdict (model variants)</h2>\n";
@@ -258,6 +239,5 @@ std::string FidelityHtml(const std::vector<const SceneRun*>& runs) {
     << HtmlTable(kMissColumns, AllMissRows(runs));
   return s.str();
 }
-
 
 }  // namespace graspsim
