@@ -8,7 +8,8 @@ namespace graspsim {
 template <>
 const std::vector<OptionName<AnalysisModel>>& OptionNames<AnalysisModel>() {
   static const std::vector<OptionName<AnalysisModel>> names = {
-      {AnalysisModel::kPaper, "paper"}, {AnalysisModel::kReview, "review"}, {AnalysisModel::kRobust, "robust"}};
+      {AnalysisModel::kPaper, "paper"}, {AnalysisModel::kReview, "review"}, {AnalysisModel::kRobust, "robust"},
+      {AnalysisModel::kQuasidynamic, "quasidynamic"}};
   return names;
 }
 
@@ -145,7 +146,7 @@ bool QsSwitches::operator==(const QsSwitches& o) const {
   return rank_by_force == o.rank_by_force && links_before_final_qp == o.links_before_final_qp &&
          threshold == o.threshold && palm_in_qp == o.palm_in_qp && block_on_opposing == o.block_on_opposing &&
          patches == o.patches && weight_hold == o.weight_hold && weight_where_balanced == o.weight_where_balanced &&
-         slip_settles == o.slip_settles && pose_samples == o.pose_samples;
+         slip_settles == o.slip_settles && pose_samples == o.pose_samples && quasidynamic == o.quasidynamic;
 }
 
 QsSwitches QuasistaticOptions::Resolve() const {
@@ -157,7 +158,10 @@ QsSwitches QuasistaticOptions::Resolve() const {
   s.threshold = Pick(closing_threshold, review, ClosingThresholdRule::kFixed, ClosingThresholdRule::kOff);
   s.palm_in_qp = Pick(palm_contacts, review, PalmContacts::kInQp, PalmContacts::kInQp) == PalmContacts::kInQp;
   s.block_on_opposing = Pick(blocking, review, Blocking::kAnyTouch, Blocking::kAnyTouch) == Blocking::kOpposing;
-  s.patches = Pick(patches, review, Patches::kOff, Patches::kOff) == Patches::kOn;
+  // The quasi-dynamic model steps with contact polygons unless told otherwise; Algorithm 1's
+  // switches do not apply to it.
+  s.quasidynamic = model == AnalysisModel::kQuasidynamic;
+  s.patches = Pick(patches, review, s.quasidynamic ? Patches::kOn : Patches::kOff, Patches::kOff) == Patches::kOn;
   const WeightStage w = Pick(weight, review, WeightStage::kOff, WeightStage::kOff);
   s.weight_hold = w == WeightStage::kOn || w == WeightStage::kBalanced;
   s.weight_where_balanced = w == WeightStage::kBalanced;

@@ -21,8 +21,9 @@ namespace graspsim {
 
 // quasistatic.model (docs/design.md section 14, "The review model"): "paper" is the analysis as
 // the tree first shipped it; "review" settles what a review against the paper and GraspIt!
-// found; "robust" is the review's switches with pose samples and the robust ranking.
-enum class AnalysisModel { kPaper, kReview, kRobust };
+// found; "robust" is the review's switches with pose samples and the robust ranking;
+// "quasidynamic" closes and holds with the object moving (quasistatic/quasidynamic.h).
+enum class AnalysisModel { kPaper, kReview, kRobust, kQuasidynamic };
 // Each switch below is kModel (follow `model`) or one explicit choice, for ablations.
 enum class RankingKeys { kModel, kQuality, kForce };            // |o| (ties 1e-9) | |o_f| then epsilon
 enum class OutcomeOrder { kModel, kFinalQpFirst, kLinksFirst };
@@ -53,6 +54,7 @@ struct QsSwitches {
   bool weight_where_balanced{false};  // ... judged only where the final QP balances the object
   bool slip_settles{false};           // a slipping finger slides until it balances (slip_settle.h)
   int pose_samples{0};                // perturbed palm poses per stable grasp (0: no robustness)
+  bool quasidynamic{false};           // the quasi-dynamic model instead of Algorithm 1
   bool operator==(const QsSwitches& o) const;
   bool operator!=(const QsSwitches& o) const { return !(*this == o); }
 };

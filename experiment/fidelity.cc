@@ -119,6 +119,7 @@ const std::vector<ModelVariant>& ModelVariants() {
       {"robust", {{"model", "robust"}}},
       {"review+patches", {{"model", "review"}, {"patches", "on"}}},
       {"robust+patches", {{"model", "robust"}, {"patches", "on"}}},
+      {"quasidynamic", {{"model", "quasidynamic"}}},
   };
   return variants;
 }

@@ -11,6 +11,7 @@
 #include "quasistatic/contact_qp.h"
 #include "quasistatic/friction.h"
 #include "quasistatic/gws.h"
+#include "quasistatic/quasidynamic.h"
 #include "quasistatic/qs_model.h"
 #include "quasistatic/slip_settle.h"
 #include "quasistatic/weight_hold.h"
@@ -673,6 +674,7 @@ QsWorkspace::~QsWorkspace() = default;
 
 QsResult Analyze(const Scene& scene, const QuasistaticOptions& options, const Placement& placement,
                  const Actuation& actuation, QsWorkspace* workspace, int candidate_id) {
+  if (options.Resolve().quasidynamic) return AnalyzeQuasidynamic(scene, options, placement, actuation, workspace);
   const Clock::time_point t0 = Clock::now();
   QsResult result;
   result.palm_in_object = placement.palm_in_object;

@@ -69,6 +69,21 @@ struct QsEvent {
   int num_contacts{0};
 };
 
+// The quasi-dynamic model's figures (quasidynamic.h; docs/design.md section 14), when it ran.
+struct QdFigures {
+  bool computed{false};
+  double close_displacement{0.0};  // m, largest com motion relative to the palm while closing
+  double displacement{0.0};        // m, com motion relative to the palm over the hold
+  double rotation_deg{0.0};        // deg, rotation relative to the palm over the hold
+  // max(displacement / held_displacement, rotation / held_rotation): 0 is a firm hold, >= 1 none.
+  double hold_motion{0.0};
+  int close_steps{0};
+  int hold_steps{0};
+  std::vector<int> touching_links;  // links with a contact within contact_distance at the end
+  bool palm_touching{false};
+  Pose object_in_start{Pose::Identity()};  // the object frame at the end in its start frame
+};
+
 struct QsResult {
   QsOutcome outcome{QsOutcome::kSolverError};
   std::string message;
@@ -99,6 +114,7 @@ struct QsResult {
   // Slip that settles (quasistatic.slip: settle): slips that slid, and the slide steps taken.
   int slides{0};
   int slide_steps{0};
+  QdFigures qd;                     // quasistatic.model quasidynamic only
   Vec3 com{Vec3::Zero()};
   double rho{0.0};
   int num_qps{0};

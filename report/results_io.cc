@@ -66,6 +66,16 @@ json QsJson(const Scene& scene, const QsResult& r) {
   if (!scene.hand.tendons.empty()) out["tendon_forces"] = ToJson(r.tendon_forces);
   // Slip that settles (quasistatic.slip: settle), only where a finger slid.
   if (r.slides > 0) out["slide"] = {{"slides", r.slides}, {"steps", r.slide_steps}};
+  // The quasi-dynamic model (quasistatic.model: quasidynamic), where it ran.
+  if (r.qd.computed) {
+    json touching = json::array();
+    for (int l : r.qd.touching_links) touching.push_back(scene.hand.links[l].name);
+    out["quasidynamic"] = {{"close_displacement", r.qd.close_displacement}, {"displacement", r.qd.displacement},
+                           {"rotation_deg", r.qd.rotation_deg}, {"hold_motion", r.qd.hold_motion},
+                           {"close_steps", r.qd.close_steps}, {"hold_steps", r.qd.hold_steps},
+                           {"touching_links", touching}, {"palm_touching", r.qd.palm_touching},
+                           {"object_in_start", ToJson(r.qd.object_in_start)}};
+  }
   return out;
 }
 

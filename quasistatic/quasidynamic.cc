@@ -1,0 +1,364 @@
+#include "quasistatic/quasidynamic.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "quasistatic/dense_qp.h"
+#include "quasistatic/friction.h"
+#include "quasistatic/gws.h"
+
+namespace graspsim {
+
+const char* QdVerdictName(QdRun::Verdict verdict) {
+  switch (verdict) {
+    case QdRun::Verdict::kHeld: return "held";
+    case QdRun::Verdict::kDropped: return "dropped";
+    case QdRun::Verdict::kEjected: return "ejected";
+    case QdRun::Verdict::kTooFewLinks: return "too_few_links";
+    case QdRun::Verdict::kSolverError: return "solver_error";
+    case QdRun::Verdict::kNoContact: return "no_contact";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double AngleDeg(const Mat3& r) { return Eigen::AngleAxisd(r).angle() * 180.0 / kPi; }
+
+// The time stepper: the state (joint angles, the object frame in its start frame) and one step.
+class Stepper {
+ public:
+  Stepper(const Scene& scene, const QuasistaticOptions& options, const Placement& placement,
+          const Actuation& actuation, QsWorkspace* workspace, const QuasidynamicParams& params)
+      : scene_(scene), actuation_(actuation), ws_(workspace), p_(params), palm_in_start_(placement.palm_in_object),
+        q_(placement.q), patches_(options.Resolve().patches), support_force_(options.unbalanced_threshold),
+        gap_(PlacementGap(options.contact_tolerance)) {
+    gravity_in_start_ = scene.object.pose.linear().transpose() * Vec3(0.0, 0.0, -kStandardGravity);
+  }
+
+  const VecX& q() const { return q_; }
+  const Pose& object_in_start() const { return object_in_start_; }
+  Vec3 ComInStart() const { return object_in_start_ * scene_.object.mass_properties.com; }
+  // The support's anchor: the object's start pose (the identity), its com there.
+  void AnchorSupport() { com_start_ = ComInStart(); }
+  int qp_iterations() const { return qp_iterations_; }
+  // The last step's contacts (at its start) and their forces on the object (N).
+  const std::vector<ContactPoint>& last_contacts() const { return last_contacts_; }
+  const std::vector<Vec3>& last_forces() const { return last_forces_; }
+  const std::string& error() const { return error_; }
+
+  // One step at ramp force s; returns the largest motion of an object point (m), or a negative
+  // value when the step's QP failed (error() says why). The fingers may still slide along a
+  // resting object: the object's motion alone says whether the grasp has settled, as in the
+  // dynamic check's early ends.
+  double Step(double s, bool support, bool gravity) {
+    const Hand& hand = scene_.hand;
+    const int nj = hand.NumJoints();
+    const int n = nj + 6;  // the joints, the com, the rotation times rho
+    const double h2 = p_.time_step * p_.time_step;
+    const double mass = scene_.object.mass;
+    const double rho = scene_.object.rho;
+    const Vec3 com = scene_.object.mass_properties.com;
+
+    CollisionWorld* world = ws_->world();
+    world->SetHandState(object_in_start_.inverse() * palm_in_start_, q_);
+    const std::vector<ContactPoint> contacts = FindContacts();
+
+    DenseQp qp;
+    qp.H = MatX::Zero(n, n);
+    qp.g = VecX::Zero(n);
+    const VecX tau = ActuationTorque(actuation_, s, q_);
+    for (int j = 0; j < nj; ++j) {
+      qp.H(j, j) = std::max(actuation_.stiffness(j), p_.min_joint_stiffness);
+      qp.g(j) = -tau(j);
+    }
+    qp.H.block<3, 3>(nj, nj) = Mat3::Identity() * (mass / h2);
+    qp.H.block<3, 3>(nj + 3, nj + 3) = scene_.object.mass_properties.inertia / (h2 * rho * rho);
+    if (gravity) qp.g.segment<3>(nj) = -mass * (object_in_start_.linear().transpose() * gravity_in_start_);
+    // The support (section 7's virtual support): per start-frame axis a spring to the start pose
+    // whose force saturates at F (unbalanced_threshold) beyond `support_saturation`, of the object's
+    // displacement D from its start (translation, and rotation times rho): linearly implicit, the
+    // spring in H while D_k is within the saturation, else a constant force F.
+    const Mat3 rot = object_in_start_.linear();
+    Vec6 offset = Vec6::Zero();
+    offset.head<3>() = ComInStart() - com_start_;
+    const Eigen::AngleAxisd turned(rot);
+    offset.tail<3>() = turned.angle() * rho * turned.axis();
+    if (support) {
+      const double ks = support_force_ / p_.support_saturation;
+      for (int k = 0; k < 6; ++k) {
+        const int x0 = nj + (k < 3 ? 0 : 3);
+        const Vec3 row = rot.row(k % 3).transpose();
+        if (ks * std::abs(offset(k)) < support_force_) {
+          qp.H.block<3, 3>(x0, x0) += ks * row * row.transpose();
+          qp.g.segment<3>(x0) += ks * offset(k) * row;
+        } else {
+          qp.g.segment<3>(x0) += support_force_ * (offset(k) > 0 ? 1.0 : -1.0) * row;
+        }
+      }
+    }
+    const int k_edges = scene_.contact.friction_edges;
+    const int rows = static_cast<int>(contacts.size()) * k_edges + 2 * nj + 12;
+    qp.A = MatX::Zero(rows, n);
+    qp.b = VecX::Zero(rows);
+    int r = 0;
+    const std::vector<Pose>& link_poses = world->LinkPoses();
+    for (const ContactPoint& c : contacts) {
+      const Mat3X edges = FrictionEdges(c.normal, scene_.contact.friction, k_edges);
+      const Mat3X jac = PointJacobian(hand, link_poses, c.link, c.link_point);
+      const Vec3 arm = c.point - com;
+      for (int e = 0; e < k_edges; ++e, ++r) {
+        const Vec3 w = edges.col(e);
+        qp.A.row(r).head(nj) = -(jac.transpose() * w).transpose();
+        qp.A.row(r).segment<3>(nj) = w.transpose();
+        qp.A.row(r).segment<3>(nj + 3) = arm.cross(w).transpose() / rho;
+        qp.b(r) = gap_ - c.distance;
+      }
+    }
+    for (int j = 0; j < nj; ++j) {
+      const Joint& jt = hand.joints[j];
+      qp.A(r, j) = 1.0;  // the joint's limits and its trust region, whichever is nearer
+      qp.b(r++) = std::max(jt.lower - q_(j), -p_.max_joint_step);
+      qp.A(r, j) = -1.0;
+      qp.b(r++) = std::max(q_(j) - jt.upper, -p_.max_joint_step);
+    }
+    for (int k = 0; k < 6; ++k) {
+      qp.A(r, nj + k) = 1.0;
+      qp.b(r++) = -p_.max_object_step;
+      qp.A(r, nj + k) = -1.0;
+      qp.b(r++) = -p_.max_object_step;
+    }
+    const DenseQpResult sol = SolveDenseQp(qp, 1e-12);
+    qp_iterations_ += sol.iterations;
+    if (sol.status != DenseQpResult::Status::kOptimal) {
+      error_ = std::string("a step's QP ended ") + DenseQpStatusName(sol.status) + (sol.message.empty() ? "" : ": " + sol.message);
+      return -1.0;
+    }
+    last_contacts_ = contacts;
+    last_forces_.assign(contacts.size(), Vec3::Zero());
+    for (size_t i = 0; i < contacts.size(); ++i)
+      last_forces_[i] = FrictionEdges(contacts[i].normal, scene_.contact.friction, k_edges) *
+                        sol.multipliers.segment(static_cast<int>(i) * k_edges, k_edges);
+    const VecX dq = sol.x.head(nj);
+    const Vec3 dp = sol.x.segment<3>(nj);
+    const Vec3 dth = sol.x.segment<3>(nj + 3) / rho;
+    q_ = hand.Clamp(q_ + dq);
+    Pose step = Pose::Identity();
+    if (dth.norm() > 0.0) step.linear() = Eigen::AngleAxisd(dth.norm(), dth.normalized()).toRotationMatrix();
+    step.translation() = com + dp - step.linear() * com;
+    object_in_start_ = object_in_start_ * step;
+    const double motion = dp.norm() + dth.norm() * rho;
+    if (std::getenv("QD_TRACE"))
+      std::fprintf(stderr, "step s %.2f sup %d grav %d contacts %zu rows %d iters %d motion %.3g dp %.3g dth %.3g dq %.3g com %.2f mm\n", s, support, gravity,
+                   contacts.size(), rows, sol.iterations, motion, dp.norm(), dth.norm(), dq.cwiseAbs().maxCoeff(), (ComInStart() - com_start_).norm() * 1e3);
+    if (std::getenv("QD_TRACE")) { for (int j = 0; j < nj; ++j) std::fprintf(stderr, " %+.4f(%.3f)", dq(j), q_(j)); std::fprintf(stderr, "\n"); }
+    return motion;
+  }
+
+  // The contacts at the current state within `distance`, one per (link shape, object part) pair
+  // (no polygons: they are for the GWS and the report); their links, ascending.
+  std::vector<ContactPoint> Touching(double distance, std::vector<int>* links) {
+    CollisionWorld* world = ws_->world();
+    world->SetHandState(object_in_start_.inverse() * palm_in_start_, q_);
+    std::vector<ContactPoint> out;
+    links->clear();
+    for (int l = 0; l < scene_.hand.NumLinks(); ++l) {
+      const std::vector<ContactPoint> c = world->LinkContacts(l, distance);
+      if (c.empty()) continue;
+      links->push_back(l);
+      out.insert(out.end(), c.begin(), c.end());
+    }
+    return out;
+  }
+
+ private:
+  // Every link's pairs within the detection distance; a touching link's as contact polygons.
+  std::vector<ContactPoint> FindContacts() {
+    std::vector<ContactPoint> out;
+    CollisionWorld* world = ws_->world();
+    const bool polygons = patches_ && scene_.object.convex_parts;
+    for (int l = 0; l < scene_.hand.NumLinks(); ++l) {
+      const std::vector<ContactPoint> near = world->LinkContacts(l, p_.detection_distance, false);
+      const bool touching = std::any_of(near.begin(), near.end(),
+                                        [&](const ContactPoint& c) { return c.distance <= p_.patch_distance; });
+      if (!polygons || !touching) {
+        out.insert(out.end(), near.begin(), near.end());
+        continue;
+      }
+      for (const ContactPoint& c : near)
+        if (c.distance > p_.patch_distance) out.push_back(c);
+      for (const ContactPoint& c : world->LinkContacts(l, p_.patch_distance, true)) out.push_back(c);
+    }
+    return out;
+  }
+
+  const Scene& scene_;
+  const Actuation& actuation_;
+  QsWorkspace* ws_;
+  const QuasidynamicParams& p_;
+  Pose palm_in_start_;
+  VecX q_;
+  Pose object_in_start_{Pose::Identity()};
+  bool patches_;
+  double support_force_;
+  double gap_;  // the gap a step leaves at a contact, as the placement does: exact distances
+                // between touching convex shapes then come with a separating normal
+  Vec3 gravity_in_start_;
+  Vec3 com_start_{Vec3::Zero()};
+  int qp_iterations_{0};
+  std::string error_;
+  std::vector<ContactPoint> last_contacts_;
+  std::vector<Vec3> last_forces_;
+};
+
+}  // namespace
+
+QdRun SimulateQuasidynamic(const Scene& scene, const QuasistaticOptions& options, const Placement& placement,
+                           const Actuation& actuation, QsWorkspace* workspace, const QuasidynamicParams& params,
+                           bool record) {
+  QdRun run;
+  run.final_q = placement.q;
+  if (!placement.contact) {
+    run.verdict = QdRun::Verdict::kNoContact;
+    run.message = "the hand never touched the object along the approach";
+    return run;
+  }
+  Stepper stepper(scene, options, placement, actuation, workspace, params);
+  QdFigures& f = run.figures;
+  f.computed = true;
+  auto keep = [&](double alpha, bool hold) {
+    if (record) run.trajectory.push_back({alpha, hold, stepper.q(), stepper.object_in_start()});
+  };
+  auto fail = [&]() {
+    run.verdict = QdRun::Verdict::kSolverError;
+    run.message = stepper.error();
+    run.final_q = stepper.q();
+    f.object_in_start = stepper.object_in_start();
+    run.qp_iterations = stepper.qp_iterations();
+    return run;
+  };
+  keep(0.0, false);
+  stepper.AnchorSupport();
+  const Vec3 com0 = stepper.ComInStart();
+  const double ramp_end = actuation.RampEnd();
+  const int max_close = params.ramp_steps + params.max_settle_steps;
+  for (int i = 1; i <= max_close; ++i) {
+    const double s = ramp_end * std::min(1.0, static_cast<double>(i) / params.ramp_steps);
+    const double motion = stepper.Step(s, true, false);
+    if (motion < 0.0) return fail();
+    keep(s, false);
+    f.close_steps = i;
+    f.close_displacement = std::max(f.close_displacement, (stepper.ComInStart() - com0).norm());
+    if (f.close_displacement > params.eject_displacement) {
+      run.verdict = QdRun::Verdict::kEjected;
+      run.message = "the closing pushed the object away";
+      run.final_q = stepper.q();
+      f.object_in_start = stepper.object_in_start();
+      run.qp_iterations = stepper.qp_iterations();
+      return run;
+    }
+    if (i >= params.ramp_steps && motion < params.settled_motion) break;
+  }
+  const Vec3 com_hold = stepper.ComInStart();
+  const Mat3 rot_hold = stepper.object_in_start().linear();
+  bool settled = params.max_hold_steps == 0;
+  for (int i = 1; i <= params.max_hold_steps; ++i) {
+    const double motion = stepper.Step(ramp_end, false, true);
+    if (motion < 0.0) return fail();
+    keep(ramp_end, true);
+    f.hold_steps = i;
+    if ((stepper.ComInStart() - com_hold).norm() > params.drop_displacement) break;
+    if (motion < params.settled_motion) {
+      settled = true;
+      break;
+    }
+  }
+  f.displacement = (stepper.ComInStart() - com_hold).norm();
+  f.rotation_deg = AngleDeg(rot_hold.transpose() * stepper.object_in_start().linear());
+  f.hold_motion = std::max(f.displacement / params.held_displacement, f.rotation_deg / params.held_rotation_deg);
+  f.object_in_start = stepper.object_in_start();
+  const std::vector<ContactPoint> touching = stepper.Touching(params.contact_distance, &f.touching_links);
+  f.palm_touching = !f.touching_links.empty() && f.touching_links.front() == 0;
+  for (const ContactPoint& c : touching)
+    run.contacts.push_back({c.link, scene.hand.links[c.link].name, c.point, c.normal, scene.contact.friction});
+  for (size_t i = 0; i < stepper.last_contacts().size(); ++i) {
+    const ContactPoint& c = stepper.last_contacts()[i];
+    if (c.distance > params.contact_distance) continue;
+    run.step_contacts.push_back({c.link, scene.hand.links[c.link].name, c.point, c.normal, scene.contact.friction});
+    run.forces.push_back(stepper.last_forces()[i]);
+  }
+  run.final_q = stepper.q();
+  run.qp_iterations = stepper.qp_iterations();
+  const bool still = f.displacement < params.held_displacement && f.rotation_deg < params.held_rotation_deg;
+  if (still && !settled && params.hold_must_settle) {
+    run.verdict = QdRun::Verdict::kDropped;
+    run.message = "the hold had not settled after " + std::to_string(params.max_hold_steps) + " steps (moved " +
+                  std::to_string(f.displacement * 1e3) + " mm, " + std::to_string(f.rotation_deg) + " deg)";
+  } else if (!still) {
+    run.verdict = QdRun::Verdict::kDropped;
+    run.message = "the hold moved the object " + std::to_string(f.displacement * 1e3) + " mm, " +
+                  std::to_string(f.rotation_deg) + " deg";
+  } else if (static_cast<int>(f.touching_links.size()) < params.held_min_links) {
+    run.verdict = QdRun::Verdict::kTooFewLinks;
+    run.message = "fewer than " + std::to_string(params.held_min_links) + " links touch at the end of the hold";
+  } else {
+    run.verdict = QdRun::Verdict::kHeld;
+  }
+  return run;
+}
+
+QsResult AnalyzeQuasidynamic(const Scene& scene, const QuasistaticOptions& options, const Placement& placement,
+                             const Actuation& actuation, QsWorkspace* workspace) {
+  const auto t0 = std::chrono::steady_clock::now();
+  QsResult result;
+  result.palm_in_object = placement.palm_in_object;
+  result.com = scene.object.mass_properties.com;
+  result.rho = scene.object.rho;
+  result.tendon_forces = actuation.TendonForces(actuation.RampEnd());
+  const int queries0 = workspace->world()->NumQueries();
+  QuasidynamicParams params;
+  if (const char* e = std::getenv("QD_HOLD_STEPS")) params.max_hold_steps = std::atoi(e);
+  if (const char* e = std::getenv("QD_SETTLE")) params.hold_must_settle = std::atoi(e) != 0;
+  if (const char* e = std::getenv("QD_DETECT")) params.detection_distance = std::atof(e);
+  if (const char* e = std::getenv("QD_SAT")) params.support_saturation = std::atof(e);
+  if (const char* e = std::getenv("QD_H")) params.time_step = std::atof(e);
+  if (const char* e = std::getenv("QD_JSTEP")) params.max_joint_step = std::atof(e);
+  if (const char* e = std::getenv("QD_OSTEP")) params.max_object_step = std::atof(e);
+  if (const char* e = std::getenv("QD_RAMP")) params.ramp_steps = std::atoi(e);
+  if (const char* e = std::getenv("QD_SETTLED")) params.settled_motion = std::atof(e);
+  const QdRun run = SimulateQuasidynamic(scene, options, placement, actuation, workspace, params);
+  result.final_q = run.final_q;
+  result.qd = run.figures;
+  result.message = run.message;
+  result.contacts = run.contacts;
+  result.num_links = static_cast<int>(run.figures.touching_links.size());
+  result.quality = run.figures.hold_motion;
+  switch (run.verdict) {
+    case QdRun::Verdict::kHeld: result.outcome = QsOutcome::kStable; break;
+    case QdRun::Verdict::kDropped: result.outcome = QsOutcome::kDropsWeight; break;
+    case QdRun::Verdict::kEjected: result.outcome = QsOutcome::kPushed; break;
+    case QdRun::Verdict::kTooFewLinks: result.outcome = QsOutcome::kTooFewContacts; break;
+    case QdRun::Verdict::kSolverError: result.outcome = QsOutcome::kSolverError; break;
+    case QdRun::Verdict::kNoContact:
+      result.outcome = QsOutcome::kNoContact;
+      result.tendon_forces = actuation.TendonForces(0.0);
+      break;
+  }
+  if (result.outcome == QsOutcome::kStable) {
+    std::vector<GwsContact> gws;
+    for (const QsContact& c : result.contacts) gws.push_back({c.point, c.normal, c.mu});
+    result.epsilon = ComputeGwsEpsilon(gws, result.com, result.rho, scene.contact.friction_edges).epsilon;
+  }
+  result.num_distance_queries = workspace->world()->NumQueries() - queries0;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace graspsim
