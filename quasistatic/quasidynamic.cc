@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "quasistatic/dense_qp.h"
@@ -155,10 +153,6 @@ class Stepper {
     step.translation() = com + dp - step.linear() * com;
     object_in_start_ = object_in_start_ * step;
     const double motion = dp.norm() + dth.norm() * rho;
-    if (std::getenv("QD_TRACE"))
-      std::fprintf(stderr, "step s %.2f sup %d grav %d contacts %zu rows %d iters %d motion %.3g dp %.3g dth %.3g dq %.3g com %.2f mm\n", s, support, gravity,
-                   contacts.size(), rows, sol.iterations, motion, dp.norm(), dth.norm(), dq.cwiseAbs().maxCoeff(), (ComInStart() - com_start_).norm() * 1e3);
-    if (std::getenv("QD_TRACE")) { for (int j = 0; j < nj; ++j) std::fprintf(stderr, " %+.4f(%.3f)", dq(j), q_(j)); std::fprintf(stderr, "\n"); }
     return motion;
   }
 
@@ -323,16 +317,7 @@ QsResult AnalyzeQuasidynamic(const Scene& scene, const QuasistaticOptions& optio
   result.rho = scene.object.rho;
   result.tendon_forces = actuation.TendonForces(actuation.RampEnd());
   const int queries0 = workspace->world()->NumQueries();
-  QuasidynamicParams params;
-  if (const char* e = std::getenv("QD_HOLD_STEPS")) params.max_hold_steps = std::atoi(e);
-  if (const char* e = std::getenv("QD_SETTLE")) params.hold_must_settle = std::atoi(e) != 0;
-  if (const char* e = std::getenv("QD_DETECT")) params.detection_distance = std::atof(e);
-  if (const char* e = std::getenv("QD_SAT")) params.support_saturation = std::atof(e);
-  if (const char* e = std::getenv("QD_H")) params.time_step = std::atof(e);
-  if (const char* e = std::getenv("QD_JSTEP")) params.max_joint_step = std::atof(e);
-  if (const char* e = std::getenv("QD_OSTEP")) params.max_object_step = std::atof(e);
-  if (const char* e = std::getenv("QD_RAMP")) params.ramp_steps = std::atoi(e);
-  if (const char* e = std::getenv("QD_SETTLED")) params.settled_motion = std::atof(e);
+  const QuasidynamicParams params;
   const QdRun run = SimulateQuasidynamic(scene, options, placement, actuation, workspace, params);
   result.final_q = run.final_q;
   result.qd = run.figures;
@@ -341,7 +326,15 @@ QsResult AnalyzeQuasidynamic(const Scene& scene, const QuasistaticOptions& optio
   result.num_links = static_cast<int>(run.figures.touching_links.size());
   result.quality = run.figures.hold_motion;
   switch (run.verdict) {
-    case QdRun::Verdict::kHeld: result.outcome = QsOutcome::kStable; break;
+    case QdRun::Verdict::kHeld:
+      if (run.figures.hold_motion < params.firm_fraction) {
+        result.outcome = QsOutcome::kStable;
+      } else {
+        result.outcome = QsOutcome::kDropsWeight;
+        result.message = "held, but the hold moved the object " + std::to_string(run.figures.hold_motion) +
+                         " of the held limits (not firm: at least " + std::to_string(params.firm_fraction) + ")";
+      }
+      break;
     case QdRun::Verdict::kDropped: result.outcome = QsOutcome::kDropsWeight; break;
     case QdRun::Verdict::kEjected: result.outcome = QsOutcome::kPushed; break;
     case QdRun::Verdict::kTooFewLinks: result.outcome = QsOutcome::kTooFewContacts; break;

@@ -39,6 +39,10 @@ struct QuasidynamicParams {
   double patch_distance{0.001};     // pairs closer than this are their contact polygons (m)
   double settled_motion{1e-5};      // a step whose every point moves less than this has settled (m)
   bool hold_must_settle{true};      // a hold still moving after max_hold_steps is not held
+  // A stable grasp is held with a hold motion (QdFigures::hold_motion) below this share of the
+  // held limits: the weight, switched on at once, deflects an undamped compliant grasp up to
+  // twice as far as it settles quasistatically.
+  double firm_fraction{0.5};
   double support_saturation{0.002};     // m: the support's spring reaches its force bound here (section 7)
   double support_regularization{1e-4};  // the support's slack variables weigh this x m/h^2 (-)
   double min_joint_stiffness{1e-3};     // floor of k_j in the step's metric (N m / rad)
@@ -84,9 +88,10 @@ QdRun SimulateQuasidynamic(const Scene& scene, const QuasistaticOptions& options
                            const QuasidynamicParams& params = {}, bool record = false);
 
 // The model's analysis of a placement as a QsResult (Analyze dispatches here under the model):
-// held -> kStable, dropped -> kDropsWeight, ejected -> kPushed, fewer than two links -> 
-// kTooFewContacts; quality = the hold's motion as a share of the held limits (smaller is firmer);
-// epsilon from the final contacts.
+// held firmly (hold motion below firm_fraction) -> kStable; dropped, or held but not firmly ->
+// kDropsWeight; ejected -> kPushed; fewer than two links -> kTooFewContacts; a failed step ->
+// kSolverError. quality = the hold motion (smaller is firmer); epsilon of the final contacts
+// (held grasps).
 QsResult AnalyzeQuasidynamic(const Scene& scene, const QuasistaticOptions& options, const Placement& placement,
                              const Actuation& actuation, QsWorkspace* workspace);
 

@@ -49,6 +49,16 @@ void RankByForce(const std::vector<const QsResult*>& results, std::vector<int>* 
 
 }  // namespace
 
+void RankQuasidynamic(const std::vector<const QsResult*>& results, std::vector<int>* stable) {
+  std::stable_sort(stable->begin(), stable->end(), [&](int a, int b) {
+    const QsResult& qa = *results[a];
+    const QsResult& qb = *results[b];
+    if (qa.epsilon != qb.epsilon) return qa.epsilon > qb.epsilon;
+    if (qa.quality != qb.quality) return qa.quality < qb.quality;
+    return a < b;
+  });
+}
+
 void RankStable(const std::vector<const QsResult*>& results, bool by_force, std::vector<int>* stable) {
   if (by_force) {
     RankByForce(results, stable);
@@ -75,8 +85,11 @@ std::vector<int> TopStable(const QuasistaticOptions& quasistatic, const PlannerO
   std::vector<int> stable;
   for (size_t i = 0; i < results.size(); ++i)
     if (IsStable(*results[i])) stable.push_back(static_cast<int>(i));
-  const bool by_force = quasistatic.Resolve().rank_by_force;
-  if (planner.RobustRanking(quasistatic.model)) {
+  const QsSwitches switches = quasistatic.Resolve();
+  const bool by_force = switches.rank_by_force;
+  if (switches.quasidynamic && planner.ranking == PlannerRanking::kModel) {
+    RankQuasidynamic(results, &stable);
+  } else if (planner.RobustRanking(quasistatic.model)) {
     RankStableRobust(results, by_force, &stable);
   } else {
     RankStable(results, by_force, &stable);

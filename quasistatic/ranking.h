@@ -24,6 +24,11 @@ void RankStable(const std::vector<const QsResult*>& results, bool by_force, std:
 // order of RankStable(results, by_force).
 void RankStableRobust(const std::vector<const QsResult*>& results, bool by_force, std::vector<int>* stable);
 
+// The quasi-dynamic model's ranking (planner.ranking model under quasistatic.model quasidynamic):
+// its stable grasps are the firm holds, ordered by the larger GWS epsilon, then the smaller hold
+// motion (quality), then the index.
+void RankQuasidynamic(const std::vector<const QsResult*>& results, std::vector<int>* stable);
+
 // The top grasps: the indices of the stable results (IsStable) in the order quasistatic.model
 // (and its ranking_keys) and planner.ranking give, at most planner.top of them.
 std::vector<int> TopStable(const QuasistaticOptions& quasistatic, const PlannerOptions& planner,
