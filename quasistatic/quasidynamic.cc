@@ -309,7 +309,7 @@ QdRun SimulateQuasidynamic(const Scene& scene, const QuasistaticOptions& options
 }
 
 QsResult AnalyzeQuasidynamic(const Scene& scene, const QuasistaticOptions& options, const Placement& placement,
-                             const Actuation& actuation, QsWorkspace* workspace) {
+                             const Actuation& actuation, QsWorkspace* workspace, const QuasidynamicParams& params) {
   const auto t0 = std::chrono::steady_clock::now();
   QsResult result;
   result.palm_in_object = placement.palm_in_object;
@@ -317,7 +317,6 @@ QsResult AnalyzeQuasidynamic(const Scene& scene, const QuasistaticOptions& optio
   result.rho = scene.object.rho;
   result.tendon_forces = actuation.TendonForces(actuation.RampEnd());
   const int queries0 = workspace->world()->NumQueries();
-  const QuasidynamicParams params;
   const QdRun run = SimulateQuasidynamic(scene, options, placement, actuation, workspace, params);
   result.final_q = run.final_q;
   result.qd = run.figures;

@@ -93,6 +93,7 @@ QdRun SimulateQuasidynamic(const Scene& scene, const QuasistaticOptions& options
 // kSolverError. quality = the hold motion (smaller is firmer); epsilon of the final contacts
 // (held grasps).
 QsResult AnalyzeQuasidynamic(const Scene& scene, const QuasistaticOptions& options, const Placement& placement,
-                             const Actuation& actuation, QsWorkspace* workspace);
+                             const Actuation& actuation, QsWorkspace* workspace,
+                             const QuasidynamicParams& params = {});
 
 }  // namespace graspsim

@@ -7,7 +7,7 @@ target_link_libraries(tools_cli PUBLIC core corpus report experiment objects CLI
   nlohmann_json::nlohmann_json Threads::Threads)
 
 # Executable targets are <name>_cli where <name> is also a library (render); the files keep <name>.
-foreach(tool simulate render make_objects sweep bench_fidelity bench_quasistatic bench_decomposition compare_results bench_surface_distance)
+foreach(tool simulate render make_objects sweep bench_fidelity bench_quasistatic bench_quasidynamic bench_decomposition compare_results bench_surface_distance)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}.cpp)
     set(target ${tool})
     if(TARGET ${tool})
