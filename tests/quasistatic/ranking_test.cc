@@ -124,5 +124,31 @@ TEST(RankingTest, TheSceneChoosesTheRankingAndKeepsItsTop) {
   EXPECT_EQ(TopStable(scene.options.quasistatic, scene.options.planner, pointers), (std::vector<int>{2, 3}));
 }
 
+// The quasi-dynamic model's stable grasps are firm holds: by epsilon, then the smaller hold motion
+// (quality), then the index; TopStable uses that order under the model.
+TEST(RankingTest, QuasidynamicRanksByEpsilonThenHoldMotion) {
+  std::vector<QsResult> results = {Result(0.20, 0.10), Result(0.00, 0.30), Result(0.10, 0.30), Result(0.05, 0.30),
+                                   Result(0.00, 0.05)};
+  results[4].outcome = QsOutcome::kDropsWeight;
+  std::vector<const QsResult*> pointers;
+  for (const QsResult& r : results) pointers.push_back(&r);
+  std::vector<int> order = {0, 1, 2, 3};
+  RankQuasidynamic(pointers, &order);
+  EXPECT_EQ(order, (std::vector<int>{1, 3, 2, 0}));
+  QuasistaticOptions qs;
+  qs.model = AnalysisModel::kQuasidynamic;
+  PlannerOptions planner;
+  planner.top = 3;
+  EXPECT_EQ(TopStable(qs, planner, pointers), (std::vector<int>{1, 3, 2}));
+  planner.ranking = PlannerRanking::kPaper;  // an explicit ranking: the quality (hold motion) first
+  EXPECT_EQ(TopStable(qs, planner, pointers), (std::vector<int>{1, 3, 2}));
+  planner.top = 4;
+  EXPECT_EQ(TopStable(qs, planner, pointers), (std::vector<int>{1, 3, 2, 0}));
+  EXPECT_TRUE(qs.Resolve().quasidynamic);
+  EXPECT_TRUE(qs.Resolve().patches) << "contact polygons under the model unless told otherwise";
+  qs.patches = Patches::kOff;
+  EXPECT_FALSE(qs.Resolve().patches);
+}
+
 }  // namespace
 }  // namespace graspsim
