@@ -79,6 +79,7 @@ struct QdFigures {
   double hold_motion{0.0};
   int close_steps{0};
   int hold_steps{0};
+  int relaxed_steps{0};             // steps whose contacts were asked only not to sink further
   std::vector<int> touching_links;  // links with a contact within contact_distance at the end
   bool palm_touching{false};
   Pose object_in_start{Pose::Identity()};  // the object frame at the end in its start frame

@@ -47,6 +47,7 @@ class Stepper {
   // The support's anchor: the object's start pose (the identity), its com there.
   void AnchorSupport() { com_start_ = ComInStart(); }
   int qp_iterations() const { return qp_iterations_; }
+  int relaxed_steps() const { return relaxed_steps_; }
   // The last step's contacts (at its start) and their forces on the object (N).
   const std::vector<ContactPoint>& last_contacts() const { return last_contacts_; }
   const std::vector<Vec3>& last_forces() const { return last_forces_; }
@@ -79,7 +80,7 @@ class Stepper {
     }
     qp.H.block<3, 3>(nj, nj) = Mat3::Identity() * (mass / h2);
     qp.H.block<3, 3>(nj + 3, nj + 3) = scene_.object.mass_properties.inertia / (h2 * rho * rho);
-    if (gravity) qp.g.segment<3>(nj) = -mass * (object_in_start_.linear().transpose() * gravity_in_start_);
+    if (gravity) qp.g.segment<3>(nj) = -p_.hold_load * mass * (object_in_start_.linear().transpose() * gravity_in_start_);
     // The support (section 7's virtual support): per start-frame axis a spring to the start pose
     // whose force saturates at F (unbalanced_threshold) beyond `support_saturation`, of the object's
     // displacement D from its start (translation, and rotation times rho): linearly implicit, the
@@ -133,8 +134,26 @@ class Stepper {
       qp.A(r, nj + k) = -1.0;
       qp.b(r++) = -p_.max_object_step;
     }
-    const DenseQpResult sol = SolveDenseQp(qp, 1e-12);
+    DenseQpResult sol = SolveDenseQp(qp, 1e-12);
     qp_iterations_ += sol.iterations;
+    // A penetration the trust region cannot undo in one step (a link wedged between the object and
+    // a stop, the object between two links) makes the rows inconsistent: ask only that no contact
+    // sinks further, then that without the trust region.
+    const int contact_rows = static_cast<int>(contacts.size()) * k_edges;
+    for (int attempt = 0; attempt < 2 && sol.status == DenseQpResult::Status::kInfeasible; ++attempt) {
+      for (int i = 0; i < contact_rows; ++i) qp.b(i) = std::min(qp.b(i), 0.0);
+      if (attempt == 1) {
+        for (int j = 0; j < nj; ++j) {
+          qp.b(contact_rows + 2 * j) = hand.joints[j].lower - q_(j);
+          qp.b(contact_rows + 2 * j + 1) = q_(j) - hand.joints[j].upper;
+        }
+        qp.A.conservativeResize(contact_rows + 2 * nj, Eigen::NoChange);
+        qp.b.conservativeResize(contact_rows + 2 * nj);
+      }
+      sol = SolveDenseQp(qp, 1e-12);
+      qp_iterations_ += sol.iterations;
+      ++relaxed_steps_;
+    }
     if (sol.status != DenseQpResult::Status::kOptimal) {
       error_ = std::string("a step's QP ended ") + DenseQpStatusName(sol.status) + (sol.message.empty() ? "" : ": " + sol.message);
       return -1.0;
@@ -207,6 +226,7 @@ class Stepper {
   Vec3 gravity_in_start_;
   Vec3 com_start_{Vec3::Zero()};
   int qp_iterations_{0};
+  int relaxed_steps_{0};
   std::string error_;
   std::vector<ContactPoint> last_contacts_;
   std::vector<Vec3> last_forces_;
@@ -278,6 +298,7 @@ QdRun SimulateQuasidynamic(const Scene& scene, const QuasistaticOptions& options
   f.rotation_deg = AngleDeg(rot_hold.transpose() * stepper.object_in_start().linear());
   f.hold_motion = std::max(f.displacement / params.held_displacement, f.rotation_deg / params.held_rotation_deg);
   f.object_in_start = stepper.object_in_start();
+  f.relaxed_steps = stepper.relaxed_steps();
   const std::vector<ContactPoint> touching = stepper.Touching(params.contact_distance, &f.touching_links);
   f.palm_touching = !f.touching_links.empty() && f.touching_links.front() == 0;
   for (const ContactPoint& c : touching)

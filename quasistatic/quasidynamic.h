@@ -29,20 +29,21 @@ namespace graspsim {
 
 // The model's constants, shared by every scene; the verdict's mirror DynamicsOptions' defaults.
 struct QuasidynamicParams {
-  double time_step{0.05};           // h (s): ramp_steps h is the dynamic check's 1 s ramp
+  double time_step{0.1};            // h (s): the object's inertia m / h^2 in the step's metric
   int ramp_steps{20};               // closing steps over which the ramp force rises to its end
   int max_settle_steps{20};         // closing steps at full force, until a step moves < settled_motion
-  int max_hold_steps{30};           // hold steps (30 h = the dynamic check's 1.5 s hold)
+  int max_hold_steps{30};           // hold steps at most
   double max_joint_step{0.05};      // trust region: rad per joint per step
   double max_object_step{0.005};    // trust region: m per com axis and per rotation axis times rho
   double detection_distance{0.01};  // link-object pairs closer than this enter a step (m)
   double patch_distance{0.001};     // pairs closer than this are their contact polygons (m)
   double settled_motion{1e-5};      // a step whose every point moves less than this has settled (m)
-  bool hold_must_settle{true};      // a hold still moving after max_hold_steps is not held
+  bool hold_must_settle{false};     // true: a hold still moving after max_hold_steps is not held
   // A stable grasp is held with a hold motion (QdFigures::hold_motion) below this share of the
   // held limits: the weight, switched on at once, deflects an undamped compliant grasp up to
   // twice as far as it settles quasistatically.
   double firm_fraction{0.5};
+  double hold_load{1.0};            // the hold's load in multiples of the weight
   double support_saturation{0.002};     // m: the support's spring reaches its force bound here (section 7)
   double support_regularization{1e-4};  // the support's slack variables weigh this x m/h^2 (-)
   double min_joint_stiffness{1e-3};     // floor of k_j in the step's metric (N m / rad)

@@ -73,6 +73,7 @@ json QsJson(const Scene& scene, const QsResult& r) {
     out["quasidynamic"] = {{"close_displacement", r.qd.close_displacement}, {"displacement", r.qd.displacement},
                            {"rotation_deg", r.qd.rotation_deg}, {"hold_motion", r.qd.hold_motion},
                            {"close_steps", r.qd.close_steps}, {"hold_steps", r.qd.hold_steps},
+                           {"relaxed_steps", r.qd.relaxed_steps},
                            {"touching_links", touching}, {"palm_touching", r.qd.palm_touching},
                            {"object_in_start", ToJson(r.qd.object_in_start)}};
   }

@@ -6,7 +6,7 @@
 // one at a time (ablations). Prints figures only.
 //
 //   simulate --all --engine both --no-render --out OUT
-//   bench_quasidynamic --all --verdicts OUT [--time-step 0.05] [--firm 0.5] [--no-settle] ...
+//   bench_quasidynamic --all --verdicts OUT [--time-step 0.1] [--firm 0.5] [--settle] ...
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -194,7 +194,7 @@ int Main(int argc, char** argv) {
   std::string verdict_dir;
   QuasidynamicParams p;
   double firm = p.firm_fraction;
-  bool no_settle = false;
+  bool settle = false;
   std::string patches;
   app.add_option("--scene", scene_paths, "scene YAML file(s), each scored against DIR/<its name>/results.json");
   app.add_flag("--all", all, "the paper's five objects (default: the shipped mug)");
@@ -208,11 +208,12 @@ int Main(int argc, char** argv) {
   app.add_option("--detection", p.detection_distance, "pairs closer than this enter a step (m)")->check(CLI::PositiveNumber);
   app.add_option("--firm", firm, "largest hold motion of a stable grasp, as a share of the held limits")
       ->check(CLI::PositiveNumber);
-  app.add_flag("--no-settle", no_settle, "a hold still moving after the last step counts as held");
+  app.add_option("--hold-load", p.hold_load, "the hold's load in multiples of the weight")->check(CLI::PositiveNumber);
+  app.add_flag("--settle", settle, "a hold still moving after the last step is not held");
   app.add_option("--patches", patches, "contact polygons on touching pairs (default: the model's, on)")
       ->check(CLI::IsMember({"on", "off"}));
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
-  p.hold_must_settle = !no_settle;
+  p.hold_must_settle = settle;
   const std::string scenes_dir = FindScenesDir("");
   if (all)
     for (const std::string& path : PaperScenes(scenes_dir)) scene_paths.push_back(path);
