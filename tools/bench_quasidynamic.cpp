@@ -48,6 +48,8 @@ double Percentile(std::vector<double> v, double p) {
 // One engine's verdict on a candidate, as results.json has it.
 struct EngineVerdict {
   bool held{false};
+  double displacement{0.0};
+  double rotation_deg{0.0};
   double close_displacement{0.0};
   bool palm_touching{false};
 };
@@ -66,6 +68,8 @@ EngineVerdict ReadEngine(const nlohmann::json& d) {
   EngineVerdict e;
   e.held = d.at("verdict").get<std::string>() == "held";
   e.close_displacement = d.at("close_displacement").get<double>();
+  e.displacement = d.at("displacement").get<double>();
+  e.rotation_deg = d.at("rotation_deg").get<double>();
   for (const auto& l : d.at("touching_links"))
     if (l.get<std::string>() == "palm") e.palm_touching = true;
   return e;
@@ -125,8 +129,24 @@ struct SceneScore {
   std::vector<double> cpu;
 };
 
+void PrintCandidate(const Scene& scene, int id, const QsResult& r, const Verdicts& v) {
+  std::string links;
+  for (int l : r.qd.touching_links) links += (links.empty() ? "" : ",") + scene.hand.links[l].name;
+  std::printf("%s candidate %d: %s (%s); closing moved %.1f mm in %d steps, hold %.1f mm %.1f deg in %d steps "
+              "(motion %.3f), epsilon %.3f, links %s\n",
+              scene.name.c_str(), id, OutcomeName(r.outcome), r.message.c_str(), 1e3 * r.qd.close_displacement,
+              r.qd.close_steps, 1e3 * r.qd.displacement, r.qd.rotation_deg, r.qd.hold_steps, r.qd.hold_motion,
+              r.epsilon, links.c_str());
+  const auto engine = [](const char* name, const EngineVerdict& e) {
+    std::printf("  %s: %s, closing moved %.1f mm, hold %.1f mm %.1f deg, palm %s\n", name, e.held ? "held" : "not held",
+                1e3 * e.close_displacement, 1e3 * e.displacement, e.rotation_deg, e.palm_touching ? "touching" : "apart");
+  };
+  engine("Bullet", v.bullet);
+  if (v.both) engine("MuJoCo", v.mujoco);
+}
+
 SceneScore Score(const SceneFile& file, const std::map<int, Verdicts>& verdicts, const QuasidynamicParams& params,
-                 double firm) {
+                 double firm, int only = -1) {
   const Scene& scene = file.scene;
   SceneScore s;
   s.name = scene.name;
@@ -141,7 +161,7 @@ SceneScore Score(const SceneFile& file, const std::map<int, Verdicts>& verdicts,
   std::vector<int> ids;
   for (const Candidate& c : candidates) {
     const auto v = verdicts.find(c.id);
-    if (v == verdicts.end()) continue;
+    if (v == verdicts.end() || (only >= 0 && c.id != only)) continue;
     const double t0 = ThreadSeconds();
     const Placement placement = Place(scene, c, qs.contact_tolerance, ws.world());
     QsResult r = AnalyzeQuasidynamic(scene, qs, placement, actuation, &ws, held_only);
@@ -149,6 +169,18 @@ SceneScore Score(const SceneFile& file, const std::map<int, Verdicts>& verdicts,
     const bool held_qd = r.outcome == QsOutcome::kStable;
     if (held_qd && r.quality >= firm) r.outcome = QsOutcome::kDropsWeight;
     const bool stable = r.outcome == QsOutcome::kStable;
+    if (only >= 0) {
+      PrintCandidate(scene, c.id, r, v->second);
+      const QdRun run = SimulateQuasidynamic(scene, qs, placement, actuation, &ws, held_only, /*record=*/true);
+      const Vec3 com = scene.object.mass_properties.com;
+      for (size_t k = 0; k < run.trajectory.size(); ++k) {
+        const QdState& st = run.trajectory[k];
+        std::printf("  step %2zu %s alpha %5.1f N  com moved %6.2f mm  q", k, st.hold ? "hold " : "close", st.alpha,
+                    1e3 * (st.object_in_start * com - com).norm());
+        for (int j = 0; j < st.q.size(); ++j) std::printf(" %+.3f", st.q[j]);
+        std::printf("\n");
+      }
+    }
     const int consensus = v->second.Consensus();
     (consensus == 1 ? s.held : consensus == 0 ? s.dropped : s.uncertain)++;
     if (consensus >= 0) {
@@ -196,6 +228,7 @@ int Main(int argc, char** argv) {
   double firm = p.firm_fraction;
   bool settle = false;
   std::string patches;
+  int only = -1;
   app.add_option("--scene", scene_paths, "scene YAML file(s), each scored against DIR/<its name>/results.json");
   app.add_flag("--all", all, "the paper's five objects (default: the shipped mug)");
   app.add_option("--verdicts", verdict_dir, "the --out folder of simulate --engine both over the same scenes")->required();
@@ -212,6 +245,8 @@ int Main(int argc, char** argv) {
   app.add_flag("--settle", settle, "a hold still moving after the last step is not held");
   app.add_option("--patches", patches, "contact polygons on touching pairs (default: the model's, on)")
       ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--candidate", only, "only this candidate id, its figures printed beside the engines'")
+      ->check(CLI::NonNegativeNumber);
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   p.hold_must_settle = settle;
   const std::string scenes_dir = FindScenesDir("");
@@ -227,7 +262,7 @@ int Main(int argc, char** argv) {
     if (!patches.empty()) StringToOption(patches, &file.options.quasistatic.patches);
     const std::map<int, Verdicts> verdicts = ReadVerdicts(verdict_dir, file.scene.name);
     for (const auto& [id, v] : verdicts) both = both && v.both;
-    const SceneScore s = Score(file, verdicts, p, firm);
+    const SceneScore s = Score(file, verdicts, p, firm, only);
     Print(s, both);
     total.held += s.held;
     total.dropped += s.dropped;
