@@ -303,6 +303,25 @@ PYBIND11_MODULE(graspsim, m) {
       .def_readonly("robustness", &QsResult::robustness,
                     "Share of the perturbed palm poses that stay stable, in [0, 1] (-1 when not computed: "
                     "not stable, or no pose samples).")
+      .def_property_readonly(
+          "quasidynamic",
+          [](const QsResult& r) -> py::object {
+            if (!r.qd.computed) return py::none();
+            py::dict d;
+            d["close_displacement"] = r.qd.close_displacement;
+            d["displacement"] = r.qd.displacement;
+            d["rotation_deg"] = r.qd.rotation_deg;
+            d["hold_motion"] = r.qd.hold_motion;
+            d["close_steps"] = r.qd.close_steps;
+            d["hold_steps"] = r.qd.hold_steps;
+            d["relaxed_steps"] = r.qd.relaxed_steps;
+            d["touching_links"] = r.qd.touching_links;
+            d["palm_touching"] = r.qd.palm_touching;
+            d["object_in_start"] = PoseMatrix(r.qd.object_in_start);
+            return d;
+          },
+          "quasistatic.model quasidynamic: the closing and hold figures as results.json's "
+          "quasistatic.quasidynamic (a dict; None under the other models).")
       .def_property_readonly("palm", [](const QsResult& r) { return PoseMatrix(r.palm_in_object); },
                              "Palm pose in the object frame after the placement, 4 x 4.")
       .def_property_readonly("final_q", [](const QsResult& r) -> VecX { return r.final_q; },
@@ -312,7 +331,9 @@ PYBIND11_MODULE(graspsim, m) {
       .def_property_readonly("contacts", [](const QsResult& r) { return Contacts{r.contacts}; },
                              "The final contacts (graspsim.Contacts: points, normals, links...).")
       .def_readonly("events", &QsResult::events, "Every QP solved, in order (graspsim.QsEvent).")
-      .def_readonly("quality", &QsResult::quality, "Final unbalanced wrench |o| (N; smaller is better).")
+      .def_readonly("quality", &QsResult::quality,
+                    "Final unbalanced wrench |o| (N; smaller is better); under the quasi-dynamic model the hold "
+                    "motion as a share of the held limits.")
       .def_readonly("epsilon", &QsResult::epsilon, "GWS epsilon (Ferrari-Canny L1) of the final contacts.")
       .def_readonly("max_unbalanced", &QsResult::max_unbalanced, "Largest |o_f| over the closing QPs (N).")
       .def_readonly("final_unbalanced", &QsResult::final_unbalanced, "|o| of the final QP (N).")

@@ -103,3 +103,29 @@ def test_several_tendons_at_one_force_equal_the_one_tendon_mug(mug):
         assert b.final_q.tolist() == a.final_q.tolist()
         assert a.tendon_forces.tolist() == [40.0]
         assert b.tendon_forces.tolist() == [40.0] * 4
+
+
+def test_quasidynamic_model_equals_simulate(binary_dir, tmp_path):
+    """quasistatic.model quasidynamic: analyze gives simulate's outcome, hold motion and figures."""
+    with open(MUG) as f:
+        text = f.read()
+    scenes = os.path.dirname(MUG)
+    text = text.replace("hand: hands/", "hand: " + os.path.join(scenes, "hands") + "/")
+    text = text.replace("mesh: objects/", "mesh: " + os.path.join(scenes, "objects") + "/")
+    text = text.replace("quasistatic: {", "quasistatic: {model: quasidynamic, ")
+    path = tmp_path / "mug_qd.yaml"
+    path.write_text(text)
+    out = tmp_path / "out"
+    subprocess.run([os.path.join(binary_dir, "tools", "simulate"), "--scene", str(path), "--candidate", "61",
+                    "--dynamics", "none", "--quiet", "--no-render", "--out", str(out)],
+                   check=True, stdout=subprocess.DEVNULL)
+    with open(out / "mug" / "results.json") as f:
+        ref = json.load(f)["candidates"][0]["quasistatic"]
+    r = graspsim.analyze(graspsim.load_scene(str(path)), 61)
+    assert r.outcome == ref["outcome"] and r.quality == ref["quality"] and r.epsilon == ref["epsilon"]
+    qd = r.quasidynamic
+    for key in ("close_displacement", "displacement", "rotation_deg", "hold_motion", "close_steps", "hold_steps"):
+        assert qd[key] == ref["quasidynamic"][key], key
+    assert len(qd["touching_links"]) == len(ref["quasidynamic"]["touching_links"])
+    assert qd["palm_touching"] == ref["quasidynamic"]["palm_touching"]
+    assert graspsim.analyze(graspsim.load_scene(MUG), 61).quasidynamic is None
