@@ -9,6 +9,7 @@
 
 #include "core/actuation.h"
 #include "core/scene_params.h"
+#include "experiment/ground_truth.h"
 #include "quasistatic/analysis_stage.h"
 #include "quasistatic/ranking.h"
 
@@ -59,42 +60,13 @@ bool SameAnalysis(const ContactParams& contact, const RunOptions& a, const RunOp
   return true;
 }
 
-bool Held(const CandidateRecord& r) { return r.has_dynamics && r.dyn.verdict == DynamicResult::Verdict::kHeld; }
+bool Held(const CandidateRecord& r) { return LeadTruth(r) == Truth::kHeld; }
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-VariantScore Score(const std::string& name, const std::vector<const QsResult*>& results,
-                   const std::vector<CandidateRecord>& records, const std::vector<int>& top) {
-  VariantScore s;
-  s.name = name;
-  std::vector<double> seconds;
-  for (size_t i = 0; i < records.size(); ++i) {
-    const QsResult& q = *results[i];
-    const CandidateRecord& r = records[i];
-    const bool stable = IsStable(q);
-    s.stable += stable;
-    s.qs_cpu_seconds += q.seconds;
-    seconds.push_back(q.seconds);
-    if (stable && q.robustness >= 1.0) {
-      s.robust_stable++;
-      s.robust_stable_held += Held(r);
-    }
-    if (!r.has_dynamics) continue;
-    if (q.weight_margin >= 0.0) s.margin_held.emplace_back(q.weight_margin, Held(r));
-    if (q.robustness >= 0.0) s.robustness_held.emplace_back(q.robustness, Held(r));
-    ConfusionMatrix& c = s.confusion;
-    if (stable) (Held(r) ? c.stable_held : c.stable_dropped)++;
-    else (Held(r) ? c.unstable_held : c.unstable_dropped)++;
-  }
-  s.median_seconds = Median(seconds);
-  s.top = static_cast<int>(top.size());
-  for (int i : top) s.top_held += Held(records[i]);
-  return s;
 }
 
 // The variant whose misses the report lists and draws: the model the verdict's targets concern.
@@ -108,6 +80,39 @@ int MissesVariantIndex() {
 }
 
 }  // namespace
+
+VariantScore ScoreVariant(const std::string& name, const std::vector<const QsResult*>& results,
+                          const std::vector<CandidateRecord>& records, const std::vector<int>& top,
+                          const DynamicsOptions& dynamics) {
+  VariantScore s;
+  s.name = name;
+  s.firmness.resize(FirmnessThresholds().size());
+  std::vector<double> seconds;
+  for (size_t i = 0; i < records.size(); ++i) {
+    const QsResult& q = *results[i];
+    const CandidateRecord& r = records[i];
+    const bool stable = IsStable(q);
+    s.stable += stable;
+    s.qs_cpu_seconds += q.seconds;
+    seconds.push_back(q.seconds);
+    if (stable && q.robustness >= 1.0) {
+      s.robust_stable++;
+      s.robust_stable_held += Held(r);
+    }
+    ScoreCandidate(stable, r, dynamics, &s);
+    const Truth truth = LeadTruth(r);
+    if (truth != Truth::kHeld && truth != Truth::kNotHeld) continue;  // the charts leave uncertain ones out
+    if (q.weight_margin >= 0.0) s.margin_held.emplace_back(q.weight_margin, Held(r));
+    if (q.robustness >= 0.0) s.robustness_held.emplace_back(q.robustness, Held(r));
+  }
+  s.median_seconds = Median(seconds);
+  s.top = static_cast<int>(top.size());
+  for (int i : top) {
+    s.top_held += Held(records[i]);
+    s.top_uncertain += LeadTruth(records[i]) == Truth::kUncertain;
+  }
+  return s;
+}
 
 const std::vector<ModelVariant>& ModelVariants() {
   static const std::vector<ModelVariant> variants = {
@@ -170,7 +175,8 @@ std::vector<VariantScore> ScoreVariants(const Scene& scene, const RunOptions& op
       for (const QsResult& q : a.results) a.pointers.push_back(&q);
       same = done.end() - 1;
     }
-    scores.push_back(Score(variant.name, same->pointers, records, TopStable(vo.quasistatic, vo.planner, same->pointers)));
+    scores.push_back(ScoreVariant(variant.name, same->pointers, records,
+                                  TopStable(vo.quasistatic, vo.planner, same->pointers), vo.dynamics));
     scores.back().reused = same == done.begin();
     PlannerOptions every = vo.planner;
     every.top = static_cast<int>(records.size());
@@ -188,7 +194,7 @@ void CollectVerdictMisses(const std::vector<const QsResult*>& results, const std
                           const std::vector<int>& ranked, VariantScore* s) {
   for (int i : ranked) {
     if (static_cast<int>(s->stable_dropped.size()) >= VariantScore::kVerdictMisses) break;
-    if (records[i].has_dynamics && !Held(records[i])) s->stable_dropped.push_back({i, *results[i]});
+    if (LeadTruth(records[i]) == Truth::kNotHeld) s->stable_dropped.push_back({i, *results[i]});
   }
   std::vector<int> held;
   for (size_t i = 0; i < records.size(); ++i)
@@ -205,16 +211,21 @@ void CollectVerdictMisses(const std::vector<const QsResult*>& results, const std
 VariantScore TotalScore(const std::vector<const SceneRun*>& runs, size_t v) {
   VariantScore t;
   t.name = runs.front()->variants[v].name;
+  t.firmness.resize(FirmnessThresholds().size());
+  t.both_engines = true;
   std::vector<double> medians;
   for (const SceneRun* r : runs) {
     const VariantScore& s = r->variants[v];
     t.stable += s.stable;
-    t.confusion.stable_held += s.confusion.stable_held;
-    t.confusion.stable_dropped += s.confusion.stable_dropped;
-    t.confusion.unstable_held += s.confusion.unstable_held;
-    t.confusion.unstable_dropped += s.confusion.unstable_dropped;
+    t.confusion += s.confusion;
+    if (!s.engine.empty()) t.engine = t.engine.empty() || t.engine == s.engine ? s.engine : "mixed";
+    t.both_engines = t.both_engines && s.both_engines;
+    for (int k = 0; k < 2; ++k) t.per_engine[k] += s.per_engine[k];
+    t.uncertain += s.uncertain;
+    for (size_t i = 0; i < s.firmness.size() && i < t.firmness.size(); ++i) t.firmness[i] += s.firmness[i];
     t.top += s.top;
     t.top_held += s.top_held;
+    t.top_uncertain += s.top_uncertain;
     t.robust_stable += s.robust_stable;
     t.robust_stable_held += s.robust_stable_held;
     t.qs_cpu_seconds += s.qs_cpu_seconds;

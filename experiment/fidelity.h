@@ -1,8 +1,9 @@
 // The fidelity report's model variants (docs/design.md section 8): named model variants, each a set of
 // `quasistatic:` overrides (and planner.ranking), analysed on the run's own candidates and
-// placements and scored against the run's one dynamic check: precision, recall, accuracy of
-// `stable` against `held`, and %QS-S of the variant's own top grasps. The report's pages are
-// written by report/fidelity_report.h.
+// placements and scored against the run's dynamic check (each ground truth of
+// experiment/ground_truth.h): precision, recall, accuracy of `stable` against `held`, the
+// firmness curve, and %QS-S of the variant's own top grasps. The report's pages are written by
+// report/fidelity_report.h.
 #pragma once
 
 #include <memory>
@@ -39,11 +40,18 @@ std::vector<VariantScore> ScoreVariants(const Scene& scene, const RunOptions& op
                                         const std::shared_ptr<const SceneGeometry>& geometry,
                                         const std::vector<CandidateRecord>& records);
 
-// Fills s->stable_dropped and s->unstable_held (at most VariantScore::kVerdictMisses each):
-// `ranked` holds every stable result (indices into `results` and `records`) in the variant's order,
-// the first dropped ones of it are taken; the held results that are not stable are taken in
-// increasing order of the dynamic check's com motion (the firmest holds first; ties keep the
-// candidates' order).
+// One variant's score: its verdicts `results` (one per record) against the records' dynamic
+// verdicts under each ground truth of experiment/ground_truth.h (firmness from `dynamics`'s held
+// limits), and %QS-S of its ranked `top` (indices into `records`). The misses are not collected.
+VariantScore ScoreVariant(const std::string& name, const std::vector<const QsResult*>& results,
+                          const std::vector<CandidateRecord>& records, const std::vector<int>& top,
+                          const DynamicsOptions& dynamics);
+
+// Fills s->stable_dropped and s->unstable_held (at most VariantScore::kVerdictMisses each) under
+// the lead ground truth (uncertain candidates are neither): `ranked` holds every stable result
+// (indices into `results` and `records`) in the variant's order, the first not held ones of it
+// are taken; the held results that are not stable are taken in increasing order of the dynamic
+// check's com motion (the firmest holds first; ties keep the candidates' order).
 void CollectVerdictMisses(const std::vector<const QsResult*>& results, const std::vector<CandidateRecord>& records,
                           const std::vector<int>& ranked, VariantScore* s);
 

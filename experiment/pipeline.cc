@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "quasistatic/analysis_stage.h"
 #include "experiment/fidelity.h"
+#include "experiment/ground_truth.h"
 #include "experiment/progress.h"
 #include "quasistatic/ranking.h"
 
@@ -72,6 +73,14 @@ const std::vector<OptionName<PipelineOptions::DynamicsMode>>& OptionNames<Pipeli
 double ConfusionMatrix::Precision() const {
   const int p = stable_held + stable_dropped;
   return p > 0 ? static_cast<double>(stable_held) / p : 0.0;
+}
+
+ConfusionMatrix& ConfusionMatrix::operator+=(const ConfusionMatrix& o) {
+  stable_held += o.stable_held;
+  stable_dropped += o.stable_dropped;
+  unstable_held += o.unstable_held;
+  unstable_dropped += o.unstable_dropped;
+  return *this;
 }
 
 double ConfusionMatrix::Recall() const {
@@ -160,14 +169,16 @@ SceneRun RunScene(const Scene& scene, const RunOptions& run_options, const Pipel
       EngineAgreement& e = run.engines;
       e.checked++;
       for (int k = 0; k < 2; ++k) {
-        e.held[k] += r.dyn.engines[k].verdict == DynamicResult::Verdict::kHeld;
+        const bool engine_held = EngineTruth(r, k) == Truth::kHeld;
+        e.held[k] += engine_held;
         e.cpu_seconds[k] += r.dyn.engines[k].cpu_seconds;
+        e.confusion[k].Add(stable_qs, engine_held);
       }
       if (r.dyn.verdict == DynamicResult::Verdict::kUncertain) e.uncertain.push_back(r.candidate.id);
       else e.agree++;
     }
-    if (stable_qs) (held ? run.confusion.stable_held : run.confusion.stable_dropped)++;
-    else (held ? run.confusion.unstable_held : run.confusion.unstable_dropped)++;
+    // The lead ground truth: with both engines the consensus, which leaves the uncertain out.
+    if (LeadTruth(r) != Truth::kUncertain) run.confusion.Add(stable_qs, held);
   }
   if (options.variants && options.dynamics == PipelineOptions::DynamicsMode::kAll)
     run.variants = ScoreVariants(scene, run_options, geometry, run.records);

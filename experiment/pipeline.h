@@ -49,6 +49,8 @@ struct ConfusionMatrix {
   double Precision() const;
   double Recall() const;
   int Total() const { return stable_held + stable_dropped + unstable_held + unstable_dropped; }
+  void Add(bool stable, bool held) { (stable ? (held ? stable_held : stable_dropped) : (held ? unstable_held : unstable_dropped))++; }
+  ConfusionMatrix& operator+=(const ConfusionMatrix& o);
 };
 
 // A candidate whose dynamic verdict a model variant's quasistatic verdict gets wrong, with the
@@ -59,13 +61,21 @@ struct VerdictMiss {
 };
 
 // A model variant's quasistatic verdicts on the run's candidates against the run's dynamic
-// verdicts (experiment/fidelity.h).
+// verdicts (experiment/fidelity.h), under each ground truth of experiment/ground_truth.h.
 struct VariantScore {
   std::string name;
   int stable{0};               // candidates the variant calls stable
-  ConfusionMatrix confusion;   // over the candidates with a dynamic verdict
+  ConfusionMatrix confusion;   // against the lead ground truth: the consensus with both engines
+                               // (uncertain candidates left out), else the one engine's verdict
+  std::string engine;          // whose verdicts: "bullet", "mujoco", "both" ("mixed" over runs; "" none)
+  bool both_engines{false};    // every candidate scored ran on both engines: per_engine is filled
+  ConfusionMatrix per_engine[2];  // against Bullet alone, MuJoCo alone (uncertain candidates included)
+  int uncertain{0};            // candidates the engines disagree on, left out of `confusion`
+  std::vector<ConfusionMatrix> firmness;  // per FirmnessThresholds(): the lead ground truth with only
+                                          // the holds below that firmness counted as held
   int top{0};                  // the variant's own top grasps (its ranking)
-  int top_held{0};             // of those, held in the dynamic check
+  int top_held{0};             // of those, held under the lead ground truth
+  int top_uncertain{0};        // of those, uncertain (counted as not held)
   int robust_stable{0};        // stable with robustness computed and equal to 1
   int robust_stable_held{0};   // of those, held
   double qs_cpu_seconds{0.0};  // summed per-candidate time of the variant's analysis
@@ -92,6 +102,7 @@ struct EngineAgreement {
   int held[2]{0, 0};              // held by Bullet, by MuJoCo
   double cpu_seconds[2]{0.0, 0.0};// summed thread CPU time of the Bullet runs, of the MuJoCo runs
   std::vector<int> uncertain;     // candidate ids the engines disagree on (verdict `uncertain`)
+  ConfusionMatrix confusion[2];   // the run's quasistatic verdict against Bullet alone, MuJoCo alone
   double Rate() const { return checked > 0 ? static_cast<double>(agree) / checked : 0.0; }
 };
 
@@ -109,7 +120,8 @@ struct SceneRun {
   double dyn_seconds{0.0};               // wall time of the dynamic stage
   double qs_cpu_seconds{0.0};            // sum over candidates
   double dyn_cpu_seconds{0.0};
-  ConfusionMatrix confusion;             // over candidates with both verdicts
+  ConfusionMatrix confusion;             // over candidates with both verdicts, against the lead ground
+                                         // truth (with both engines the consensus: uncertain left out)
   EngineAgreement engines;               // dynamics.engine both only (else checked == 0)
   int threads{1};
   int decomposition_parts{0};            // a surface object's convex pieces (0: convex parts)

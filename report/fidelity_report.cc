@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "experiment/ground_truth.h"
+#include "report/ground_truth_text.h"
 #include "report/held_bins.h"
 #include "report/html_escape.h"
 #include "report/text_format.h"
@@ -23,23 +25,51 @@ std::string Overrides(const ModelVariant& v) {
   return out;
 }
 
+// %QS-S of the variant's top grasps; with both engines, how many of them are uncertain beside it.
+std::string TopCell(const VariantScore& s) {
+  return Percent(s.top_held, s.top) + (s.both_engines ? ", " + std::to_string(s.top_uncertain) + " uncertain" : "");
+}
+
+std::string MatrixCell(const ConfusionMatrix& c) {
+  return std::to_string(c.stable_held) + " / " + std::to_string(c.stable_dropped) + " / " +
+         std::to_string(c.unstable_held) + " / " + std::to_string(c.unstable_dropped);
+}
+
 // One row of the scores table: the cells after the variant's and object's names.
 std::vector<std::string> Cells(const VariantScore& s) {
   const ConfusionMatrix& c = s.confusion;
   return {std::to_string(s.stable),
-          std::to_string(c.stable_held) + " / " + std::to_string(c.stable_dropped) + " / " +
-              std::to_string(c.unstable_held) + " / " + std::to_string(c.unstable_dropped),
+          MatrixCell(c),
           Fixed(c.Precision(), 2),
           Fixed(c.Recall(), 2),
           Fixed(s.Accuracy(), 2),
-          Percent(s.top_held, s.top),
+          TopCell(s),
           s.robust_stable > 0 ? Percent(s.robust_stable_held, s.robust_stable) : "-",
           Fixed(1e3 * s.median_seconds, 1) + " ms" + (s.reused ? "*" : ""),
           Fixed(s.qs_cpu_seconds, 1) + " s" + (s.reused ? "*" : "")};
 }
 
-const char* kColumns[] = {"variant", "object", "stable", "TP / FP / FN / TN", "precision", "recall", "accuracy",
-                          "%QS-S", "held of robustness 1", "median/candidate", "QS CPU"};
+// The scores table's columns; those of the ground truth's figures name it (`label`).
+std::vector<std::string> ScoreColumns(const std::string& label) {
+  const std::string t = " (" + label + ")";
+  return {"variant", "object", "stable", "TP / FP / FN / TN" + t, "precision" + t, "recall" + t, "accuracy" + t,
+          "%QS-S" + t, "held of robustness 1", "median/candidate", "QS CPU"};
+}
+
+// Engine both: the cells after the names of the table against each engine alone.
+std::vector<std::string> EngineCells(const VariantScore& s) {
+  std::vector<std::string> cells;
+  for (const ConfusionMatrix& c : s.per_engine) {
+    cells.push_back(MatrixCell(c));
+    cells.push_back(Fixed(c.Precision(), 2));
+    cells.push_back(Fixed(c.Recall(), 2));
+  }
+  return cells;
+}
+
+const std::vector<std::string> kEngineColumns = {
+    "variant", "object", "TP / FP / FN / TN (Bullet)", "precision (Bullet)", "recall (Bullet)",
+    "TP / FP / FN / TN (MuJoCo)", "precision (MuJoCo)", "recall (MuJoCo)"};
 
 bool HaveVariants(const std::vector<const SceneRun*>& runs) {
   if (runs.empty()) return false;
@@ -48,20 +78,72 @@ bool HaveVariants(const std::vector<const SceneRun*>& runs) {
   return true;
 }
 
-// The rows of the scores table: per variant, each run and (with several) all of them.
-std::vector<std::vector<std::string>> ScoreRows(const std::vector<const SceneRun*>& runs) {
-  std::vector<std::vector<std::string>> rows;
+using Rows = std::vector<std::vector<std::string>>;
+
+// The rows of a scores table, the cells of each score from `cells`: per variant, each run and
+// (with several) all of them.
+Rows ScoreRows(const std::vector<const SceneRun*>& runs,
+               std::vector<std::string> (*cells)(const VariantScore&) = Cells) {
+  Rows rows;
   for (size_t v = 0; v < ModelVariants().size(); ++v) {
     for (const SceneRun* r : runs) {
       std::vector<std::string> row = {ModelVariants()[v].name, r->name};
-      for (std::string& c : Cells(r->variants[v])) row.push_back(std::move(c));
+      for (std::string& c : cells(r->variants[v])) row.push_back(std::move(c));
       rows.push_back(row);
     }
     if (runs.size() > 1) {
       std::vector<std::string> row = {ModelVariants()[v].name, "all"};
-      for (std::string& c : Cells(TotalScore(runs, v))) row.push_back(std::move(c));
+      for (std::string& c : cells(TotalScore(runs, v))) row.push_back(std::move(c));
       rows.push_back(row);
     }
+  }
+  return rows;
+}
+
+// The scores table's heading: which ground truth its figures use (`t`: a variant's total score).
+std::string ScoresHeading(const VariantScore& t) {
+  const std::string left_out = std::to_string(t.uncertain) + " uncertain left out";
+  if (t.engine == "both") return "Against the consensus of Bullet and MuJoCo (both engines; " + left_out + ")";
+  if (t.engine == "mixed") return "Against each object's dynamic check (the consensus where both engines ran; " + left_out + ")";
+  if (t.engine.empty()) return "Against the dynamic check";
+  return "Against " + GroundTruthLabel(t.engine) + " (the run's one engine)";
+}
+
+// Engine both: the uncertain candidates' ids per object, one sentence.
+std::string UncertainList(const std::vector<const SceneRun*>& runs) {
+  std::string out = "Uncertain candidates (one engine holds, the other does not), left out of the consensus's "
+                    "figures, by candidate id:";
+  for (const SceneRun* r : runs) {
+    const std::vector<int> ids = UncertainIds(r->records);
+    out += " " + r->name + " (" + std::to_string(ids.size()) + ")" + (ids.empty() ? "" : ":");
+    for (size_t i = 0; i < ids.size(); ++i) out += (i ? ", " : " ") + std::to_string(ids[i]);
+    out += ";";
+  }
+  out.back() = '.';
+  return out;
+}
+
+// The firmness curve over all runs: the held counts, then each variant's precision / recall per threshold.
+std::vector<std::string> FirmnessColumns() {
+  std::vector<std::string> columns = {"variant"};
+  for (double t : FirmnessThresholds()) {
+    std::ostringstream c;
+    c << (t == 1.0 ? "firmness < " : "< ") << t << (t == 1.0 ? " (every hold)" : "");
+    columns.push_back(c.str());
+  }
+  return columns;
+}
+Rows FirmnessRows(const std::vector<const SceneRun*>& runs) {
+  Rows rows;
+  std::vector<std::string> held = {"held (P/R: precision/recall)"};
+  const VariantScore first = TotalScore(runs, 0);
+  for (const ConfusionMatrix& c : first.firmness) held.push_back(std::to_string(c.stable_held + c.unstable_held));
+  rows.push_back(held);
+  for (size_t v = 0; v < ModelVariants().size(); ++v) {
+    const VariantScore t = TotalScore(runs, v);
+    std::vector<std::string> row = {t.name};
+    for (const ConfusionMatrix& c : t.firmness) row.push_back(Fixed(c.Precision(), 2) + "/" + Fixed(c.Recall(), 2));
+    rows.push_back(row);
   }
   return rows;
 }
@@ -134,8 +216,12 @@ const char kMissesLegend[] =
     "dynamic check ended, relative to the object (right).";
 
 const char kLegend[] =
-    "Stable: the variant's quasistatic outcome `stable`; held: the run's dynamic verdict (one dynamic check, "
-    "shared by every variant: each variant is analysed on the same candidates and placements). TP / FP / FN / TN: "
+    "Stable: the variant's quasistatic outcome `stable`; held: the ground truth the heading names, from the run's "
+    "dynamic check (shared by every variant: each variant is analysed on the same candidates and placements). "
+    "With both engines the consensus holds a candidate when both engines hold it and drops it when neither does; "
+    "a candidate exactly one engine holds is uncertain: left out of TP / FP / FN / TN, precision, recall, "
+    "accuracy and the charts, counted as not held in %QS-S, the number of uncertain top grasps beside it; each "
+    "engine alone counts every candidate with that engine's verdict. TP / FP / FN / TN: "
     "stable and held / stable, not held / not stable, held / neither, over the candidates with a dynamic verdict. "
     "%QS-S: share of the variant's own top grasps (its ranking, planner.top) held, as in Table II. "
     "Held of robustness 1: stable grasps whose every pose sample stayed stable, and how many of them are held "
@@ -143,7 +229,14 @@ const char kLegend[] =
     "analysis (pose samples included), its median and its sum; * the run's own analysis, placement included; "
     "the others reuse its placements.";
 
-using Rows = std::vector<std::vector<std::string>>;
+const char kFirmnessLegend[] =
+    "Firmness of a hold: its motion over the hold as a fraction of the held limits (dynamics "
+    "held_displacement and held_rotation_deg, 2 cm and 20 deg by default), the larger of com displacement / "
+    "held_displacement and rotation / held_rotation_deg; with both engines, the larger of the two engines' "
+    "fractions. Every held verdict has firmness below 1. Each column counts as held only the holds firmer "
+    "than its threshold (the others as not held) and gives each variant's precision/recall over all objects "
+    "against that ground truth; the first column is the verdict as it is, the first row the held candidates "
+    "left at each threshold.";
 
 // A table with one header row of `columns`, as Markdown and as HTML (cells escaped).
 template <typename Columns>
@@ -195,19 +288,27 @@ std::string FidelityMarkdown(const std::vector<const SceneRun*>& runs) {
   }
   s << "Variants (`quasistatic:` overrides of each scene):\n\n";
   for (const ModelVariant& v : ModelVariants()) s << "- **" << v.name << "**: " << Overrides(v) << "\n";
-  s << "\n" << MarkdownTable(kColumns, ScoreRows(runs));
+  const VariantScore lead = TotalScore(runs, 0);
+  const std::string label = GroundTruthLabel(lead.engine);
+  s << "\nHeld: " << GroundTruthPhrase(runs) << ".\n";
+  s << "\n## " << ScoresHeading(lead) << "\n\n" << MarkdownTable(ScoreColumns(label), ScoreRows(runs));
+  if (lead.both_engines)
+    s << "\n" << UncertainList(runs) << "\n\n## Against each engine alone (uncertain candidates included)\n\n"
+      << MarkdownTable(kEngineColumns, ScoreRows(runs, EngineCells));
   // Table II's %QS-S of each variant's ranking, side by side.
-  s << "\n## %QS-S by variant (Table II)\n\n| variant |";
+  s << "\n## %QS-S by variant (Table II), against the " << label << "\n\n| variant |";
   for (const SceneRun* r : runs) s << " " << r->name << " |";
   s << "\n|---|";
   for (size_t i = 0; i < runs.size(); ++i) s << "---|";
   s << "\n";
   for (size_t v = 0; v < ModelVariants().size(); ++v) {
     s << "| " << ModelVariants()[v].name << " |";
-    for (const SceneRun* r : runs) s << " " << Percent(r->variants[v].top_held, r->variants[v].top) << " |";
+    for (const SceneRun* r : runs) s << " " << TopCell(r->variants[v]) << " |";
     s << "\n";
   }
   s << "\n" << kLegend << "\n";
+  s << "\n## Firmness curve, against the " << label << "\n\n" << kFirmnessLegend << "\n\n"
+    << MarkdownTable(FirmnessColumns(), FirmnessRows(runs));
   const std::vector<HeldChart> charts = HeldCharts(runs);
   if (!charts.empty()) {
     s << "\n## Held fraction against the continuous figures\n\n" << kChartsLegend << "\n";
@@ -228,7 +329,16 @@ std::string FidelityHtml(const std::vector<const SceneRun*>& runs) {
   }
   s << "<ul>";
   for (const ModelVariant& v : ModelVariants()) s << "<li><b>" << HtmlEscape(v.name) << "</b>: " << HtmlEscape(Overrides(v)) << "</li>";
-  s << "</ul>\n" << HtmlTable(kColumns, ScoreRows(runs)) << "<p>" << HtmlEscape(kLegend) << "</p>\n";
+  const VariantScore lead = TotalScore(runs, 0);
+  const std::string label = GroundTruthLabel(lead.engine);
+  s << "</ul>\n<p>" << HtmlEscape("Held: " + GroundTruthPhrase(runs) + ".") << "</p>\n<h3>"
+    << HtmlEscape(ScoresHeading(lead)) << "</h3>\n" << HtmlTable(ScoreColumns(label), ScoreRows(runs)) << "<p>"
+    << HtmlEscape(kLegend) << "</p>\n";
+  if (lead.both_engines)
+    s << "<p>" << HtmlEscape(UncertainList(runs)) << "</p>\n<h3>Against each engine alone (uncertain candidates "
+      << "included)</h3>\n" << HtmlTable(kEngineColumns, ScoreRows(runs, EngineCells));
+  s << "<h3>Firmness curve, against the " << HtmlEscape(label) << "</h3>\n<p>" << HtmlEscape(kFirmnessLegend)
+    << "</p>\n" << HtmlTable(FirmnessColumns(), FirmnessRows(runs));
   const std::vector<HeldChart> charts = HeldCharts(runs);
   if (!charts.empty()) {
     s << "<h3>Held fraction against the continuous figures</h3>\n<p>" << HtmlEscape(kChartsLegend) << "</p>\n<p>";

@@ -7,6 +7,7 @@
 #include "report/face_table.h"
 #include "experiment/fidelity.h"
 #include "report/fidelity_report.h"
+#include "report/ground_truth_text.h"
 #include "report/html_escape.h"
 #include "report/results_io.h"
 #include "report/text_format.h"
@@ -60,13 +61,15 @@ std::string ConfusionHtml(const std::vector<ReportScene>& scenes) {
   std::ostringstream s;
   s << "<table><tr><th>object</th><th>stable &amp; held</th><th>stable &amp; not held</th>"
        "<th>unstable &amp; held</th><th>unstable &amp; not held</th><th>precision</th><th>recall</th></tr>\n";
+  std::vector<const SceneRun*> runs;
   for (const ReportScene& rs : scenes) {
+    runs.push_back(rs.run);
     const ConfusionMatrix& c = rs.run->confusion;
     s << "<tr><td>" << HtmlEscape(rs.run->name) << "</td><td>" << c.stable_held << "</td><td>" << c.stable_dropped
       << "</td><td>" << c.unstable_held << "</td><td>" << c.unstable_dropped << "</td><td>" << Fixed(c.Precision(), 2)
       << "</td><td>" << Fixed(c.Recall(), 2) << "</td></tr>\n";
   }
-  s << "</table>\n";
+  s << "</table>\n<p>" << HtmlEscape("Held: " + GroundTruthPhrase(runs) + ".") << "</p>\n";
   return s.str();
 }
 

@@ -17,6 +17,21 @@ bool Ignored(const std::string& path, const std::string& key) {
   return key == "timing" || key == "software" || (path.empty() && key == "options");
 }
 
+// Keys a newer file may have where an older one does not: any parameter, and the figures added
+// since that are derived from others compared beside them (a hold's firmness from its motion; the
+// per-engine confusion matrices and the uncertain count of a run on both engines). A key present
+// in both files is compared like any other, and one the expected file has must be there.
+bool MayGain(const std::string& path, const std::string& key) {
+  if (path == "/parameters") return true;
+  if (key == "firmness") {
+    const std::string tail = "/dynamics";
+    const bool dynamics = path.size() >= tail.size() && path.compare(path.size() - tail.size(), tail.size(), tail) == 0;
+    return dynamics || path.find("/dynamics/engines/") != std::string::npos;
+  }
+  if (path == "/summary") return key == "confusion_bullet" || key == "confusion_mujoco";
+  return path == "/summary/confusion" && key == "uncertain";
+}
+
 struct Comparer {
   double tolerance;
   int max_lines;
@@ -43,7 +58,6 @@ struct Comparer {
       return;
     }
     if (e.is_object()) {
-      const bool may_gain = path == "/parameters";
       std::set<std::string> keys;
       for (auto it = e.begin(); it != e.end(); ++it) keys.insert(it.key());
       for (auto it = a.begin(); it != a.end(); ++it) keys.insert(it.key());
@@ -52,7 +66,7 @@ struct Comparer {
         const bool in_e = e.contains(k), in_a = a.contains(k);
         if (in_e && in_a) Compare(e[k], a[k], path + "/" + k);
         else if (in_e) Report(path + "/" + k + ": missing");
-        else if (!may_gain) Report(path + "/" + k + ": not expected");
+        else if (!MayGain(path, k)) Report(path + "/" + k + ": not expected");
       }
       return;
     }

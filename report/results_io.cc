@@ -13,6 +13,8 @@
 #include "core/actuation.h"
 #include "core/atomic_file.h"
 #include "core/scene_params.h"
+#include "experiment/ground_truth.h"
+#include "report/ground_truth_text.h"
 #include "report/text_format.h"
 
 namespace graspsim {
@@ -69,7 +71,7 @@ json QsJson(const Scene& scene, const QsResult& r) {
   return out;
 }
 
-json DynJson(const Scene& scene, const DynamicResult& d) {
+json DynJson(const Scene& scene, const DynamicsOptions& options, const DynamicResult& d) {
   json links = json::array();
   for (int l : d.touching_links) links.push_back(scene.hand.links[l].name);
   json out = {{"verdict", VerdictName(d.verdict)}, {"message", d.message}, {"displacement", d.displacement},
@@ -79,10 +81,12 @@ json DynJson(const Scene& scene, const DynamicResult& d) {
           {"final_object_in_palm", ToJson(d.final_object_in_palm)}, {"final_q", ToJson(d.final_q)},
           {"timing", {{"seconds", d.wall_seconds}, {"cpu_seconds", d.cpu_seconds}}}};
   if (!d.hold_direction.empty()) out["hold_direction"] = d.hold_direction;  // hold_test directions: the failed one
+  // A hold's motion as a fraction of the held limits (experiment/ground_truth.h; both engines: the larger).
+  if (d.verdict == DynamicResult::Verdict::kHeld) out["firmness"] = Firmness(d, options);
   // Engine both: each engine's own verdict and motion.
   if (!d.engines.empty()) {
     json engines = json::object();
-    for (const DynamicResult& e : d.engines) engines[e.engine] = DynJson(scene, e);
+    for (const DynamicResult& e : d.engines) engines[e.engine] = DynJson(scene, options, e);
     out["engines"] = engines;
   }
   return out;
@@ -170,7 +174,7 @@ std::string ResultsJson(const Scene& scene, const RunOptions& run_options, const
     json c = {{"id", r.candidate.id}, {"face", r.candidate.face}, {"roll_deg", r.candidate.roll_deg},
               {"approach", ToJson(r.candidate.approach)}, {"face_point", ToJson(r.candidate.face_point)},
               {"start", ToJson(r.candidate.start)}, {"rank", r.rank}, {"quasistatic", QsJson(scene, r.qs)}};
-    c["dynamics"] = r.has_dynamics ? DynJson(scene, r.dyn) : json(nullptr);
+    c["dynamics"] = r.has_dynamics ? DynJson(scene, run_options.dynamics, r.dyn) : json(nullptr);
     candidates.push_back(c);
   }
   json top = json::array();
@@ -224,6 +228,11 @@ std::string ResultsJson(const Scene& scene, const RunOptions& run_options, const
   out["summary"]["verdicts"] = verdicts;
   if (run.engines.checked > 0) {
     const EngineAgreement& e = run.engines;
+    // The confusion matrix is the consensus's, which leaves the uncertain candidates out; each
+    // engine's own beside it.
+    out["summary"]["confusion"]["uncertain"] = static_cast<int>(e.uncertain.size());
+    out["summary"]["confusion_bullet"] = ConfusionJson(e.confusion[0]);
+    out["summary"]["confusion_mujoco"] = ConfusionJson(e.confusion[1]);
     out["summary"]["engines"] = {
         {"checked", e.checked}, {"agree", e.agree}, {"agreement", e.Rate()}, {"uncertain", e.uncertain},
         {"held", {{"bullet", e.held[0]}, {"mujoco", e.held[1]}}}};
@@ -281,10 +290,7 @@ std::string Table2Markdown(const std::vector<const SceneRun*>& runs, bool dynami
   ConfusionMatrix total;
   for (const SceneRun* r : runs) {
     const ConfusionMatrix& c = r->confusion;
-    total.stable_held += c.stable_held;
-    total.stable_dropped += c.stable_dropped;
-    total.unstable_held += c.unstable_held;
-    total.unstable_dropped += c.unstable_dropped;
+    total += c;
     s << "| " << r->name << " | " << c.stable_held << " | " << c.stable_dropped << " | " << c.unstable_held
       << " | " << c.unstable_dropped << " | " << Fixed(c.Precision(), 2) << " | " << Fixed(c.Recall(), 2) << " |\n";
   }
@@ -292,7 +298,8 @@ std::string Table2Markdown(const std::vector<const SceneRun*>& runs, bool dynami
     s << "| all | " << total.stable_held << " | " << total.stable_dropped << " | " << total.unstable_held << " | "
       << total.unstable_dropped << " | " << Fixed(total.Precision(), 2) << " | " << Fixed(total.Recall(), 2) << " |\n";
   s << "\nStable: quasistatic outcome `stable` (no slip, no push-away, final QP feasible, epsilon >= "
-       "epsilon_min). Held: the Bullet check's verdict `held`.\n";
+       "epsilon_min). Held: "
+    << GroundTruthPhrase(runs) << ".\n";
   s << "\n## Held per approach face (held / checked)\n\n| object |";
   for (const std::string& f : BoxFaces()) s << " " << f << " |";
   s << "\n|---|---|---|---|---|---|---|\n";

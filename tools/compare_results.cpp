@@ -2,7 +2,9 @@
 //
 //   compare_results EXPECTED.json ACTUAL.json [--tolerance REL]
 //
-// Timings and the software version are not compared; the parameters object may gain keys.
+// Timings and the software version are not compared; the parameters object may gain keys, and
+// so may the derived figures added since (report/results_compare.h): a held verdict's firmness,
+// a two-engine run's per-engine confusion matrices and uncertain count.
 // Prints each difference with its JSON path. Exit codes: 0 the same, 3 different, 2 bad input.
 #include <CLI/CLI.hpp>
 

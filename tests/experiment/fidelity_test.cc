@@ -1,12 +1,14 @@
 // The model variants of the fidelity report (experiment/fidelity.h): the table's names and what
-// each variant's options resolve to, the overrides the table may not hold, and which misses are
-// collected.
+// each variant's options resolve to, the overrides the table may not hold, which misses are
+// collected, and the scores under each ground truth (experiment/ground_truth.h) with the
+// firmness curve, on hand-made records.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
 #include "quasistatic/qs_model.h"
 #include "experiment/fidelity.h"
+#include "experiment/ground_truth.h"
 
 namespace graspsim {
 namespace {
@@ -108,6 +110,140 @@ TEST(FidelityTest, TheFirstMissesAreTakenInRankingOrderAndFromTheFirmestHold) {
   CollectVerdictMisses(pointers, records, {3, 1, 2, 0, 7}, &t);
   EXPECT_EQ(t.stable_dropped.size(), 3u);
   EXPECT_EQ(t.stable_dropped.back().record, 0);
+}
+
+// One engine's result: its verdict and motion over the hold.
+DynamicResult EngineResult(const char* engine, bool held, double displacement, double rotation_deg) {
+  DynamicResult d;
+  d.engine = engine;
+  d.verdict = held ? DynamicResult::Verdict::kHeld : DynamicResult::Verdict::kDropped;
+  d.displacement = displacement;
+  d.rotation_deg = rotation_deg;
+  return d;
+}
+
+// Six records run on both engines, two of them uncertain; the answers worked out by hand below.
+struct BothEngines {
+  //  record:     0                 1          2        3                  4          5
+  //  stable:     yes               yes        yes      no                 no         no
+  //  Bullet:     held 2 mm, 2 deg  held       dropped  held 1 mm, 1 deg   dropped    dropped
+  //  MuJoCo:     held 16 mm, 4 deg dropped    dropped  held 0.4 mm, 3 deg held       dropped
+  //  consensus:  held              uncertain  dropped  held               uncertain  dropped
+  //  firmness:   max(0.1, 0.1, 0.8, 0.2) = 0.8 (marginal)  record 3: max(0.05, 0.05, 0.02, 0.15) = 0.15
+  std::vector<QsResult> results = std::vector<QsResult>(6);
+  std::vector<CandidateRecord> records = std::vector<CandidateRecord>(6);
+  std::vector<const QsResult*> pointers;
+  BothEngines() {  // not copied: `pointers` point into `results`
+    const bool stable[] = {true, true, true, false, false, false};
+    const bool bullet[] = {true, true, false, true, false, false};
+    const bool mujoco[] = {true, false, false, true, true, false};
+    const double motion[6][4] = {{0.002, 2.0, 0.016, 4.0}, {0.001, 1.0, 0.05, 90.0}, {0.05, 30.0, 0.05, 40.0},
+                                 {0.001, 1.0, 0.0004, 3.0}, {0.05, 60.0, 0.003, 2.0}, {0.05, 90.0, 0.05, 90.0}};
+    for (int i = 0; i < 6; ++i) {
+      results[i].outcome = stable[i] ? QsOutcome::kStable : QsOutcome::kSlip;
+      records[i].candidate.id = 100 + i;
+      records[i].has_dynamics = true;
+      const DynamicResult b = EngineResult("bullet", bullet[i], motion[i][0], motion[i][1]);
+      const DynamicResult m = EngineResult("mujoco", mujoco[i], motion[i][2], motion[i][3]);
+      DynamicResult& d = records[i].dyn;
+      d = b;  // the top-level figures are Bullet's, as CombineEngines writes them
+      d.engine = "both";
+      d.verdict = bullet[i] != mujoco[i] ? DynamicResult::Verdict::kUncertain : b.verdict;
+      d.engines = {b, m};
+    }
+    for (const QsResult& r : results) pointers.push_back(&r);
+  }
+};
+
+void ExpectMatrix(const ConfusionMatrix& c, int tp, int fp, int fn, int tn, const std::string& what) {
+  EXPECT_EQ(c.stable_held, tp) << what;
+  EXPECT_EQ(c.stable_dropped, fp) << what;
+  EXPECT_EQ(c.unstable_held, fn) << what;
+  EXPECT_EQ(c.unstable_dropped, tn) << what;
+}
+
+TEST(GroundTruthTest, TheConsensusLeavesTheUncertainOutAndEachEngineCountsThem) {
+  const BothEngines b;
+  EXPECT_EQ(LeadTruth(b.records[0]), Truth::kHeld);
+  EXPECT_EQ(LeadTruth(b.records[1]), Truth::kUncertain);
+  EXPECT_EQ(LeadTruth(b.records[2]), Truth::kNotHeld);
+  EXPECT_EQ(EngineTruth(b.records[1], 0), Truth::kHeld);
+  EXPECT_EQ(EngineTruth(b.records[1], 1), Truth::kNotHeld);
+  EXPECT_EQ(UncertainIds(b.records), (std::vector<int>{101, 104}));
+  // The variant ranks records 0 and 1 (its top two): one held, one uncertain.
+  const VariantScore s = ScoreVariant("v", b.pointers, b.records, {0, 1}, DynamicsOptions());
+  EXPECT_EQ(s.engine, "both");
+  EXPECT_TRUE(s.both_engines);
+  EXPECT_EQ(s.stable, 3);
+  EXPECT_EQ(s.uncertain, 2);
+  // The consensus over records 0, 2, 3, 5: TP 0, FP 2, FN 3, TN 5.
+  ExpectMatrix(s.confusion, 1, 1, 1, 1, "consensus");
+  EXPECT_DOUBLE_EQ(s.confusion.Precision(), 0.5);
+  EXPECT_DOUBLE_EQ(s.confusion.Recall(), 0.5);
+  EXPECT_DOUBLE_EQ(s.Accuracy(), 0.5);
+  // Bullet holds 0, 1, 3: TP 0 1, FP 2, FN 3, TN 4 5.
+  ExpectMatrix(s.per_engine[0], 2, 1, 1, 2, "Bullet");
+  // MuJoCo holds 0, 3, 4: TP 0, FP 1 2, FN 3 4, TN 5.
+  ExpectMatrix(s.per_engine[1], 1, 2, 2, 1, "MuJoCo");
+  EXPECT_EQ(s.top, 2);
+  EXPECT_EQ(s.top_held, 1);
+  EXPECT_EQ(s.top_uncertain, 1);
+  // The misses leave the uncertain out: stable and dropped is record 2 only, held and unstable 3 only.
+  VariantScore m;
+  CollectVerdictMisses(b.pointers, b.records, {1, 2, 0}, &m);
+  ASSERT_EQ(m.stable_dropped.size(), 1u);
+  EXPECT_EQ(m.stable_dropped[0].record, 2);
+  ASSERT_EQ(m.unstable_held.size(), 1u);
+  EXPECT_EQ(m.unstable_held[0].record, 3);
+}
+
+TEST(GroundTruthTest, FirmnessIsTheLargerFractionOfTheHeldLimits) {
+  const DynamicsOptions o;  // 2 cm, 20 deg
+  EXPECT_DOUBLE_EQ(Firmness(EngineResult("bullet", true, 0.01, 5.0), o), 0.5);    // the displacement's
+  EXPECT_DOUBLE_EQ(Firmness(EngineResult("bullet", true, 0.002, 15.0), o), 0.75); // the rotation's
+  DynamicsOptions strict = o;
+  strict.held_displacement = 0.01;
+  EXPECT_DOUBLE_EQ(Firmness(EngineResult("bullet", true, 0.002, 1.0), strict), 0.2);  // read from the options
+  const BothEngines b;
+  EXPECT_DOUBLE_EQ(Firmness(b.records[0].dyn, o), 0.8);  // MuJoCo's 16 mm, though Bullet's is 0.1
+  EXPECT_DOUBLE_EQ(Firmness(b.records[3].dyn, o), 0.15); // MuJoCo's 3 deg
+}
+
+TEST(GroundTruthTest, TheFirmnessCurveDropsTheMarginalHold) {
+  const BothEngines b;
+  const VariantScore s = ScoreVariant("v", b.pointers, b.records, {}, DynamicsOptions());
+  ASSERT_EQ(FirmnessThresholds(), (std::vector<double>{1.0, 0.5, 0.25, 0.1, 0.05}));
+  ASSERT_EQ(s.firmness.size(), 5u);
+  // Threshold 1: the consensus as it is.
+  ExpectMatrix(s.firmness[0], 1, 1, 1, 1, "firmness < 1");
+  // Record 0 (0.8) no longer counts as held from 0.5 on: a false positive; record 3 (0.15) stays held.
+  ExpectMatrix(s.firmness[1], 0, 2, 1, 1, "firmness < 0.5");
+  ExpectMatrix(s.firmness[2], 0, 2, 1, 1, "firmness < 0.25");
+  // From 0.1 on record 3 is not held either: a true negative.
+  ExpectMatrix(s.firmness[3], 0, 2, 0, 2, "firmness < 0.1");
+  ExpectMatrix(s.firmness[4], 0, 2, 0, 2, "firmness < 0.05");
+}
+
+TEST(GroundTruthTest, OneEngineIsItsOwnGroundTruth) {
+  // The same six records on Bullet alone: its verdicts are the ground truth, nothing is uncertain.
+  BothEngines b;
+  for (CandidateRecord& r : b.records) {
+    const DynamicResult bullet = r.dyn.engines[0];
+    r.dyn = bullet;
+  }
+  const VariantScore s = ScoreVariant("v", b.pointers, b.records, {0, 1}, DynamicsOptions());
+  EXPECT_EQ(s.engine, "bullet");
+  EXPECT_FALSE(s.both_engines);
+  EXPECT_EQ(s.uncertain, 0);
+  ExpectMatrix(s.confusion, 2, 1, 1, 2, "Bullet alone");
+  ExpectMatrix(s.per_engine[0], 0, 0, 0, 0, "no per-engine matrix");
+  EXPECT_EQ(s.top_held, 2);
+  EXPECT_EQ(s.top_uncertain, 0);
+  // Bullet's own firmness: record 0 0.1 (2 deg), records 1 and 3 0.05 (1 deg; 1 mm): all below
+  // 0.25, record 0 not below 0.1, none below 0.05.
+  ExpectMatrix(s.firmness[2], 2, 1, 1, 2, "firmness < 0.25");
+  ExpectMatrix(s.firmness[3], 1, 2, 1, 2, "firmness < 0.1");
+  ExpectMatrix(s.firmness[4], 0, 3, 0, 3, "firmness < 0.05");
 }
 
 }  // namespace
