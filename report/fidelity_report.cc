@@ -135,7 +135,7 @@ std::vector<std::string> FirmnessColumns() {
 }
 Rows FirmnessRows(const std::vector<const SceneRun*>& runs) {
   Rows rows;
-  std::vector<std::string> held = {"held (P/R: precision/recall)"};
+  std::vector<std::string> held = {"held candidates"};
   const VariantScore first = TotalScore(runs, 0);
   for (const ConfusionMatrix& c : first.firmness) held.push_back(std::to_string(c.stable_held + c.unstable_held));
   rows.push_back(held);
@@ -218,16 +218,31 @@ const char kMissesLegend[] =
 const char kLegend[] =
     "Stable: the variant's quasistatic outcome `stable`; held: the ground truth the heading names, from the run's "
     "dynamic check (shared by every variant: each variant is analysed on the same candidates and placements). "
-    "With both engines the consensus holds a candidate when both engines hold it and drops it when neither does; "
-    "a candidate exactly one engine holds is uncertain: left out of TP / FP / FN / TN, precision, recall, "
-    "accuracy and the charts, counted as not held in %QS-S, the number of uncertain top grasps beside it; each "
-    "engine alone counts every candidate with that engine's verdict. TP / FP / FN / TN: "
+    "TP / FP / FN / TN: "
     "stable and held / stable, not held / not stable, held / neither, over the candidates with a dynamic verdict. "
     "%QS-S: share of the variant's own top grasps (its ranking, planner.top) held, as in Table II. "
     "Held of robustness 1: stable grasps whose every pose sample stayed stable, and how many of them are held "
     "(variants with pose samples only). Median/candidate and QS CPU: per-candidate time of the variant's "
     "analysis (pose samples included), its median and its sum; * the run's own analysis, placement included; "
     "the others reuse its placements.";
+
+// With both engines, after kLegend.
+const char kConsensusLegend[] =
+    "With both engines the consensus holds a candidate when both engines hold it and drops it when neither does; "
+    "a candidate exactly one engine holds is uncertain: left out of TP / FP / FN / TN, precision, recall, "
+    "accuracy, the firmness curve and the charts, counted as not held in %QS-S, the number of uncertain top "
+    "grasps beside it. Each engine alone counts every candidate with that engine's verdict.";
+
+// The legend of the scores: kLegend, and with both engines (or some) kConsensusLegend.
+std::string Legend(const VariantScore& lead) {
+  return std::string(kLegend) + (lead.both_engines || lead.engine == "mixed" ? std::string(" ") + kConsensusLegend : "");
+}
+
+// "the consensus", "Bullet", "MuJoCo", "the dynamic check": the ground truth in "against ...".
+std::string Against(const std::string& engine) {
+  const std::string label = GroundTruthLabel(engine);
+  return engine == "bullet" || engine == "mujoco" ? label : "the " + label;
+}
 
 const char kFirmnessLegend[] =
     "Firmness of a hold: its motion over the hold as a fraction of the held limits (dynamics "
@@ -296,7 +311,7 @@ std::string FidelityMarkdown(const std::vector<const SceneRun*>& runs) {
     s << "\n" << UncertainList(runs) << "\n\n## Against each engine alone (uncertain candidates included)\n\n"
       << MarkdownTable(kEngineColumns, ScoreRows(runs, EngineCells));
   // Table II's %QS-S of each variant's ranking, side by side.
-  s << "\n## %QS-S by variant (Table II), against the " << label << "\n\n| variant |";
+  s << "\n## %QS-S by variant (Table II), against " << Against(lead.engine) << "\n\n| variant |";
   for (const SceneRun* r : runs) s << " " << r->name << " |";
   s << "\n|---|";
   for (size_t i = 0; i < runs.size(); ++i) s << "---|";
@@ -306,8 +321,8 @@ std::string FidelityMarkdown(const std::vector<const SceneRun*>& runs) {
     for (const SceneRun* r : runs) s << " " << TopCell(r->variants[v]) << " |";
     s << "\n";
   }
-  s << "\n" << kLegend << "\n";
-  s << "\n## Firmness curve, against the " << label << "\n\n" << kFirmnessLegend << "\n\n"
+  s << "\n" << Legend(lead) << "\n";
+  s << "\n## Firmness curve, against " << Against(lead.engine) << "\n\n" << kFirmnessLegend << "\n\n"
     << MarkdownTable(FirmnessColumns(), FirmnessRows(runs));
   const std::vector<HeldChart> charts = HeldCharts(runs);
   if (!charts.empty()) {
@@ -333,11 +348,11 @@ std::string FidelityHtml(const std::vector<const SceneRun*>& runs) {
   const std::string label = GroundTruthLabel(lead.engine);
   s << "</ul>\n<p>" << HtmlEscape("Held: " + GroundTruthPhrase(runs) + ".") << "</p>\n<h3>"
     << HtmlEscape(ScoresHeading(lead)) << "</h3>\n" << HtmlTable(ScoreColumns(label), ScoreRows(runs)) << "<p>"
-    << HtmlEscape(kLegend) << "</p>\n";
+    << HtmlEscape(Legend(lead)) << "</p>\n";
   if (lead.both_engines)
     s << "<p>" << HtmlEscape(UncertainList(runs)) << "</p>\n<h3>Against each engine alone (uncertain candidates "
       << "included)</h3>\n" << HtmlTable(kEngineColumns, ScoreRows(runs, EngineCells));
-  s << "<h3>Firmness curve, against the " << HtmlEscape(label) << "</h3>\n<p>" << HtmlEscape(kFirmnessLegend)
+  s << "<h3>Firmness curve, against " << HtmlEscape(Against(lead.engine)) << "</h3>\n<p>" << HtmlEscape(kFirmnessLegend)
     << "</p>\n" << HtmlTable(FirmnessColumns(), FirmnessRows(runs));
   const std::vector<HeldChart> charts = HeldCharts(runs);
   if (!charts.empty()) {

@@ -22,11 +22,12 @@ std::string GroundTruthPhrase(const std::vector<const SceneRun*>& runs) {
       engine = engine.empty() || engine == e ? e : "mixed";
     }
   }
-  const std::string left_out = std::to_string(uncertain) + " uncertain candidate" + (uncertain == 1 ? "" : "s") +
-                               " (one engine holds, the other does not) left out";
-  if (engine == "both") return "the consensus of Bullet and MuJoCo, both engines hold (" + left_out + ")";
+  const std::string left_out = "the " + std::to_string(uncertain) + " uncertain candidate" +
+                               (uncertain == 1 ? ", held by one engine only, is" : "s, held by one engine only, are") +
+                               " left out";
+  if (engine == "both") return "both engines hold (the consensus of Bullet and MuJoCo); " + left_out;
   if (engine == "mixed")
-    return "each object's dynamic check, the consensus of Bullet and MuJoCo where both ran (" + left_out +
+    return "each object's dynamic check: both engines hold where both ran (" + left_out +
            "), else the one engine's verdict `held`";
   if (engine == "bullet" || engine == "mujoco") return GroundTruthLabel(engine) + "'s verdict `held`";
   return "the dynamic check's verdict `held`";

@@ -1,10 +1,12 @@
-// The fidelity report's pages (report/fidelity_report.h): the robust variant's misses listed, and
-// what the report says without variants.
+// The fidelity report's pages (report/fidelity_report.h): the robust variant's misses listed, what
+// the report says without variants, and its tables under each ground truth with the firmness
+// curve, on hand-made records.
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "experiment/fidelity.h"
+#include "experiment/ground_truth.h"
 #include "report/fidelity_report.h"
 
 namespace graspsim {
@@ -60,6 +62,96 @@ TEST(FidelityTest, WithoutVariantsTheReportSaysWhatItNeeds) {
   run.name = "box";
   const std::string md = FidelityMarkdown({&run});
   EXPECT_NE(md.find("needs the dynamic check of every candidate"), std::string::npos) << md;
+}
+
+DynamicResult EngineResult(const char* engine, bool held, double displacement, double rotation_deg) {
+  DynamicResult d;
+  d.engine = engine;
+  d.verdict = held ? DynamicResult::Verdict::kHeld : DynamicResult::Verdict::kDropped;
+  d.displacement = displacement;
+  d.rotation_deg = rotation_deg;
+  return d;
+}
+
+// A run of six candidates on both engines (tests/experiment/fidelity_test.cc works the same
+// records by hand): stable 100-102; Bullet holds 100, 101, 103; MuJoCo 100, 103, 104, so 101 and
+// 104 are uncertain; 100's hold has firmness 0.8 (MuJoCo's 16 mm), 103's 0.15 (MuJoCo's 3 deg).
+// Every variant scores the same verdicts; the top grasps are 100 and 101.
+struct BothEnginesRun {
+  SceneRun run;
+  std::vector<QsResult> results = std::vector<QsResult>(6);
+  explicit BothEnginesRun(bool both) {
+    const bool stable[] = {true, true, true, false, false, false};
+    const bool bullet[] = {true, true, false, true, false, false};
+    const bool mujoco[] = {true, false, false, true, true, false};
+    const double motion[6][4] = {{0.002, 2.0, 0.016, 4.0}, {0.001, 1.0, 0.05, 90.0}, {0.05, 30.0, 0.05, 40.0},
+                                 {0.001, 1.0, 0.0004, 3.0}, {0.05, 60.0, 0.003, 2.0}, {0.05, 90.0, 0.05, 90.0}};
+    run.name = "box";
+    run.records.resize(6);
+    std::vector<const QsResult*> pointers;
+    for (int i = 0; i < 6; ++i) {
+      results[i].outcome = stable[i] ? QsOutcome::kStable : QsOutcome::kSlip;
+      pointers.push_back(&results[i]);
+      CandidateRecord& r = run.records[i];
+      r.candidate.id = 100 + i;
+      r.has_dynamics = true;
+      const DynamicResult b = EngineResult("bullet", bullet[i], motion[i][0], motion[i][1]);
+      r.dyn = b;
+      if (!both) continue;
+      r.dyn.engine = "both";
+      r.dyn.verdict = bullet[i] != mujoco[i] ? DynamicResult::Verdict::kUncertain : b.verdict;
+      r.dyn.engines = {b, EngineResult("mujoco", mujoco[i], motion[i][2], motion[i][3])};
+    }
+    for (const ModelVariant& v : ModelVariants())
+      run.variants.push_back(ScoreVariant(v.name, pointers, run.records, {0, 1}, DynamicsOptions()));
+  }
+};
+
+TEST(FidelityTest, WithBothEnginesTheTablesNameTheirGroundTruth) {
+  const BothEnginesRun b(true);
+  const std::string md = FidelityMarkdown({&b.run});
+  EXPECT_NE(md.find("## Against the consensus of Bullet and MuJoCo (both engines; 2 uncertain left out)"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("| TP / FP / FN / TN (consensus) | precision (consensus) | recall (consensus) |"),
+            std::string::npos) << md;
+  // The consensus over 100, 102, 103, 105: one of each; %QS-S: 100 held, 101 uncertain.
+  EXPECT_NE(md.find("| paper | box | 3 | 1 / 1 / 1 / 1 | 0.50 | 0.50 | 0.50 | 50% (1/2), 1 uncertain |"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("box (2): 101, 104."), std::string::npos) << md;
+  EXPECT_NE(md.find("Held: both engines hold (the consensus of Bullet and MuJoCo); the 2 uncertain candidates, "
+                    "held by one engine only, are left out."),
+            std::string::npos) << md;
+  // Each engine alone, the uncertain included: Bullet 2 / 1 / 1 / 2, MuJoCo 1 / 2 / 2 / 1.
+  EXPECT_NE(md.find("## Against each engine alone"), std::string::npos) << md;
+  EXPECT_NE(md.find("| precision (Bullet) | recall (Bullet) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| robust | box | 2 / 1 / 1 / 2 | 0.67 | 0.67 | 1 / 2 / 2 / 1 | 0.33 | 0.33 |"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("| paper | 50% (1/2), 1 uncertain |"), std::string::npos) << md;  // %QS-S by variant
+  // The firmness curve: 100 (0.8) drops out at 0.5, 103 (0.15) at 0.1.
+  EXPECT_NE(md.find("## Firmness curve, against the consensus"), std::string::npos) << md;
+  EXPECT_NE(md.find("| variant | firmness < 1 (every hold) | < 0.5 | < 0.25 | < 0.1 | < 0.05 |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| held candidates | 2 | 1 | 1 | 0 | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| paper | 0.50/0.50 | 0.00/0.00 | 0.00/0.00 | 0.00/0.00 | 0.00/0.00 |"), std::string::npos)
+      << md;
+  const std::string html = FidelityHtml({&b.run});
+  EXPECT_NE(html.find("<th>precision (MuJoCo)</th>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<th>recall (consensus)</th>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<h3>Firmness curve, against the consensus</h3>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<td>held candidates</td><td>2</td><td>1</td>"), std::string::npos) << html;
+}
+
+TEST(FidelityTest, WithOneEngineTheTablesSayWhich) {
+  const BothEnginesRun b(false);  // Bullet's verdicts only: held 100, 101, 103
+  const std::string md = FidelityMarkdown({&b.run});
+  EXPECT_NE(md.find("## Against Bullet (the run's one engine)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| paper | box | 3 | 2 / 1 / 1 / 2 | 0.67 | 0.67 | 0.67 | 100% (2/2) |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("precision (Bullet)"), std::string::npos) << md;
+  EXPECT_EQ(md.find("uncertain"), std::string::npos) << md;  // neither the list nor the engines' table
+  EXPECT_EQ(md.find("each engine alone"), std::string::npos) << md;
+  EXPECT_NE(md.find("## Firmness curve, against Bullet"), std::string::npos) << md;
+  EXPECT_NE(md.find("Held: Bullet's verdict `held`."), std::string::npos) << md;
 }
 
 }  // namespace

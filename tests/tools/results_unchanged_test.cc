@@ -41,6 +41,34 @@ TEST(ResultsCompareTest, IgnoresTimingsAndVersionAndFindsRealDifferences) {
   EXPECT_THROW(CompareResults(a, "{not json"), std::invalid_argument);
 }
 
+// The figures added since a file was written (a held verdict's firmness, a two-engine run's
+// per-engine confusion matrices and uncertain count) may be absent from the expected file; where
+// both have them they are compared, and nowhere else may a key be gained.
+TEST(ResultsCompareTest, DerivedFiguresMayBeGainedAndAreComparedWhereBothHaveThem) {
+  const std::string old_file = R"({"summary": {"confusion": {"stable_held": 1}},
+      "candidates": [{"dynamics": {"verdict": "held", "engines": {"bullet": {"verdict": "held"}}}}]})";
+  const std::string gained = R"({"summary": {"confusion": {"stable_held": 1, "uncertain": 2},
+        "confusion_bullet": {"stable_held": 1}, "confusion_mujoco": {"stable_held": 0}},
+      "candidates": [{"dynamics": {"verdict": "held", "firmness": 0.25,
+                                   "engines": {"bullet": {"verdict": "held", "firmness": 0.25}}}}]})";
+  EXPECT_TRUE(CompareResults(old_file, gained).empty());
+  // Present in both: compared.
+  std::string other = gained;
+  other.replace(other.find("0.25"), 4, "0.50");
+  const std::vector<std::string> d = CompareResults(gained, other);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0], "/candidates/0/dynamics/firmness: 0.25 != 0.5");
+  // In the expected file and not the actual one: missing.
+  EXPECT_EQ(CompareResults(gained, old_file).size(), 5u);
+  // Gained anywhere else: not expected.
+  const std::string elsewhere = R"({"summary": {"confusion": {"stable_held": 1}, "uncertain": 2},
+      "candidates": [{"firmness": 0.1, "dynamics": {"verdict": "held", "engines": {"bullet": {"verdict": "held"}}}}]})";
+  const std::vector<std::string> e = CompareResults(old_file, elsewhere);
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_EQ(e[0], "/candidates/0/firmness: not expected");
+  EXPECT_EQ(e[1], "/summary/uncertain: not expected");
+}
+
 TEST(ResultsUnchangedTest, MugFirst60AsBefore) {
   // Sanitized builds use another optimisation level; bit-identity is a property of the release build.
   if (std::getenv("GRASPSIM_SANITIZED")) GTEST_SKIP() << "compared in the release build only";

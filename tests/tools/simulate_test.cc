@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -60,6 +61,16 @@ TEST(SimulateTest, EndToEndFilesExistParseAndAgree) {
     if (outcome != "no_contact") touching++;
     if (outcome == "stable") stable++;
     if (!c["dynamics"].is_null() && c["dynamics"]["verdict"] == "held") held++;
+    // A held verdict's firmness, the larger of its motion's fractions of 2 cm and 20 deg, in [0, 1).
+    if (!c["dynamics"].is_null() && c["dynamics"]["verdict"] == "held") {
+      const json& d = c["dynamics"];
+      ASSERT_TRUE(d.contains("firmness")) << d.dump();
+      EXPECT_DOUBLE_EQ(d["firmness"].get<double>(),
+                       std::max(d["displacement"].get<double>() / 0.02, d["rotation_deg"].get<double>() / 20.0));
+      EXPECT_LT(d["firmness"].get<double>(), 1.0);
+    } else if (!c["dynamics"].is_null()) {
+      EXPECT_FALSE(c["dynamics"].contains("firmness"));
+    }
   }
   EXPECT_EQ(summary["G"].get<int>(), touching);
   EXPECT_EQ(summary["dynamics_held"].get<int>(), held);
@@ -165,6 +176,39 @@ TEST(SimulateTest, EngineBothKeepsEachEngineAndCountsAgreement) {
   EXPECT_EQ(s["checked"].get<int>(), checked);
   EXPECT_EQ(s["agree"].get<int>(), agree);
   EXPECT_EQ(s["uncertain"].get<std::vector<int>>(), uncertain);
+  // The confusion matrix is the consensus's, the uncertain left out; each engine's own beside it
+  // counts every candidate checked.
+  const json& summary = results["summary"];
+  EXPECT_EQ(summary["confusion"]["uncertain"].get<int>(), static_cast<int>(uncertain.size()));
+  auto total = [](const json& c) {
+    return c["stable_held"].get<int>() + c["stable_not_held"].get<int>() + c["unstable_held"].get<int>() +
+           c["unstable_not_held"].get<int>();
+  };
+  EXPECT_EQ(total(summary["confusion"]), checked - static_cast<int>(uncertain.size()));
+  EXPECT_EQ(total(summary["confusion_bullet"]), checked);
+  EXPECT_EQ(total(summary["confusion_mujoco"]), checked);
+  // Firmness: each held verdict's motion as a fraction of 2 cm and 20 deg; the consensus's the
+  // larger of the two engines'.
+  auto fraction = [](const json& d) {
+    return std::max(d["displacement"].get<double>() / 0.02, d["rotation_deg"].get<double>() / 20.0);
+  };
+  for (const json& c : results["candidates"]) {
+    if (c["dynamics"].is_null()) continue;
+    const json& d = c["dynamics"];
+    EXPECT_EQ(d.contains("firmness"), d["verdict"] == "held") << d.dump();
+    if (d.contains("firmness")) {
+      EXPECT_DOUBLE_EQ(d["firmness"].get<double>(),
+                       std::max(fraction(d["engines"]["bullet"]), fraction(d["engines"]["mujoco"])));
+    }
+    for (const char* engine : {"bullet", "mujoco"}) {
+      const json& e = d["engines"][engine];
+      EXPECT_EQ(e.contains("firmness"), e["verdict"] == "held") << e.dump();
+      if (e.contains("firmness")) {
+        EXPECT_DOUBLE_EQ(e["firmness"].get<double>(), fraction(e));
+        EXPECT_LT(e["firmness"].get<double>(), 1.0);
+      }
+    }
+  }
   EXPECT_NE(ReadFile(out + "/box/table2.md").find("Bullet against MuJoCo"), std::string::npos);
   EXPECT_NE(log.find("engines: held bullet"), std::string::npos) << log;
   EXPECT_EQ(RunSimulate("--scene " + kBoxScene + " --engine dart --check", &log), 2) << log;
