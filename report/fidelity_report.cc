@@ -25,9 +25,9 @@ std::string Overrides(const ModelVariant& v) {
   return out;
 }
 
-// %QS-S of the variant's top grasps; with both engines, how many of them are uncertain beside it.
+// %QS-S of the variant's top grasps, and how many of them are uncertain where there are any.
 std::string TopCell(const VariantScore& s) {
-  return Percent(s.top_held, s.top) + (s.both_engines ? ", " + std::to_string(s.top_uncertain) + " uncertain" : "");
+  return Percent(s.top_held, s.top) + (s.top_uncertain > 0 ? ", " + std::to_string(s.top_uncertain) + " uncertain" : "");
 }
 
 std::string MatrixCell(const ConfusionMatrix& c) {
@@ -231,7 +231,7 @@ const char kConsensusLegend[] =
     "With both engines the consensus holds a candidate when both engines hold it and drops it when neither does; "
     "a candidate exactly one engine holds is uncertain: left out of TP / FP / FN / TN, precision, recall, "
     "accuracy, the firmness curve and the charts, counted as not held in %QS-S, the number of uncertain top "
-    "grasps beside it. Each engine alone counts every candidate with that engine's verdict.";
+    "grasps beside it where there are any. Each engine alone counts every candidate with that engine's verdict.";
 
 // The legend of the scores: kLegend, and with both engines (or some) kConsensusLegend.
 std::string Legend(const VariantScore& lead) {
