@@ -75,17 +75,17 @@ double ConfusionMatrix::Precision() const {
   return p > 0 ? static_cast<double>(stable_held) / p : 0.0;
 }
 
+double ConfusionMatrix::Recall() const {
+  const int p = stable_held + unstable_held;
+  return p > 0 ? static_cast<double>(stable_held) / p : 0.0;
+}
+
 ConfusionMatrix& ConfusionMatrix::operator+=(const ConfusionMatrix& o) {
   stable_held += o.stable_held;
   stable_dropped += o.stable_dropped;
   unstable_held += o.unstable_held;
   unstable_dropped += o.unstable_dropped;
   return *this;
-}
-
-double ConfusionMatrix::Recall() const {
-  const int p = stable_held + unstable_held;
-  return p > 0 ? static_cast<double>(stable_held) / p : 0.0;
 }
 
 double SceneRun::GSuccess() const { return num_dyn_checked > 0 ? double(num_dyn_held) / num_dyn_checked : 0.0; }

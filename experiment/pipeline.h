@@ -49,7 +49,9 @@ struct ConfusionMatrix {
   double Precision() const;
   double Recall() const;
   int Total() const { return stable_held + stable_dropped + unstable_held + unstable_dropped; }
-  void Add(bool stable, bool held) { (stable ? (held ? stable_held : stable_dropped) : (held ? unstable_held : unstable_dropped))++; }
+  void Add(bool stable, bool held) {
+    (stable ? (held ? stable_held : stable_dropped) : (held ? unstable_held : unstable_dropped))++;
+  }
   ConfusionMatrix& operator+=(const ConfusionMatrix& o);
 };
 

@@ -27,7 +27,8 @@ std::string Overrides(const ModelVariant& v) {
 
 // %QS-S of the variant's top grasps, and how many of them are uncertain where there are any.
 std::string TopCell(const VariantScore& s) {
-  return Percent(s.top_held, s.top) + (s.top_uncertain > 0 ? ", " + std::to_string(s.top_uncertain) + " uncertain" : "");
+  const std::string uncertain = ", " + std::to_string(s.top_uncertain) + " uncertain";
+  return Percent(s.top_held, s.top) + (s.top_uncertain > 0 ? uncertain : "");
 }
 
 std::string MatrixCell(const ConfusionMatrix& c) {
@@ -104,7 +105,8 @@ Rows ScoreRows(const std::vector<const SceneRun*>& runs,
 std::string ScoresHeading(const VariantScore& t) {
   const std::string left_out = std::to_string(t.uncertain) + " uncertain left out";
   if (t.engine == "both") return "Against the consensus of Bullet and MuJoCo (both engines; " + left_out + ")";
-  if (t.engine == "mixed") return "Against each object's dynamic check (the consensus where both engines ran; " + left_out + ")";
+  if (t.engine == "mixed")
+    return "Against each object's dynamic check (the consensus where both engines ran; " + left_out + ")";
   if (t.engine.empty()) return "Against the dynamic check";
   return "Against " + GroundTruthLabel(t.engine) + " (the run's one engine)";
 }
@@ -230,12 +232,14 @@ const char kLegend[] =
 const char kConsensusLegend[] =
     "With both engines the consensus holds a candidate when both engines hold it and drops it when neither does; "
     "a candidate exactly one engine holds is uncertain: left out of TP / FP / FN / TN, precision, recall, "
-    "accuracy, the firmness curve and the charts, counted as not held in %QS-S, the number of uncertain top "
-    "grasps beside it where there are any. Each engine alone counts every candidate with that engine's verdict.";
+    "accuracy, the firmness curve, the charts and the misses, counted as not held in %QS-S, the number of "
+    "uncertain top grasps beside it where there are any. Each engine alone counts every candidate with that "
+    "engine's verdict.";
 
 // The legend of the scores: kLegend, and with both engines (or some) kConsensusLegend.
 std::string Legend(const VariantScore& lead) {
-  return std::string(kLegend) + (lead.both_engines || lead.engine == "mixed" ? std::string(" ") + kConsensusLegend : "");
+  const bool consensus = lead.both_engines || lead.engine == "mixed";
+  return std::string(kLegend) + (consensus ? std::string(" ") + kConsensusLegend : "");
 }
 
 // "the consensus", "Bullet", "MuJoCo", "the dynamic check": the ground truth in "against ...".
