@@ -17,7 +17,7 @@ TEST(FidelityTest, TheVariantsAndWhatTheirOptionsResolveTo) {
   std::vector<std::string> names;
   for (const ModelVariant& v : ModelVariants()) names.push_back(v.name);
   EXPECT_EQ(names, (std::vector<std::string>{"paper", "review", "+pose", "+weight", "+weight balanced", "robust",
-                                             "review+patches", "robust+patches"}));
+                                             "review+patches", "robust+patches", "quasidynamic"}));
   RunOptions options;  // the defaults: the paper model
   options.quasistatic.tendon_force = 30.0;
   const RunOptions paper = VariantOptions(options, ModelVariants()[0]);
@@ -28,6 +28,11 @@ TEST(FidelityTest, TheVariantsAndWhatTheirOptionsResolveTo) {
   const RunOptions robust = VariantOptions(options, ModelVariants()[5]);
   const RunOptions review_patches = VariantOptions(options, ModelVariants()[6]);
   const RunOptions robust_patches = VariantOptions(options, ModelVariants()[7]);
+  const RunOptions quasidynamic = VariantOptions(options, ModelVariants()[8]);
+  EXPECT_TRUE(quasidynamic.quasistatic.Resolve().quasidynamic);
+  EXPECT_TRUE(quasidynamic.quasistatic.Resolve().patches);
+  EXPECT_EQ(quasidynamic.quasistatic.Resolve().pose_samples, 0);
+  EXPECT_FALSE(paper.quasistatic.Resolve().quasidynamic);
   EXPECT_TRUE(weight_balanced.quasistatic.Resolve().weight_hold);
   EXPECT_TRUE(weight_balanced.quasistatic.Resolve().weight_where_balanced);
   EXPECT_FALSE(weight.quasistatic.Resolve().weight_where_balanced);
