@@ -130,7 +130,7 @@ struct DynamicsOptions {
   Support support{Support::kVirtual};
   int solver_iterations{50};
   double joint_damping{0.002}; // N m s / rad
-  DynamicsEngine engine{DynamicsEngine::kBullet};
+  DynamicsEngine engine{DynamicsEngine::kBoth};
   bool early_end{true};        // end the hold once the verdict is settled
   bool early_end_closing{true};  // end the closing once the ramp is over and the grasp has settled
   HoldTest hold_test{HoldTest::kGravity};

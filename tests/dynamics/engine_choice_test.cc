@@ -31,7 +31,7 @@ TEST(EngineChoiceTest, NamesParseAndRoundTrip) {
   DynamicsEngine e = DynamicsEngine::kMujoco;
   EXPECT_FALSE(StringToOption("dart", &e));
   EXPECT_EQ(e, DynamicsEngine::kMujoco);
-  EXPECT_EQ(SceneFile().options.dynamics.engine, DynamicsEngine::kBullet) << "the default keeps Bullet's results";
+  EXPECT_EQ(SceneFile().options.dynamics.engine, DynamicsEngine::kBoth) << "the default judges by the consensus";
   EXPECT_STREQ(VerdictName(Verdict::kUncertain), "uncertain");
 }
 

@@ -84,7 +84,8 @@ run("consumer: build" COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
 run("consumer: run" COMMAND ${WORK_DIR}/consumer/consumer OUTPUT out)
 message(STATUS "  ${out}")
 expect_in("${out}" "${prefix}/share/graspsim/scenes/mug.yaml: 340 candidates; candidate 12: stable" "consumer")
-expect_in("${out}" "run: 40 candidates, 8 stable, top 8, 8 held" "consumer: RunScene")
+# Held by both engines (the default dynamics.engine both): one of the eight is held by Bullet alone.
+expect_in("${out}" "run: 40 candidates, 8 stable, top 8, 7 held" "consumer: RunScene")
 
 # The installed tools find the installed scenes from any folder.
 run("simulate --help" COMMAND ${prefix}/bin/simulate --help OUTPUT out)

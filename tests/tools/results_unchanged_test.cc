@@ -74,7 +74,7 @@ TEST(ResultsUnchangedTest, MugFirst60AsBefore) {
   if (std::getenv("GRASPSIM_SANITIZED")) GTEST_SKIP() << "compared in the release build only";
   const std::string out = MakeTempDir("graspsim_golden");
   const std::string cmd = "cd " + std::string(GRASPSIM_SOURCE_DIR) + " && " + kBin +
-                          "/tools/simulate --scene scenes/mug.yaml --limit 60 --threads 2 --quiet --no-render --out " +
+                          "/tools/simulate --scene scenes/mug.yaml --limit 60 --engine bullet --threads 2 --quiet --no-render --out " +
                           out + " > " + out + "/log.txt 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(out + "/log.txt");
   const std::vector<std::string> diffs = CompareResults(ReadFile(kGolden), ReadFile(out + "/mug/results.json"));

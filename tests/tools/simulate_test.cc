@@ -61,12 +61,18 @@ TEST(SimulateTest, EndToEndFilesExistParseAndAgree) {
     if (outcome != "no_contact") touching++;
     if (outcome == "stable") stable++;
     if (!c["dynamics"].is_null() && c["dynamics"]["verdict"] == "held") held++;
-    // A held verdict's firmness, the larger of its motion's fractions of 2 cm and 20 deg, in [0, 1).
+    // A held verdict's firmness, the larger of its motion's fractions of 2 cm and 20 deg (with both
+    // engines, the larger of the engines' own), in [0, 1).
     if (!c["dynamics"].is_null() && c["dynamics"]["verdict"] == "held") {
       const json& d = c["dynamics"];
       ASSERT_TRUE(d.contains("firmness")) << d.dump();
-      EXPECT_DOUBLE_EQ(d["firmness"].get<double>(),
-                       std::max(d["displacement"].get<double>() / 0.02, d["rotation_deg"].get<double>() / 20.0));
+      auto fraction = [](const json& e) {
+        return std::max(e["displacement"].get<double>() / 0.02, e["rotation_deg"].get<double>() / 20.0);
+      };
+      double expected = fraction(d);
+      if (d.contains("engines"))
+        expected = std::max(fraction(d["engines"]["bullet"]), fraction(d["engines"]["mujoco"]));
+      EXPECT_DOUBLE_EQ(d["firmness"].get<double>(), expected);
       EXPECT_LT(d["firmness"].get<double>(), 1.0);
     } else if (!c["dynamics"].is_null()) {
       EXPECT_FALSE(c["dynamics"].contains("firmness"));
