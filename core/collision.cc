@@ -186,4 +186,21 @@ std::vector<ContactPoint> CollisionWorld::LinkContacts(int link, double toleranc
   return out;
 }
 
+std::vector<ContactPoint> CollisionWorld::LinkPairs(int link, double tolerance) const {
+  const internal::SurfaceProximity* surface = geometry_->proximity().surface();
+  if (!surface) return LinkContacts(link, tolerance, false);
+  std::vector<ContactPoint> out;
+  for (int s : geometry_->proximity().shapes_of_link(link)) {
+    const internal::ProximityShape& ls = geometry_->proximity().link_shapes()[s];
+    ContactPoint cp;
+    ++num_queries_;
+    if (!surface->Closest(s, link_poses_[link] * ls.origin, &cp, std::nextafter(tolerance, std::numeric_limits<double>::infinity())) ||
+        cp.distance > tolerance)
+      continue;
+    cp.link = link;
+    out.push_back(cp);
+  }
+  return out;
+}
+
 }  // namespace graspsim

@@ -49,6 +49,9 @@ class CollisionWorld {
   // vertex stays one point); for a surface object the closest point of each link shape and the
   // patch around it (the shape's corners within the tolerance, 2 mm apart at least).
   std::vector<ContactPoint> LinkContacts(int link, double tolerance, bool patches = false) const;
+  // The closest pair of each (link shape, object part) within `tolerance` (m), for convex parts
+  // and one surface alike: no patch points (LinkContacts(link, tolerance) for convex parts).
+  std::vector<ContactPoint> LinkPairs(int link, double tolerance) const;
 
   int NumQueries() const { return num_queries_; }
 

@@ -183,7 +183,7 @@ class Stepper {
     std::vector<ContactPoint> out;
     links->clear();
     for (int l = 0; l < scene_.hand.NumLinks(); ++l) {
-      const std::vector<ContactPoint> c = world->LinkContacts(l, distance);
+      const std::vector<ContactPoint> c = world->LinkPairs(l, distance);
       if (c.empty()) continue;
       links->push_back(l);
       out.insert(out.end(), c.begin(), c.end());
@@ -192,16 +192,16 @@ class Stepper {
   }
 
  private:
-  // Every link's pairs within the detection distance; a touching link's as contact polygons.
+  // Every link's pairs within the detection distance; a touching link's as its contact polygons
+  // (convex parts) or patches (one surface).
   std::vector<ContactPoint> FindContacts() {
     std::vector<ContactPoint> out;
     CollisionWorld* world = ws_->world();
-    const bool polygons = patches_ && scene_.object.convex_parts;
     for (int l = 0; l < scene_.hand.NumLinks(); ++l) {
-      const std::vector<ContactPoint> near = world->LinkContacts(l, p_.detection_distance, false);
+      const std::vector<ContactPoint> near = world->LinkPairs(l, p_.detection_distance);
       const bool touching = std::any_of(near.begin(), near.end(),
                                         [&](const ContactPoint& c) { return c.distance <= p_.patch_distance; });
-      if (!polygons || !touching) {
+      if (!patches_ || !touching) {
         out.insert(out.end(), near.begin(), near.end());
         continue;
       }

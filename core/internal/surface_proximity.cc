@@ -191,6 +191,12 @@ void SurfaceProximity::AddPatchPoints(int shape, const Pose& shape_pose, double 
     cp.distance = result.min_distance;
     const Vec3 d = p - c;
     cp.normal = d.norm() > kDirectionless ? Vec3(d.normalized()) : model_->inward_normals[triangle];
+    // A point-mesh distance has no inside: a corner on the inner side of its nearest triangle has
+    // sunk into the object, at minus that distance, the normal still into the object.
+    if (d.norm() > kDirectionless && (c - p).dot(model_->inward_normals[triangle]) > 0.0) {
+      cp.distance = -result.min_distance;
+      cp.normal = (c - p).normalized();
+    }
     contacts->push_back(cp);
   }
 }
