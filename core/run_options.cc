@@ -158,10 +158,10 @@ QsSwitches QuasistaticOptions::Resolve() const {
   s.threshold = Pick(closing_threshold, review, ClosingThresholdRule::kFixed, ClosingThresholdRule::kOff);
   s.palm_in_qp = Pick(palm_contacts, review, PalmContacts::kInQp, PalmContacts::kInQp) == PalmContacts::kInQp;
   s.block_on_opposing = Pick(blocking, review, Blocking::kAnyTouch, Blocking::kAnyTouch) == Blocking::kOpposing;
-  // The quasi-dynamic model steps with contact polygons unless told otherwise; Algorithm 1's
-  // switches do not apply to it.
+  // Algorithm 1's other switches do not apply to the quasi-dynamic model; patches do (off by
+  // default: docs/design.md section 14, "The quasi-dynamic model").
   s.quasidynamic = model == AnalysisModel::kQuasidynamic;
-  s.patches = Pick(patches, review, s.quasidynamic ? Patches::kOn : Patches::kOff, Patches::kOff) == Patches::kOn;
+  s.patches = Pick(patches, review, Patches::kOff, Patches::kOff) == Patches::kOn;
   const WeightStage w = Pick(weight, review, WeightStage::kOff, WeightStage::kOff);
   s.weight_hold = w == WeightStage::kOn || w == WeightStage::kBalanced;
   s.weight_where_balanced = w == WeightStage::kBalanced;

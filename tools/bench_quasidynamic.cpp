@@ -243,7 +243,7 @@ int Main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--hold-load", p.hold_load, "the hold's load in multiples of the weight")->check(CLI::PositiveNumber);
   app.add_flag("--settle", settle, "a hold still moving after the last step is not held");
-  app.add_option("--patches", patches, "contact polygons on touching pairs (default: the model's, on)")
+  app.add_option("--patches", patches, "contact polygons on touching pairs (default: the scene's quasistatic.patches, off)")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--candidate", only, "only this candidate id, its figures printed beside the engines'")
       ->check(CLI::NonNegativeNumber);

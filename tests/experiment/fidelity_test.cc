@@ -30,7 +30,7 @@ TEST(FidelityTest, TheVariantsAndWhatTheirOptionsResolveTo) {
   const RunOptions robust_patches = VariantOptions(options, ModelVariants()[7]);
   const RunOptions quasidynamic = VariantOptions(options, ModelVariants()[8]);
   EXPECT_TRUE(quasidynamic.quasistatic.Resolve().quasidynamic);
-  EXPECT_TRUE(quasidynamic.quasistatic.Resolve().patches);
+  EXPECT_FALSE(quasidynamic.quasistatic.Resolve().patches);
   EXPECT_EQ(quasidynamic.quasistatic.Resolve().pose_samples, 0);
   EXPECT_FALSE(paper.quasistatic.Resolve().quasidynamic);
   EXPECT_TRUE(weight_balanced.quasistatic.Resolve().weight_hold);

@@ -193,7 +193,7 @@ TEST(QuasidynamicTest, BoxInPalmHeldWithoutFriction) {
   EXPECT_EQ(r.verdict, Verdict::kHeld) << r.message;
   ASSERT_FALSE(r.figures.touching_links.empty());
   EXPECT_TRUE(r.figures.palm_touching);
-  EXPECT_LT(r.figures.displacement, 1e-3);
+  EXPECT_LT(r.figures.hold_motion, 0.5) << "held firmly";
 }
 
 // One frictionless lever (r 10 mm, L 80 mm, tendon 16 N) pushes a 1 kg box the support holds

@@ -145,9 +145,9 @@ TEST(RankingTest, QuasidynamicRanksByEpsilonThenHoldMotion) {
   planner.top = 4;
   EXPECT_EQ(TopStable(qs, planner, pointers), (std::vector<int>{1, 3, 2, 0}));
   EXPECT_TRUE(qs.Resolve().quasidynamic);
-  EXPECT_TRUE(qs.Resolve().patches) << "contact polygons under the model unless told otherwise";
-  qs.patches = Patches::kOff;
-  EXPECT_FALSE(qs.Resolve().patches);
+  EXPECT_FALSE(qs.Resolve().patches) << "one point per pair under the model unless told otherwise";
+  qs.patches = Patches::kOn;
+  EXPECT_TRUE(qs.Resolve().patches);
 }
 
 }  // namespace

@@ -37,7 +37,7 @@ TEST(QuasidynamicSimulateTest, ResultsCarryTheModelsFiguresAndRanking) {
   ASSERT_EQ(code, 0) << log;
   const json results = json::parse(test::ReadFile(out + "/run/box_qd/results.json"));
   EXPECT_EQ(results["options"]["used"]["model"], "quasidynamic");
-  EXPECT_EQ(results["options"]["used"]["patches"], "on");
+  EXPECT_EQ(results["options"]["used"]["patches"], "off");
   const std::set<std::string> outcomes = {"stable", "drops_weight", "pushed", "too_few_contacts", "no_contact"};
   int stable = 0;
   std::vector<std::pair<int, double>> ranked;  // rank, epsilon
