@@ -28,22 +28,11 @@
 #include "core/scene.h"
 #include "quasistatic/quasidynamic.h"
 #include "quasistatic/ranking.h"
+#include "tools/bench_stats.h"
 #include "tools/cli.h"
 
 namespace graspsim {
 namespace {
-
-double ThreadSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-double Percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))];
-}
 
 // One engine's verdict on a candidate, as results.json has it.
 struct EngineVerdict {

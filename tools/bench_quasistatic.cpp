@@ -18,23 +18,11 @@
 #include "core/scene.h"
 #include "core/actuation.h"
 #include "quasistatic/analysis_stage.h"
+#include "tools/bench_stats.h"
 #include "tools/cli.h"
 
 namespace graspsim {
 namespace {
-
-// Processor time of the calling thread (s): unlike wall time, not inflated by other processes.
-double ThreadSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-double Percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))];
-}
 
 // Analyses every candidate of `scene` `repeat` times on one thread and prints the figures; returns
 // the median and the mean processor time per candidate (s).

@@ -13,15 +13,11 @@
 #include "core/collision.h"
 #include "core/mesh_io.h"
 #include "core/scene.h"
+#include "tools/bench_stats.h"
 #include "tools/cli.h"
 
 namespace graspsim {
 namespace {
-
-double Percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))];
-}
 
 void Bench(const std::string& path, int n) {
   Scene scene;
