@@ -116,6 +116,7 @@ struct SceneScore {
   std::vector<double> close_errors;  // |QD - Bullet| closing motion of the consensus-held (m)
   int palm_agree{0}, palm_checked{0};
   std::vector<double> cpu;
+  std::map<std::string, int> outcomes;  // the model's outcomes, firmness applied
 };
 
 void PrintCandidate(const Scene& scene, int id, const QsResult& r, const Verdicts& v) {
@@ -158,6 +159,7 @@ SceneScore Score(const SceneFile& file, const std::map<int, Verdicts>& verdicts,
     const bool held_qd = r.outcome == QsOutcome::kStable;
     if (held_qd && r.quality >= firm) r.outcome = QsOutcome::kDropsWeight;
     const bool stable = r.outcome == QsOutcome::kStable;
+    s.outcomes[OutcomeName(r.outcome)]++;
     if (only >= 0) {
       PrintCandidate(scene, c.id, r, v->second);
       const QdRun run = SimulateQuasidynamic(scene, qs, placement, actuation, &ws, held_only, /*record=*/true);
@@ -206,6 +208,9 @@ void Print(const SceneScore& s, bool both) {
               "", s.top_held, s.top, s.top_uncertain, 1e3 * Percentile(s.close_errors, 0.5), s.palm_agree,
               s.palm_checked, 1e3 * Percentile(s.cpu, 0.5), 1e3 * Percentile(s.cpu, 0.9),
               s.cpu.empty() ? 0.0 : 1e3 * std::accumulate(s.cpu.begin(), s.cpu.end(), 0.0) / s.cpu.size());
+  std::printf("%-12s outcomes:", "");
+  for (const auto& [name, n] : s.outcomes) std::printf(" %s %d", name.c_str(), n);
+  std::printf("\n");
 }
 
 int Main(int argc, char** argv) {
@@ -267,6 +272,7 @@ int Main(int argc, char** argv) {
     total.palm_agree += s.palm_agree;
     total.palm_checked += s.palm_checked;
     total.cpu.insert(total.cpu.end(), s.cpu.begin(), s.cpu.end());
+    for (const auto& [name, n] : s.outcomes) total.outcomes[name] += n;
   }
   Print(total, both);
   std::printf("firmness curve (stable = held with a hold motion below the share), against the consensus:");
