@@ -58,121 +58,18 @@ class Stepper {
   // resting object: the object's motion alone says whether the grasp has settled, as in the
   // dynamic check's early ends.
   double Step(double s, bool support, bool gravity) {
-    const Hand& hand = scene_.hand;
-    const int nj = hand.NumJoints();
-    const int n = nj + 6;  // the joints, the com, the rotation times rho
-    const double h2 = p_.time_step * p_.time_step;
-    const double mass = scene_.object.mass;
-    const double rho = scene_.object.rho;
-    const Vec3 com = scene_.object.mass_properties.com;
-
-    CollisionWorld* world = ws_->world();
-    world->SetHandState(object_in_start_.inverse() * palm_in_start_, q_);
+    ws_->world()->SetHandState(object_in_start_.inverse() * palm_in_start_, q_);
     const std::vector<ContactPoint> contacts = FindContacts();
-
-    DenseQp qp;
-    qp.H = MatX::Zero(n, n);
-    qp.g = VecX::Zero(n);
-    const VecX tau = ActuationTorque(actuation_, s, q_);
-    for (int j = 0; j < nj; ++j) {
-      qp.H(j, j) = std::max(actuation_.stiffness(j), p_.min_joint_stiffness);
-      qp.g(j) = -tau(j);
-    }
-    qp.H.block<3, 3>(nj, nj) = Mat3::Identity() * (mass / h2);
-    qp.H.block<3, 3>(nj + 3, nj + 3) = scene_.object.mass_properties.inertia / (h2 * rho * rho);
-    if (gravity) qp.g.segment<3>(nj) = -p_.hold_load * mass * (object_in_start_.linear().transpose() * gravity_in_start_);
-    // The support (section 7's virtual support): per start-frame axis a spring to the start pose
-    // whose force saturates at F (unbalanced_threshold) beyond `support_saturation`, of the object's
-    // displacement D from its start (translation, and rotation times rho): linearly implicit, the
-    // spring in H while D_k is within the saturation, else a constant force F.
-    const Mat3 rot = object_in_start_.linear();
-    Vec6 offset = Vec6::Zero();
-    offset.head<3>() = ComInStart() - com_start_;
-    const Eigen::AngleAxisd turned(rot);
-    offset.tail<3>() = turned.angle() * rho * turned.axis();
-    if (support) {
-      const double ks = support_force_ / p_.support_saturation;
-      for (int k = 0; k < 6; ++k) {
-        const int x0 = nj + (k < 3 ? 0 : 3);
-        const Vec3 row = rot.row(k % 3).transpose();
-        if (ks * std::abs(offset(k)) < support_force_) {
-          qp.H.block<3, 3>(x0, x0) += ks * row * row.transpose();
-          qp.g.segment<3>(x0) += ks * offset(k) * row;
-        } else {
-          qp.g.segment<3>(x0) += support_force_ * (offset(k) > 0 ? 1.0 : -1.0) * row;
-        }
-      }
-    }
-    const int k_edges = scene_.contact.friction_edges;
-    const int rows = static_cast<int>(contacts.size()) * k_edges + 2 * nj + 12;
-    qp.A = MatX::Zero(rows, n);
-    qp.b = VecX::Zero(rows);
-    int r = 0;
-    const std::vector<Pose>& link_poses = world->LinkPoses();
-    for (const ContactPoint& c : contacts) {
-      const Mat3X edges = FrictionEdges(c.normal, scene_.contact.friction, k_edges);
-      const Mat3X jac = PointJacobian(hand, link_poses, c.link, c.link_point);
-      const Vec3 arm = c.point - com;
-      for (int e = 0; e < k_edges; ++e, ++r) {
-        const Vec3 w = edges.col(e);
-        qp.A.row(r).head(nj) = -(jac.transpose() * w).transpose();
-        qp.A.row(r).segment<3>(nj) = w.transpose();
-        qp.A.row(r).segment<3>(nj + 3) = arm.cross(w).transpose() / rho;
-        qp.b(r) = gap_ - c.distance;
-      }
-    }
-    for (int j = 0; j < nj; ++j) {
-      const Joint& jt = hand.joints[j];
-      qp.A(r, j) = 1.0;  // the joint's limits and its trust region, whichever is nearer
-      qp.b(r++) = std::max(jt.lower - q_(j), -p_.max_joint_step);
-      qp.A(r, j) = -1.0;
-      qp.b(r++) = std::max(q_(j) - jt.upper, -p_.max_joint_step);
-    }
-    for (int k = 0; k < 6; ++k) {
-      qp.A(r, nj + k) = 1.0;
-      qp.b(r++) = -p_.max_object_step;
-      qp.A(r, nj + k) = -1.0;
-      qp.b(r++) = -p_.max_object_step;
-    }
-    DenseQpResult sol = SolveDenseQp(qp, 1e-12);
-    qp_iterations_ += sol.iterations;
-    // A penetration the trust region cannot undo in one step (a link wedged between the object and
-    // a stop, the object between two links) makes the rows inconsistent: ask only that no contact
-    // sinks further, then that without the trust region.
-    const int contact_rows = static_cast<int>(contacts.size()) * k_edges;
-    for (int attempt = 0; attempt < 2 && sol.status == DenseQpResult::Status::kInfeasible; ++attempt) {
-      for (int i = 0; i < contact_rows; ++i) qp.b(i) = std::min(qp.b(i), 0.0);
-      if (attempt == 1) {
-        for (int j = 0; j < nj; ++j) {
-          qp.b(contact_rows + 2 * j) = hand.joints[j].lower - q_(j);
-          qp.b(contact_rows + 2 * j + 1) = q_(j) - hand.joints[j].upper;
-        }
-        qp.A.conservativeResize(contact_rows + 2 * nj, Eigen::NoChange);
-        qp.b.conservativeResize(contact_rows + 2 * nj);
-      }
-      sol = SolveDenseQp(qp, 1e-12);
-      qp_iterations_ += sol.iterations;
-      ++relaxed_steps_;
-    }
+    DenseQp qp = Objective(s, support, gravity);
+    AddRows(contacts, &qp);
+    const DenseQpResult sol = Solve(static_cast<int>(contacts.size()) * scene_.contact.friction_edges, &qp);
     if (sol.status != DenseQpResult::Status::kOptimal) {
-      error_ = std::string("a step's QP ended ") + DenseQpStatusName(sol.status) + (sol.message.empty() ? "" : ": " + sol.message);
+      error_ = std::string("a step's QP ended ") + DenseQpStatusName(sol.status) +
+               (sol.message.empty() ? "" : ": " + sol.message);
       return -1.0;
     }
-    last_contacts_ = contacts;
-    last_forces_.assign(contacts.size(), Vec3::Zero());
-    for (size_t i = 0; i < contacts.size(); ++i)
-      last_forces_[i] = FrictionEdges(contacts[i].normal, scene_.contact.friction, k_edges) *
-                        sol.multipliers.segment(static_cast<int>(i) * k_edges, k_edges);
-    const VecX dq = sol.x.head(nj);
-    const Vec3 dp = sol.x.segment<3>(nj);
-    const Vec3 dth = sol.x.segment<3>(nj + 3) / rho;
-    q_ = hand.Clamp(q_ + dq);
-    Pose step = Pose::Identity();
-    if (dth.norm() > 0.0) step.linear() = Eigen::AngleAxisd(dth.norm(), dth.normalized()).toRotationMatrix();
-    step.translation() = com + dp - step.linear() * com;
-    object_in_start_ = object_in_start_ * step;
-    const double motion = dp.norm() + dth.norm() * rho;
-    return motion;
+    KeepForces(contacts, sol);
+    return Apply(sol.x);
   }
 
   // The contacts at the current state within `distance`, one per (link shape, object part) pair
@@ -192,6 +89,137 @@ class Stepper {
   }
 
  private:
+  // The step's objective over x = (dq, dp, dr): the springs and tendons at ramp force s, the
+  // object's inertia over h^2, its weight (the hold) and the support (the closing).
+  DenseQp Objective(double s, bool support, bool gravity) const {
+    const int nj = scene_.hand.NumJoints();
+    const double h2 = p_.time_step * p_.time_step;
+    const double mass = scene_.object.mass;
+    const double rho = scene_.object.rho;
+    DenseQp qp;
+    qp.H = MatX::Zero(nj + 6, nj + 6);
+    qp.g = VecX::Zero(nj + 6);
+    const VecX tau = ActuationTorque(actuation_, s, q_);
+    for (int j = 0; j < nj; ++j) {
+      qp.H(j, j) = std::max(actuation_.stiffness(j), p_.min_joint_stiffness);
+      qp.g(j) = -tau(j);
+    }
+    qp.H.block<3, 3>(nj, nj) = Mat3::Identity() * (mass / h2);
+    qp.H.block<3, 3>(nj + 3, nj + 3) = scene_.object.mass_properties.inertia / (h2 * rho * rho);
+    const Mat3 rot = object_in_start_.linear();
+    if (gravity) qp.g.segment<3>(nj) = -p_.hold_load * mass * (rot.transpose() * gravity_in_start_);
+    if (!support) return qp;
+    // The support (section 7's virtual support): per start-frame axis a spring to the start pose
+    // whose force saturates at F (unbalanced_threshold) beyond `support_saturation`, of the
+    // object's displacement D from its start (translation, and rotation times rho): linearly
+    // implicit, the spring in H while D_k is within the saturation, else a constant force F.
+    Vec6 offset = Vec6::Zero();
+    offset.head<3>() = ComInStart() - com_start_;
+    const Eigen::AngleAxisd turned(rot);
+    offset.tail<3>() = turned.angle() * rho * turned.axis();
+    const double ks = support_force_ / p_.support_saturation;
+    for (int k = 0; k < 6; ++k) {
+      const int x0 = nj + (k < 3 ? 0 : 3);
+      const Vec3 row = rot.row(k % 3).transpose();
+      if (ks * std::abs(offset(k)) < support_force_) {
+        qp.H.block<3, 3>(x0, x0) += ks * row * row.transpose();
+        qp.g.segment<3>(x0) += ks * offset(k) * row;
+      } else {
+        qp.g.segment<3>(x0) += support_force_ * (offset(k) > 0 ? 1.0 : -1.0) * row;
+      }
+    }
+    return qp;
+  }
+
+  // The rows: each contact's cone edges (Anitescu), then each joint's limits and trust region
+  // (whichever is nearer), then the object's trust region.
+  void AddRows(const std::vector<ContactPoint>& contacts, DenseQp* qp) const {
+    const Hand& hand = scene_.hand;
+    const int nj = hand.NumJoints();
+    const int k_edges = scene_.contact.friction_edges;
+    const double rho = scene_.object.rho;
+    const Vec3 com = scene_.object.mass_properties.com;
+    const int rows = static_cast<int>(contacts.size()) * k_edges + 2 * nj + 12;
+    qp->A = MatX::Zero(rows, nj + 6);
+    qp->b = VecX::Zero(rows);
+    int r = 0;
+    const std::vector<Pose>& link_poses = ws_->world()->LinkPoses();
+    for (const ContactPoint& c : contacts) {
+      const Mat3X edges = FrictionEdges(c.normal, scene_.contact.friction, k_edges);
+      const Mat3X jac = PointJacobian(hand, link_poses, c.link, c.link_point);
+      const Vec3 arm = c.point - com;
+      for (int e = 0; e < k_edges; ++e, ++r) {
+        const Vec3 w = edges.col(e);
+        qp->A.row(r).head(nj) = -(jac.transpose() * w).transpose();
+        qp->A.row(r).segment<3>(nj) = w.transpose();
+        qp->A.row(r).segment<3>(nj + 3) = arm.cross(w).transpose() / rho;
+        qp->b(r) = gap_ - c.distance;
+      }
+    }
+    for (int j = 0; j < nj; ++j) {
+      qp->A(r, j) = 1.0;
+      qp->b(r++) = std::max(hand.joints[j].lower - q_(j), -p_.max_joint_step);
+      qp->A(r, j) = -1.0;
+      qp->b(r++) = std::max(q_(j) - hand.joints[j].upper, -p_.max_joint_step);
+    }
+    for (int k = 0; k < 6; ++k) {
+      qp->A(r, nj + k) = 1.0;
+      qp->b(r++) = -p_.max_object_step;
+      qp->A(r, nj + k) = -1.0;
+      qp->b(r++) = -p_.max_object_step;
+    }
+  }
+
+  // Solves the step. A penetration the trust region cannot undo in one step (a link wedged between
+  // the object and a stop, the object between two links) makes the rows inconsistent: then ask
+  // only that no contact sinks further, then that without the trust region.
+  DenseQpResult Solve(int contact_rows, DenseQp* qp) {
+    const Hand& hand = scene_.hand;
+    const int nj = hand.NumJoints();
+    DenseQpResult sol = SolveDenseQp(*qp, 1e-12);
+    qp_iterations_ += sol.iterations;
+    for (int attempt = 0; attempt < 2 && sol.status == DenseQpResult::Status::kInfeasible; ++attempt) {
+      for (int i = 0; i < contact_rows; ++i) qp->b(i) = std::min(qp->b(i), 0.0);
+      if (attempt == 1) {
+        for (int j = 0; j < nj; ++j) {
+          qp->b(contact_rows + 2 * j) = hand.joints[j].lower - q_(j);
+          qp->b(contact_rows + 2 * j + 1) = q_(j) - hand.joints[j].upper;
+        }
+        qp->A.conservativeResize(contact_rows + 2 * nj, Eigen::NoChange);
+        qp->b.conservativeResize(contact_rows + 2 * nj);
+      }
+      sol = SolveDenseQp(*qp, 1e-12);
+      qp_iterations_ += sol.iterations;
+      ++relaxed_steps_;
+    }
+    return sol;
+  }
+
+  // Each contact's force on the object: its cone edges times their multipliers.
+  void KeepForces(const std::vector<ContactPoint>& contacts, const DenseQpResult& sol) {
+    const int k_edges = scene_.contact.friction_edges;
+    last_contacts_ = contacts;
+    last_forces_.assign(contacts.size(), Vec3::Zero());
+    for (size_t i = 0; i < contacts.size(); ++i)
+      last_forces_[i] = FrictionEdges(contacts[i].normal, scene_.contact.friction, k_edges) *
+                        sol.multipliers.segment(static_cast<int>(i) * k_edges, k_edges);
+  }
+
+  // Moves the joints and the object by x; returns the largest motion of an object point (m).
+  double Apply(const VecX& x) {
+    const int nj = scene_.hand.NumJoints();
+    const double rho = scene_.object.rho;
+    const Vec3 com = scene_.object.mass_properties.com;
+    const Vec3 dp = x.segment<3>(nj);
+    const Vec3 dth = x.segment<3>(nj + 3) / rho;
+    q_ = scene_.hand.Clamp(q_ + x.head(nj));
+    Pose step = Pose::Identity();
+    if (dth.norm() > 0.0) step.linear() = Eigen::AngleAxisd(dth.norm(), dth.normalized()).toRotationMatrix();
+    step.translation() = com + dp - step.linear() * com;
+    object_in_start_ = object_in_start_ * step;
+    return dp.norm() + dth.norm() * rho;
+  }
+
   // Every link's pairs within the detection distance; a touching link's as its contact polygons
   // (convex parts) or patches (one surface).
   std::vector<ContactPoint> FindContacts() {
