@@ -4,9 +4,34 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 
 namespace graspsim {
+namespace {
+
+// A mapping that gives a key twice means two things; the reader would take the first silently.
+// Throws naming the key and both lines.
+void RefuseDuplicateKeys(const YAML::Node& node, const std::string& path) {
+  if (node.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (const auto& kv : node) {
+      if (kv.first.IsScalar()) {
+        const std::string key = kv.first.Scalar();
+        const int line = kv.first.Mark().line + 1;
+        const auto [it, fresh] = first_line.emplace(key, line);
+        if (!fresh)
+          throw InputError(path, "key '" + key + "' is given twice, on lines " + std::to_string(it->second) +
+                                     " and " + std::to_string(line), line);
+      }
+      RefuseDuplicateKeys(kv.second, path);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) RefuseDuplicateKeys(item, path);
+  }
+}
+
+}  // namespace
 
 YAML::Node LoadYamlFile(const std::string& path) {
   std::error_code ec;
@@ -18,6 +43,7 @@ YAML::Node LoadYamlFile(const std::string& path) {
   try {
     YAML::Node root = YAML::Load(text.str());
     if (!root.IsDefined() || root.IsNull()) throw InputError(path, "file is empty");
+    RefuseDuplicateKeys(root, path);
     return root;
   } catch (const YAML::ParserException& e) {
     throw InputError(path, "YAML syntax error: " + e.msg, e.mark.line + 1);

@@ -168,5 +168,22 @@ TEST(SceneParamsTest, ParamValueText) {
   EXPECT_EQ(ParamValueText(std::vector<std::string>{"+x", "-z"}), "[+x, -z]");
 }
 
+// A key given twice means two things: refused, naming the key and both lines, in a section, in a
+// flow mapping and at the top level (the hand file is read the same way).
+TEST(SceneParamsTest, AKeyGivenTwiceIsRefusedWithBothLines) {
+  ExpectError("contact: {friction: 0.5}\ncontact: {friction: 0.9}\n", "s\\.yaml:5: key 'contact' is given twice, on lines 4 and 5");
+  ExpectError("quasistatic: {tendon_force: 30, tendon_force: 40}\n", "key 'tendon_force' is given twice, on lines 4 and 4");
+  ExpectError("planner:\n  spacing: 0.02\n  top: 3\n  spacing: 0.03\n", "key 'spacing' is given twice, on lines 5 and 7");
+  TempDir dir;
+  const std::string path = dir.Write("twice.yaml", "name: a\nname: b\n");
+  try {
+    LoadSceneFile(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("twice.yaml"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace graspsim
