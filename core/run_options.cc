@@ -211,6 +211,10 @@ bool PlannerOptions::IsValid(std::string* error) const {
   return true;
 }
 
+double DynamicsOptions::HoldFraction(double displacement, double rotation_deg) const {
+  return std::max(displacement / held_displacement, rotation_deg / held_rotation_deg);
+}
+
 bool DynamicsOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& what) {
     if (error) *error = "DynamicsOptions: " + what;

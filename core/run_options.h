@@ -174,6 +174,9 @@ struct DynamicsOptions {
   // close_joint_speed over each half-window and the set of touching links does not change.
   double close_joint_speed{0.1};     // rad/s (5.7 deg/s), every joint's mean rate over each half-window
 
+  // The motion over a hold as a share of the held limits, max(displacement / held_displacement,
+  // rotation_deg / held_rotation_deg): below 1 within them.
+  double HoldFraction(double displacement, double rotation_deg) const;
   bool IsValid(std::string* error) const;
 };
 

@@ -10,7 +10,7 @@ using Verdict = DynamicResult::Verdict;
 bool BothEngines(const CandidateRecord& r) { return r.has_dynamics && r.dyn.engines.size() == 2; }
 
 double OwnFirmness(const DynamicResult& d, const DynamicsOptions& o) {
-  return std::max(d.displacement / o.held_displacement, d.rotation_deg / o.held_rotation_deg);
+  return o.HoldFraction(d.displacement, d.rotation_deg);
 }
 
 }  // namespace

@@ -61,14 +61,15 @@ class Stepper {
     ws_->world()->SetHandState(object_in_start_.inverse() * palm_in_start_, q_);
     const std::vector<ContactPoint> contacts = FindContacts();
     DenseQp qp = Objective(s, support, gravity);
-    AddRows(contacts, &qp);
+    std::vector<Mat3X> edges;
+    AddRows(contacts, &qp, &edges);
     const DenseQpResult sol = Solve(static_cast<int>(contacts.size()) * scene_.contact.friction_edges, &qp);
     if (sol.status != DenseQpResult::Status::kOptimal) {
       error_ = std::string("a step's QP ended ") + DenseQpStatusName(sol.status) +
                (sol.message.empty() ? "" : ": " + sol.message);
       return -1.0;
     }
-    KeepForces(contacts, sol);
+    KeepForces(contacts, edges, sol);
     return Apply(sol.x);
   }
 
@@ -110,14 +111,14 @@ class Stepper {
     if (gravity) qp.g.segment<3>(nj) = -p_.hold_load * mass * (rot.transpose() * gravity_in_start_);
     if (!support) return qp;
     // The support (section 7's virtual support): per start-frame axis a spring to the start pose
-    // whose force saturates at F (unbalanced_threshold) beyond `support_saturation`, of the
+    // whose force saturates at F (unbalanced_threshold) beyond `support_travel`, of the
     // object's displacement D from its start (translation, and rotation times rho): linearly
     // implicit, the spring in H while D_k is within the saturation, else a constant force F.
     Vec6 offset = Vec6::Zero();
     offset.head<3>() = ComInStart() - com_start_;
     const Eigen::AngleAxisd turned(rot);
     offset.tail<3>() = turned.angle() * rho * turned.axis();
-    const double ks = support_force_ / p_.support_saturation;
+    const double ks = support_force_ / p_.dynamics.support_travel;
     for (int k = 0; k < 6; ++k) {
       const int x0 = nj + (k < 3 ? 0 : 3);
       const Vec3 row = rot.row(k % 3).transpose();
@@ -131,9 +132,9 @@ class Stepper {
     return qp;
   }
 
-  // The rows: each contact's cone edges (Anitescu), then each joint's limits and trust region
-  // (whichever is nearer), then the object's trust region.
-  void AddRows(const std::vector<ContactPoint>& contacts, DenseQp* qp) const {
+  // The rows: each contact's cone edges (Anitescu; the edges n + mu t_e in *edges), then each
+  // joint's limits and trust region (whichever is nearer), then the object's trust region.
+  void AddRows(const std::vector<ContactPoint>& contacts, DenseQp* qp, std::vector<Mat3X>* edges) const {
     const Hand& hand = scene_.hand;
     const int nj = hand.NumJoints();
     const int k_edges = scene_.contact.friction_edges;
@@ -144,12 +145,13 @@ class Stepper {
     qp->b = VecX::Zero(rows);
     int r = 0;
     const std::vector<Pose>& link_poses = ws_->world()->LinkPoses();
+    edges->clear();
     for (const ContactPoint& c : contacts) {
-      const Mat3X edges = FrictionEdges(c.normal, scene_.contact.friction, k_edges);
+      edges->push_back(FrictionEdges(c.normal, scene_.contact.friction, k_edges));
       const Mat3X jac = PointJacobian(hand, link_poses, c.link, c.link_point);
       const Vec3 arm = c.point - com;
       for (int e = 0; e < k_edges; ++e, ++r) {
-        const Vec3 w = edges.col(e);
+        const Vec3 w = edges->back().col(e);
         qp->A.row(r).head(nj) = -(jac.transpose() * w).transpose();
         qp->A.row(r).segment<3>(nj) = w.transpose();
         qp->A.row(r).segment<3>(nj + 3) = arm.cross(w).transpose() / rho;
@@ -196,13 +198,13 @@ class Stepper {
   }
 
   // Each contact's force on the object: its cone edges times their multipliers.
-  void KeepForces(const std::vector<ContactPoint>& contacts, const DenseQpResult& sol) {
+  void KeepForces(const std::vector<ContactPoint>& contacts, const std::vector<Mat3X>& edges,
+                  const DenseQpResult& sol) {
     const int k_edges = scene_.contact.friction_edges;
     last_contacts_ = contacts;
     last_forces_.assign(contacts.size(), Vec3::Zero());
     for (size_t i = 0; i < contacts.size(); ++i)
-      last_forces_[i] = FrictionEdges(contacts[i].normal, scene_.contact.friction, k_edges) *
-                        sol.multipliers.segment(static_cast<int>(i) * k_edges, k_edges);
+      last_forces_[i] = edges[i] * sol.multipliers.segment(static_cast<int>(i) * k_edges, k_edges);
   }
 
   // Moves the joints and the object by x; returns the largest motion of an object point (m).
@@ -278,9 +280,10 @@ QdRun SimulateQuasidynamic(const Scene& scene, const QuasistaticOptions& options
   auto keep = [&](double alpha, bool hold) {
     if (record) run.trajectory.push_back({alpha, hold, stepper.q(), stepper.object_in_start()});
   };
-  auto fail = [&]() {
-    run.verdict = QdRun::Verdict::kSolverError;
-    run.message = stepper.error();
+  // A run that ends before its hold is judged: its verdict, and the state it stopped in.
+  auto stop = [&](QdRun::Verdict verdict, const std::string& message) {
+    run.verdict = verdict;
+    run.message = message;
     run.final_q = stepper.q();
     f.object_in_start = stepper.object_in_start();
     run.qp_iterations = stepper.qp_iterations();
@@ -294,18 +297,12 @@ QdRun SimulateQuasidynamic(const Scene& scene, const QuasistaticOptions& options
   for (int i = 1; i <= max_close; ++i) {
     const double s = ramp_end * std::min(1.0, static_cast<double>(i) / params.ramp_steps);
     const double motion = stepper.Step(s, true, false);
-    if (motion < 0.0) return fail();
+    if (motion < 0.0) return stop(QdRun::Verdict::kSolverError, stepper.error());
     keep(s, false);
     f.close_steps = i;
     f.close_displacement = std::max(f.close_displacement, (stepper.ComInStart() - com0).norm());
-    if (f.close_displacement > params.eject_displacement) {
-      run.verdict = QdRun::Verdict::kEjected;
-      run.message = "the closing pushed the object away";
-      run.final_q = stepper.q();
-      f.object_in_start = stepper.object_in_start();
-      run.qp_iterations = stepper.qp_iterations();
-      return run;
-    }
+    if (f.close_displacement > params.dynamics.eject_displacement)
+      return stop(QdRun::Verdict::kEjected, "the closing pushed the object away");
     if (i >= params.ramp_steps && motion < params.settled_motion) break;
   }
   const Vec3 com_hold = stepper.ComInStart();
@@ -313,10 +310,10 @@ QdRun SimulateQuasidynamic(const Scene& scene, const QuasistaticOptions& options
   bool settled = params.max_hold_steps == 0;
   for (int i = 1; i <= params.max_hold_steps; ++i) {
     const double motion = stepper.Step(ramp_end, false, true);
-    if (motion < 0.0) return fail();
+    if (motion < 0.0) return stop(QdRun::Verdict::kSolverError, stepper.error());
     keep(ramp_end, true);
     f.hold_steps = i;
-    if ((stepper.ComInStart() - com_hold).norm() > params.drop_displacement) break;
+    if ((stepper.ComInStart() - com_hold).norm() > params.dynamics.drop_displacement) break;
     if (motion < params.settled_motion) {
       settled = true;
       break;
@@ -324,22 +321,23 @@ QdRun SimulateQuasidynamic(const Scene& scene, const QuasistaticOptions& options
   }
   f.displacement = (stepper.ComInStart() - com_hold).norm();
   f.rotation_deg = AngleDeg(rot_hold.transpose() * stepper.object_in_start().linear());
-  f.hold_motion = std::max(f.displacement / params.held_displacement, f.rotation_deg / params.held_rotation_deg);
+  f.hold_motion = params.dynamics.HoldFraction(f.displacement, f.rotation_deg);
   f.object_in_start = stepper.object_in_start();
   f.relaxed_steps = stepper.relaxed_steps();
-  const std::vector<ContactPoint> touching = stepper.Touching(params.contact_distance, &f.touching_links);
+  const std::vector<ContactPoint> touching = stepper.Touching(params.dynamics.contact_distance, &f.touching_links);
   f.palm_touching = !f.touching_links.empty() && f.touching_links.front() == 0;
   for (const ContactPoint& c : touching)
     run.contacts.push_back({c.link, scene.hand.links[c.link].name, c.point, c.normal, scene.contact.friction});
   for (size_t i = 0; i < stepper.last_contacts().size(); ++i) {
     const ContactPoint& c = stepper.last_contacts()[i];
-    if (c.distance > params.contact_distance) continue;
+    if (c.distance > params.dynamics.contact_distance) continue;
     run.step_contacts.push_back({c.link, scene.hand.links[c.link].name, c.point, c.normal, scene.contact.friction});
     run.forces.push_back(stepper.last_forces()[i]);
   }
   run.final_q = stepper.q();
   run.qp_iterations = stepper.qp_iterations();
-  const bool still = f.displacement < params.held_displacement && f.rotation_deg < params.held_rotation_deg;
+  const bool still =
+      f.displacement < params.dynamics.held_displacement && f.rotation_deg < params.dynamics.held_rotation_deg;
   if (still && !settled && params.hold_must_settle) {
     run.verdict = QdRun::Verdict::kDropped;
     run.message = "the hold had not settled after " + std::to_string(params.max_hold_steps) + " steps (moved " +
@@ -348,9 +346,9 @@ QdRun SimulateQuasidynamic(const Scene& scene, const QuasistaticOptions& options
     run.verdict = QdRun::Verdict::kDropped;
     run.message = "the hold moved the object " + std::to_string(f.displacement * 1e3) + " mm, " +
                   std::to_string(f.rotation_deg) + " deg";
-  } else if (static_cast<int>(f.touching_links.size()) < params.held_min_links) {
+  } else if (static_cast<int>(f.touching_links.size()) < params.dynamics.held_min_links) {
     run.verdict = QdRun::Verdict::kTooFewLinks;
-    run.message = "fewer than " + std::to_string(params.held_min_links) + " links touch at the end of the hold";
+    run.message = "fewer than " + std::to_string(params.dynamics.held_min_links) + " links touch at the end of the hold";
   } else {
     run.verdict = QdRun::Verdict::kHeld;
   }

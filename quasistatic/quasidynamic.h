@@ -27,7 +27,7 @@
 
 namespace graspsim {
 
-// The model's constants, shared by every scene; the verdict's mirror DynamicsOptions' defaults.
+// The model's constants, shared by every scene; the verdict's are the dynamic check's own.
 struct QuasidynamicParams {
   double time_step{0.1};            // h (s): the object's inertia m / h^2 in the step's metric
   int ramp_steps{20};               // closing steps over which the ramp force rises to its end
@@ -44,16 +44,11 @@ struct QuasidynamicParams {
   // twice as far as it settles quasistatically.
   double firm_fraction{0.5};
   double hold_load{1.0};            // the hold's load in multiples of the weight
-  double support_saturation{0.002};     // m: the support's spring reaches its force bound here (section 7)
-  double support_regularization{1e-4};  // the support's slack variables weigh this x m/h^2 (-)
-  double min_joint_stiffness{1e-3};     // floor of k_j in the step's metric (N m / rad)
-  // The dynamic check's verdict rule (DynamicsOptions):
-  double held_displacement{0.02};   // m, com motion over the hold
-  double held_rotation_deg{20.0};   // deg, rotation over the hold
-  int held_min_links{2};            // links (palm included) touching at the end
-  double eject_displacement{0.05};  // m, com motion while closing
-  double drop_displacement{0.05};   // m, the hold stops once the com moved this far
-  double contact_distance{0.001};   // m, a link touches at a contact this close
+  double min_joint_stiffness{1e-3}; // floor of k_j in the step's metric (N m / rad)
+  // The dynamic check's: its verdict rule (held_displacement, held_rotation_deg, held_min_links,
+  // eject_displacement, drop_displacement, contact_distance, HoldFraction) and its virtual
+  // support's saturation (support_travel); the rest of it is unused here.
+  DynamicsOptions dynamics;
 };
 
 // One recorded state: the joint angles and the object frame in its start frame.
