@@ -147,28 +147,32 @@ double CollisionWorld::HandDistance(int* closest_link) const {
   return best;
 }
 
-std::vector<ContactPoint> CollisionWorld::LinkContacts(int link, double tolerance, bool patches) const {
+std::vector<ContactPoint> CollisionWorld::SurfaceContacts(int link, double tolerance, bool patches) const {
+  const internal::SurfaceProximity* surface = geometry_->proximity().surface();
   std::vector<ContactPoint> out;
-  if (const internal::SurfaceProximity* surface = geometry_->proximity().surface()) {
-    // One surface: the closest pair of each touching link shape, and the patch around it.
-    for (int s : geometry_->proximity().shapes_of_link(link)) {
-      const internal::ProximityShape& ls = geometry_->proximity().link_shapes()[s];
-      const Pose shape_pose = link_poses_[link] * ls.origin;
-      ContactPoint cp;
-      ++num_queries_;
-      if (!surface->Closest(s, shape_pose, &cp, std::nextafter(tolerance, std::numeric_limits<double>::infinity())) || cp.distance > tolerance) continue;
-      cp.link = link;
-      const size_t first = out.size();
-      out.push_back(cp);
-      std::vector<ContactPoint> patch(out.begin() + first, out.end());
-      surface->AddPatchPoints(s, shape_pose, tolerance, kPatchSpacing, &patch);
-      for (size_t i = 1; i < patch.size(); ++i) {
-        patch[i].link = link;
-        out.push_back(patch[i]);
-      }
+  for (int s : geometry_->proximity().shapes_of_link(link)) {
+    const internal::ProximityShape& ls = geometry_->proximity().link_shapes()[s];
+    const Pose shape_pose = link_poses_[link] * ls.origin;
+    ContactPoint cp;
+    ++num_queries_;
+    if (!surface->Closest(s, shape_pose, &cp, std::nextafter(tolerance, std::numeric_limits<double>::infinity())) || cp.distance > tolerance) continue;
+    cp.link = link;
+    out.push_back(cp);
+    if (!patches) continue;
+    std::vector<ContactPoint> patch = {cp};
+    surface->AddPatchPoints(s, shape_pose, tolerance, kPatchSpacing, &patch);
+    for (size_t i = 1; i < patch.size(); ++i) {
+      patch[i].link = link;
+      out.push_back(patch[i]);
     }
-    return out;
   }
+  return out;
+}
+
+std::vector<ContactPoint> CollisionWorld::LinkContacts(int link, double tolerance, bool patches) const {
+  // One surface: the closest pair of each touching link shape, and the patch around it.
+  if (geometry_->proximity().surface()) return SurfaceContacts(link, tolerance, true);
+  std::vector<ContactPoint> out;
   const internal::PatchOptions patch_options{tolerance, kPatchSpacing, kPatchMaxPoints};
   VisitPairs(link, [&] { return tolerance; },
              [&](const ContactPoint& cp, int s) {
@@ -187,20 +191,8 @@ std::vector<ContactPoint> CollisionWorld::LinkContacts(int link, double toleranc
 }
 
 std::vector<ContactPoint> CollisionWorld::LinkPairs(int link, double tolerance) const {
-  const internal::SurfaceProximity* surface = geometry_->proximity().surface();
-  if (!surface) return LinkContacts(link, tolerance, false);
-  std::vector<ContactPoint> out;
-  for (int s : geometry_->proximity().shapes_of_link(link)) {
-    const internal::ProximityShape& ls = geometry_->proximity().link_shapes()[s];
-    ContactPoint cp;
-    ++num_queries_;
-    if (!surface->Closest(s, link_poses_[link] * ls.origin, &cp, std::nextafter(tolerance, std::numeric_limits<double>::infinity())) ||
-        cp.distance > tolerance)
-      continue;
-    cp.link = link;
-    out.push_back(cp);
-  }
-  return out;
+  if (geometry_->proximity().surface()) return SurfaceContacts(link, tolerance, false);
+  return LinkContacts(link, tolerance, false);
 }
 
 }  // namespace graspsim

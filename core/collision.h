@@ -60,6 +60,9 @@ class CollisionWorld {
   // `visit` gets the pair's closest points and its link shape's index.
   void VisitPairs(int link, const std::function<double()>& bound,
                   const std::function<void(const ContactPoint&, int shape)>& visit) const;
+  // One surface: the closest pair of each of link's shapes within `tolerance`, and with `patches`
+  // the patch around it (LinkContacts, LinkPairs).
+  std::vector<ContactPoint> SurfaceContacts(int link, double tolerance, bool patches) const;
 
   std::shared_ptr<const SceneGeometry> geometry_;
   std::vector<Pose> link_poses_;
