@@ -8,6 +8,7 @@
 #include "experiment/fidelity.h"
 #include "experiment/ground_truth.h"
 #include "report/fidelity_report.h"
+#include "tests/experiment/both_engine_records.h"
 
 namespace graspsim {
 namespace {
@@ -64,46 +65,18 @@ TEST(FidelityTest, WithoutVariantsTheReportSaysWhatItNeeds) {
   EXPECT_NE(md.find("needs the dynamic check of every candidate"), std::string::npos) << md;
 }
 
-DynamicResult EngineResult(const char* engine, bool held, double displacement, double rotation_deg) {
-  DynamicResult d;
-  d.engine = engine;
-  d.verdict = held ? DynamicResult::Verdict::kHeld : DynamicResult::Verdict::kDropped;
-  d.displacement = displacement;
-  d.rotation_deg = rotation_deg;
-  return d;
-}
-
-// A run of six candidates on both engines (tests/experiment/fidelity_test.cc works the same
-// records by hand): stable 100-102; Bullet holds 100, 101, 103; MuJoCo 100, 103, 104, so 101 and
-// 104 are uncertain; 100's hold has firmness 0.8 (MuJoCo's 16 mm), 103's 0.15 (MuJoCo's 3 deg).
-// Every variant scores the same verdicts; the top grasps are 100 and 101.
+// A run of the six candidates of both_engine_records.h: stable 100-102; Bullet holds 100, 101,
+// 103; MuJoCo 100, 103, 104, so 101 and 104 are uncertain; 100's hold has firmness 0.8 (MuJoCo's
+// 16 mm), 103's 0.15 (MuJoCo's 3 deg). Every variant scores the same verdicts; the top grasps are
+// 100 and 101.
 struct BothEnginesRun {
   SceneRun run;
-  std::vector<QsResult> results = std::vector<QsResult>(6);
-  explicit BothEnginesRun(bool both) {
-    const bool stable[] = {true, true, true, false, false, false};
-    const bool bullet[] = {true, true, false, true, false, false};
-    const bool mujoco[] = {true, false, false, true, true, false};
-    const double motion[6][4] = {{0.002, 2.0, 0.016, 4.0}, {0.001, 1.0, 0.05, 90.0}, {0.05, 30.0, 0.05, 40.0},
-                                 {0.001, 1.0, 0.0004, 3.0}, {0.05, 60.0, 0.003, 2.0}, {0.05, 90.0, 0.05, 90.0}};
+  test::BothEngineRecords candidates;
+  explicit BothEnginesRun(bool both) : candidates(both) {
     run.name = "box";
-    run.records.resize(6);
-    std::vector<const QsResult*> pointers;
-    for (int i = 0; i < 6; ++i) {
-      results[i].outcome = stable[i] ? QsOutcome::kStable : QsOutcome::kSlip;
-      pointers.push_back(&results[i]);
-      CandidateRecord& r = run.records[i];
-      r.candidate.id = 100 + i;
-      r.has_dynamics = true;
-      const DynamicResult b = EngineResult("bullet", bullet[i], motion[i][0], motion[i][1]);
-      r.dyn = b;
-      if (!both) continue;
-      r.dyn.engine = "both";
-      r.dyn.verdict = bullet[i] != mujoco[i] ? DynamicResult::Verdict::kUncertain : b.verdict;
-      r.dyn.engines = {b, EngineResult("mujoco", mujoco[i], motion[i][2], motion[i][3])};
-    }
+    run.records = candidates.records;
     for (const ModelVariant& v : ModelVariants())
-      run.variants.push_back(ScoreVariant(v.name, pointers, run.records, {0, 1}, DynamicsOptions()));
+      run.variants.push_back(ScoreVariant(v.name, candidates.pointers, run.records, {0, 1}, DynamicsOptions()));
   }
 };
 
