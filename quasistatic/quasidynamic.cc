@@ -26,9 +26,7 @@ const char* QdVerdictName(QdRun::Verdict verdict) {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-double AngleDeg(const Mat3& r) { return Eigen::AngleAxisd(r).angle() * 180.0 / kPi; }
+double AngleDeg(const Mat3& r) { return Rad2Deg(Eigen::AngleAxisd(r).angle()); }
 
 // The time stepper: the state (joint angles, the object frame in its start frame) and one step.
 class Stepper {

@@ -230,7 +230,7 @@ TEST(QuasidynamicTest, FingertipOnAFrictionlessSlopeSlidesIntoTheCorner) {
     TransformMesh(pose, 1.0, &box);
     object.parts.push_back(box.parts[0]);
   };
-  add_box(Vec3(0.1, 0.1, 0.1), Vec3(-0.12, 0, 0.02), M_PI / 4);
+  add_box(Vec3(0.1, 0.1, 0.1), Vec3(-0.12, 0, 0.02), kPi / 4);
   add_box(Vec3(0.024, 0.1, 0.05), Vec3(vx - 0.008, 0, vz - 0.025), 0.0);
   scene.scene.object = MakeSceneObject(object, 0.2, "wedge");
   scene.scene.contact.friction = 0.0;
