@@ -457,6 +457,17 @@ TEST(GraspitShippedFilesTest, HarvardHandYamlAndScenesLoad) {
     EXPECT_EQ(scene.name, std::string("graspit_") + name);
     EXPECT_EQ(scene.object.mesh_path, (fs::path(dir.path()) / "models/objects/cube.iv").string());
   }
+  // The same hand as its own file actuates it: the robot XML's arms and springs, no design ratios.
+  const Hand own = LoadHand(SourcePath("scenes/hands/harvard_graspit_own.yaml"));
+  const Hand file = LoadHand(SourcePath("scenes/hands/harvard_graspit.yaml"));
+  ASSERT_EQ(own.NumJoints(), 8);
+  EXPECT_DOUBLE_EQ(own.max_force, 40.0);
+  EXPECT_EQ(own.torque_ratio, 0.0);
+  for (int j = 0; j < own.NumJoints(); ++j) EXPECT_GT(own.joints[j].stiffness, 0.0);
+  EXPECT_NE(own.joints[0].moment_arm, file.joints[0].moment_arm);
+  const Scene flask = LoadScene(SourcePath("scenes/graspit/flask_own_actuation.yaml"));
+  EXPECT_EQ(flask.name, "graspit_flask_own");
+  EXPECT_EQ(flask.hand.joints[0].moment_arm, own.joints[0].moment_arm);
   unsetenv("GRASPIT");
 }
 
