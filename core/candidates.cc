@@ -29,6 +29,17 @@ std::vector<double> GridOffsets(double extent, double spacing) {
 
 }  // namespace
 
+double HandReach(const Hand& hand, const VecX& q) {
+  std::vector<Pose> poses;
+  ForwardKinematics(hand, Pose::Identity(), q, &poses);
+  double reach = 0.0;
+  for (int l = 0; l < hand.NumLinks(); ++l)
+    for (const Shape& s : hand.links[l].shapes)
+      for (const MeshPart& part : s.ToMesh().parts)
+        for (const Vec3& v : part.vertices) reach = std::max(reach, (poses[l] * v).norm());
+  return reach;
+}
+
 std::vector<Candidate> GenerateCandidates(const Scene& scene, const PlannerOptions& planner) {
   const BoundingBox& box = scene.object.bbox;
   const Vec3 centre = box.Center();

@@ -405,6 +405,8 @@ Hand LoadGraspitRobot(const std::string& xml_path, std::vector<std::string>* fil
   Pose hand_in_palm = Pose::Identity();
   if (const TiXmlElement* approach = Child(root, "approachDirection")) hand_in_palm = ApproachFrame(xml, *approach);
   const Pose palm_in_hand = hand_in_palm.inverse();
+  hand.base_in_palm = palm_in_hand;
+  hand.graspit = true;
 
   const TiXmlElement* palm = Child(root, "palm");
   if (!palm) xml.Fail(root, "no <palm>: a GraspIt! robot names its palm's body XML");

@@ -82,6 +82,11 @@ struct Hand {
   std::vector<Tendon> tendons;
   double torque_ratio{0.0};    // r_distal / r_proximal (0 when not set by the design)
   double stiffness_ratio{0.0}; // k_distal / k_proximal (0 when not set by the design)
+  // The robot file's own base frame in the palm frame: a GraspIt! robot's frame, in which its
+  // <approachDirection> is given and its poses are written (docs/design.md section 19); identity
+  // for a URDF hand, whose palm link frame is the palm frame.
+  Pose base_in_palm{Pose::Identity()};
+  bool graspit{false};         // read from a GraspIt! robot XML
 
   int NumJoints() const { return static_cast<int>(joints.size()); }
   int NumLinks() const { return static_cast<int>(links.size()); }

@@ -9,26 +9,13 @@
 #include <set>
 #include <sstream>
 
+#include "core/csv.h"
 #include "core/error.h"
 
 namespace graspsim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Trim(const std::string& s) {
-  const size_t b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
-  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> SplitCommas(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream s(line);
-  std::string cell;
-  while (std::getline(s, cell, ',')) out.push_back(Trim(cell));
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
 
 bool ValidName(const std::string& name) {
   if (name.empty() || name == "." || name == "..") return false;
@@ -82,7 +69,7 @@ Manifest LoadManifest(const std::string& path, double default_density) {
   for (int line = 1; std::getline(in, raw); ++line) {
     const std::string text = Trim(raw);
     if (text.empty() || text[0] == '#') continue;
-    const std::vector<std::string> cells = SplitCommas(text);
+    const std::vector<std::string> cells = SplitCsvLine(text);
     if (columns.empty()) {
       columns = cells;
       for (size_t i = 0; i < cells.size(); ++i) {

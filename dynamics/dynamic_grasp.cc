@@ -11,6 +11,7 @@ const char* VerdictName(DynamicResult::Verdict verdict) {
     case DynamicResult::Verdict::kSimError: return "sim_error";
     case DynamicResult::Verdict::kNoContact: return "no_contact";
     case DynamicResult::Verdict::kUncertain: return "uncertain";
+    case DynamicResult::Verdict::kPenetrates: return "penetrates";
   }
   return "unknown";
 }

@@ -14,7 +14,9 @@ namespace graspsim {
 
 struct DynamicResult {
   // kUncertain: dynamics.engine both, and the engines disagree on whether the object is held.
-  enum class Verdict { kHeld, kDropped, kEjected, kSimError, kNoContact, kUncertain };
+  // kNoContact and kPenetrates are given without a run (a placement that touches nothing, a given
+  // pose inside the object).
+  enum class Verdict { kHeld, kDropped, kEjected, kSimError, kNoContact, kUncertain, kPenetrates };
   Verdict verdict{Verdict::kSimError};
   std::string message;
   double displacement{0.0};      // m, object com relative to the palm over the hold

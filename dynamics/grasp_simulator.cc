@@ -174,15 +174,17 @@ DynamicResult GraspSimulator::SimulateWith(DynamicsEngine engine, const Placemen
 DynamicResult GraspSimulator::Simulate(const Placement& placement, const Actuation& actuation) {
   if (!placement.contact) {
     DynamicResult result;
-    result.verdict = DynamicResult::Verdict::kNoContact;
-    result.message = "the hand touches nothing along the approach";
+    result.verdict = placement.penetrates ? DynamicResult::Verdict::kPenetrates : DynamicResult::Verdict::kNoContact;
+    result.message = placement.penetrates ? "the given pose puts the hand inside the object: not simulated"
+                                          : "the hand touches nothing along the approach";
     result.final_q = placement.q;
     return result;
   }
+  const Actuation placed = PlacedActuation(actuation, placement);
   const DynamicsEngine engine = options_.engine;
-  if (engine != DynamicsEngine::kBoth) return SimulateWith(engine, placement, actuation);
-  return CombineEngines(SimulateWith(DynamicsEngine::kBullet, placement, actuation),
-                        SimulateWith(DynamicsEngine::kMujoco, placement, actuation));
+  if (engine != DynamicsEngine::kBoth) return SimulateWith(engine, placement, placed);
+  return CombineEngines(SimulateWith(DynamicsEngine::kBullet, placement, placed),
+                        SimulateWith(DynamicsEngine::kMujoco, placement, placed));
 }
 
 DynamicResult GraspSimulator::SimulateCandidate(const Candidate& candidate, CollisionWorld* collision) {

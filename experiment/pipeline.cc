@@ -102,14 +102,20 @@ SceneRun RunScene(const Scene& scene, const RunOptions& run_options, const Pipel
   SceneRun run;
   run.name = scene.name;
   run.threads = threads;
-  std::vector<Candidate> candidates = GenerateCandidates(scene, run_options.planner);
-  run.num_generated = static_cast<int>(candidates.size());
+  const bool given = !options.poses.empty();
+  std::vector<Candidate> candidates = given ? options.poses : GenerateCandidates(scene, run_options.planner);
+  (given ? run.num_given : run.num_generated) = static_cast<int>(candidates.size());
+  run.poses_source = options.poses_source;
   if (options.limit >= 0 && options.limit < static_cast<int>(candidates.size())) candidates.resize(options.limit);
   if (options.only_candidate >= 0) {
-    if (options.only_candidate >= static_cast<int>(candidates.size()))
-      throw InputError(scene.path, "no candidate " + std::to_string(options.only_candidate) + " (the scene has " +
-                                       std::to_string(candidates.size()) + ")");
-    candidates = {candidates[options.only_candidate]};
+    const auto it = std::find_if(candidates.begin(), candidates.end(),
+                                 [&](const Candidate& c) { return c.id == options.only_candidate; });
+    if (it == candidates.end())
+      throw InputError(given ? options.poses_source : scene.path,
+                       "no candidate " + std::to_string(options.only_candidate) + " (" +
+                           (given ? "the poses' ids" : "the scene's candidates") + " are " +
+                           (given ? "listed there" : "0.." + std::to_string(candidates.size() - 1)) + ")");
+    candidates = {*it};
   }
   run.records.resize(candidates.size());
   for (size_t i = 0; i < candidates.size(); ++i) run.records[i].candidate = candidates[i];

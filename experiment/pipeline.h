@@ -27,6 +27,9 @@ struct PipelineOptions {
                                               // (empty: computed every run)
   bool variants{false};                       // with dynamics kAll: score the model variants of
                                               // experiment/fidelity.h against the dynamic verdicts
+  std::vector<Candidate> poses;               // given poses (core/given_poses.h): analysed instead of
+                                              // the bounding box's candidates, their ids kept
+  std::string poses_source;                   // where they came from ("--pose", a pose list's path)
 };
 
 template <>
@@ -112,7 +115,9 @@ struct SceneRun {
   std::string name;
   std::vector<CandidateRecord> records;  // every candidate generated (no_contact included)
   std::vector<int> top;                  // indices into records, best first
-  int num_generated{0};                  // candidates generated on the bounding box
+  int num_generated{0};                  // candidates generated on the bounding box (0 for given poses)
+  int num_given{0};                      // given poses (PipelineOptions::poses)
+  std::string poses_source;              // their source
   int num_touching{0};                   // #G: those whose approach touched the object
   int num_stable{0};
   int num_dyn_checked{0};                // #G candidates with a dynamic verdict

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/given_poses.h"
 #include "core/scene_params.h"
 #include "python/scene_handle.h"
 #include "render/camera.h"
@@ -181,8 +182,37 @@ py::array_t<int> SweepCounts(const SweepResult& r) {
 }
 
 std::string CandidateRepr(const Candidate& c) {
+  if (c.given)
+    return "<graspsim.Candidate " + std::to_string(c.id) + ": a given pose" + (c.advance ? ", advanced>" : ">");
   return "<graspsim.Candidate " + std::to_string(c.id) + ": face " + c.face + ", roll " +
          std::to_string(static_cast<int>(c.roll_deg)) + " deg>";
+}
+
+// A 4 x 4 array as a rigid pose (core/given_poses.h checks it), `what` naming it in errors.
+Pose PoseFromArray(const Matrix4& m, const std::string& what) {
+  std::vector<std::vector<double>> rows(4, std::vector<double>(4));
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 4; ++k) rows[i][k] = m(i, k);
+  return PoseFromMatrix(rows, PoseSource{what, -1});
+}
+
+Candidate CandidateFromPose(const SceneHandle& s, const Matrix4& pose, int id, const std::optional<VecX>& joints,
+                            const std::optional<Vec3>& approach, bool advance, const std::string& frame) {
+  if (id < 0) throw py::value_error("id must be >= 0");
+  if (frame != "palm" && frame != "graspit") throw py::value_error("frame must be 'palm' or 'graspit', not '" + frame + "'");
+  const Scene& scene = s.scene();
+  Pose palm = PoseFromArray(pose, "pose");
+  if (frame == "graspit") {
+    if (!scene.hand.graspit)
+      throw py::value_error("frame 'graspit' needs a GraspIt! robot; the hand '" + scene.hand.name + "' is not one");
+    palm.translation() *= 1e-3;
+    palm = PalmFromBase(scene.hand, palm);
+  }
+  const PoseSource source{"pose", -1};
+  Candidate c = GivenCandidate(scene, id, palm, joints.value_or(VecX()), approach.value_or(Vec3::Zero()), advance, source);
+  const std::string far = FarPoseWarning(scene, c, source);
+  if (!far.empty()) Warn({far}, PyExc_UserWarning);
+  return c;
 }
 
 }  // namespace
@@ -237,12 +267,29 @@ PYBIND11_MODULE(graspsim, m) {
       .def_property_readonly("face_point", [](const Candidate& c) -> Vec3 { return c.face_point; },
                              "The grid point on the box face (object frame, m), shape (3,).")
       .def_property_readonly("start", [](const Candidate& c) { return PoseMatrix(c.start); },
-                             "Start pose of the palm in the object frame, 4 x 4.")
+                             "Start pose of the palm in the object frame, 4 x 4 (a given pose: that pose).")
+      .def_readonly("given", &Candidate::given, "True for a pose given by the user (Candidate.from_pose, read_poses).")
+      .def_readonly("advance", &Candidate::advance,
+                    "A given pose: advanced along `approach` to first contact (else analysed where it is).")
+      .def_property_readonly("posture", [](const Candidate& c) -> VecX { return c.posture; },
+                             "A given pose's start posture (rad, joint order; empty: the rest posture).")
+      .def_static("from_pose", &CandidateFromPose, py::arg("scene"), py::arg("pose"), py::arg("id") = 0,
+                  py::arg("joints") = py::none(), py::arg("approach") = py::none(), py::arg("advance") = false,
+                  py::arg("frame") = "palm",
+                  "A candidate at a pose of your own (docs/design.md section 6, 'Given poses'): `pose` 4 x 4, the "
+                  "palm frame in the object frame (m); frame='graspit': a GraspIt! robot's own frame, translation "
+                  "in mm. `joints` a start posture (rad, one per joint, within the limits: the springs rest there), "
+                  "`approach` the direction to advance along (object frame; default the palm's +z), `advance` "
+                  "moves the hand along it to first contact, else it is analysed where it is (a pose inside the "
+                  "object gives outcome 'penetrates'). Raises graspsim.InputError for a pose that is not rigid "
+                  "or joints out of range; warns for a palm beyond the hand's reach of the object.")
       .def("__repr__", &CandidateRepr);
 
   py::class_<Placement>(m, "Placement",
                         "The hand advanced along its approach to first contact (docs/design.md section 12).")
       .def_readonly("contact", &Placement::contact, "False when no link touched the object within reach.")
+      .def_readonly("penetrates", &Placement::penetrates,
+                    "A given pose analysed where it is puts a link inside the object (then contact is False).")
       .def_property_readonly("palm", [](const Placement& p) { return PoseMatrix(p.palm_in_object); },
                              "Palm pose in the object frame at first contact, 4 x 4.")
       .def_property_readonly("q", [](const Placement& p) -> VecX { return p.q; },
@@ -473,6 +520,19 @@ PYBIND11_MODULE(graspsim, m) {
       "warnings are given as graspsim.SceneWarning. `cache_dir` keeps a one-surface object's "
       "convex decomposition between runs.");
 
+  m.def(
+      "read_poses",
+      [](const SceneRef& s, const std::string& path, bool advance) {
+        std::vector<std::string> warnings;
+        std::vector<Candidate> poses = ReadPoseList(path, s->scene(), advance,
+                                                    [&](const std::string& w) { warnings.push_back(w); });
+        Warn(warnings, PyExc_UserWarning);
+        return poses;
+      },
+      py::arg("scene"), py::arg("path"), py::arg("advance") = false,
+      "The poses of a pose list file (CSV, JSON or YAML; the format `simulate --poses` reads, docs/design.md "
+      "section 6) as Candidates with their ids; `advance` is the default for poses that do not say. Raises "
+      "graspsim.InputError naming the file and line.");
   m.def(
       "place",
       [](const SceneRef& s, const py::object& candidate) {

@@ -11,11 +11,12 @@ double Since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Algorithm 1 and the pose robustness, without the time.
+// Algorithm 1 and the pose robustness, without the time; a given start posture is the springs' rest.
 QsResult AnalyzeFrom(const Scene& scene, const QuasistaticOptions& options, const Candidate& candidate,
                      const Placement& placement, const Actuation& actuation, QsWorkspace* workspace) {
-  QsResult result = Analyze(scene, options, placement, actuation, workspace, candidate.id);
-  if (IsStable(result)) result.robustness = PoseRobustness(scene, options, candidate, placement, actuation, workspace);
+  const Actuation placed = PlacedActuation(actuation, placement);
+  QsResult result = Analyze(scene, options, placement, placed, workspace, candidate.id);
+  if (IsStable(result)) result.robustness = PoseRobustness(scene, options, candidate, placement, placed, workspace);
   return result;
 }
 

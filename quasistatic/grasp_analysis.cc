@@ -655,6 +655,7 @@ const char* OutcomeName(QsOutcome outcome) {
     case QsOutcome::kLowEpsilon: return "low_epsilon";
     case QsOutcome::kSolverError: return "solver_error";
     case QsOutcome::kDropsWeight: return "drops_weight";
+    case QsOutcome::kPenetrates: return "penetrates";
   }
   return "?";
 }
@@ -681,8 +682,9 @@ QsResult Analyze(const Scene& scene, const QuasistaticOptions& options, const Pl
   result.com = scene.object.mass_properties.com;
   result.rho = scene.object.rho;
   if (!placement.contact) {
-    result.outcome = QsOutcome::kNoContact;
-    result.message = "the hand never touched the object along the approach";
+    result.outcome = placement.penetrates ? QsOutcome::kPenetrates : QsOutcome::kNoContact;
+    result.message = placement.penetrates ? "the given pose puts the hand inside the object"
+                                          : "the hand never touched the object along the approach";
     result.final_q = placement.q;
     result.tendon_forces = actuation.TendonForces(0.0);
     result.seconds = SecondsSince(t0);

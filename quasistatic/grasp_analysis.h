@@ -42,6 +42,7 @@ enum class QsOutcome {
   kSolverError,     // the QP solver failed (not a verdict on the grasp)
   kDropsWeight,     // stable without the weight, but it does not hold its weight through the
                     // hand's compliance (quasistatic.weight: on; weight_hold.h)
+  kPenetrates,      // a given pose, analysed where it is, puts a link inside the object
 };
 const char* OutcomeName(QsOutcome outcome);
 

@@ -50,11 +50,18 @@ double PoseRobustness(const Scene& scene, const QuasistaticOptions& options, con
   const std::vector<PosePerturbation> samples =
       PoseSamples(count, 1e-3 * options.pose_error_mm, Deg2Rad(options.pose_error_deg));
   const double back_off = placement.travel + candidate.standoff;
+  // A given pose's approach turns with the palm; one analysed where it is is not backed off.
+  const Vec3 approach_in_palm = placement.palm_in_object.linear().transpose() * candidate.approach;
   int stable = 0;
   for (const PosePerturbation& p : samples) {
     Candidate perturbed = candidate;
     perturbed.start = PerturbPalm(placement.palm_in_object, p);
-    perturbed.start.translation() -= back_off * perturbed.start.linear().col(2);
+    if (!candidate.given) {
+      perturbed.start.translation() -= back_off * perturbed.start.linear().col(2);
+    } else if (candidate.advance) {
+      perturbed.approach = perturbed.start.linear() * approach_in_palm;
+      perturbed.start.translation() -= placement.travel * perturbed.approach;
+    }
     const Placement again = Place(scene, perturbed, options.contact_tolerance, workspace->world());
     if (IsStable(Analyze(scene, options, again, actuation, workspace, candidate.id))) ++stable;
   }

@@ -269,7 +269,8 @@ QdRun SimulateQuasidynamic(const Scene& scene, const QuasistaticOptions& options
   run.final_q = placement.q;
   if (!placement.contact) {
     run.verdict = QdRun::Verdict::kNoContact;
-    run.message = "the hand never touched the object along the approach";
+    run.message = placement.penetrates ? "the given pose puts the hand inside the object"
+                                       : "the hand never touched the object along the approach";
     return run;
   }
   Stepper stepper(scene, options, placement, actuation, workspace, params);
@@ -384,7 +385,7 @@ QsResult AnalyzeQuasidynamic(const Scene& scene, const QuasistaticOptions& optio
     case QdRun::Verdict::kTooFewLinks: result.outcome = QsOutcome::kTooFewContacts; break;
     case QdRun::Verdict::kSolverError: result.outcome = QsOutcome::kSolverError; break;
     case QdRun::Verdict::kNoContact:
-      result.outcome = QsOutcome::kNoContact;
+      result.outcome = placement.penetrates ? QsOutcome::kPenetrates : QsOutcome::kNoContact;
       result.tendon_forces = actuation.TendonForces(0.0);
       break;
   }

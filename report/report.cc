@@ -133,8 +133,10 @@ std::string SceneReportHtml(const ReportScene& rs, bool dynamics_all) {
   const SceneRun& run = *rs.run;
   std::ostringstream s;
   s << Header("graspsim: " + run.name);
-  s << "<p>Scene <code>" << HtmlEscape(rs.scene->path) << "</code>: " << run.records.size() << " candidates analysed of "
-    << run.num_generated << " generated; " << run.threads << " threads. Data: <a href=\"results.json\">results.json</a>, "
+  s << "<p>Scene <code>" << HtmlEscape(rs.scene->path) << "</code>: " << run.records.size() << " candidates analysed of ";
+  if (run.num_given > 0) s << run.num_given << " given (<code>" << HtmlEscape(run.poses_source) << "</code>); ";
+  else s << run.num_generated << " generated; ";
+  s << "" << run.threads << " threads. Data: <a href=\"results.json\">results.json</a>, "
     << "<a href=\"candidates.csv\">candidates.csv</a>, <a href=\"table2.md\">table2.md</a>.</p>\n";
   s << "<h2>Table II</h2>\n" << Table2Html({rs}, dynamics_all, "");
   s << "<h2>Quasistatic verdict against the dynamic one</h2>\n" << ConfusionHtml({rs});

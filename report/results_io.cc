@@ -185,6 +185,11 @@ std::string ResultsJson(const Scene& scene, const RunOptions& run_options, const
     json c = {{"id", r.candidate.id}, {"face", r.candidate.face}, {"roll_deg", r.candidate.roll_deg},
               {"approach", ToJson(r.candidate.approach)}, {"face_point", ToJson(r.candidate.face_point)},
               {"start", ToJson(r.candidate.start)}, {"rank", r.rank}, {"quasistatic", QsJson(scene, r.qs)}};
+    if (r.candidate.given) {  // a given pose: how it was placed (the bounding box's write none of these)
+      c["given"] = {{"advance", r.candidate.advance}, {"travel", r.placement.travel},
+                    {"first_link", r.placement.first_link}};
+      if (r.candidate.posture.size() > 0) c["given"]["posture"] = ToJson(r.candidate.posture);
+    }
     c["dynamics"] = r.has_dynamics ? DynJson(scene, run_options.dynamics, r.dyn) : json(nullptr);
     candidates.push_back(c);
   }
@@ -230,6 +235,7 @@ std::string ResultsJson(const Scene& scene, const RunOptions& run_options, const
        {{"qs_seconds", run.qs_seconds}, {"dyn_seconds", run.dyn_seconds}, {"qs_cpu_seconds", run.qs_cpu_seconds},
         {"dyn_cpu_seconds", run.dyn_cpu_seconds}, {"threads", run.threads}}},
       {"candidates", candidates}};
+  if (run.num_given > 0) out["summary"]["given"] = {{"poses", run.num_given}, {"source", run.poses_source}};
   std::map<std::string, int> counts;
   for (const CandidateRecord& r : run.records) counts[OutcomeName(r.qs.outcome)]++;
   out["summary"]["outcomes"] = counts;

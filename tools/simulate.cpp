@@ -8,6 +8,8 @@
 //   simulate --objects DIR --hand HAND.yaml      a corpus: every object of DIR (its manifest.csv),
 //                                                out/<corpus>/<object>/ and out/<corpus>/summary.md
 //   simulate --manifest FILE --template S.yaml --slurm   the same as a Slurm array job and a merge
+//   simulate --scene S --pose "x y z qw qx qy qz"   one palm pose of the user's (object frame, m)
+//   simulate --scene S --poses FILE              a pose list (CSV, JSON or YAML; core/given_poses.h)
 //
 // The shipped scenes (--all, and the default mug) are found from any working directory:
 // --scenes-dir DIR, $GRASPSIM_SCENES, the installed share/graspsim/scenes, the source tree's scenes/.
@@ -35,6 +37,7 @@
 #include "report/report.h"
 #include "report/results_io.h"
 #include "core/geometry.h"
+#include "core/given_poses.h"
 #include "report/scene_check.h"
 
 namespace graspsim {
@@ -46,8 +49,14 @@ void PrintSummary(const SceneRun& run, std::ostream& out) {
     outcomes[OutcomeName(r.qs.outcome)]++;
     if (r.has_dynamics) verdicts[VerdictName(r.dyn.verdict)]++;
   }
-  out << run.name << ": " << run.records.size() << " candidates analysed (" << run.num_generated
-      << " generated), " << run.num_touching << " touch the object; quasistatic " << run.qs_seconds << " s\n";
+  const int penetrating = outcomes.count("penetrates") ? outcomes.at("penetrates") : 0;
+  if (run.num_given > 0)
+    out << run.name << ": " << run.records.size() << " given poses analysed (" << run.poses_source << "), "
+        << run.num_touching << " placed, " << penetrating << " inside the object; quasistatic "
+        << run.qs_seconds << " s\n";
+  else
+    out << run.name << ": " << run.records.size() << " candidates analysed (" << run.num_generated
+        << " generated), " << run.num_touching << " touch the object; quasistatic " << run.qs_seconds << " s\n";
   out << "  quasistatic outcomes:";
   for (const auto& [k, v] : outcomes) out << " " << k << " " << v;
   out << "\n";
@@ -95,13 +104,40 @@ int Main(int argc, char** argv) {
   app.add_flag("--no-render", no_render, "no pictures and no report.html");
   app.add_flag("--no-fidelity", no_fidelity, "no model variants: fidelity.md says the run scored none");
   app.add_option("--cache", cache_dir, "where surface objects' convex decompositions are cached (default: OUT/cache)");
+  std::string pose_text, poses_file, pose_frame = "palm";
+  std::vector<double> pose_joints;
+  bool advance = false;
+  app.add_option("--pose", pose_text,
+                 "analyse this palm pose instead of the bounding box's candidates: \"x y z qw qx qy qz\", the palm "
+                 "frame (origin on the palm face, +z the approach, +x the closing axis) in the object frame (the "
+                 "mesh's, scale applied), metres and a unit quaternion; candidate id 0");
+  app.add_option("--poses", poses_file,
+                 "analyse the poses of this list instead: CSV (id,x,y,z,qw,qx,qy,qz[,approach_x,approach_y,"
+                 "approach_z][,advance][,<joint name>...]) or JSON/YAML ({frame: palm|graspit, poses: [{id, pose, "
+                 "joints, approach, advance}]}); ids kept");
+  app.add_option("--pose-frame", pose_frame,
+                 "the frame of --pose: palm (default), or graspit (a GraspIt! robot's own frame, mm, as its world "
+                 "files write it)")
+      ->check(CLI::IsMember({"palm", "graspit"}));
+  app.add_option("--joints", pose_joints, "start posture of --pose: one angle per joint (rad), in the hand's order");
+  app.add_flag("--advance", advance,
+               "advance given poses along their approach (the palm's +z) to first contact, backing off first from "
+               "one inside the object; without it a given pose is analysed where it is");
   CorpusFlags corpus;
   AddCorpusOptions(&app, &corpus);
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   const std::string cache = cache_dir.empty() ? out_dir + "/cache" : cache_dir;
   PipelineOptions::DynamicsMode mode = PipelineOptions::DynamicsMode::kNone;  // --dynamics, checked above
   if (!no_dynamics) StringToOption(dynamics, &mode);
+  const bool given = !pose_text.empty() || !poses_file.empty();
+  if (!pose_text.empty() && !poses_file.empty())
+    throw InputError(poses_file, "give --pose or --poses, not both");
+  if (!given && (advance || !pose_joints.empty() || pose_frame != "palm"))
+    throw InputError("--pose", "--advance, --joints and --pose-frame are for given poses (--pose, --poses)");
+  if (!pose_joints.empty() && pose_text.empty())
+    throw InputError(poses_file, "--joints is for --pose; a pose list gives its joints in the file");
   if (corpus.Given()) {
+    if (given) throw InputError(poses_file.empty() ? "--pose" : poses_file, "given poses go with one --scene, not a corpus");
     if (all || !scene_paths.empty() || check || only >= 0 || !dump_qp.empty() || !engine.empty())
       throw InputError(corpus.manifest.empty() ? corpus.objects_dir : corpus.manifest,
                        "a corpus (--objects, --manifest) goes without --scene, --all, --check, --candidate, "
@@ -122,11 +158,38 @@ int Main(int argc, char** argv) {
     scene_paths.insert(scene_paths.end(), paper.begin(), paper.end());
   }
   if (scene_paths.empty()) scene_paths.push_back(ShippedScene(scenes_dir, "mug"));
+  if (given && scene_paths.size() != 1)
+    throw InputError(poses_file.empty() ? "--pose" : poses_file,
+                     "given poses are in one object's frame: give exactly one --scene (not --all)");
 
   std::vector<SceneFile> scenes;  // all loaded before any work starts: bad input writes nothing
   for (const std::string& path : scene_paths) scenes.push_back(LoadSceneFile(path, StderrWarnings("simulate")));
   if (!engine.empty())
     for (SceneFile& file : scenes) StringToOption(engine, &file.options.dynamics.engine);
+  std::vector<Candidate> poses;  // given poses, read (and checked) before any work
+  std::string poses_source;
+  if (given) {
+    const Scene& scene = scenes[0].scene;
+    const WarningSink warn = StderrWarnings("simulate");
+    if (!poses_file.empty()) {
+      poses = ReadPoseList(poses_file, scene, advance, warn);
+      poses_source = poses_file;
+    } else {
+      const PoseSource source{"--pose", -1};
+      Pose pose = PoseFromText(pose_text, source);
+      if (pose_frame == "graspit") {
+        if (!scene.hand.graspit)
+          throw InputError("--pose-frame", "graspit needs a GraspIt! robot; the hand '" + scene.hand.name + "' is not one");
+        pose.translation() *= 1e-3;
+        pose = PalmFromBase(scene.hand, pose);
+      }
+      const VecX joints = Eigen::Map<const VecX>(pose_joints.data(), pose_joints.size());
+      poses = {GivenCandidate(scene, 0, pose, joints, Vec3::Zero(), advance, source)};
+      poses_source = "--pose";
+      const std::string w = FarPoseWarning(scene, poses[0], source);
+      if (!w.empty()) warn(w);
+    }
+  }
   if (check) {
     for (const auto& [scene, run_options] : scenes) {
       // A one-surface object's decomposition (from the cache, or computed and cached).
@@ -136,6 +199,7 @@ int Main(int argc, char** argv) {
       PrintSceneCheck(scene, run_options, std::cout,
                       scene.object.convex_parts ? nullptr : ObjectDecomposition(*geometry));
     }
+    if (given) std::cout << poses.size() << " given poses read from " << poses_source << "\n";
     return 0;
   }
   PipelineOptions options;
@@ -147,6 +211,8 @@ int Main(int argc, char** argv) {
   options.cache_dir = cache;
   options.variants = !no_fidelity;
   options.dynamics = mode;
+  options.poses = poses;
+  options.poses_source = poses_source;
   const bool dynamics_all = options.dynamics == PipelineOptions::DynamicsMode::kAll;
   std::vector<SceneRun> runs;
   runs.reserve(scenes.size());
