@@ -317,16 +317,21 @@ std::string Table2Markdown(const std::vector<const SceneRun*>& runs, bool dynami
   s << "\nStable: quasistatic outcome `stable` (no slip, no push-away, final QP feasible, epsilon >= "
        "epsilon_min). Held: "
     << GroundTruthPhrase(runs) << ".\n";
-  s << "\n## Held per approach face (held / checked)\n\n| object |";
-  for (const std::string& f : BoxFaces()) s << " " << f << " |";
-  s << "\n|---|---|---|---|---|---|---|\n";
-  for (const SceneRun* r : runs) {
-    s << "| " << r->name << " |";
-    for (const std::string& f : BoxFaces()) s << " " << FaceCell(*r, f) << " |";
-    s << "\n";
+  std::vector<const SceneRun*> boxed;  // given poses approach no face
+  for (const SceneRun* r : runs)
+    if (r->num_given == 0) boxed.push_back(r);
+  if (!boxed.empty()) {
+    s << "\n## Held per approach face (held / checked)\n\n| object |";
+    for (const std::string& f : BoxFaces()) s << " " << f << " |";
+    s << "\n|---|---|---|---|---|---|---|\n";
+    for (const SceneRun* r : boxed) {
+      s << "| " << r->name << " |";
+      for (const std::string& f : BoxFaces()) s << " " << FaceCell(*r, f) << " |";
+      s << "\n";
+    }
+    s << "\nFace: the bounding-box face a candidate approaches (its approach is the face's inward normal; "
+         "world z is up, so from -z the object rests on the palm).\n";
   }
-  s << "\nFace: the bounding-box face a candidate approaches (its approach is the face's inward normal; "
-       "world z is up, so from -z the object rests on the palm).\n";
   bool any_both = false;
   for (const SceneRun* r : runs) any_both = any_both || r->engines.checked > 0;
   if (any_both) {
