@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <set>
 
 #include "core/error.h"
 #include "core/graspit_io.h"
+#include "core/scene_params.h"
 #include "core/urdf_io.h"
 #include "core/yaml_reader.h"
 
@@ -72,6 +74,54 @@ std::vector<Tendon> ReadTendons(const YamlReader& r, const Hand& hand, const std
     tendons.push_back(std::move(tendon));
   }
   return tendons;
+}
+
+constexpr double kNone = std::numeric_limits<double>::infinity();
+
+// The ranges of the hand file's own numbers (docs/design.md section 4, "Parameter ranges"),
+// checked as the scene's parameters are (ParamRange).
+const ParamRange kStiffnessRange{0.0, kNone, 1e-3, 100.0,
+                                 "finger springs of 1e-3..100 N m/rad close against tendon forces of tens of "
+                                 "newtons on centimetre moment arms; outside, a finger never moves or never "
+                                 "bends back"};
+const ParamRange kDampingRange{-kNone, kNone, -kNone, 0.05,
+                               "with finger springs of 0.1..0.3 N m/rad, damping above 0.05 N m s/rad slows "
+                               "the closing by more than 0.2 s"};
+const ParamRange kTravelRange{-kNone, kNone, -kNone, 360.0,
+                              "a finger joint that turns more than a full turn between its limits"};
+const ParamRange kMomentArmRange{-kNone, kNone, -0.1, 0.1,
+                                 "a tendon's moment arm is a pulley's radius, millimetres to centimetres"};
+const ParamRange kMaxForceRange{-kNone, kNone, -kNone, 1000.0,
+                                "a hand's tendon force of tens to hundreds of newtons"};
+const ParamRange kLinkMassRange{-kNone, kNone, 1e-3, 10.0, "hand links of 1 g to 10 kg"};
+
+// Warns through `warn` when `value` lies outside the range's validated part; refuses it with
+// InputError naming `file` beyond its accepted part.
+void CheckHandNumber(const std::string& file, const std::string& what, const ParamRange& range, double value,
+                     const std::string& unit, const WarningSink& warn) {
+  const RangeVerdict v = CheckRange(range, value, unit);
+  if (v.level == RangeVerdict::Level::kRefuse) throw InputError(file, what + " " + v.message);
+  if (v.level == RangeVerdict::Level::kWarn && warn) warn(file + ": " + what + " " + v.message);
+}
+
+void CheckHandRanges(const Hand& hand, const std::string& yaml_path, const std::string& model_path,
+                     const WarningSink& warn) {
+  for (const Joint& jt : hand.joints) {
+    const std::string joint = "joint '" + jt.name + "'";
+    CheckHandNumber(yaml_path, joint + " stiffness", kStiffnessRange, jt.stiffness, "N m/rad", warn);
+    CheckHandNumber(yaml_path, joint + " damping", kDampingRange, jt.damping, "N m s/rad", warn);
+    CheckHandNumber(yaml_path, joint + " moment_arm", kMomentArmRange, jt.moment_arm, "m", warn);
+    CheckHandNumber(model_path, joint + " travel (upper - lower limit)", kTravelRange, Rad2Deg(jt.upper - jt.lower),
+                    "deg", warn);
+  }
+  for (const Tendon& t : hand.tendons)
+    for (int j = 0; j < hand.NumJoints(); ++j)
+      CheckHandNumber(yaml_path, "tendon '" + t.name + "' moment arm at joint '" + hand.joints[j].name + "'",
+                      kMomentArmRange, t.moment_arm[j], "m", warn);
+  CheckHandNumber(yaml_path, "max_force", kMaxForceRange, hand.max_force, "N", warn);
+  for (const Link& link : hand.links)
+    if (link.parent_joint >= 0)  // the palm is held, its mass unused
+      CheckHandNumber(model_path, "link '" + link.name + "' mass", kLinkMassRange, link.mass, "kg", warn);
 }
 
 }  // namespace
@@ -157,6 +207,7 @@ Hand LoadHand(const std::string& yaml_path, std::vector<std::string>* files_read
   for (const Link& link : hand.links)
     if (link.parent_joint >= 0 && !(link.mass > 0.0))
       throw InputError(urdf_path, "link '" + link.name + "' needs " + std::string(graspit ? "a positive <mass>" : "an <inertial> with a positive mass"));
+  CheckHandRanges(hand, yaml_path, urdf_path, warn);
   return hand;
 }
 

@@ -130,6 +130,26 @@ SceneObject ReadGraspitObject(const YamlReader& r, const fs::path& dir, const Wa
   return obj;
 }
 
+// The object's mass against the hand (docs/design.md section 4, "Parameter ranges"): the contact
+// forces are of the order of the hand's largest tendon force F, so a weight m g above F is held,
+// if at all, by friction at its limit, and one above 100 F by no grasp; an object under 1 g is
+// lighter than a finger link by more than the solvers resolve well.
+void CheckObjectMass(const YamlReader& r, double mass, const Hand& hand, const WarningSink& warn) {
+  const double force = hand.max_force;
+  ParamRange range;
+  range.refuse_above = 100.0 * force / kStandardGravity;
+  range.warn_below = 1e-3;
+  range.warn_above = force / kStandardGravity;
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%g N", force);
+  range.reason = std::string("the hand's largest tendon force is ") + buf +
+                 "; a weight above it is held by friction at its limit if at all, above 100 times it by no "
+                 "grasp, and an object under 1 g is lighter than the solvers resolve against finger links";
+  const RangeVerdict v = CheckRange(range, mass, "kg");
+  if (v.level == RangeVerdict::Level::kRefuse) r.Fail("mass", v.message);
+  if (v.level == RangeVerdict::Level::kWarn && warn) warn(r.Located("mass", v.message));
+}
+
 void ReadObject(const YamlReader& r, const fs::path& dir, const WarningSink& keep, Scene* scene) {
   r.AllowOnly({"mesh", "graspit", "mass", "scale", "pose", "com", "inertia", "decomposition"});
   const bool graspit = r.Has("graspit");
@@ -156,6 +176,7 @@ void ReadObject(const YamlReader& r, const fs::path& dir, const WarningSink& kee
     scene->object.scale = scale;
   }
   SceneObject& obj = scene->object;
+  CheckObjectMass(r, obj.mass, scene->hand, keep);
   if (com) {
     if (!InsideBox(*com, obj.bbox)) r.Fail("com", "lies outside the object's bounding box");
     obj.mass_properties.com = *com;
@@ -181,17 +202,30 @@ std::string ChoiceList(const std::vector<std::string>& choices) {
   return out;
 }
 
-// Reads one described parameter from its section's map, the current value as the default.
-ParamValue ReadParam(const YamlReader& r, const SceneParam& p, const ParamValue& current) {
+// The range check of a number read for `p` (ParamRange): refused with InputError, or warned.
+void CheckParamRange(const YamlReader& r, const SceneParam& p, double value, const WarningSink& warn) {
+  const RangeVerdict v = CheckRange(p.check.range, value, p.unit);
+  if (v.level == RangeVerdict::Level::kRefuse) r.Fail(p.key, v.message);
+  if (v.level == RangeVerdict::Level::kWarn && warn) warn(r.Located(p.key, v.message));
+}
+
+// Reads one described parameter from its section's map, the current value as the default; a
+// number given in the file is also checked against its range.
+ParamValue ReadParam(const YamlReader& r, const SceneParam& p, const ParamValue& current, const WarningSink& warn) {
   const ParamCheck& c = p.check;
+  const bool given = r.Has(p.key);
   switch (c.kind) {
     case ParamCheck::Kind::kPositive:
-      return r.Positive(p.key, std::get<double>(current));
-    case ParamCheck::Kind::kNonNegative:
-      return r.NonNegative(p.key, std::get<double>(current));
+    case ParamCheck::Kind::kNonNegative: {
+      const double v = c.kind == ParamCheck::Kind::kPositive ? r.Positive(p.key, std::get<double>(current))
+                                                             : r.NonNegative(p.key, std::get<double>(current));
+      if (given) CheckParamRange(r, p, v, warn);
+      return v;
+    }
     case ParamCheck::Kind::kIntegerAtLeast: {
       const int v = r.Integer(p.key, std::get<int>(current));
       if (v < c.min) r.Fail(p.key, "must be at least " + std::to_string(c.min));
+      if (given) CheckParamRange(r, p, v, warn);
       return v;
     }
     case ParamCheck::Kind::kIntegerWithin: {
@@ -225,13 +259,13 @@ ParamValue ReadParam(const YamlReader& r, const SceneParam& p, const ParamValue&
   r.Fail(p.key, "unsupported parameter kind");
 }
 
-void ReadSection(const YamlReader& r, const ParamSection& section, SceneFile* file) {
+void ReadSection(const YamlReader& r, const ParamSection& section, const WarningSink& warn, SceneFile* file) {
   std::set<std::string> keys;
   for (const SceneParam& p : section.params) keys.insert(p.key);
   r.AllowOnly(keys);
   ContactParams& contact = file->scene.contact;
   for (const SceneParam& p : section.params)
-    p.set(&contact, &file->options, ReadParam(r, p, p.get(contact, file->options)));
+    p.set(&contact, &file->options, ReadParam(r, p, p.get(contact, file->options), warn));
 }
 
 // Parts with more triangles than this are tested for convexity against their hull (the direct
@@ -383,7 +417,7 @@ SceneFile LoadSceneFile(const std::string& path, const WarningSink& warn) {
   scene.hand = LoadHand(Resolve(dir, r.String("hand")), &scene.files_read, keep);
   ReadObject(r.Child("object"), dir, keep, &scene);
   for (const ParamSection& section : SceneParamSections())
-    if (r.Has(section.name)) ReadSection(r.Child(section.name), section, &file);
+    if (r.Has(section.name)) ReadSection(r.Child(section.name), section, keep, &file);
   if (!scene.hand.tendons.empty()) {
     // Each tendon has its own max_force; the ramp ends at the largest (docs/design.md section 4).
     if (r.Has("quasistatic") && r.Child("quasistatic").Has("tendon_force"))

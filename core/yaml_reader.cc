@@ -53,11 +53,17 @@ YAML::Node LoadYamlFile(const std::string& path) {
 YamlReader::YamlReader(const YAML::Node& node, const std::string& file, const std::string& context)
     : node_(node), file_(file), context_(context) {}
 
-void YamlReader::Fail(const std::string& key, const std::string& message) const {
+InputError YamlReader::At(const std::string& key, const std::string& message) const {
   std::string where = context_;
   if (!key.empty()) where += where.empty() ? key : "." + key;
   const int line = key.empty() || !Has(key) ? Line() : LineOf(key);
-  throw InputError(file_, (where.empty() ? "" : "'" + where + "': ") + message, line);
+  return InputError(file_, (where.empty() ? "" : "'" + where + "': ") + message, line);
+}
+
+void YamlReader::Fail(const std::string& key, const std::string& message) const { throw At(key, message); }
+
+std::string YamlReader::Located(const std::string& key, const std::string& message) const {
+  return At(key, message).what();
 }
 
 void YamlReader::RequireMap() const {

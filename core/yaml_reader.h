@@ -44,8 +44,11 @@ class YamlReader {
   Vec3 Vector3(const std::string& key, const Vec3& fallback) const;
 
   [[noreturn]] void Fail(const std::string& key, const std::string& message) const;
+  // The text Fail's InputError would carry ("FILE:LINE: 'context.key': message"), for a warning.
+  std::string Located(const std::string& key, const std::string& message) const;
 
  private:
+  InputError At(const std::string& key, const std::string& message) const;
   double ToNumber(const YAML::Node& value, const std::string& key) const;
   YAML::Node node_;
   std::string file_;

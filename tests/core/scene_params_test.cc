@@ -3,6 +3,8 @@
 // `simulate --check` prints each parameter with its unit.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
 #include <map>
 #include <regex>
 #include <set>
@@ -183,6 +185,111 @@ TEST(SceneParamsTest, AKeyGivenTwiceIsRefusedWithBothLines) {
     EXPECT_EQ(e.line(), 2);
     EXPECT_NE(std::string(e.what()).find("twice.yaml"), std::string::npos) << e.what();
   }
+}
+
+// The warnings a scene with `extra` appended gives while loading.
+std::vector<std::string> LoadWarnings(const std::string& extra, const std::string& object = "") {
+  TempDir dir;
+  const std::string text = object.empty() ? SceneText(extra)
+                                          : "name: test\nhand: " + SourcePath("scenes/hands/sdm.yaml") +
+                                                "\nobject: " + object + "\n" + extra;
+  return LoadSceneFile(dir.Write("s.yaml", text)).scene.warnings;
+}
+
+// Every number has a range with its reason (docs/design.md section 4, "Parameter ranges"); only
+// tendon_force (bounded by the hand's max_force) and planner.top (a count kept) have none.
+TEST(SceneParamsTest, EveryNumberHasADocumentedRange) {
+  for (const ParamSection& section : SceneParamSections())
+    for (const SceneParam& p : section.params) {
+      const ParamCheck::Kind k = p.check.kind;
+      if (k != ParamCheck::Kind::kPositive && k != ParamCheck::Kind::kNonNegative &&
+          k != ParamCheck::Kind::kIntegerAtLeast)
+        continue;
+      if (p.key == "tendon_force" || p.key == "top") continue;
+      const ParamRange& r = p.check.range;
+      EXPECT_TRUE(std::isfinite(r.refuse_above) || std::isfinite(r.warn_above) || std::isfinite(r.warn_below)) << p.key;
+      EXPECT_FALSE(r.reason.empty()) << p.key;
+      EXPECT_LE(r.warn_above, r.refuse_above) << p.key;
+      EXPECT_GE(r.warn_below, r.refuse_below) << p.key;
+      // The default lies within the validated range.
+      const ParamValue value = p.get(ContactParams{}, RunOptions{});
+      const double v = std::holds_alternative<int>(value) ? std::get<int>(value) : std::get<double>(value);
+      EXPECT_EQ(CheckRange(r, v, p.unit).level, RangeVerdict::Level::kWithin) << p.key << " default " << v;
+    }
+}
+
+// Values beyond what can give a meaningful answer are refused, naming the key, the value, the bound
+// and the reason; the examples of the issue: a 1 s or 0.1 s time step, friction or cone edges of
+// 1e6, an object of 1e9 kg.
+TEST(SceneParamsTest, ValuesBeyondTheirRangeAreRefusedWithTheBoundAndTheReason) {
+  ExpectError("dynamics: {timestep: 1.0}\n",
+              "s\\.yaml:4: 'dynamics\\.timestep': 1 s is above 0\\.01 s, the most accepted: .*natural period");
+  ExpectError("dynamics: {timestep: 0.1}\n", "'dynamics\\.timestep': 0\\.1 s is above 0\\.01 s");
+  ExpectError("dynamics: {timestep: 1e-6}\n", "'dynamics\\.timestep': 1e-06 s is below 1e-05 s, the least accepted");
+  ExpectError("contact: {friction: 1e6}\n", "'contact\\.friction': 1e\\+06 is above 10, the most accepted: .*QP");
+  ExpectError("contact: {friction_edges: 1000000}\n", "'contact\\.friction_edges': 1e\\+06 is above 64, the most accepted");
+  ExpectError("quasistatic: {pose_error_deg: 400}\n", "'quasistatic\\.pose_error_deg': 400 deg is above 180 deg");
+  ExpectError("dynamics: {solver_iterations: 1000000}\n", "'dynamics\\.solver_iterations': 1e\\+06 is above 100000");
+  TempDir dir;
+  const std::string path = dir.Write(
+      "m.yaml", "name: test\nhand: " + SourcePath("scenes/hands/sdm.yaml") + "\nobject: {mesh: " +
+                    SourcePath("tests/data/scenes/box.obj") + ", mass: 1e9}\n");
+  try {
+    LoadSceneFile(path);
+    FAIL() << "no error for a mass of 1e9 kg";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(std::regex_search(std::string(e.what()),
+                                  std::regex("m\\.yaml:3: 'object\\.mass': 1e\\+09 kg is above 407\\.7.* kg, the most "
+                                             "accepted: the hand's largest tendon force is 40 N")))
+        << e.what();
+  }
+}
+
+// Legal values outside the validated range are warned (core/warnings.h), naming the key, value and
+// bound; values within it, and the defaults, give no warning.
+TEST(SceneParamsTest, ValuesOutsideTheValidatedRangeAreWarnedWithTheBound) {
+  const std::vector<std::string> w = LoadWarnings("dynamics: {timestep: 0.005}\ncontact: {friction: 3}\n");
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_TRUE(std::regex_search(w[0], std::regex("s\\.yaml:5: 'contact\\.friction': 3 is above 2, the validated "
+                                                 "range's most: real pad materials")))
+      << w[0];
+  EXPECT_TRUE(std::regex_search(w[1], std::regex("s\\.yaml:4: 'dynamics\\.timestep': 0\\.005 s is above 0\\.002 s, the "
+                                                 "validated range's most")))
+      << w[1];
+  EXPECT_EQ(LoadWarnings("dynamics: {hold_time: 0.2}\n").size(), 1u);
+  EXPECT_TRUE(LoadWarnings("").empty());
+  EXPECT_TRUE(LoadWarnings(kAllKeys).empty());
+  const std::vector<std::string> heavy =
+      LoadWarnings("", "{mesh: " + SourcePath("tests/data/scenes/box.obj") + ", mass: 10}");
+  ASSERT_EQ(heavy.size(), 1u);
+  EXPECT_NE(heavy[0].find("'object.mass': 10 kg is above 4.07747 kg, the validated range's most"), std::string::npos)
+      << heavy[0];
+}
+
+// The hand file's own numbers are checked where they are read, as the scene's are.
+TEST(SceneParamsTest, TheHandFilesNumbersAreCheckedWhereTheyAreRead) {
+  TempDir dir;
+  std::ifstream in(SourcePath("scenes/hands/sdm.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string hand = std::regex_replace(text.str(), std::regex("urdf: sdm\\.urdf"),
+                                        "urdf: " + SourcePath("scenes/hands/sdm.urdf"));
+  hand = std::regex_replace(hand, std::regex("f1_proximal: \\{moment_arm: 0\\.010, stiffness: 0\\.25"),
+                            "f1_proximal: {moment_arm: 0.010, stiffness: 500");
+  hand = std::regex_replace(hand, std::regex("f2_distal: \\{rest_deg: 45, damping: 0\\.002\\}"),
+                            "f2_distal: {rest_deg: 45, damping: 0.5}");
+  const std::string hand_path = dir.Write("hand.yaml", hand);
+  const std::string scene = dir.Write("s.yaml", "name: test\nhand: " + hand_path + "\nobject: {mesh: " +
+                                                    SourcePath("tests/data/scenes/box.obj") + ", mass: 0.2}\n");
+  const std::vector<std::string> w = LoadSceneFile(scene).scene.warnings;
+  std::string all;
+  for (const std::string& s : w) all += s + "\n";
+  EXPECT_NE(all.find("hand.yaml: joint 'f1_proximal' stiffness 500 N m/rad is above 100 N m/rad, the validated "
+                     "range's most"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find("hand.yaml: joint 'f2_distal' damping 0.5 N m s/rad is above 0.05 N m s/rad"), std::string::npos)
+      << all;
 }
 
 }  // namespace
