@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 namespace graspsim {
 namespace {
@@ -19,15 +21,57 @@ double RestReach(const Hand& hand) {
   return reach;
 }
 
-// Grid offsets of `n` points `spacing` apart, centred on 0, covering `extent`.
+// The hand's span: the diagonal of the box around every link shape in the rest posture (m).
+double RestSpan(const Hand& hand) {
+  std::vector<Pose> poses;
+  ForwardKinematics(hand, Pose::Identity(), hand.RestPosture(), &poses);
+  BoundingBox box;
+  box.min = Vec3::Constant(std::numeric_limits<double>::infinity());
+  box.max = -box.min;
+  for (int l = 0; l < hand.NumLinks(); ++l)
+    for (const Shape& s : hand.links[l].shapes)
+      for (const MeshPart& part : s.ToMesh().parts)
+        for (const Vec3& v : part.vertices) {
+          box.min = box.min.cwiseMin(poses[l] * v);
+          box.max = box.max.cwiseMax(poses[l] * v);
+        }
+  return box.min.allFinite() ? box.Size().norm() : 0.0;
+}
+
+// Points of a grid `spacing` apart covering `extent` (a double: it may exceed any int).
+double GridPoints(double extent, double spacing) { return std::floor(extent / spacing + 1e-9) + 1.0; }
+
+// Grid offsets of GridPoints points `spacing` apart, centred on 0, covering `extent`.
 std::vector<double> GridOffsets(double extent, double spacing) {
-  const int n = static_cast<int>(std::floor(extent / spacing + 1e-9)) + 1;
+  const int n = static_cast<int>(GridPoints(extent, spacing));
   std::vector<double> out;
   for (int i = 0; i < n; ++i) out.push_back((i - 0.5 * (n - 1)) * spacing);
   return out;
 }
 
 }  // namespace
+
+std::string ReachWarning(const Hand& hand, const SceneObject& object) {
+  const double span = RestSpan(hand);
+  const double size = object.bbox.Size().norm();
+  if (!(span > 0.0) || (size <= kReachRatio * span && size >= span / kReachRatio)) return "";
+  char buf[256];
+  std::snprintf(buf, sizeof(buf),
+                "the object (%.3g m across its bounding box) is %s the hand's reach (%.3g m across at rest) by more "
+                "than %gx: few candidates can grasp it; check object.scale (mesh units)",
+                size, size > span ? "larger than" : "smaller than", span, kReachRatio);
+  return object.mesh_path + ": " + buf;
+}
+
+double CandidateCount(const Scene& scene, const PlannerOptions& planner) {
+  const Vec3 size = scene.object.bbox.Size();
+  double count = 0.0;
+  for (const std::string& face : planner.faces) {
+    const int axis = face[1] - 'x';
+    count += GridPoints(size[(axis + 1) % 3], planner.spacing) * GridPoints(size[(axis + 2) % 3], planner.spacing);
+  }
+  return count * static_cast<double>(planner.rolls_deg.size());
+}
 
 std::vector<Candidate> GenerateCandidates(const Scene& scene, const PlannerOptions& planner) {
   const BoundingBox& box = scene.object.bbox;

@@ -24,4 +24,15 @@ struct Candidate {
 // the box with its +z along the approach and its +x along one face axis rotated by the roll.
 std::vector<Candidate> GenerateCandidates(const Scene& scene, const PlannerOptions& planner);
 
+// The number of candidates GenerateCandidates makes (faces x rolls x grid points), counted
+// without making them; a double, for counts beyond any int.
+double CandidateCount(const Scene& scene, const PlannerOptions& planner);
+
+// An object whose bounding-box diagonal is beyond this factor of the hand's span (at rest) is far
+// outside the hand's reach (docs/design.md section 6, "Size bounds").
+inline constexpr double kReachRatio = 10.0;
+
+// The warning for an object far outside the hand's reach, naming both sizes; "" when within it.
+std::string ReachWarning(const Hand& hand, const SceneObject& object);
+
 }  // namespace graspsim

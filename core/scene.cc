@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/candidates.h"
 #include "core/error.h"
 #include "core/graspit_io.h"
 #include "core/hand_io.h"
@@ -416,6 +417,8 @@ SceneFile LoadSceneFile(const std::string& path, const WarningSink& warn) {
   };
   scene.hand = LoadHand(Resolve(dir, r.String("hand")), &scene.files_read, keep);
   ReadObject(r.Child("object"), dir, keep, &scene);
+  const std::string reach = ReachWarning(scene.hand, scene.object);
+  if (!reach.empty()) keep(reach);
   for (const ParamSection& section : SceneParamSections())
     if (r.Has(section.name)) ReadSection(r.Child(section.name), section, keep, &file);
   if (!scene.hand.tendons.empty()) {

@@ -17,6 +17,7 @@
 #include "experiment/fidelity.h"
 #include "experiment/ground_truth.h"
 #include "experiment/progress.h"
+#include "experiment/size_check.h"
 #include "quasistatic/ranking.h"
 
 namespace graspsim {
@@ -102,6 +103,7 @@ SceneRun RunScene(const Scene& scene, const RunOptions& run_options, const Pipel
   SceneRun run;
   run.name = scene.name;
   run.threads = threads;
+  if (options.size_limit) CheckSize(scene, run_options.planner);
   std::vector<Candidate> candidates = GenerateCandidates(scene, run_options.planner);
   run.num_generated = static_cast<int>(candidates.size());
   if (options.limit >= 0 && options.limit < static_cast<int>(candidates.size())) candidates.resize(options.limit);

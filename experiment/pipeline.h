@@ -27,6 +27,7 @@ struct PipelineOptions {
                                               // (empty: computed every run)
   bool variants{false};                       // with dynamics kAll: score the model variants of
                                               // experiment/fidelity.h against the dynamic verdicts
+  bool size_limit{true};                      // refuse a scene beyond experiment/size_check.h's bounds
 };
 
 template <>

@@ -383,22 +383,23 @@ PYBIND11_MODULE(graspsim, m) {
       "An immutable scene (hand, object, run parameters). Its geometry is built once, on first use, "
       "and shared by every call on every thread.")
       .def(py::init([](const std::string& hand, const std::string& mesh, double mass, const std::string& name,
-                       double scale, const std::optional<std::string>& cache_dir) {
+                       double scale, const std::optional<std::string>& cache_dir, bool size_limit) {
              std::vector<std::string> warnings;
              SceneRef s;
              {
                py::gil_scoped_release release;
-               s = SceneHandle::FromFiles(hand, mesh, mass, name, scale, cache_dir.value_or(""), &warnings);
+               s = SceneHandle::FromFiles(hand, mesh, mass, name, scale, cache_dir.value_or(""), &warnings, size_limit);
              }
              Warn(warnings, scene_warning);
              return s;
            }),
            py::arg("hand"), py::arg("mesh"), py::arg("mass"), py::arg("name") = "", py::arg("scale") = 1.0,
-           py::arg("cache_dir") = py::none(),
+           py::arg("cache_dir") = py::none(), py::arg("size_limit") = true,
            "A scene of a hand YAML file and an object mesh (OBJ, STL, PLY...) of `mass` kg, mesh "
            "coordinates times `scale`, every run parameter at its default (docs/design.md section 4). "
            "`name` defaults to the mesh file's stem; `cache_dir` keeps a one-surface object's convex "
-           "decomposition between runs. Raises graspsim.InputError naming the bad file.")
+           "decomposition between runs. Raises graspsim.InputError naming the bad file, or the scene "
+           "when it is beyond the candidate and memory bounds (size_limit=False runs it anyway).")
       .def_property_readonly("name", [](const SceneHandle& s) { return s.scene().name; }, "The scene's name.")
       .def_property_readonly("path", [](const SceneHandle& s) { return s.scene().path; }, "The scene file.")
       .def_property_readonly("files_read", [](const SceneHandle& s) { return s.scene().files_read; },
@@ -457,19 +458,20 @@ PYBIND11_MODULE(graspsim, m) {
 
   m.def(
       "load_scene",
-      [](const std::string& path, const std::optional<std::string>& cache_dir) {
+      [](const std::string& path, const std::optional<std::string>& cache_dir, bool size_limit) {
         std::vector<std::string> warnings;
         SceneRef s;
         {
           py::gil_scoped_release release;
-          s = SceneHandle::Load(path, cache_dir.value_or(""), &warnings);
+          s = SceneHandle::Load(path, cache_dir.value_or(""), &warnings, size_limit);
         }
         Warn(warnings, scene_warning);
         return s;
       },
-      py::arg("path"), py::arg("cache_dir") = py::none(),
+      py::arg("path"), py::arg("cache_dir") = py::none(), py::arg("size_limit") = true,
       "Loads a scene YAML and everything it names (paths relative to the file). Bad input raises "
-      "graspsim.InputError with the message the tools print ('FILE[:LINE]: message'); load "
+      "graspsim.InputError with the message the tools print ('FILE[:LINE]: message'), as does a "
+      "scene beyond the candidate and memory bounds (size_limit=False loads it anyway); load "
       "warnings are given as graspsim.SceneWarning. `cache_dir` keeps a one-surface object's "
       "convex decomposition between runs.");
 

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/hand_io.h"
 #include "core/mesh_io.h"
+#include "experiment/size_check.h"
 #include "quasistatic/analysis_stage.h"
 #include "report/grasp_pictures.h"
 
@@ -36,15 +37,16 @@ SceneHandle::SceneHandle(Scene scene, RunOptions options, std::string cache_dir)
       simulators_([this] { return std::make_unique<GraspSimulator>(*scene_, geometry(), options_); }) {}
 
 std::shared_ptr<SceneHandle> SceneHandle::Load(const std::string& path, const std::string& cache_dir,
-                                               std::vector<std::string>* warnings) {
+                                               std::vector<std::string>* warnings, bool size_limit) {
   SceneFile file = LoadSceneFile(path, Collect(warnings));
+  if (size_limit) CheckSize(file.scene, file.options.planner);
   return std::make_shared<SceneHandle>(std::move(file.scene), std::move(file.options), cache_dir);
 }
 
 std::shared_ptr<SceneHandle> SceneHandle::FromFiles(const std::string& hand_path, const std::string& mesh_path,
                                                     double mass, const std::string& name, double scale,
                                                     const std::string& cache_dir,
-                                                    std::vector<std::string>* warnings) {
+                                                    std::vector<std::string>* warnings, bool size_limit) {
   if (!(mass > 0.0)) throw InputError(mesh_path, "the object's mass must be positive (kg)");
   if (!(scale > 0.0)) throw InputError(mesh_path, "the mesh scale must be positive");
   Scene scene;
@@ -63,6 +65,9 @@ std::shared_ptr<SceneHandle> SceneHandle::FromFiles(const std::string& hand_path
   scene.object = MakeSceneObject(std::move(mesh), mass, mesh_path, keep);
   scene.object.mesh_path = mesh_path;
   scene.object.scale = scale;
+  const std::string reach = ReachWarning(scene.hand, scene.object);
+  if (!reach.empty()) keep(reach);
+  if (size_limit) CheckSize(scene, options.planner);
   return std::make_shared<SceneHandle>(std::move(scene), std::move(options), cache_dir);
 }
 

@@ -44,14 +44,16 @@ class SceneHandle {
   SceneHandle(const SceneHandle&) = delete;
   SceneHandle& operator=(const SceneHandle&) = delete;
 
-  // LoadSceneFile(path); warnings are appended to `warnings`.
+  // LoadSceneFile(path); warnings are appended to `warnings`. With `size_limit`, a scene beyond
+  // experiment/size_check.h's bounds throws InputError before its candidates are made (also FromFiles).
   static std::shared_ptr<SceneHandle> Load(const std::string& path, const std::string& cache_dir,
-                                           std::vector<std::string>* warnings);
+                                           std::vector<std::string>* warnings, bool size_limit = true);
   // A scene of a hand YAML and an object mesh with every run parameter at its default; the
   // name is the mesh file's stem when empty. Bad input throws InputError naming the file.
   static std::shared_ptr<SceneHandle> FromFiles(const std::string& hand_path, const std::string& mesh_path,
                                                 double mass, const std::string& name, double scale,
-                                                const std::string& cache_dir, std::vector<std::string>* warnings);
+                                                const std::string& cache_dir, std::vector<std::string>* warnings,
+                                                bool size_limit = true);
 
   const Scene& scene() const { return *scene_; }
   const RunOptions& options() const { return options_; }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/scene_params.h"
+#include "experiment/size_check.h"
 
 namespace graspsim {
 namespace {
@@ -72,6 +73,7 @@ void PrintSceneCheck(const Scene& scene, const RunOptions& options, std::ostream
     out << Format("  dynamics body: convex decomposition, %zu parts, deviation %.2f mm (%s in %.2f s)\n",
                   decomposition->hulls.size(), decomposition->deviation * 1e3,
                   decomposition->from_cache ? "loaded from the cache" : "computed", decomposition->seconds);
+  out << "  size: " << SizeEstimateText(EstimateSize(scene, options.planner)) << "\n";
   const Mat3& I = obj.mass_properties.inertia;
   out << Format("  inertia about com (kg m^2): xx %.3e yy %.3e zz %.3e xy %.3e xz %.3e yz %.3e\n", I(0, 0),
                 I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));

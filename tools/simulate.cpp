@@ -36,6 +36,7 @@
 #include "report/results_io.h"
 #include "core/geometry.h"
 #include "report/scene_check.h"
+#include "experiment/size_check.h"
 
 namespace graspsim {
 namespace {
@@ -71,7 +72,8 @@ void PrintSummary(const SceneRun& run, std::ostream& out) {
 int Main(int argc, char** argv) {
   CLI::App app{"graspsim simulate: quasistatic grasp analysis checked against a dynamic simulation (Bullet, MuJoCo or both)"};
   std::vector<std::string> scene_paths;
-  bool all = false, check = false, no_dynamics = false, quiet = false, no_render = false, no_fidelity = false;
+  bool all = false, check = false, no_dynamics = false, quiet = false, no_render = false, no_fidelity = false,
+       no_size_limit = false;
   std::string out_dir = "out", dynamics = "all", dump_qp, cache_dir, engine;
   int threads = 0, limit = -1;
   std::string scenes_dir;
@@ -94,6 +96,8 @@ int Main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress on stderr");
   app.add_flag("--no-render", no_render, "no pictures and no report.html");
   app.add_flag("--no-fidelity", no_fidelity, "no model variants: fidelity.md says the run scored none");
+  app.add_flag("--no-size-limit", no_size_limit,
+               "run a scene beyond the candidate and memory bounds (docs/design.md section 6, \"Size bounds\")");
   app.add_option("--cache", cache_dir, "where surface objects' convex decompositions are cached (default: OUT/cache)");
   CorpusFlags corpus;
   AddCorpusOptions(&app, &corpus);
@@ -111,6 +115,7 @@ int Main(int argc, char** argv) {
     options.limit = limit;
     options.dynamics = mode;
     options.quiet = quiet;
+    options.size_limit = !no_size_limit;
     return SimulateCorpus(corpus, options, out_dir, cache);
   }
   if (!corpus.hand.empty() || !corpus.templ.empty() || corpus.OnSlurm() || corpus.shard >= 0 || corpus.merge)
@@ -127,6 +132,8 @@ int Main(int argc, char** argv) {
   for (const std::string& path : scene_paths) scenes.push_back(LoadSceneFile(path, StderrWarnings("simulate")));
   if (!engine.empty())
     for (SceneFile& file : scenes) StringToOption(engine, &file.options.dynamics.engine);
+  if (!no_size_limit)  // every scene before any work, the decomposition's of --check included
+    for (const auto& [scene, run_options] : scenes) CheckSize(scene, run_options.planner);
   if (check) {
     for (const auto& [scene, run_options] : scenes) {
       // A one-surface object's decomposition (from the cache, or computed and cached).
@@ -146,6 +153,7 @@ int Main(int argc, char** argv) {
   options.dump_qp_dir = dump_qp;
   options.cache_dir = cache;
   options.variants = !no_fidelity;
+  options.size_limit = !no_size_limit;
   options.dynamics = mode;
   const bool dynamics_all = options.dynamics == PipelineOptions::DynamicsMode::kAll;
   std::vector<SceneRun> runs;
