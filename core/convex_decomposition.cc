@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -531,6 +532,22 @@ Decomposition DecomposeConvex(const MeshPart& surface, const DecompositionOption
   if (!cache_path.empty()) WriteFileAtomic(cache_path, Serialize(key, result));
   result.seconds = SecondsSince(start);
   return result;
+}
+
+double DeviationBound(const MeshPart& surface) {
+  return kDeviationBoundShare * ComputeBoundingBox(surface).Size().norm();
+}
+
+std::string DeviationWarning(const Decomposition& decomposition, double bound, const std::string& source) {
+  if (decomposition.deviation <= bound) return "";
+  char buf[400];
+  std::snprintf(buf, sizeof(buf),
+                "the convex decomposition (%zu parts, %d flat parts thickened, %d dropped) deviates %.2f mm from the "
+                "surface, beyond the bound %.2f mm (%.0f%% of the bounding-box diagonal): the dynamics body is not "
+                "the object's shape; a lower object.decomposition.concavity or a mesh of convex parts may keep it",
+                decomposition.hulls.size(), decomposition.flat_thickened, decomposition.flat_dropped,
+                decomposition.deviation * 1e3, bound * 1e3, kDeviationBoundShare * 100);
+  return source + ": " + buf;
 }
 
 }  // namespace graspsim

@@ -40,6 +40,15 @@ struct Decomposition {
 Decomposition DecomposeConvex(const MeshPart& surface, const DecompositionOptions& options,
                               const std::string& source);
 
+// The largest deviation at which a decomposition still stands for the object's shape (docs/design.md
+// section 10, "The deviation bound"): this share of the surface's bounding-box diagonal.
+inline constexpr double kDeviationBoundShare = 0.05;
+double DeviationBound(const MeshPart& surface);
+
+// The warning for a decomposition beyond `bound` (m) of the surface `source`, naming both and
+// what to change; "" when within it.
+std::string DeviationWarning(const Decomposition& decomposition, double bound, const std::string& source);
+
 // The cache key: 64-bit FNV-1a over the vertex and triangle counts, the vertex coordinates and
 // triangle indices (their bytes, in order) and every option except cache_dir, as 16 hex digits.
 // The cache file is <cache_dir>/<key>.decomp.

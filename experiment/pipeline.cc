@@ -125,6 +125,8 @@ SceneRun RunScene(const Scene& scene, const RunOptions& run_options, const Pipel
   if (d) {
     run.decomposition_parts = static_cast<int>(d->hulls.size());
     run.decomposition_deviation = d->deviation;
+    run.decomposition_bound = DeviationBound(scene.object.surface);
+    run.decomposition_warning = DeviationWarning(*d, run.decomposition_bound, scene.object.mesh_path);
     run.decomposition_from_cache = d->from_cache;
     run.decomposition_seconds = d->seconds;
   }

@@ -129,6 +129,8 @@ struct SceneRun {
   int threads{1};
   int decomposition_parts{0};            // a surface object's convex pieces (0: convex parts)
   double decomposition_deviation{0.0};   // m, largest mesh-vertex distance to their union's surface
+  double decomposition_bound{0.0};       // m, the deviation's bound (DeviationBound)
+  std::string decomposition_warning;     // DeviationWarning: "" when within the bound
   bool decomposition_from_cache{false};
   double decomposition_seconds{0.0};     // compute or cache-load time
   std::vector<VariantScore> variants;    // options.variants with dynamics kAll (else empty)

@@ -211,6 +211,8 @@ std::string ResultsJson(const Scene& scene, const RunOptions& run_options, const
                         {"closed", rep.closed},
                         {"volume", rep.volume}};
     object["decomposition"] = {{"parts", run.decomposition_parts}, {"deviation", run.decomposition_deviation},
+                               {"bound", run.decomposition_bound},
+                               {"within_bound", run.decomposition_warning.empty()},
                                {"from_cache", run.decomposition_from_cache},
                                {"timing", {{"seconds", run.decomposition_seconds}}}};
   }

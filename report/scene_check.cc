@@ -69,10 +69,14 @@ void PrintSceneCheck(const Scene& scene, const RunOptions& options, std::ostream
     out << "  geometry: convex parts" << (obj.mass_source == "scene" ? ", mass properties from scene" : "") << "\n";
   else
     out << "  geometry: one surface (" << obj.repair.Summary() << "), mass properties from " << obj.mass_source << "\n";
-  if (!obj.convex_parts && decomposition)
-    out << Format("  dynamics body: convex decomposition, %zu parts, deviation %.2f mm (%s in %.2f s)\n",
+  if (!obj.convex_parts && decomposition) {
+    const double bound = DeviationBound(obj.surface);
+    out << Format("  dynamics body: convex decomposition, %zu parts, deviation %.2f mm, %s the bound %.2f mm (%s in "
+                  "%.2f s)\n",
                   decomposition->hulls.size(), decomposition->deviation * 1e3,
+                  decomposition->deviation <= bound ? "within" : "BEYOND", bound * 1e3,
                   decomposition->from_cache ? "loaded from the cache" : "computed", decomposition->seconds);
+  }
   out << "  size: " << SizeEstimateText(EstimateSize(scene, options.planner)) << "\n";
   const Mat3& I = obj.mass_properties.inertia;
   out << Format("  inertia about com (kg m^2): xx %.3e yy %.3e zz %.3e xy %.3e xz %.3e yz %.3e\n", I(0, 0),

@@ -140,8 +140,12 @@ int Main(int argc, char** argv) {
       GeometryOptions geometry_options;
       geometry_options.decomposition_cache_dir = cache;
       const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene, geometry_options);
-      PrintSceneCheck(scene, run_options, std::cout,
-                      scene.object.convex_parts ? nullptr : ObjectDecomposition(*geometry));
+      const Decomposition* d = scene.object.convex_parts ? nullptr : ObjectDecomposition(*geometry);
+      PrintSceneCheck(scene, run_options, std::cout, d);
+      if (d) {
+        const std::string warning = DeviationWarning(*d, DeviationBound(scene.object.surface), scene.object.mesh_path);
+        if (!warning.empty()) StderrWarnings("simulate")(warning);
+      }
     }
     return 0;
   }
@@ -164,6 +168,7 @@ int Main(int argc, char** argv) {
     RemoveStaleTemporaries(dir);
     runs.push_back(RunScene(scene, run_options, options));
     const SceneRun& run = runs.back();
+    if (!run.decomposition_warning.empty()) StderrWarnings("simulate")(run.decomposition_warning);
     WriteSceneOutputs(scene, run_options, run, options, dir);
     PrintSummary(run, std::cout);
     ReportScene report{&scene, &run, {}};

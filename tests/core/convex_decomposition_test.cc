@@ -444,5 +444,23 @@ TEST(ConvexDecompositionTest, BadSurfacesAreInputErrors) {
   ExpectInputError(flat, "no part with volume");
 }
 
+// A decomposition keeps the shape within 5% of the surface's bounding-box diagonal, or says it did
+// not: the warning names the surface, the deviation and the bound.
+TEST(DeviationBoundTest, BeyondTheBoundIsWarnedWithBoth) {
+  const MeshPart box = MakeBoxPart(Vec3(0.080, 0.060, 0.0));  // diagonal 100 mm
+  EXPECT_NEAR(DeviationBound(box), 0.005, 1e-15);
+  Decomposition d;
+  d.hulls = {box};
+  d.deviation = 0.0049;
+  EXPECT_EQ(DeviationWarning(d, DeviationBound(box), "glass.iv"), "");
+  d.deviation = 0.0477;
+  const std::string w = DeviationWarning(d, DeviationBound(box), "glass.iv");
+  EXPECT_EQ(w.rfind("glass.iv: the convex decomposition (1 parts, 0 flat parts thickened, 0 dropped) deviates 47.70 mm "
+                    "from the surface, beyond the bound 5.00 mm (5% of the bounding-box diagonal)",
+                    0),
+            0u)
+      << w;
+}
+
 }  // namespace
 }  // namespace graspsim

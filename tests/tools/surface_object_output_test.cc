@@ -86,5 +86,24 @@ TEST(SurfaceObjectOutputTest, ASurfaceObjectShowsItsRepairAndMassSource) {
   EXPECT_NEAR(object["com"][2].get<double>(), 0.25, 1e-16);
 }
 
+// results.json marks a decomposition beyond its bound; --check prints the estimate of the run's size.
+TEST(SurfaceObjectOutputTest, TheDecompositionIsMarkedAgainstItsBound) {
+  TempDir dir;
+  dir.Write("open.obj", kOpenBoxObj);
+  const SceneFile scene = LoadSceneFile(dir.Write("s.yaml", SceneYaml("{mesh: open.obj, mass: 0.6}")));
+  SceneRun run;
+  run.decomposition_parts = 3;
+  run.decomposition_deviation = 0.05;
+  run.decomposition_bound = 0.0286;
+  run.decomposition_warning = "open.obj: the convex decomposition deviates";
+  json d = json::parse(ResultsJson(scene.scene, scene.options, run, PipelineOptions{}))["object"]["decomposition"];
+  EXPECT_EQ(d["within_bound"], false) << d;
+  EXPECT_DOUBLE_EQ(d["bound"].get<double>(), 0.0286);
+  run.decomposition_warning.clear();
+  d = json::parse(ResultsJson(scene.scene, scene.options, run, PipelineOptions{}))["object"]["decomposition"];
+  EXPECT_EQ(d["within_bound"], true) << d;
+  EXPECT_NE(Check(scene).find("\n  size: 4148 candidates, memory estimate "), std::string::npos) << Check(scene);
+}
+
 }  // namespace
 }  // namespace graspsim
