@@ -64,9 +64,45 @@ struct SweepResult {
   double seconds{0.0};
 };
 
+// A Candidate or QsResult remembers the scene it was made from (docs/design.md section 16): the
+// scene's identity, name and file in attribute kSceneTag, and for an analysis its candidate's id.
+constexpr const char* kSceneTag = "_graspsim_scene";
+
+py::object Tagged(py::object o, const SceneHandle& scene, int candidate = -1) {
+  o.attr(kSceneTag) = py::make_tuple(scene.identity(), scene.scene().name, scene.scene().path, candidate);
+  return o;
+}
+
+template <typename T>
+py::list TaggedList(const std::vector<T>& items, const SceneHandle& scene, const std::vector<Candidate>* of = nullptr) {
+  py::list out;
+  for (size_t i = 0; i < items.size(); ++i) out.append(Tagged(py::cast(items[i]), scene, of ? (*of)[i].id : -1));
+  return out;
+}
+
+// ValueError naming both scenes when `o` (`what`: "candidate", "analysis") was made from a scene
+// other than `scene`; an object without a tag is taken as it is.
+void CheckSceneTag(const py::handle& o, const SceneHandle& scene, const char* what) {
+  if (!py::hasattr(o, kSceneTag)) return;
+  const py::tuple tag = o.attr(kSceneTag);
+  if (tag[0].cast<std::uint64_t>() == scene.identity()) return;
+  const std::string name = tag[1].cast<std::string>(), path = tag[2].cast<std::string>();
+  const std::string here = "scene '" + scene.scene().name + "' (" + scene.scene().path + ")";
+  const bool same_file = name == scene.scene().name && path == scene.scene().path;
+  throw py::value_error(std::string("the ") + what + " is from " +
+                        (same_file ? "another version of " + here + ", loaded before it changed"
+                                   : "scene '" + name + "' (" + path + ")") +
+                        ", not from " + here + ": give it with the scene it came from");
+}
+
 // A candidate given as a Candidate or as its id in the scene's list.
 Candidate ResolveCandidate(const SceneHandle& scene, const py::handle& candidate) {
-  if (py::isinstance<Candidate>(candidate)) return candidate.cast<Candidate>();
+  if (py::isinstance<Candidate>(candidate)) {
+    CheckSceneTag(candidate, scene, "candidate");
+    return candidate.cast<Candidate>();
+  }
+  if (py::isinstance<py::bool_>(candidate))
+    throw py::type_error("a candidate is a graspsim.Candidate or an int id, not a bool");
   if (py::isinstance<py::int_>(candidate)) return scene.CandidateById(candidate.cast<int>());
   throw py::type_error("a candidate is a graspsim.Candidate or an int id, not " +
                        std::string(py::str(py::type::of(candidate).attr("__name__"))));
@@ -228,7 +264,9 @@ PYBIND11_MODULE(graspsim, m) {
 
   py::class_<Candidate>(m, "Candidate",
                         "A grasp candidate on the object's bounding box (docs/design.md section 6): the "
-                        "hand outside the box, its +z along the approach.")
+                        "hand outside the box, its +z along the approach. It belongs to the scene it "
+                        "came from: another scene refuses it.",
+                        py::dynamic_attr())
       .def_readonly("id", &Candidate::id, "Index in the scene's candidate list.")
       .def_readonly("face", &Candidate::face, "The box face approached: '+x', '-x', ...")
       .def_readonly("roll_deg", &Candidate::roll_deg, "Hand roll about the approach (degrees).")
@@ -292,7 +330,8 @@ PYBIND11_MODULE(graspsim, m) {
       .def_readonly("num_contacts", &QsEvent::num_contacts, "Contacts in the QP.");
 
   py::class_<QsResult>(m, "QsResult",
-                       "The quasistatic analysis of one candidate (Algorithm 1; docs/design.md section 5).")
+                       "The quasistatic analysis of one candidate (Algorithm 1; docs/design.md section 5).",
+                       py::dynamic_attr())
       .def_property_readonly("outcome", [](const QsResult& r) { return std::string(OutcomeName(r.outcome)); },
                              "'stable', 'slip', 'pushed', 'final_slip', 'no_contact', 'too_few_contacts', "
                              "'low_epsilon', 'solver_error' or 'drops_weight'.")
@@ -448,10 +487,16 @@ PYBIND11_MODULE(graspsim, m) {
                                return out;
                              },
                              "The run parameters, {section: {key: value}} as in the scene YAML.")
-      .def("candidates", [](const SceneHandle& s) { return s.candidates(); },
+      .def("candidates", [](const SceneHandle& s) { return TaggedList(s.candidates(), s); },
            "The scene's grasp candidates, in their deterministic order (ids 0, 1, ...).")
-      .def("candidate", &SceneHandle::CandidateById, py::arg("id"),
-           "The candidate with this id; graspsim.InputError when there is none.")
+      .def("candidate",
+           [](const SceneHandle& s, const py::object& id) {
+             if (py::isinstance<py::bool_>(id) || !py::isinstance<py::int_>(id))
+               throw py::type_error("a candidate id is an int, not " +
+                                    std::string(py::str(py::type::of(id).attr("__name__"))));
+             return Tagged(py::cast(s.CandidateById(id.cast<int>())), s);
+           },
+           py::arg("id"), "The candidate with this id; graspsim.InputError when there is none.")
       .def("__repr__", [](const SceneHandle& s) {
         return "<graspsim.Scene '" + s.scene().name + "': " + std::to_string(s.candidates().size()) + " candidates>";
       });
@@ -491,8 +536,12 @@ PYBIND11_MODULE(graspsim, m) {
       [](const SceneRef& s, const py::object& candidate, const Design& design) {
         const Candidate c = ResolveCandidate(*s, candidate);
         const Actuation actuation = DesignActuation(*s, design);
-        py::gil_scoped_release release;
-        return s->Analyze(c, actuation);
+        QsResult r;
+        {
+          py::gil_scoped_release release;
+          r = s->Analyze(c, actuation);
+        }
+        return Tagged(py::cast(std::move(r)), *s, c.id);
       },
       py::arg("scene"), py::arg("candidate"), py::arg("design") = py::none(),
       "The quasistatic analysis of one candidate (a Candidate or its id): the placement, then "
@@ -507,8 +556,12 @@ PYBIND11_MODULE(graspsim, m) {
         CheckThreads(threads);
         const std::vector<Candidate> cs = ResolveCandidates(*s, candidates);
         const Actuation actuation = DesignActuation(*s, design);
-        py::gil_scoped_release release;
-        return s->AnalyzeAll(cs, actuation, threads);
+        std::vector<QsResult> rs;
+        {
+          py::gil_scoped_release release;
+          rs = s->AnalyzeAll(cs, actuation, threads);
+        }
+        return TaggedList(rs, *s, &cs);
       },
       py::arg("scene"), py::arg("candidates") = py::none(), py::arg("threads") = 0, py::arg("design") = py::none(),
       "analyze() of every candidate (default: all of the scene's), on `threads` worker threads "
@@ -542,10 +595,24 @@ PYBIND11_MODULE(graspsim, m) {
 
   m.def(
       "render",
-      [](const SceneRef& s, const py::object& candidate, const std::optional<QsResult>& analysis,
+      [](const SceneRef& s, const py::object& candidate, const py::object& analysis_object,
          const std::string& posture, const std::string& view, int width, int height, bool contacts, bool cones,
          const std::string& label) {
         const Candidate c = ResolveCandidate(*s, candidate);
+        std::optional<QsResult> analysis;
+        if (!analysis_object.is_none()) {
+          if (!py::isinstance<QsResult>(analysis_object))
+            throw py::type_error("analysis is a graspsim.QsResult, not " +
+                                 std::string(py::str(py::type::of(analysis_object).attr("__name__"))));
+          CheckSceneTag(analysis_object, *s, "analysis");
+          if (py::hasattr(analysis_object, kSceneTag)) {
+            const int of = py::tuple(analysis_object.attr(kSceneTag))[3].cast<int>();
+            if (of >= 0 && of != c.id)
+              throw py::value_error("the analysis is of candidate " + std::to_string(of) + ", not of candidate " +
+                                    std::to_string(c.id));
+          }
+          analysis = analysis_object.cast<QsResult>();
+        }
         if (posture != "final" && posture != "rest") throw py::value_error("posture must be 'final' or 'rest', not '" + posture + "'");
         const std::vector<std::string> views = NamedViewNames();
         if (view != "approach" && std::find(views.begin(), views.end(), view) == views.end()) {
@@ -613,7 +680,7 @@ PYBIND11_MODULE(graspsim, m) {
         "and the tool's outputs (sweep.csv, sweep.json, heatmaps, best.txt) are written there; "
         "without it a temporary folder is used and removed. Returns a graspsim.SweepResult.");
 
-  m.def("sweep_candidates", [](const SceneRef& s, int count) { return SweepCandidates(s->scene(), s->options().planner, count); },
+  m.def("sweep_candidates", [](const SceneRef& s, int count) { return TaggedList(SweepCandidates(s->scene(), s->options().planner, count), *s); },
         py::arg("scene"), py::arg("count"),
         "The `count` candidates the sweep analyses for this scene (evenly chosen, from a finer grid "
         "when the scene's has fewer).");

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/hand_io.h"
 #include "core/mesh_io.h"
+#include "core/scene_params.h"
 #include "experiment/size_check.h"
 #include "quasistatic/analysis_stage.h"
 #include "report/grasp_pictures.h"
@@ -19,6 +20,48 @@ WarningSink Collect(std::vector<std::string>* warnings) {
   return [warnings](const std::string& message) {
     if (warnings) warnings->push_back(message);
   };
+}
+
+// 64-bit FNV-1a over what a scene's candidates and analyses depend on (SceneHandle::identity).
+class Fingerprint {
+ public:
+  void Bytes(const void* data, size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < n; ++i) hash_ = (hash_ ^ p[i]) * 0x100000001b3ull;
+  }
+  void Text(const std::string& s) {
+    Number(static_cast<double>(s.size()));
+    Bytes(s.data(), s.size());
+  }
+  void Number(double v) { Bytes(&v, sizeof(v)); }
+  std::uint64_t hash() const { return hash_; }
+
+ private:
+  std::uint64_t hash_{0xcbf29ce484222325ull};
+};
+
+std::uint64_t SceneIdentity(const Scene& scene, const RunOptions& options) {
+  Fingerprint f;
+  f.Text(scene.name);
+  f.Text(scene.path);
+  f.Number(scene.object.mass);
+  f.Number(scene.object.scale);
+  for (const MeshPart& part : scene.object.mesh.parts) {
+    f.Bytes(part.vertices.data(), part.vertices.size() * sizeof(Vec3));
+    f.Bytes(part.triangles.data(), part.triangles.size() * sizeof(Eigen::Vector3i));
+  }
+  f.Bytes(scene.object.pose.matrix().data(), 16 * sizeof(double));
+  f.Text(scene.hand.name);
+  f.Number(scene.hand.max_force);
+  for (const Joint& j : scene.hand.joints)
+    for (double v : {j.lower, j.upper, j.moment_arm, j.stiffness, j.rest, j.damping}) f.Number(v);
+  for (const Tendon& t : scene.hand.tendons) {
+    f.Number(t.max_force);
+    f.Bytes(t.moment_arm.data(), t.moment_arm.size() * sizeof(double));
+  }
+  for (const ParamSection& section : SceneParamSections())
+    for (const SceneParam& p : section.params) f.Text(ParamValueText(p.get(scene.contact, options)));
+  return f.hash();
 }
 
 }  // namespace
@@ -33,6 +76,7 @@ SceneHandle::SceneHandle(Scene scene, RunOptions options, std::string cache_dir)
       options_(std::move(options)),
       cache_dir_(std::move(cache_dir)),
       candidates_(GenerateCandidates(*scene_, options_.planner)),
+      identity_(SceneIdentity(*scene_, options_)),
       workspaces_([this] { return std::make_unique<QsWorkspace>(*scene_, geometry()); }),
       simulators_([this] { return std::make_unique<GraspSimulator>(*scene_, geometry(), options_); }) {}
 

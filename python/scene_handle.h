@@ -4,6 +4,7 @@
 // pybind11 type here; python/module.cc binds it. Every call is safe from any number of threads.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -58,6 +59,10 @@ class SceneHandle {
   const Scene& scene() const { return *scene_; }
   const RunOptions& options() const { return options_; }
   const std::vector<Candidate>& candidates() const { return candidates_; }
+  // What identifies the scene to the candidates and analyses made from it: a hash of its name,
+  // file, object mesh, mass, hand, contact and run options. Two loads of the same files agree;
+  // another scene, or another version of the same file, differs.
+  std::uint64_t identity() const { return identity_; }
   // The candidate with this id; InputError naming the scene file when there is none.
   const Candidate& CandidateById(int id) const;
   // The geometry, built on the first call (by one thread; the others wait).
@@ -86,6 +91,7 @@ class SceneHandle {
   RunOptions options_;
   std::string cache_dir_;
   std::vector<Candidate> candidates_;
+  std::uint64_t identity_{0};
   std::once_flag geometry_once_;
   std::shared_ptr<const SceneGeometry> geometry_;
   ObjectPool<QsWorkspace> workspaces_;
