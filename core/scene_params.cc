@@ -187,12 +187,11 @@ std::vector<ParamSection> MakeSections() {
         Switch<&S::planner, &P::ranking>("ranking", "order of the stable grasps: the model's keys, or weight margin, robustness, epsilon first")}},
       {"dynamics",
        {Field<&S::dynamics, &D::timestep>("timestep", "s", "dynamics time step",
-                                           Ranged(Positive(), 1e-5, 0.01, 1e-4, 2e-3,
-                                                  "validated at 1 and 2 ms; the stiffest joint's natural period "
-                                                  "(about 60 ms, an SDM distal joint) needs tens of steps and "
-                                                  "the 0.1 s settle window ten at least: above 10 ms objects "
-                                                  "penetrate or drop within steps, below 10 us a run takes "
-                                                  "millions of steps")),
+                                           Ranged(Positive(), 1e-5, 4e-3, 1e-4, 2e-3,
+                                                  "13 mug grasps keep their 1 ms verdicts at 2 ms, one or two "
+                                                  "change at 3..4 ms, six at 5 ms and twelve at 10 ms (the "
+                                                  "stiffest joint's natural period, about 60 ms, needs tens of "
+                                                  "steps); below 10 us a run takes millions of steps")),
         Field<&S::dynamics, &D::close_time>("close_time", "s", "the closing (its longest with early_end_closing)",
                                             Ranged(Positive(), -kNone, 100.0, 0.2, 10.0,
                                                    "the fingers close in a few tenths of a second (validated "

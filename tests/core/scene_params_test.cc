@@ -223,8 +223,9 @@ TEST(SceneParamsTest, EveryNumberHasADocumentedRange) {
 // 1e6, an object of 1e9 kg.
 TEST(SceneParamsTest, ValuesBeyondTheirRangeAreRefusedWithTheBoundAndTheReason) {
   ExpectError("dynamics: {timestep: 1.0}\n",
-              "s\\.yaml:4: 'dynamics\\.timestep': 1 s is above 0\\.01 s, the most accepted: .*natural period");
-  ExpectError("dynamics: {timestep: 0.1}\n", "'dynamics\\.timestep': 0\\.1 s is above 0\\.01 s");
+              "s\\.yaml:4: 'dynamics\\.timestep': 1 s is above 0\\.004 s, the most accepted: .*natural period");
+  ExpectError("dynamics: {timestep: 0.1}\n", "'dynamics\\.timestep': 0\\.1 s is above 0\\.004 s");
+  ExpectError("dynamics: {timestep: 0.005}\n", "'dynamics\\.timestep': 0\\.005 s is above 0\\.004 s");
   ExpectError("dynamics: {timestep: 1e-6}\n", "'dynamics\\.timestep': 1e-06 s is below 1e-05 s, the least accepted");
   ExpectError("contact: {friction: 1e6}\n", "'contact\\.friction': 1e\\+06 is above 10, the most accepted: .*QP");
   ExpectError("contact: {friction_edges: 1000000}\n", "'contact\\.friction_edges': 1e\\+06 is above 64, the most accepted");
@@ -248,12 +249,12 @@ TEST(SceneParamsTest, ValuesBeyondTheirRangeAreRefusedWithTheBoundAndTheReason) 
 // Legal values outside the validated range are warned (core/warnings.h), naming the key, value and
 // bound; values within it, and the defaults, give no warning.
 TEST(SceneParamsTest, ValuesOutsideTheValidatedRangeAreWarnedWithTheBound) {
-  const std::vector<std::string> w = LoadWarnings("dynamics: {timestep: 0.005}\ncontact: {friction: 3}\n");
+  const std::vector<std::string> w = LoadWarnings("dynamics: {timestep: 0.003}\ncontact: {friction: 3}\n");
   ASSERT_EQ(w.size(), 2u);
   EXPECT_TRUE(std::regex_search(w[0], std::regex("s\\.yaml:5: 'contact\\.friction': 3 is above 2, the validated "
                                                  "range's most: real pad materials")))
       << w[0];
-  EXPECT_TRUE(std::regex_search(w[1], std::regex("s\\.yaml:4: 'dynamics\\.timestep': 0\\.005 s is above 0\\.002 s, the "
+  EXPECT_TRUE(std::regex_search(w[1], std::regex("s\\.yaml:4: 'dynamics\\.timestep': 0\\.003 s is above 0\\.002 s, the "
                                                  "validated range's most")))
       << w[1];
   EXPECT_EQ(LoadWarnings("dynamics: {hold_time: 0.2}\n").size(), 1u);

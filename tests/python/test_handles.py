@@ -82,7 +82,7 @@ def test_size_and_range_guards_hold_in_python(tmp_path):
         graspsim.load_scene(str(fine))
     step = tmp_path / "step.yaml"
     step.write_text(text.replace("timestep: 0.001", "timestep: 1.0"))
-    with pytest.raises(graspsim.InputError, match=r"'dynamics\.timestep': 1 s is above 0\.01 s"):
+    with pytest.raises(graspsim.InputError, match=r"'dynamics\.timestep': 1 s is above 0\.004 s"):
         graspsim.load_scene(str(step))
     big = os.path.join(ROOT, "scenes", "objects", "mug.obj")
     hand = os.path.join(ROOT, "scenes", "hands", "sdm.yaml")
