@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -149,6 +150,41 @@ void CheckObjectMass(const YamlReader& r, double mass, const Hand& hand, const W
   const RangeVerdict v = CheckRange(range, mass, "kg");
   if (v.level == RangeVerdict::Level::kRefuse) r.Fail("mass", v.message);
   if (v.level == RangeVerdict::Level::kWarn && warn) warn(r.Located("mass", v.message));
+}
+
+// Steps a joint's natural period needs at the least (docs/design.md section 4, "Parameter ranges"):
+// the SDM hand's stiffest joint (67 ms) keeps the mug's verdicts at 2 ms (33 steps) and begins to
+// lose them at 3 ms (22 steps).
+constexpr double kStepsPerJointPeriod = 25.0;
+
+// dynamics.timestep against the hand's stiffest joint: the natural period 2 pi sqrt(I / k) of each
+// joint swinging its child link (I about the joint axis; the link frame is the joint frame), a
+// lower bound of the period with the rest of the finger; a warning when the shortest has fewer than
+// kStepsPerJointPeriod steps.
+void CheckStepAgainstJoints(const YamlReader& r, const Hand& hand, double timestep, const WarningSink& warn) {
+  double period = std::numeric_limits<double>::infinity();
+  const Joint* stiffest = nullptr;
+  double inertia = 0.0;
+  for (const Joint& jt : hand.joints) {
+    const Link& link = hand.links[jt.child_link];
+    const Vec3& c = link.com;
+    const Mat3 about = link.inertia + link.mass * (c.squaredNorm() * Mat3::Identity() - c * c.transpose());
+    const double i = jt.axis.dot(about * jt.axis);
+    const double t = 2.0 * kPi * std::sqrt(i / jt.stiffness);
+    if (t < period) {
+      period = t;
+      stiffest = &jt;
+      inertia = i;
+    }
+  }
+  if (!stiffest || !(timestep * kStepsPerJointPeriod > period) || !warn) return;
+  char buf[320];
+  std::snprintf(buf, sizeof(buf),
+                "%g s gives fewer than %g steps per natural period of the hand's stiffest joint '%s' (%.1f ms: "
+                "stiffness %g N m/rad on %.3g kg m^2); at most %.2g s",
+                timestep, kStepsPerJointPeriod, stiffest->name.c_str(), period * 1e3, stiffest->stiffness, inertia,
+                period / kStepsPerJointPeriod);
+  warn(r.Located("timestep", buf));
 }
 
 void ReadObject(const YamlReader& r, const fs::path& dir, const WarningSink& keep, Scene* scene) {
@@ -421,6 +457,8 @@ SceneFile LoadSceneFile(const std::string& path, const WarningSink& warn) {
   if (!reach.empty()) keep(reach);
   for (const ParamSection& section : SceneParamSections())
     if (r.Has(section.name)) ReadSection(r.Child(section.name), section, keep, &file);
+  CheckStepAgainstJoints(r.Has("dynamics") ? r.Child("dynamics") : YamlReader(YAML::Node(YAML::NodeType::Map), path, "dynamics"),
+                         scene.hand, file.options.dynamics.timestep, keep);
   if (!scene.hand.tendons.empty()) {
     // Each tendon has its own max_force; the ramp ends at the largest (docs/design.md section 4).
     if (r.Has("quasistatic") && r.Child("quasistatic").Has("tendon_force"))

@@ -190,7 +190,7 @@ std::vector<ParamSection> MakeSections() {
                                            Ranged(Positive(), 1e-5, 4e-3, 1e-4, 2e-3,
                                                   "13 mug grasps keep their 1 ms verdicts at 2 ms, one or two "
                                                   "change at 3..4 ms, six at 5 ms and twelve at 10 ms (the "
-                                                  "stiffest joint's natural period, about 60 ms, needs tens of "
+                                                  "SDM hand's stiffest joint swings with a 67 ms period and needs tens of "
                                                   "steps); below 10 us a run takes millions of steps")),
         Field<&S::dynamics, &D::close_time>("close_time", "s", "the closing (its longest with early_end_closing)",
                                             Ranged(Positive(), -kNone, 100.0, 0.2, 10.0,

@@ -223,7 +223,7 @@ TEST(SceneParamsTest, EveryNumberHasADocumentedRange) {
 // 1e6, an object of 1e9 kg.
 TEST(SceneParamsTest, ValuesBeyondTheirRangeAreRefusedWithTheBoundAndTheReason) {
   ExpectError("dynamics: {timestep: 1.0}\n",
-              "s\\.yaml:4: 'dynamics\\.timestep': 1 s is above 0\\.004 s, the most accepted: .*natural period");
+              "s\\.yaml:4: 'dynamics\\.timestep': 1 s is above 0\\.004 s, the most accepted: .*67 ms period");
   ExpectError("dynamics: {timestep: 0.1}\n", "'dynamics\\.timestep': 0\\.1 s is above 0\\.004 s");
   ExpectError("dynamics: {timestep: 0.005}\n", "'dynamics\\.timestep': 0\\.005 s is above 0\\.004 s");
   ExpectError("dynamics: {timestep: 1e-6}\n", "'dynamics\\.timestep': 1e-06 s is below 1e-05 s, the least accepted");
@@ -250,13 +250,18 @@ TEST(SceneParamsTest, ValuesBeyondTheirRangeAreRefusedWithTheBoundAndTheReason) 
 // bound; values within it, and the defaults, give no warning.
 TEST(SceneParamsTest, ValuesOutsideTheValidatedRangeAreWarnedWithTheBound) {
   const std::vector<std::string> w = LoadWarnings("dynamics: {timestep: 0.003}\ncontact: {friction: 3}\n");
-  ASSERT_EQ(w.size(), 2u);
+  ASSERT_EQ(w.size(), 3u);
   EXPECT_TRUE(std::regex_search(w[0], std::regex("s\\.yaml:5: 'contact\\.friction': 3 is above 2, the validated "
                                                  "range's most: real pad materials")))
       << w[0];
   EXPECT_TRUE(std::regex_search(w[1], std::regex("s\\.yaml:4: 'dynamics\\.timestep': 0\\.003 s is above 0\\.002 s, the "
                                                  "validated range's most")))
       << w[1];
+  // 3 ms is also fewer than 25 steps of the SDM hand's stiffest joint's natural period.
+  EXPECT_NE(w[2].find("'dynamics.timestep': 0.003 s gives fewer than 25 steps per natural period of the hand's "
+                      "stiffest joint 'f1_distal' (67.0 ms: stiffness 0.15 N m/rad on 1.7e-05 kg m^2); at most 0.0027 s"),
+            std::string::npos)
+      << w[2];
   EXPECT_EQ(LoadWarnings("dynamics: {hold_time: 0.2}\n").size(), 1u);
   EXPECT_TRUE(LoadWarnings("").empty());
   EXPECT_TRUE(LoadWarnings(kAllKeys).empty());
@@ -290,6 +295,10 @@ TEST(SceneParamsTest, TheHandFilesNumbersAreCheckedWhereTheyAreRead) {
             std::string::npos)
       << all;
   EXPECT_NE(all.find("hand.yaml: joint 'f2_distal' damping 0.5 N m s/rad is above 0.05 N m s/rad"), std::string::npos)
+      << all;
+  // The stiffer springs shorten the joints' natural periods below 25 steps of the default 1 ms.
+  EXPECT_TRUE(std::regex_search(all, std::regex("s\\.yaml: 'dynamics\\.timestep': 0\\.001 s gives fewer than 25 "
+                                                "steps per natural period of the hand's stiffest joint 'f1_")))
       << all;
 }
 
