@@ -17,6 +17,7 @@
 #include "experiment/fidelity.h"
 #include "experiment/ground_truth.h"
 #include "experiment/progress.h"
+#include "experiment/size_check.h"
 #include "quasistatic/ranking.h"
 
 namespace graspsim {
@@ -103,6 +104,7 @@ SceneRun RunScene(const Scene& scene, const RunOptions& run_options, const Pipel
   run.name = scene.name;
   run.threads = threads;
   const bool given = !options.poses.empty();
+  if (options.size_limit && !given) CheckSize(scene, run_options.planner);
   std::vector<Candidate> candidates = given ? options.poses : GenerateCandidates(scene, run_options.planner);
   (given ? run.num_given : run.num_generated) = static_cast<int>(candidates.size());
   run.poses_source = options.poses_source;
@@ -129,6 +131,8 @@ SceneRun RunScene(const Scene& scene, const RunOptions& run_options, const Pipel
   if (d) {
     run.decomposition_parts = static_cast<int>(d->hulls.size());
     run.decomposition_deviation = d->deviation;
+    run.decomposition_bound = DeviationBound(scene.object.surface);
+    run.decomposition_warning = DeviationWarning(*d, run.decomposition_bound, scene.object.mesh_path);
     run.decomposition_from_cache = d->from_cache;
     run.decomposition_seconds = d->seconds;
   }

@@ -8,6 +8,8 @@
 #include "core/error.h"
 #include "core/hand_io.h"
 #include "core/mesh_io.h"
+#include "core/scene_params.h"
+#include "experiment/size_check.h"
 #include "quasistatic/analysis_stage.h"
 #include "report/grasp_pictures.h"
 
@@ -18,6 +20,48 @@ WarningSink Collect(std::vector<std::string>* warnings) {
   return [warnings](const std::string& message) {
     if (warnings) warnings->push_back(message);
   };
+}
+
+// 64-bit FNV-1a over what a scene's candidates and analyses depend on (SceneHandle::identity).
+class Fingerprint {
+ public:
+  void Bytes(const void* data, size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < n; ++i) hash_ = (hash_ ^ p[i]) * 0x100000001b3ull;
+  }
+  void Text(const std::string& s) {
+    Number(static_cast<double>(s.size()));
+    Bytes(s.data(), s.size());
+  }
+  void Number(double v) { Bytes(&v, sizeof(v)); }
+  std::uint64_t hash() const { return hash_; }
+
+ private:
+  std::uint64_t hash_{0xcbf29ce484222325ull};
+};
+
+std::uint64_t SceneIdentity(const Scene& scene, const RunOptions& options) {
+  Fingerprint f;
+  f.Text(scene.name);
+  f.Text(scene.path);
+  f.Number(scene.object.mass);
+  f.Number(scene.object.scale);
+  for (const MeshPart& part : scene.object.mesh.parts) {
+    f.Bytes(part.vertices.data(), part.vertices.size() * sizeof(Vec3));
+    f.Bytes(part.triangles.data(), part.triangles.size() * sizeof(Eigen::Vector3i));
+  }
+  f.Bytes(scene.object.pose.matrix().data(), 16 * sizeof(double));
+  f.Text(scene.hand.name);
+  f.Number(scene.hand.max_force);
+  for (const Joint& j : scene.hand.joints)
+    for (double v : {j.lower, j.upper, j.moment_arm, j.stiffness, j.rest, j.damping}) f.Number(v);
+  for (const Tendon& t : scene.hand.tendons) {
+    f.Number(t.max_force);
+    f.Bytes(t.moment_arm.data(), t.moment_arm.size() * sizeof(double));
+  }
+  for (const ParamSection& section : SceneParamSections())
+    for (const SceneParam& p : section.params) f.Text(ParamValueText(p.get(scene.contact, options)));
+  return f.hash();
 }
 
 }  // namespace
@@ -32,19 +76,21 @@ SceneHandle::SceneHandle(Scene scene, RunOptions options, std::string cache_dir)
       options_(std::move(options)),
       cache_dir_(std::move(cache_dir)),
       candidates_(GenerateCandidates(*scene_, options_.planner)),
+      identity_(SceneIdentity(*scene_, options_)),
       workspaces_([this] { return std::make_unique<QsWorkspace>(*scene_, geometry()); }),
       simulators_([this] { return std::make_unique<GraspSimulator>(*scene_, geometry(), options_); }) {}
 
 std::shared_ptr<SceneHandle> SceneHandle::Load(const std::string& path, const std::string& cache_dir,
-                                               std::vector<std::string>* warnings) {
+                                               std::vector<std::string>* warnings, bool size_limit) {
   SceneFile file = LoadSceneFile(path, Collect(warnings));
+  if (size_limit) CheckSize(file.scene, file.options.planner);
   return std::make_shared<SceneHandle>(std::move(file.scene), std::move(file.options), cache_dir);
 }
 
 std::shared_ptr<SceneHandle> SceneHandle::FromFiles(const std::string& hand_path, const std::string& mesh_path,
                                                     double mass, const std::string& name, double scale,
                                                     const std::string& cache_dir,
-                                                    std::vector<std::string>* warnings) {
+                                                    std::vector<std::string>* warnings, bool size_limit) {
   if (!(mass > 0.0)) throw InputError(mesh_path, "the object's mass must be positive (kg)");
   if (!(scale > 0.0)) throw InputError(mesh_path, "the mesh scale must be positive");
   Scene scene;
@@ -63,6 +109,9 @@ std::shared_ptr<SceneHandle> SceneHandle::FromFiles(const std::string& hand_path
   scene.object = MakeSceneObject(std::move(mesh), mass, mesh_path, keep);
   scene.object.mesh_path = mesh_path;
   scene.object.scale = scale;
+  const std::string reach = ReachWarning(scene.hand, scene.object);
+  if (!reach.empty()) keep(reach);
+  if (size_limit) CheckSize(scene, options.planner);
   return std::make_shared<SceneHandle>(std::move(scene), std::move(options), cache_dir);
 }
 

@@ -39,6 +39,7 @@
 #include "core/geometry.h"
 #include "core/given_poses.h"
 #include "report/scene_check.h"
+#include "experiment/size_check.h"
 
 namespace graspsim {
 namespace {
@@ -80,7 +81,8 @@ void PrintSummary(const SceneRun& run, std::ostream& out) {
 int Main(int argc, char** argv) {
   CLI::App app{"graspsim simulate: quasistatic grasp analysis checked against a dynamic simulation (Bullet, MuJoCo or both)"};
   std::vector<std::string> scene_paths;
-  bool all = false, check = false, no_dynamics = false, quiet = false, no_render = false, no_fidelity = false;
+  bool all = false, check = false, no_dynamics = false, quiet = false, no_render = false, no_fidelity = false,
+       no_size_limit = false;
   std::string out_dir = "out", dynamics = "all", dump_qp, cache_dir, engine;
   int threads = 0, limit = -1;
   std::string scenes_dir;
@@ -103,6 +105,8 @@ int Main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress on stderr");
   app.add_flag("--no-render", no_render, "no pictures and no report.html");
   app.add_flag("--no-fidelity", no_fidelity, "no model variants: fidelity.md says the run scored none");
+  app.add_flag("--no-size-limit", no_size_limit,
+               "run a scene beyond the candidate and memory bounds (docs/design.md section 6, \"Size bounds\")");
   app.add_option("--cache", cache_dir, "where surface objects' convex decompositions are cached (default: OUT/cache)");
   std::string pose_text, poses_file, pose_frame = "palm";
   std::vector<double> pose_joints;
@@ -147,6 +151,7 @@ int Main(int argc, char** argv) {
     options.limit = limit;
     options.dynamics = mode;
     options.quiet = quiet;
+    options.size_limit = !no_size_limit;
     return SimulateCorpus(corpus, options, out_dir, cache);
   }
   if (!corpus.hand.empty() || !corpus.templ.empty() || corpus.OnSlurm() || corpus.shard >= 0 || corpus.merge)
@@ -190,14 +195,20 @@ int Main(int argc, char** argv) {
       if (!w.empty()) warn(w);
     }
   }
+  if (!no_size_limit && !given)  // every scene before any work, the decomposition's of --check included
+    for (const auto& [scene, run_options] : scenes) CheckSize(scene, run_options.planner);
   if (check) {
     for (const auto& [scene, run_options] : scenes) {
       // A one-surface object's decomposition (from the cache, or computed and cached).
       GeometryOptions geometry_options;
       geometry_options.decomposition_cache_dir = cache;
       const std::shared_ptr<const SceneGeometry> geometry = BuildSceneGeometry(scene, geometry_options);
-      PrintSceneCheck(scene, run_options, std::cout,
-                      scene.object.convex_parts ? nullptr : ObjectDecomposition(*geometry));
+      const Decomposition* d = scene.object.convex_parts ? nullptr : ObjectDecomposition(*geometry);
+      PrintSceneCheck(scene, run_options, std::cout, d);
+      if (d) {
+        const std::string warning = DeviationWarning(*d, DeviationBound(scene.object.surface), scene.object.mesh_path);
+        if (!warning.empty()) StderrWarnings("simulate")(warning);
+      }
     }
     if (given) std::cout << poses.size() << " given poses read from " << poses_source << "\n";
     return 0;
@@ -210,6 +221,7 @@ int Main(int argc, char** argv) {
   options.dump_qp_dir = dump_qp;
   options.cache_dir = cache;
   options.variants = !no_fidelity;
+  options.size_limit = !no_size_limit;
   options.dynamics = mode;
   options.poses = poses;
   options.poses_source = poses_source;
@@ -222,6 +234,7 @@ int Main(int argc, char** argv) {
     RemoveStaleTemporaries(dir);
     runs.push_back(RunScene(scene, run_options, options));
     const SceneRun& run = runs.back();
+    if (!run.decomposition_warning.empty()) StderrWarnings("simulate")(run.decomposition_warning);
     WriteSceneOutputs(scene, run_options, run, options, dir);
     PrintSummary(run, std::cout);
     ReportScene report{&scene, &run, {}};

@@ -97,3 +97,10 @@ def test_bad_poses_are_refused(mug):
     far[2, 3] = 2.0
     with pytest.warns(UserWarning, match="beyond the hand's reach"):
         graspsim.Candidate.from_pose(mug, far)
+
+
+def test_a_given_pose_belongs_to_its_scene(mug):
+    phone = graspsim.load_scene(os.path.join(os.path.dirname(mug.path), "phone.yaml"))
+    c = graspsim.Candidate.from_pose(mug, mug.candidate(61).start, advance=True)
+    with pytest.raises(ValueError, match="from scene 'mug'"):
+        graspsim.analyze(phone, c)
