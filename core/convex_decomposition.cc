@@ -18,37 +18,12 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/fnv1a.h"
 
 namespace graspsim {
 namespace {
 
 static_assert(std::is_same<HACD::Real, double>::value, "HACD must be built with double coordinates");
-
-// ---------------------------------------------------------------------------------------------
-// FNV-1a, 64 bits.
-
-constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
-constexpr std::uint64_t kFnvPrime = 1099511628211ull;
-
-class Fnv1a {
- public:
-  void Bytes(const void* data, size_t n) {
-    const unsigned char* p = static_cast<const unsigned char*>(data);
-    for (size_t i = 0; i < n; ++i) {
-      hash_ ^= p[i];
-      hash_ *= kFnvPrime;
-    }
-  }
-  template <typename T>
-  void Value(const T& v) {
-    static_assert(std::is_trivially_copyable<T>::value, "plain values only");
-    Bytes(&v, sizeof(T));
-  }
-  std::uint64_t hash() const { return hash_; }
-
- private:
-  std::uint64_t hash_{kFnvOffset};
-};
 
 std::uint64_t KeyHash(const MeshPart& surface, const DecompositionOptions& options) {
   Fnv1a h;
