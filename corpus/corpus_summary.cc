@@ -28,9 +28,17 @@ json ReadJson(const std::string& path) {
   }
 }
 
-std::string Percent(double f) { return Fixed(100.0 * f, 0) + "%"; }
+// A fraction as a percentage, "n/a" when it is null (nothing measured).
+std::string Percent(const json& f) { return f.is_null() ? "n/a" : Fixed(100.0 * f.get<double>(), 0) + "%"; }
 
-double Ratio(int a, int b) { return b > 0 ? static_cast<double>(a) / b : 0.0; }
+// a / b, null when b is 0.
+json Ratio(int a, int b) { return b > 0 ? json(static_cast<double>(a) / b) : json(nullptr); }
+
+// A row's confusion counts: stable & held, stable & not held, unstable & held, unstable & not held.
+std::string MatrixCells(int sh, int sd, int uh, int ud) {
+  return std::to_string(sh) + " | " + std::to_string(sd) + " | " + std::to_string(uh) + " | " + std::to_string(ud) +
+         " | " + FixedRatio(sh, sh + sd, 2) + " | " + FixedRatio(sh, sh + uh, 2);
+}
 
 // The row of one object, from its results.json.
 json Row(const ManifestEntry& e, const json& results) {
@@ -116,7 +124,8 @@ CorpusTotals WriteCorpusSummary(const Manifest& manifest, const std::string& dir
                           {"unstable_not_held", ud}, {"precision", Ratio(sh, sh + sd)}, {"recall", Ratio(sh, sh + uh)}};
   const json jtotals = {{"objects", totals.objects}, {"loaded", loaded}, {"failed", totals.failed},
                         {"G", totals.touching}, {"stable", totals.stable}, {"QS", totals.ranked},
-                        {"QS_held", totals.ranked_held}, {"QS_success", Ratio(totals.ranked_held, totals.ranked)},
+                        {"QS_held", totals.ranked_held},
+                        {"QS_success", totals.checked > 0 ? Ratio(totals.ranked_held, totals.ranked) : json(nullptr)},
                         {"dynamics_checked", totals.checked}, {"dynamics_held", totals.held},
                         {"G_success", Ratio(totals.held, totals.checked)}, {"confusion", confusion},
                         {"timing", {{"qs_seconds", qs_seconds}, {"dyn_seconds", dyn_seconds}}}};
@@ -142,8 +151,8 @@ CorpusTotals WriteCorpusSummary(const Manifest& manifest, const std::string& dir
     if (r["status"] != "ok") continue;
     const int ranked = r["QS"].get<int>(), checked = r["dynamics_checked"].get<int>();
     md << "| " << r["name"].get<std::string>() << " | " << r["G"].get<int>() << " | "
-       << (dynamics_all ? Percent(r["G_success"].get<double>()) : "n/a") << " | " << ranked << " | "
-       << (ranked > 0 && checked > 0 ? Percent(r["QS_success"].get<double>()) : "n/a") << " | "
+       << (dynamics_all ? Percent(r["G_success"]) : "n/a") << " | " << ranked << " | "
+       << (ranked > 0 && checked > 0 ? Percent(r["QS_success"]) : "n/a") << " | "
        << Fixed(r["timing"]["qs_seconds"].get<double>(), 2) << " s | "
        << Fixed(r["timing"]["dyn_seconds"].get<double>(), 1) << " s | " << r["stable"].get<int>() << " |\n";
   }
@@ -158,13 +167,12 @@ CorpusTotals WriteCorpusSummary(const Manifest& manifest, const std::string& dir
     for (const json& r : rows) {
       if (r["status"] != "ok") continue;
       const json& c = r["confusion"];
-      md << "| " << r["name"].get<std::string>() << " | " << c["stable_held"].get<int>() << " | "
-         << c["stable_not_held"].get<int>() << " | " << c["unstable_held"].get<int>() << " | "
-         << c["unstable_not_held"].get<int>() << " | " << Fixed(c["precision"].get<double>(), 2) << " | "
-         << Fixed(c["recall"].get<double>(), 2) << " |\n";
+      md << "| " << r["name"].get<std::string>() << " | "
+         << MatrixCells(c["stable_held"].get<int>(), c["stable_not_held"].get<int>(), c["unstable_held"].get<int>(),
+                        c["unstable_not_held"].get<int>())
+         << " |\n";
     }
-    md << "| **all** | " << sh << " | " << sd << " | " << uh << " | " << ud << " | " << Fixed(Ratio(sh, sh + sd), 2)
-       << " | " << Fixed(Ratio(sh, sh + uh), 2) << " |\n";
+    md << "| **all** | " << MatrixCells(sh, sd, uh, ud) << " |\n";
   }
   if (totals.failed > 0) {
     md << "\n## Objects that failed to load\n\n";

@@ -41,9 +41,9 @@ std::vector<std::string> Cells(const VariantScore& s) {
   const ConfusionMatrix& c = s.confusion;
   return {std::to_string(s.stable),
           MatrixCell(c),
-          Fixed(c.Precision(), 2),
-          Fixed(c.Recall(), 2),
-          Fixed(s.Accuracy(), 2),
+          PrecisionText(c),
+          RecallText(c),
+          FixedRatio(c.stable_held + c.unstable_dropped, c.Total(), 2),
           TopCell(s),
           s.robust_stable > 0 ? Percent(s.robust_stable_held, s.robust_stable) : "-",
           Fixed(1e3 * s.median_seconds, 1) + " ms" + (s.reused ? "*" : ""),
@@ -62,8 +62,8 @@ std::vector<std::string> EngineCells(const VariantScore& s) {
   std::vector<std::string> cells;
   for (const ConfusionMatrix& c : s.per_engine) {
     cells.push_back(MatrixCell(c));
-    cells.push_back(Fixed(c.Precision(), 2));
-    cells.push_back(Fixed(c.Recall(), 2));
+    cells.push_back(PrecisionText(c));
+    cells.push_back(RecallText(c));
   }
   return cells;
 }
@@ -144,7 +144,7 @@ Rows FirmnessRows(const std::vector<const SceneRun*>& runs) {
   for (size_t v = 0; v < ModelVariants().size(); ++v) {
     const VariantScore t = TotalScore(runs, v);
     std::vector<std::string> row = {t.name};
-    for (const ConfusionMatrix& c : t.firmness) row.push_back(Fixed(c.Precision(), 2) + "/" + Fixed(c.Recall(), 2));
+    for (const ConfusionMatrix& c : t.firmness) row.push_back(PrecisionText(c) + "/" + RecallText(c));
     rows.push_back(row);
   }
   return rows;

@@ -66,8 +66,8 @@ std::string ConfusionHtml(const std::vector<ReportScene>& scenes) {
     runs.push_back(rs.run);
     const ConfusionMatrix& c = rs.run->confusion;
     s << "<tr><td>" << HtmlEscape(rs.run->name) << "</td><td>" << c.stable_held << "</td><td>" << c.stable_dropped
-      << "</td><td>" << c.unstable_held << "</td><td>" << c.unstable_dropped << "</td><td>" << Fixed(c.Precision(), 2)
-      << "</td><td>" << Fixed(c.Recall(), 2) << "</td></tr>\n";
+      << "</td><td>" << c.unstable_held << "</td><td>" << c.unstable_dropped << "</td><td>" << PrecisionText(c)
+      << "</td><td>" << RecallText(c) << "</td></tr>\n";
   }
   s << "</table>\n<p>" << HtmlEscape("Held: " + GroundTruthPhrase(runs) + ".") << "</p>\n";
   return s.str();

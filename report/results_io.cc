@@ -155,10 +155,14 @@ json OptionsJson(const Scene& scene, const RunOptions& options) {
   return {{"given", given}, {"used", used}};
 }
 
+// part / whole, or null when nothing was measured (whole 0).
+json Fraction(int part, int whole) { return whole > 0 ? json(static_cast<double>(part) / whole) : json(nullptr); }
+
 json ConfusionJson(const ConfusionMatrix& c) {
   return {{"stable_held", c.stable_held}, {"stable_not_held", c.stable_dropped},
           {"unstable_held", c.unstable_held}, {"unstable_not_held", c.unstable_dropped},
-          {"precision", c.Precision()}, {"recall", c.Recall()}};
+          {"precision", Fraction(c.stable_held, c.stable_held + c.stable_dropped)},
+          {"recall", Fraction(c.stable_held, c.stable_held + c.unstable_held)}};
 }
 
 std::string Percent(double fraction) {
@@ -228,8 +232,9 @@ std::string ResultsJson(const Scene& scene, const RunOptions& run_options, const
       {"summary",
        {{"generated", run.num_generated}, {"analysed", static_cast<int>(run.records.size())},
         {"G", run.num_touching}, {"stable", run.num_stable}, {"dynamics_checked", run.num_dyn_checked},
-        {"dynamics_held", run.num_dyn_held}, {"G_success", run.GSuccess()},
-        {"QS", static_cast<int>(run.top.size())}, {"QS_held", run.num_top_held}, {"QS_success", run.QsSuccess()},
+        {"dynamics_held", run.num_dyn_held}, {"G_success", Fraction(run.num_dyn_held, run.num_dyn_checked)},
+        {"QS", static_cast<int>(run.top.size())}, {"QS_held", run.num_top_held},
+        {"QS_success", run.num_dyn_checked > 0 ? Fraction(run.num_top_held, static_cast<int>(run.top.size())) : json(nullptr)},
         {"confusion", ConfusionJson(run.confusion)}, {"top", top}}},
       {"timing",
        {{"qs_seconds", run.qs_seconds}, {"dyn_seconds", run.dyn_seconds}, {"qs_cpu_seconds", run.qs_cpu_seconds},
@@ -309,11 +314,11 @@ std::string Table2Markdown(const std::vector<const SceneRun*>& runs, bool dynami
     const ConfusionMatrix& c = r->confusion;
     total += c;
     s << "| " << r->name << " | " << c.stable_held << " | " << c.stable_dropped << " | " << c.unstable_held
-      << " | " << c.unstable_dropped << " | " << Fixed(c.Precision(), 2) << " | " << Fixed(c.Recall(), 2) << " |\n";
+      << " | " << c.unstable_dropped << " | " << PrecisionText(c) << " | " << RecallText(c) << " |\n";
   }
   if (runs.size() > 1)
     s << "| all | " << total.stable_held << " | " << total.stable_dropped << " | " << total.unstable_held << " | "
-      << total.unstable_dropped << " | " << Fixed(total.Precision(), 2) << " | " << Fixed(total.Recall(), 2) << " |\n";
+      << total.unstable_dropped << " | " << PrecisionText(total) << " | " << RecallText(total) << " |\n";
   s << "\nStable: quasistatic outcome `stable` (no slip, no push-away, final QP feasible, epsilon >= "
        "epsilon_min). Held: "
     << GroundTruthPhrase(runs) << ".\n";

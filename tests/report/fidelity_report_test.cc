@@ -105,7 +105,8 @@ TEST(FidelityTest, WithBothEnginesTheTablesNameTheirGroundTruth) {
   EXPECT_NE(md.find("| variant | firmness < 1 (every hold) | < 0.5 | < 0.25 | < 0.1 | < 0.05 |"), std::string::npos)
       << md;
   EXPECT_NE(md.find("| held candidates | 2 | 1 | 1 | 0 | 0 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| paper | 0.50/0.50 | 0.00/0.00 | 0.00/0.00 | 0.00/0.00 | 0.00/0.00 |"), std::string::npos)
+  // No hold firmer than 0.1: recall has nothing to be measured on (n/a), precision is 0.
+  EXPECT_NE(md.find("| paper | 0.50/0.50 | 0.00/0.00 | 0.00/0.00 | 0.00/n/a | 0.00/n/a |"), std::string::npos)
       << md;
   const std::string html = FidelityHtml({&b.run});
   EXPECT_NE(html.find("<th>precision (MuJoCo)</th>"), std::string::npos) << html;

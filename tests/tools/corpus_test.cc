@@ -90,6 +90,15 @@ TEST_F(CorpusTest, ObjectsEqualTheirOwnScenesAndTheSummaryAddsThemUp) {
   EXPECT_EQ(summary["totals"]["stable"], stable);
   EXPECT_EQ(summary["totals"]["QS"], ranked);
   EXPECT_GT(stable, 0);
+  // Without dynamics nothing measured %G-S, %QS-S, precision or recall: null, not 0.
+  for (const char* key : {"G_success", "QS_success"}) {
+    EXPECT_TRUE(summary["totals"][key].is_null()) << key;
+    EXPECT_TRUE(summary["objects"][0][key].is_null()) << key;
+  }
+  for (const char* key : {"precision", "recall"}) {
+    EXPECT_TRUE(summary["totals"]["confusion"][key].is_null()) << key;
+    EXPECT_TRUE(summary["objects"][0]["confusion"][key].is_null()) << key;
+  }
   // The density row: 800 kg/m^3 x the mesh's volume, the mass make_objects wrote for it.
   const Manifest generated = LoadManifest(dir_ + "/generated.csv");
   const json r0 = json::parse(ReadFile(dir_ + "/out/objs/random_0000/results.json"));
