@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "corpus/corpus_resume.h"
 #include "report/results_io.h"
 
 namespace graspsim {
@@ -18,15 +19,23 @@ std::vector<int> ShardObjects(int num_objects, int shard, int shards) {
   return out;
 }
 
-void RunCorpusShard(const CorpusJob& job, int shard, int shards,
-                    const std::function<void(const std::string&, const std::string&)>& on_object) {
+int RunCorpusShard(const CorpusJob& job, int shard, int shards,
+                   const std::function<void(const std::string&, const std::string&)>& on_object) {
   namespace fs = std::filesystem;
+  int resumed = 0;
   for (int i : ShardObjects(static_cast<int>(job.manifest.entries.size()), shard, shards)) {
     const ManifestEntry& entry = job.manifest.entries[i];
     const std::string dir = job.dir + "/" + entry.name;
     RemoveStaleTemporaries(dir);
-    Scene scene;
+    const std::string signature = ObjectSignature(job, entry);
     std::string error;
+    if (ObjectDone(dir, signature, &error)) {
+      ++resumed;
+      if (on_object) on_object(entry.name, error);
+      continue;
+    }
+    ClearObjectDone(dir);
+    Scene scene;
     try {
       scene = CorpusScene(job.templ, entry);
     } catch (const InputError& e) {
@@ -41,8 +50,10 @@ void RunCorpusShard(const CorpusJob& job, int shard, int shards,
       fs::remove(dir + "/error.json");
       WriteSceneOutputs(scene, job.templ.options, run, job.options, dir);
     }
+    MarkObjectDone(dir, signature);
     if (on_object) on_object(entry.name, error);
   }
+  return resumed;
 }
 
 }  // namespace graspsim

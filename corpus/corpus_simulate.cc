@@ -77,11 +77,14 @@ int SimulateCorpus(const CorpusFlags& flags, const PipelineOptions& given, const
   }
   // Locally: every object, then the summary from the files written.
   Progress progress(name + ": objects", objects, given.quiet);
-  RunCorpusShard(job, 0, 1, [&](const std::string& object, const std::string& error) {
+  const int resumed = RunCorpusShard(job, 0, 1, [&](const std::string& object, const std::string& error) {
     report(object, error);
     progress.Tick();
   });
   progress.Done();
+  if (resumed > 0)
+    std::cout << "corpus: " << resumed << " of " << objects << " objects done by an earlier run with the same "
+              << "inputs, not run again\n";
   PrintTotals(WriteCorpusSummary(manifest, job.dir, job.templ.path), job.dir);
   return 0;
 }

@@ -3,13 +3,18 @@
 // the corpus goes on; shards run apart and merged equal the local run (simulate and sweep);
 // bad manifests exit 2 and write nothing.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
 #include "tests/tools/test_util.h"
 #include "corpus/corpus_run.h"
@@ -119,6 +124,71 @@ TEST_F(CorpusTest, ShardsMergedEqualTheLocalRun) {
                               "broken/error.json"})
     EXPECT_TRUE(CompareResults(ReadFile(dir_ + "/local/objs/" + f), ReadFile(dir_ + "/sharded/objs/" + f)).empty()) << f;
   EXPECT_TRUE(fs::exists(dir_ + "/sharded/objs/slurm/merge.done"));
+}
+
+ino_t Inode(const std::string& path) {
+  struct stat st {};
+  return stat(path.c_str(), &st) == 0 ? st.st_ino : 0;
+}
+
+// A rerun skips the objects an earlier run finished with the same inputs, redoes a partial one
+// and one whose inputs changed, and ends with the uninterrupted run's summary.
+TEST_F(CorpusTest, RerunResumesObjectByObject) {
+  ASSERT_EQ(Tool("simulate", Args() + " --out " + dir_ + "/straight"), 0);
+  const std::string out = dir_ + "/resumed", objs = out + "/objs/";
+  // Box (object 0) and random_0001 (object 3) done, as by a run stopped part-way.
+  for (const char* s : {"0", "3"}) ASSERT_EQ(Tool("simulate", Args() + " --out " + out + " --shards 4 --shard " + s), 0);
+  EXPECT_TRUE(fs::exists(objs + "box/done.json"));
+  EXPECT_FALSE(fs::exists(objs + "random_0000"));
+  // random_0001 left partial: its marker and one file gone, a temporary left behind.
+  fs::remove(objs + "random_0001/done.json");
+  fs::remove(objs + "random_0001/table2.md");
+  std::ofstream(objs + "random_0001/.table2.md.partial-1-0") << "| obj";
+  const ino_t box = Inode(objs + "box/results.json"), partial = Inode(objs + "random_0001/results.json");
+  std::string log;
+  ASSERT_EQ(Tool("simulate", Args() + " --out " + out, &log), 0) << log;
+  EXPECT_NE(log.find("corpus: 1 of 4 objects done by an earlier run"), std::string::npos) << log;
+  EXPECT_EQ(Inode(objs + "box/results.json"), box);
+  EXPECT_NE(Inode(objs + "random_0001/results.json"), partial);
+  EXPECT_TRUE(fs::exists(objs + "random_0001/table2.md"));
+  EXPECT_FALSE(fs::exists(objs + "random_0001/.table2.md.partial-1-0"));
+  for (const std::string f : {"summary.json", "box/results.json", "random_0001/results.json", "broken/error.json"})
+    EXPECT_TRUE(CompareResults(ReadFile(dir_ + "/straight/objs/" + f), ReadFile(objs + f)).empty()) << f;
+  // Nothing left to do, then the box's mass changed: only the box runs again.
+  ASSERT_EQ(Tool("simulate", Args() + " --out " + out, &log), 0) << log;
+  EXPECT_NE(log.find("corpus: 4 of 4 objects done"), std::string::npos) << log;
+  std::string manifest = ReadFile(objects_ + "/manifest.csv");
+  manifest.replace(manifest.find("box,box.obj,0.2"), 15, "box,box.obj,0.3");
+  std::ofstream(objects_ + "/manifest.csv") << manifest;
+  ASSERT_EQ(Tool("simulate", Args() + " --out " + out, &log), 0) << log;
+  EXPECT_NE(log.find("corpus: 3 of 4 objects done"), std::string::npos) << log;
+  EXPECT_EQ(json::parse(ReadFile(objs + "box/results.json"))["object"]["mass"], 0.3);
+}
+
+// kill -9 at several moments of a corpus run, each time started again (and so resumed): the
+// last run's files equal an uninterrupted run's.
+TEST_F(CorpusTest, KilledRunsResumeToTheUninterruptedResult) {
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(Tool("simulate", Args() + " --out " + dir_ + "/straight"), 0);
+  const double run_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const std::string command = "exec " + kBin + "simulate " + Args() + " --out " + dir_ + "/killed > /dev/null 2>&1";
+  for (const double fraction : {0.1, 0.3, 0.5, 0.7, 0.9}) {  // of an uninterrupted run's time
+    const int ms = static_cast<int>(fraction * run_ms);
+    const pid_t pid = fork();
+    if (pid == 0) {
+      execl("/bin/sh", "sh", "-c", command.c_str(), nullptr);
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+  }
+  std::string log;
+  ASSERT_EQ(Tool("simulate", Args() + " --out " + dir_ + "/killed", &log), 0) << log;
+  for (const std::string f : {"summary.json", "box/results.json", "random_0000/results.json",
+                              "random_0001/results.json", "broken/error.json"})
+    EXPECT_TRUE(CompareResults(ReadFile(dir_ + "/straight/objs/" + f), ReadFile(dir_ + "/killed/objs/" + f)).empty())
+        << f;
 }
 
 // sweep.json without the cells' seconds (timings).
