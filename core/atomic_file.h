@@ -7,8 +7,11 @@
 
 namespace graspsim {
 
-// Writes `content` to `path` atomically; creates the parent directories. Throws
-// std::runtime_error naming the path on failure (and leaves no temporary file behind).
+// Writes `content` to `path` atomically; creates the parent directories. Every step (the
+// folder, creating, writing and closing the temporary, the rename) is checked; on failure the
+// previous file at `path` is left as it was, the temporary removed, and std::runtime_error
+// thrown as "<path>: cannot write file: <step>: <the system's reason>" (e.g. "No space left on
+// device", "Permission denied", "File too large").
 void WriteFileAtomic(const std::string& path, const std::string& content);
 
 // Removes temporary files left by an interrupted WriteFileAtomic in `dir` (non-recursive).

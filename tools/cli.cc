@@ -1,5 +1,10 @@
 #include "tools/cli.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <csignal>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -92,7 +97,30 @@ std::optional<int> ParseCommandLine(CLI::App* app, int argc, char** argv) {
   return std::nullopt;
 }
 
+void CheckOutputFile(const std::string& path, const std::string& extension) {
+  const fs::path file(path);
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::error_code ec;
+  if (path.empty()) throw InputError("-o", "no file name given: give the " + extension + " file to write");
+  if (file.filename().empty() || fs::is_directory(file, ec))
+    throw InputError(path, "is a folder, not a file name: give the " + extension + " file to write");
+  if (ext != extension)
+    throw InputError(path, "only " + extension + " files are written: give a name ending in " + extension +
+                               (ext.empty() ? std::string() : " (not " + file.extension().string() + ")"));
+  const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  if (!fs::exists(folder, ec)) throw InputError(path, "its folder " + folder.string() + " does not exist");
+  if (!fs::is_directory(folder, ec)) throw InputError(path, folder.string() + " is not a folder");
+  if (access(folder.c_str(), W_OK | X_OK) != 0)
+    throw InputError(path, "its folder " + folder.string() + " is not writable");
+  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+    throw InputError(path, "exists and is not a regular file");
+}
+
 int RunTool(const std::string& tool, const std::function<int()>& body) {
+  // A write beyond the file-size limit (ulimit -f) then fails with its reason, reported and
+  // leaving the previous file, instead of ending the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     return body();
   } catch (const InputError& e) {

@@ -37,8 +37,15 @@ std::vector<std::string> PaperScenes(const std::string& scenes_dir);
 // message printed), returns the exit code: 0 for --help, 2 for bad input.
 std::optional<int> ParseCommandLine(CLI::App* app, int argc, char** argv);
 
+// Checks an output file named on the command line before any work is done: InputError naming
+// `path` when it is a folder, its extension is not `extension` (lower case, e.g. ".png"; any
+// case matches), its folder does not exist, is not a folder or is not writable, or it exists and
+// is not a regular file.
+void CheckOutputFile(const std::string& path, const std::string& extension);
+
 // Runs `body`, mapping exceptions to exit codes: InputError -> 2 (bad input), any other -> 1,
-// each printed on stderr as "<tool>: error: ..." or "<tool>: internal error: ...".
+// each printed on stderr as "<tool>: error: ..." or "<tool>: internal error: ...". Ignores
+// SIGXFSZ, so that a write beyond the file-size limit fails as a write.
 int RunTool(const std::string& tool, const std::function<int()>& body);
 
 // A WarningSink (core/warnings.h) printing each warning on stderr as "<tool>: warning: <message>".

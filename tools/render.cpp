@@ -1,7 +1,7 @@
 // render: a picture of any candidate of a scene, or of the object's convex parts.
 //
 //   render --scene scenes/mug.yaml --candidate 12 [--posture rest|final] [--view three_quarter]
-//          [--cones] [--width 800 --height 600] -o grasp.png
+//          [--cones] [--width 800 --height 600] -o grasp.png   (PNG only; its folder must exist)
 //   render --scene scenes/cup.yaml --decomposition [--candidate 12] [--cache DIR] -o parts.png
 //
 // Without --scene, the shipped mug (found as by simulate: --scenes-dir DIR, $GRASPSIM_SCENES, ...).
@@ -60,6 +60,7 @@ int Main(int argc, char** argv) {
   app.add_option("--height", height, "image height (default: the scene's render.height)")->check(CLI::Range(16, 8192));
   app.add_option("-o,--output", output, "PNG file to write")->required();
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
+  CheckOutputFile(output, ".png");
   if (candidate_id < 0 && !decomposition) {
     std::cerr << "render: error: --candidate is required (or --decomposition for the object's parts)\n";
     return 2;
