@@ -187,7 +187,10 @@ std::string OffProblem(const std::string& text, const std::string& limit) {
 // follows headers it cannot parse into out-of-bounds reads, sizes its vertex and face arrays by
 // the first 'vertex' and the first 'face' or 'tristrips' element and writes every later one's
 // entries past their end, and allocates what an element count declares. Lines end at \n, \r, \f
-// or \0 (as assimp ends them); words are separated by spaces and tabs. Empty when it may go on.
+// or \0 (as assimp ends them); words are separated by spaces and tabs. Lines of other words
+// (comments, obj_info, text such as Blender's "Created by ...") are passed over, as assimp passes
+// them over, but not between an element's properties: there assimp ends the element's property
+// list, and the properties after the line belong to nothing. Empty when it may go on.
 std::string PlyHeaderProblem(std::string text, uintmax_t size, const std::string& limit, size_t head_bytes) {
   for (char& c : text)
     if (c == '\r' || c == '\f' || c == '\0') c = '\n';
@@ -209,6 +212,8 @@ std::string PlyHeaderProblem(std::string text, uintmax_t size, const std::string
   std::istringstream lines(text);
   int line_number = 0;
   bool format = false, in_element = false;
+  std::string element;                    // the last element's name
+  std::string other;                      // the last other line since it, "line N ('word')"
   std::map<std::string, int> first_line;  // "vertex", "face": the line that declared it
   for (std::string line; std::getline(lines, line);) {
     ++line_number;
@@ -218,15 +223,25 @@ std::string PlyHeaderProblem(std::string text, uintmax_t size, const std::string
       if (w.size() != 1 || Lower(w[0]) != "ply") return at + ": the first line must be 'ply' alone";
       continue;
     }
-    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
-    if (!std::all_of(w.begin(), w.end(), printable))
+    if (line.empty()) continue;  // skipped by assimp's line reader
+    const bool text = w.empty() || w[0] == "comment" || w[0] == "obj_info";
+    const bool keyword = !text && (w[0] == "end_header" || w[0] == "format" || w[0] == "element" ||
+                                   w[0] == "property");
+    if (!text && !std::all_of(w.begin(), w.end(), printable))
       return at + ": a character that is not printable ASCII outside a comment";
+    if (!keyword) {
+      if (!text && !format) return at + ": '" + w[0] + "' before the 'format' line";
+      if (other.empty())
+        other = "line " + std::to_string(line_number) + (w.empty() ? std::string(" (blank)") : " ('" + w[0] + "')");
+      continue;
+    }
     if (w[0] == "end_header") {
       if (w.size() != 1) return at + ": 'end_header' must stand alone";
       if (!format) return at + ": 'end_header' before a 'format' line";
       return "";
     }
     if (w[0] == "format") {
+      other.clear();
       static const std::set<std::string> kFormats = {"ascii", "binary_little_endian", "binary_big_endian"};
       if (format) return at + ": a second 'format' line";
       if (in_element) return at + ": 'format' after an element";
@@ -238,6 +253,8 @@ std::string PlyHeaderProblem(std::string text, uintmax_t size, const std::string
         return at + ": expected 'element NAME COUNT'";
       if (CountAbove(w[2], size)) return "PLY element '" + w[1] + "' declares " + w[2] + " entries" + limit;
       in_element = true;
+      element = w[1];
+      other.clear();
       const std::string kind = w[1] == "vertex" ? "vertex" : w[1] == "face" || w[1] == "tristrips" ? "face" : "";
       if (kind.empty()) continue;
       const auto [it, first] = first_line.emplace(kind, line_number);
@@ -247,11 +264,12 @@ std::string PlyHeaderProblem(std::string text, uintmax_t size, const std::string
                " (the first is on line " + std::to_string(it->second) + "); one of each is supported";
     } else if (w[0] == "property") {
       if (!in_element) return at + ": a property before any element";
+      if (!other.empty())
+        return at + ": a property of element '" + element + "' after " + other +
+               ": assimp ends an element's properties at any other line; put such lines after them";
       const bool list = w.size() == 5 && w[1] == "list" && kTypes.count(w[2]) && kTypes.count(w[3]);
       if (!list && !(w.size() == 3 && kTypes.count(w[1])))
         return at + ": expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'";
-    } else {
-      return at + ": '" + w[0] + "' is not a format, element, property, comment or end_header line";
     }
   }
   return "PLY header has no 'end_header' line in its first " + std::to_string(head_bytes) + " bytes";

@@ -264,7 +264,7 @@ TEST_F(MeshIoTest, PlyHeaderOutsideTheGrammarIsRefused) {
   expect("format ascii 1.0", "format ascii 2.0", "line 2: expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
   expect("format ascii 1.0\n", "", "line 8: 'end_header' before a 'format' line");
   expect("property float y", "property float64x y", "line 5: expected 'property TYPE NAME'");
-  expect("element vertex 8", "elemen tvertex 8", "line 3: 'elemen' is not a format, element, property, comment or end_header line");
+  expect("element vertex 8", "elemen tvertex 8", "line 4: a property before any element");
   expect("element vertex 8\n", "property float w\nelement vertex 8\n", "line 3: a property before any element");
   expect("element face 6", "element face six", "line 7: expected 'element NAME COUNT'");
   expect("end_header", "end_header here", "line 9: 'end_header' must stand alone");
@@ -272,6 +272,31 @@ TEST_F(MeshIoTest, PlyHeaderOutsideTheGrammarIsRefused) {
   std::string commented = kCubePly;
   commented.insert(commented.find("element"), "comment made by hand \xff\nobj_info x\n\t \n");
   EXPECT_EQ(LoadMesh(Write("commented.ply", commented)).parts[0].triangles.size(), 12u);
+  expect("format ascii 1.0", "Created by hand\nformat ascii 1.0", "line 2: 'Created' before the 'format' line");
+  expect("format ascii 1.0", "format ascii 1.0\nCreated by \x01", "line 3: a character that is not printable");
+}
+
+// Lines assimp passes over are read, as Blender's "Created by ..." in assimp's own Wuson.ply;
+// between an element's properties, where assimp ends the element's property list (its later
+// properties then belong to nothing and the mesh comes out empty), they are refused, naming both.
+TEST_F(MeshIoTest, PlyHeaderWithOtherLinesIsReadUnlessTheySplitAnElement) {
+  std::string wuson = kCubePly;
+  wuson.insert(wuson.find("element vertex"), "Created by Blender3D 247 - www.blender.org, source file: \n");
+  wuson.insert(wuson.find("element face"), "obj_info made 2009\nelementary 3\n");
+  wuson.insert(wuson.find("end_header"), "Exported with care\n\ncomment last\n");
+  const Mesh mesh = LoadMesh(Write("wuson_like.ply", wuson));
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  EXPECT_EQ(mesh.parts[0].triangles.size(), 12u);
+  auto expect = [&](const std::string& before, const std::string& line, const std::string& message) {
+    std::string text = kCubePly;
+    text.insert(text.find(before), line);
+    ExpectInputErrorNaming(Write("split.ply", text), message);
+  };
+  expect("property float y", "Created by me\n",
+         "PLY header line 6: a property of element 'vertex' after line 5 ('Created'): assimp ends an element's "
+         "properties at any other line");
+  expect("property list", "comment here\n", "line 9: a property of element 'face' after line 8 ('comment')");
+  expect("property float z", "  \t\n", "line 7: a property of element 'vertex' after line 6 (blank)");
 }
 
 TEST_F(MeshIoTest, WriteCreatesMissingDirectories) {
