@@ -98,23 +98,145 @@ void DropEmptyParts(Mesh* mesh) {
   mesh->parts = std::move(kept);
 }
 
-// The first face without vertices or with one out of range, or "" when there is none.
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// "face F refers to vertex I but the file has N vertices (first to last)", F counted from 1 and
+// I as the file numbers it (OBJ from 1, OFF and PLY from 0).
+std::string IndexMessage(long long face, long long index, long long vertices, int first) {
+  return "face " + std::to_string(face) + " refers to vertex " + std::to_string(index) + " but the file has " +
+         std::to_string(vertices) + " vertices" +
+         (vertices > 0 ? " (" + std::to_string(first) + " to " + std::to_string(vertices - 1 + first) + ")" : "");
+}
+
+// The first face without vertices or with one out of range in what assimp read (a PLY file's
+// faces as the file has them), or "" when there is none.
 std::string BadFace(const aiScene& scene) {
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh& mesh = *scene.mMeshes[m];
+    const std::string where = scene.mNumMeshes > 1 ? "mesh '" + std::string(mesh.mName.C_Str()) + "': " : "";
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
-      bool ok = face.mNumIndices > 0 && face.mIndices != nullptr && mesh.mVertices != nullptr;
-      for (unsigned k = 0; ok && k < face.mNumIndices; ++k) ok = face.mIndices[k] < mesh.mNumVertices;
-      if (!ok) return "face " + std::to_string(f) + " has no vertices or one out of range";
+      if (face.mNumIndices == 0 || face.mIndices == nullptr || mesh.mVertices == nullptr)
+        return where + "face " + std::to_string(f + 1) + " has no vertices";
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        if (face.mIndices[k] >= mesh.mNumVertices)
+          return where + IndexMessage(f + 1, face.mIndices[k], mesh.mNumVertices, 0);
     }
   }
   return "";
 }
 
-std::string Lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
+// The words of a line up to a '#' comment.
+std::vector<std::string> Words(const std::string& line) {
+  std::vector<std::string> words;
+  std::istringstream in(line.substr(0, line.find('#')));
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+// The integer at the start of `word` (an OBJ index ends at '/'); false when there is none.
+bool LeadingInteger(const std::string& word, long long* value) {
+  const char* end = word.data() + word.size();
+  const auto [ptr, ec] = std::from_chars(word.data() + (word[0] == '+' ? 1 : 0), end, *value);
+  return ec == std::errc() && (ptr == end || *ptr == '/');
+}
+
+// An ASCII STL file's first facet without three vertices, which assimp 5.2 refuses without
+// saying which (fewer) or reads without its extra corners (more): "" when there is none, else
+// the message with *line its 'endloop' line (from 1).
+std::string StlFacetProblem(const std::string& text, int* line) {
+  const size_t start = text.find_first_not_of(" \t\r\n");
+  if (start == std::string::npos || Lower(text.substr(start, 5)) != "solid" || text.find('\0') != std::string::npos)
+    return "";  // binary, or not STL
+  std::istringstream in(text);
+  long long facets = 0, corners = 0;
+  int n = 0;
+  for (std::string l; std::getline(in, l);) {
+    ++n;
+    const std::vector<std::string> w = Words(l);
+    if (w.empty()) continue;
+    const std::string word = Lower(w[0]);
+    if (word == "facet") {
+      ++facets;
+      corners = 0;
+    } else if (word == "vertex") {
+      ++corners;
+    } else if (word == "endloop" && corners != 3) {
+      *line = n;
+      return "facet " + std::to_string(facets) + " has " + std::to_string(corners) +
+             " vertices; an STL facet has 3";
+    }
+  }
+  return "";
+}
+
+// An ASCII OBJ or OFF file's first face index beyond its vertices, which assimp 5.2 refuses
+// without saying where (OBJ) or silently replaces by the last vertex (OFF): "" when there is
+// none or the file is not read this far, else the message with *line its line (from 1).
+std::string FaceIndexProblem(const std::string& text, bool obj, int* line) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  if (obj) {
+    long long vertices = 0, before = 0, faces = 0;
+    for (const std::string& l : lines) {
+      const std::vector<std::string> w = Words(l);
+      if (!w.empty() && w[0] == "v") ++vertices;
+    }
+    for (size_t n = 0; n < lines.size(); ++n) {
+      const std::vector<std::string> w = Words(lines[n]);
+      if (w.empty()) continue;
+      if (w[0] == "v") ++before;
+      if (w[0] != "f") continue;
+      ++faces;
+      for (size_t k = 1; k < w.size(); ++k) {
+        long long index = 0;
+        if (!LeadingInteger(w[k], &index)) break;
+        *line = static_cast<int>(n + 1);
+        if (index == 0) return "face " + std::to_string(faces) + " refers to vertex 0 (OBJ counts vertices from 1)";
+        if (index > vertices) return IndexMessage(faces, index, vertices, 1);
+        if (-index > before)
+          return "face " + std::to_string(faces) + " refers to vertex " + std::to_string(index) + ", " +
+                 std::to_string(-index) + " back, but only " + std::to_string(before) + " vertices precede it";
+      }
+    }
+    return "";
+  }
+  // OFF: a header word (OFF, COFF, NOFF, ...), the vertex, face and edge counts, one vertex a
+  // line, then one face a line: its corner count and that many indices from 0.
+  size_t n = 0;
+  std::vector<std::string> counts;
+  for (; n < lines.size() && counts.size() < 3; ++n) {
+    std::vector<std::string> w = Words(lines[n]);
+    if (counts.empty() && !w.empty() && w[0].size() >= 3 && w[0].compare(w[0].size() - 3, 3, "OFF") == 0) {
+      if (w[0].find('n') != std::string::npos || (w.size() > 1 && w[1] == "BINARY")) return "";
+      w.erase(w.begin());
+    }
+    counts.insert(counts.end(), w.begin(), w.end());
+  }
+  long long vertices = 0, faces = 0;
+  if (counts.size() < 2 || !LeadingInteger(counts[0], &vertices) || !LeadingInteger(counts[1], &faces)) return "";
+  for (long long v = 0; n < lines.size() && v < vertices; ++n)
+    if (!Words(lines[n]).empty()) ++v;
+  for (long long f = 0; n < lines.size() && f < faces; ++n) {
+    const std::vector<std::string> w = Words(lines[n]);
+    if (w.empty()) continue;
+    ++f;
+    long long corners = 0;
+    if (!LeadingInteger(w[0], &corners)) return "";
+    for (long long k = 1; k <= corners && k < static_cast<long long>(w.size()); ++k) {
+      long long index = 0;
+      if (!LeadingInteger(w[k], &index)) return "";
+      if (index < 0 || index >= vertices) {
+        *line = static_cast<int>(n + 1);
+        return IndexMessage(f, index, vertices, 0);
+      }
+    }
+  }
+  return "";
 }
 
 // True when a run of digits in `token` is a number above `limit`.
@@ -314,6 +436,15 @@ Mesh LoadMesh(const std::string& path, double scale) {
   if (!std::ifstream(path).good()) throw InputError(path, "mesh file cannot be opened");
   const std::string header_problem = HeaderProblem(path);
   if (!header_problem.empty()) throw InputError(path, "cannot read mesh: " + header_problem);
+  const std::string extension = Lower(std::filesystem::path(path).extension().string());
+  if (extension == ".obj" || extension == ".off" || extension == ".stl") {
+    std::ifstream whole(path, std::ios::binary);
+    const std::string text{std::istreambuf_iterator<char>(whole), std::istreambuf_iterator<char>()};
+    int line = -1;
+    const std::string problem =
+        extension == ".stl" ? StlFacetProblem(text, &line) : FaceIndexProblem(text, extension == ".obj", &line);
+    if (!problem.empty()) throw InputError(path, "cannot read mesh: " + problem, line);
+  }
   Assimp::Importer importer;
   // Read, check the faces, then post-process: assimp's steps fail on a face without vertices
   // or with one out of range.

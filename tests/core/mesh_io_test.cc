@@ -299,6 +299,37 @@ TEST_F(MeshIoTest, PlyHeaderWithOtherLinesIsReadUnlessTheySplitAnElement) {
   expect("property float z", "  \t\n", "line 7: a property of element 'vertex' after line 6 (blank)");
 }
 
+// A face index beyond the vertices is named with its face, its line where the format has lines,
+// and the file's vertex count, in every format with indices; an STL facet without three vertices
+// likewise (assimp would refuse the OBJ and STL files without saying where, and read the OFF file
+// with the index replaced by the last vertex's).
+TEST_F(MeshIoTest, FaceIndexBeyondTheVerticesIsNamed) {
+  const std::string vertices = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+  ExpectInputErrorNaming(Write("far.obj", vertices + "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 12\n"),
+                         "far.obj:12: cannot read mesh: face 4 refers to vertex 12 but the file has 8 vertices (1 to 8)");
+  ExpectInputErrorNaming(Write("zero.obj", vertices + "f 0 1 2\n"), "zero.obj:9: cannot read mesh: face 1 refers to vertex 0");
+  ExpectInputErrorNaming(Write("back.obj", "v 0 0 0\nv 1 0 0\nf 1 2 -3\nv 0 1 0\n"),
+                         "back.obj:3: cannot read mesh: face 1 refers to vertex -3, 3 back, but only 2 vertices precede it");
+  ExpectInputErrorNaming(Write("slashes.obj", vertices + "vt 0 0\nf 1/1 2/1 9/1\n"), "face 1 refers to vertex 9");
+  std::string off = "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+                    "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 3 7 6 12\n4 0 4 7 3\n4 1 2 6 5\n";
+  ExpectInputErrorNaming(Write("far.off", off),
+                         "far.off:14: cannot read mesh: face 4 refers to vertex 12 but the file has 8 vertices (0 to 7)");
+  std::string ply = kCubePly;
+  ply.replace(ply.find("4 3 7 6 2"), 9, "4 3 7 6 8");
+  ExpectInputErrorNaming(Write("far.ply", ply),
+                         "far.ply: cannot read mesh: face 4 refers to vertex 8 but the file has 8 vertices (0 to 7)");
+  std::string stl = CubeStl();
+  const size_t loop = stl.find("endloop", stl.find("endloop") + 1);
+  stl.insert(loop, "vertex 1 1 1\n");  // the second facet: four vertices
+  ExpectInputErrorNaming(Write("four.stl", stl), "four.stl:15: cannot read mesh: facet 2 has 4 vertices; an STL facet has 3");
+  std::string short_stl = CubeStl();
+  short_stl.erase(short_stl.find("vertex"), short_stl.find('\n', short_stl.find("vertex")) - short_stl.find("vertex") + 1);
+  ExpectInputErrorNaming(Write("two.stl", short_stl), "two.stl:6: cannot read mesh: facet 1 has 2 vertices");
+  // In range, and an OBJ index from the end: read.
+  EXPECT_EQ(LoadMesh(Write("fine.obj", vertices + "f 1 3 2\nf -1 -2 -3\n")).parts[0].triangles.size(), 2u);
+}
+
 TEST_F(MeshIoTest, WriteCreatesMissingDirectories) {
   Mesh mesh;
   mesh.parts.push_back(MakeBoxPart(Vec3(1, 1, 1)));
