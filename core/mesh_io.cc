@@ -360,6 +360,7 @@ std::string PlyHeaderProblem(std::string text, uintmax_t size, const std::string
     if (w[0] == "end_header") {
       if (w.size() != 1) return at + ": 'end_header' must stand alone";
       if (!format) return at + ": 'end_header' before a 'format' line";
+      if (first_line.count("vertex") == 0) return at + ": 'end_header' before a 'vertex' element";
       return "";
     }
     if (w[0] == "format") {

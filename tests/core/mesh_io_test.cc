@@ -273,6 +273,8 @@ TEST_F(MeshIoTest, PlyHeaderOutsideTheGrammarIsRefused) {
   commented.insert(commented.find("element"), "comment made by hand \xff\nobj_info x\n\t \n");
   EXPECT_EQ(LoadMesh(Write("commented.ply", commented)).parts[0].triangles.size(), 12u);
   expect("format ascii 1.0", "Created by hand\nformat ascii 1.0", "line 2: 'Created' before the 'format' line");
+  ExpectInputErrorNaming(Write("no_elements.ply", "ply\nformat ascii 1.0\nCreated by hand\nend_header\n0 0 0\n"),
+                         "PLY header line 4: 'end_header' before a 'vertex' element");
   expect("format ascii 1.0", "format ascii 1.0\nCreated by \x01", "line 3: a character that is not printable");
 }
 
