@@ -117,6 +117,18 @@ void CheckOutputFile(const std::string& path, const std::string& extension) {
     throw InputError(path, "exists and is not a regular file");
 }
 
+void CheckOutputFolder(const std::string& dir, const std::string& flag) {
+  if (dir.empty()) throw InputError(flag, "no folder given");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError(dir, "exists and is not a folder: give " + flag + " the folder to write into");
+  fs::path existing = fs::absolute(dir, ec).lexically_normal();  // the nearest folder there is
+  while (existing.has_relative_path() && !fs::exists(existing, ec)) existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec)) throw InputError(dir, existing.string() + " is not a folder");
+  if (access(existing.c_str(), W_OK | X_OK) != 0)
+    throw InputError(dir, "folder " + existing.string() + " is not writable");
+}
+
 int RunTool(const std::string& tool, const std::function<int()>& body) {
   // A write beyond the file-size limit (ulimit -f) then fails with its reason, reported and
   // leaving the previous file, instead of ending the process.

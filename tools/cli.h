@@ -43,6 +43,11 @@ std::optional<int> ParseCommandLine(CLI::App* app, int argc, char** argv);
 // is not a regular file.
 void CheckOutputFile(const std::string& path, const std::string& extension);
 
+// Checks an output folder named on the command line by `flag` (e.g. "--out") before any work:
+// InputError naming `dir` when it is not a folder, or when the nearest folder of its path that
+// exists (where the missing ones would be created) is not a folder or not writable.
+void CheckOutputFolder(const std::string& dir, const std::string& flag);
+
 // Runs `body`, mapping exceptions to exit codes: InputError -> 2 (bad input), any other -> 1,
 // each printed on stderr as "<tool>: error: ..." or "<tool>: internal error: ...". Ignores
 // SIGXFSZ, so that a write beyond the file-size limit fails as a write.

@@ -127,6 +127,9 @@ int Main(int argc, char** argv) {
   AddCorpusOptions(&app, &corpus);
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   const std::string cache = cache_dir.empty() ? out_dir + "/cache" : cache_dir;
+  if (!check) CheckOutputFolder(out_dir, "--out");
+  if (!cache_dir.empty()) CheckOutputFolder(cache_dir, "--cache");
+  if (!dump_qp.empty()) CheckOutputFolder(dump_qp, "--dump-qp");
   PipelineOptions::DynamicsMode mode = PipelineOptions::DynamicsMode::kNone;  // --dynamics, checked above
   if (!no_dynamics) StringToOption(dynamics, &mode);
   const bool given = !pose_text.empty() || !poses_file.empty();

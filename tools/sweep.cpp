@@ -44,6 +44,7 @@ int Main(int argc, char** argv) {
   CorpusFlags corpus;
   AddCorpusOptions(&app, &corpus);
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
+  CheckOutputFolder(options.out_dir, "--out");
   try {
     options.torque = ParseRatioRange(torque);
     options.stiffness = ParseRatioRange(stiffness);

@@ -1,5 +1,6 @@
 // Output paths and failed writes. A bad `render -o` path (a folder, a missing or non-writable
-// folder, an extension other than .png) is bad input: exit 2 naming the path, nothing written.
+// folder, an extension other than .png) or `--out` folder (a file, under a file, not writable) is
+// bad input: exit 2 naming the path, nothing written.
 // A write that fails part-way (the file-size limit of `ulimit -f`, as a full disk; a read-only
 // folder) exits 1 naming the file and the system's reason, and leaves the previous file whole.
 #include <gtest/gtest.h>
@@ -59,10 +60,32 @@ TEST(OutputPathsTest, BadRenderOutputPathsExitTwoNamingThePath) {
   fs::remove_all(dir);
 }
 
+// simulate's and sweep's output folders: a file, a folder under a file, a folder that cannot be
+// written. Bad input, exit 2, before any work.
+TEST(OutputPathsTest, BadOutputFoldersExitTwoNamingThem) {
+  const std::string dir = test::MakeTempDir("graspsim_paths");
+  std::ofstream(dir + "/file") << "x";
+  const std::string sweep = kBin + "sweep --scene " + kBoxScene +
+                            " --torque 0.5:0.5:0.1 --stiffness 0.3:0.3:0.1 --candidates 4 --quiet";
+  for (const std::string& tool : {kSimulate, sweep}) {
+    std::string log;
+    EXPECT_EQ(test::RunCommand(tool + " --out " + dir + "/file", &log), 2) << log;
+    EXPECT_NE(log.find(dir + "/file: exists and is not a folder: give --out the folder to write into"),
+              std::string::npos) << log;
+    EXPECT_EQ(test::RunCommand(tool + " --out " + dir + "/file/out", &log), 2) << log;
+    EXPECT_NE(log.find(dir + "/file/out: " + dir + "/file is not a folder"), std::string::npos) << log;
+  }
+  std::string log;
+  EXPECT_EQ(test::RunCommand(kSimulate + " --out " + dir + "/out --cache " + dir + "/file", &log), 2) << log;
+  EXPECT_NE(log.find("give --cache the folder"), std::string::npos) << log;
+  EXPECT_EQ(Files(dir).size(), 1u);  // only "file"
+  fs::remove_all(dir);
+}
+
 // As root a folder's permissions do not stop a write: the tool then runs as nobody.
 std::string Unprivileged() { return geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : ""; }
 
-TEST(OutputPathsTest, NonWritableFolderIsBadInputForRender) {
+TEST(OutputPathsTest, NonWritableFolderIsBadInput) {
   const std::string dir = test::MakeTempDir("graspsim_paths");
   fs::create_directory(dir + "/locked");
   chmod(dir.c_str(), 0755);
@@ -71,6 +94,9 @@ TEST(OutputPathsTest, NonWritableFolderIsBadInputForRender) {
   EXPECT_EQ(test::RunCommand(Unprivileged() + kRender + " -o " + dir + "/locked/grasp.png", &log), 2) << log;
   EXPECT_NE(log.find(dir + "/locked/grasp.png: its folder " + dir + "/locked is not writable"), std::string::npos)
       << log;
+  EXPECT_TRUE(fs::is_empty(dir + "/locked"));
+  EXPECT_EQ(test::RunCommand(Unprivileged() + kSimulate + " --out " + dir + "/locked/out", &log), 2) << log;
+  EXPECT_NE(log.find(dir + "/locked/out: folder " + dir + "/locked is not writable"), std::string::npos) << log;
   EXPECT_TRUE(fs::is_empty(dir + "/locked"));
   fs::remove_all(dir);
 }
@@ -100,7 +126,7 @@ TEST(OutputPathsTest, ReadOnlyFolderLeavesThePreviousFilesWholeAndNamesTheFile) 
   ASSERT_EQ(test::RunCommand(kSimulate + " --out " + dir + "/out"), 0);
   const std::map<std::string, std::string> before = Files(dir);
   chmod(dir.c_str(), 0755);
-  chmod((dir + "/out").c_str(), 0755);
+  chmod((dir + "/out").c_str(), 0777);  // the output folder writable, the object's folder not
   chmod((dir + "/out/box").c_str(), 0555);
   std::string log;
   EXPECT_EQ(test::RunCommand(Unprivileged() + kSimulate + " --out " + dir + "/out", &log), 1) << log;
