@@ -45,7 +45,7 @@ std::string Table2Html(const std::vector<ReportScene>& scenes, bool dynamics_all
                                                  : "<a href=\"" + link_prefix + r.name + "/report.html\">" +
                                                        HtmlEscape(r.name) + "</a>";
     s << "<tr><td>" << name << "</td><td>" << r.num_touching << paper(std::to_string(p.num_g)) << "</td><td>"
-      << (dynamics_all ? Pct(r.GSuccess()) : "n/a") << paper(Pct(p.g_success)) << "</td><td>" << r.top.size()
+      << (dynamics_all && r.num_dyn_checked > 0 ? Pct(r.GSuccess()) : "n/a") << paper(Pct(p.g_success)) << "</td><td>" << r.top.size()
       << paper(std::to_string(p.num_qs)) << "</td><td>"
       << (r.top.empty() || r.num_dyn_checked == 0 ? "n/a" : Pct(r.QsSuccess())) << paper(Pct(p.qs_success))
       << "</td><td>" << Fixed(r.qs_seconds, 2) << " s" << paper(Fixed(p.qs_seconds, 2) + " s") << "</td><td>"

@@ -298,7 +298,7 @@ std::string Table2Markdown(const std::vector<const SceneRun*>& runs, bool dynami
     const PaperRow p = PaperTable2(r->name);
     auto paper = [&](const std::string& v) { return p.found ? " (" + v + ")" : std::string(); };
     s << "| " << r->name << " | " << r->num_touching << paper(std::to_string(p.num_g)) << " | "
-      << (dynamics_all ? Percent(r->GSuccess()) : std::string("n/a")) << paper(Percent(p.g_success)) << " | "
+      << (dynamics_all && r->num_dyn_checked > 0 ? Percent(r->GSuccess()) : std::string("n/a")) << paper(Percent(p.g_success)) << " | "
       << r->top.size() << paper(std::to_string(p.num_qs)) << " | "
       << (r->top.empty() || r->num_dyn_checked == 0 ? std::string("n/a") : Percent(r->QsSuccess()))
       << paper(Percent(p.qs_success)) << " | " << Fixed(r->qs_seconds, 2) << " s" << paper(Fixed(p.qs_seconds, 2) + " s")

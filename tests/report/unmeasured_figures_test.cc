@@ -31,6 +31,8 @@ TEST(UnmeasuredFiguresTest, TableTwoAndResultsJsonSayNotApplicable) {
   run.name = "box";
   const std::string md = Table2Markdown({&run}, false);
   EXPECT_NE(md.find("| box | 0 | 0 | 0 | 0 | n/a | n/a |"), std::string::npos) << md;
+  // Every candidate to be checked, but none touched: %G-S has nothing to be measured on.
+  EXPECT_NE(Table2Markdown({&run}, true).find("| box | 0 | n/a | 0 | n/a |"), std::string::npos);
   PipelineOptions options;
   options.dynamics = PipelineOptions::DynamicsMode::kNone;
   const nlohmann::json j = nlohmann::json::parse(ResultsJson(file.scene, file.options, run, options));
