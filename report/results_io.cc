@@ -280,7 +280,9 @@ std::string CandidatesCsv(const Scene& scene, const SceneRun& run) {
         << r.dyn.slip_speed << "," << r.dyn.links_touching << ",";
     else
       s << ",,,,,";
-    s << r.qs.seconds << "," << (r.has_dynamics ? r.dyn.wall_seconds : 0.0) << "\n";
+    s << r.qs.seconds << ",";
+    if (r.has_dynamics) s << r.dyn.wall_seconds;  // empty, as the dynamic figures, when not checked
+    s << "\n";
   }
   return s.str();
 }

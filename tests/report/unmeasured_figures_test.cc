@@ -41,6 +41,11 @@ TEST(UnmeasuredFiguresTest, TableTwoAndResultsJsonSayNotApplicable) {
   EXPECT_TRUE(s["confusion"]["recall"].is_null()) << s;
   EXPECT_TRUE(s["G_success"].is_null()) << s;
   EXPECT_TRUE(s["QS_success"].is_null()) << s;
+  // candidates.csv: a candidate without a dynamic check has no dynamic figures, its time included.
+  run.records.emplace_back();
+  const std::string csv = CandidatesCsv(file.scene, run);
+  const std::string row = csv.substr(csv.find('\n') + 1);
+  EXPECT_EQ(row.substr(row.size() - 8), ",,,,,0,\n") << csv;
 }
 
 }  // namespace
