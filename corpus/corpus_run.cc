@@ -29,7 +29,7 @@ int RunCorpusShard(const CorpusJob& job, int shard, int shards,
     RemoveStaleTemporaries(dir);
     const std::string signature = ObjectSignature(job, entry);
     std::string error;
-    if (ObjectDone(dir, signature, &error)) {
+    if (!job.fresh && ObjectDone(dir, signature, &error)) {
       ++resumed;
       if (on_object) on_object(entry.name, error);
       continue;

@@ -21,6 +21,7 @@ struct CorpusJob {
   CorpusTemplate templ;
   std::string dir;           // <out>/<corpus>
   PipelineOptions options;
+  bool fresh{false};         // run every object, also those an earlier run finished
 };
 
 // The manifest indices of shard `shard` of `shards`: [shard N / shards, (shard + 1) N / shards).

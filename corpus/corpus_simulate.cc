@@ -25,13 +25,16 @@ void PrintTotals(const CorpusTotals& t, const std::string& dir) {
 }  // namespace
 
 int SimulateCorpus(const CorpusFlags& flags, const PipelineOptions& given, const std::string& out_dir,
-                   const std::string& cache_dir) {
+                   const std::string& cache_dir, bool fresh) {
   CheckCorpusFlags(flags);
+  if (fresh && (flags.OnSlurm() || flags.shard >= 0 || flags.merge))
+    throw InputError("--fresh", "runs a corpus again locally; on Slurm remove OUT/<corpus> instead");
   const Manifest manifest = LoadCorpusManifest(flags);
   const std::string name = CorpusName(flags, manifest);
   CorpusJob job{manifest, LoadCorpusTemplate(flags), fs::absolute(out_dir).lexically_normal().string() + "/" + name,
                 given};
   job.options.quiet = true;  // one progress line for the corpus, not one per object
+  job.fresh = fresh;
   job.options.cache_dir = fs::absolute(cache_dir).lexically_normal().string();
   const int objects = static_cast<int>(manifest.entries.size());
   const int shards = CorpusShards(flags, objects);

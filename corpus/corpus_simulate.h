@@ -13,8 +13,8 @@
 namespace graspsim {
 
 // Runs the corpus mode of `simulate`; returns the exit code. Bad input throws InputError
-// before anything is written.
+// before anything is written. `fresh`: every object is run, none resumed (not on Slurm).
 int SimulateCorpus(const CorpusFlags& flags, const PipelineOptions& options, const std::string& out_dir,
-                   const std::string& cache_dir);
+                   const std::string& cache_dir, bool fresh = false);
 
 }  // namespace graspsim

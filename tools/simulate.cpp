@@ -6,7 +6,8 @@
 //                                                dynamic check -> out/mug/{results.json,...}
 //   simulate --all                               the paper's five objects, and out/table2.md
 //   simulate --objects DIR --hand HAND.yaml      a corpus: every object of DIR (its manifest.csv),
-//                                                out/<corpus>/<object>/ and out/<corpus>/summary.md
+//                                                out/<corpus>/<object>/ and out/<corpus>/summary.md;
+//                                                run again, it resumes (--fresh: every object again)
 //   simulate --manifest FILE --template S.yaml --slurm   the same as a Slurm array job and a merge
 //   simulate --scene S --pose "x y z qw qx qy qz"   one palm pose of the user's (object frame, m)
 //   simulate --scene S --poses FILE              a pose list (CSV, JSON or YAML; core/given_poses.h)
@@ -81,6 +82,7 @@ int Main(int argc, char** argv) {
   CLI::App app{"graspsim simulate: quasistatic grasp analysis checked against a dynamic simulation (Bullet, MuJoCo or both)"};
   std::vector<std::string> scene_paths;
   bool all = false, check = false, no_dynamics = false, quiet = false, no_render = false, no_fidelity = false;
+  bool fresh = false;
   std::string out_dir = "out", dynamics = "all", dump_qp, cache_dir, engine;
   int threads = 0, limit = -1;
   std::string scenes_dir;
@@ -103,6 +105,7 @@ int Main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress on stderr");
   app.add_flag("--no-render", no_render, "no pictures and no report.html");
   app.add_flag("--no-fidelity", no_fidelity, "no model variants: fidelity.md says the run scored none");
+  app.add_flag("--fresh", fresh, "corpus: run every object again, also those an earlier run finished with the same inputs");
   app.add_option("--cache", cache_dir, "where surface objects' convex decompositions are cached (default: OUT/cache)");
   std::string pose_text, poses_file, pose_frame = "palm";
   std::vector<double> pose_joints;
@@ -150,8 +153,9 @@ int Main(int argc, char** argv) {
     options.limit = limit;
     options.dynamics = mode;
     options.quiet = quiet;
-    return SimulateCorpus(corpus, options, out_dir, cache);
+    return SimulateCorpus(corpus, options, out_dir, cache, fresh);
   }
+  if (fresh) throw InputError("--fresh", "is for a corpus (--objects DIR or --manifest FILE)");
   if (!corpus.hand.empty() || !corpus.templ.empty() || corpus.OnSlurm() || corpus.shard >= 0 || corpus.merge)
     throw InputError(!corpus.hand.empty() ? corpus.hand : corpus.templ,
                      "--hand, --template and the Slurm flags are for a corpus (--objects DIR or --manifest FILE)");

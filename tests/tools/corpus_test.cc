@@ -163,6 +163,13 @@ TEST_F(CorpusTest, RerunResumesObjectByObject) {
   ASSERT_EQ(Tool("simulate", Args() + " --out " + out, &log), 0) << log;
   EXPECT_NE(log.find("corpus: 3 of 4 objects done"), std::string::npos) << log;
   EXPECT_EQ(json::parse(ReadFile(objs + "box/results.json"))["object"]["mass"], 0.3);
+  // --fresh runs every object again.
+  const ino_t random = Inode(objs + "random_0000/results.json");
+  ASSERT_EQ(Tool("simulate", Args() + " --out " + out + " --fresh", &log), 0) << log;
+  EXPECT_EQ(log.find("objects done by an earlier run"), std::string::npos) << log;
+  EXPECT_NE(Inode(objs + "random_0000/results.json"), random);
+  EXPECT_EQ(Tool("simulate", "--scene " + kData + "box.yaml --fresh --out " + out, &log), 2) << log;
+  EXPECT_NE(log.find("--fresh: is for a corpus"), std::string::npos) << log;
 }
 
 // kill -9 at several moments of a corpus run, each time started again (and so resumed): the
