@@ -33,15 +33,23 @@ std::string FileHash(const std::string& path) {
   return text;
 }
 
+// A path as one run or another names it: absolute, normalised.
+std::string Absolute(const std::string& path) {
+  std::error_code ec;
+  const fs::path p = fs::absolute(path, ec);
+  return (ec ? fs::path(path) : p).lexically_normal().string();
+}
+
 }  // namespace
 
 std::string ObjectSignature(const CorpusJob& job, const ManifestEntry& entry) {
   json files = json::array();
-  for (const std::string& f : job.templ.scene.files_read) files.push_back({{"path", f}, {"fnv1a", FileHash(f)}});
+  for (const std::string& f : job.templ.scene.files_read)
+    files.push_back({{"path", Absolute(f)}, {"fnv1a", FileHash(f)}});
   return json{{"software", GRASPSIM_VERSION},
-              {"object", {{"name", entry.name}, {"mesh", entry.mesh}, {"fnv1a", FileHash(entry.mesh)},
+              {"object", {{"name", entry.name}, {"mesh", Absolute(entry.mesh)}, {"fnv1a", FileHash(entry.mesh)},
                           {"mass", entry.mass}, {"density", entry.density}}},
-              {"template", {{"path", job.templ.path}, {"files", files}}},
+              {"template", {{"path", Absolute(job.templ.path)}, {"files", files}}},
               {"run", {{"dynamics", OptionToString(job.options.dynamics)}, {"limit", job.options.limit}}}}
       .dump();
 }
