@@ -25,13 +25,16 @@ void PrintTotals(const CorpusTotals& t, const std::string& dir) {
 }  // namespace
 
 int SimulateCorpus(const CorpusFlags& flags, const PipelineOptions& given, const std::string& out_dir,
-                   const std::string& cache_dir) {
+                   const std::string& cache_dir, bool fresh) {
   CheckCorpusFlags(flags);
+  if (fresh && (flags.OnSlurm() || flags.shard >= 0 || flags.merge))
+    throw InputError("--fresh", "runs a corpus again locally; on Slurm remove OUT/<corpus> instead");
   const Manifest manifest = LoadCorpusManifest(flags);
   const std::string name = CorpusName(flags, manifest);
   CorpusJob job{manifest, LoadCorpusTemplate(flags), fs::absolute(out_dir).lexically_normal().string() + "/" + name,
                 given};
   job.options.quiet = true;  // one progress line for the corpus, not one per object
+  job.fresh = fresh;
   job.options.cache_dir = fs::absolute(cache_dir).lexically_normal().string();
   const int objects = static_cast<int>(manifest.entries.size());
   const int shards = CorpusShards(flags, objects);
@@ -77,11 +80,14 @@ int SimulateCorpus(const CorpusFlags& flags, const PipelineOptions& given, const
   }
   // Locally: every object, then the summary from the files written.
   Progress progress(name + ": objects", objects, given.quiet);
-  RunCorpusShard(job, 0, 1, [&](const std::string& object, const std::string& error) {
+  const int resumed = RunCorpusShard(job, 0, 1, [&](const std::string& object, const std::string& error) {
     report(object, error);
     progress.Tick();
   });
   progress.Done();
+  if (resumed > 0)
+    std::cout << "corpus: " << resumed << " of " << objects << " objects done by an earlier run with the same "
+              << "inputs, not run again\n";
   PrintTotals(WriteCorpusSummary(manifest, job.dir, job.templ.path), job.dir);
   return 0;
 }

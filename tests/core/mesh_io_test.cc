@@ -264,7 +264,7 @@ TEST_F(MeshIoTest, PlyHeaderOutsideTheGrammarIsRefused) {
   expect("format ascii 1.0", "format ascii 2.0", "line 2: expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
   expect("format ascii 1.0\n", "", "line 8: 'end_header' before a 'format' line");
   expect("property float y", "property float64x y", "line 5: expected 'property TYPE NAME'");
-  expect("element vertex 8", "elemen tvertex 8", "line 3: 'elemen' is not a format, element, property, comment or end_header line");
+  expect("element vertex 8", "elemen tvertex 8", "line 4: a property before any element");
   expect("element vertex 8\n", "property float w\nelement vertex 8\n", "line 3: a property before any element");
   expect("element face 6", "element face six", "line 7: expected 'element NAME COUNT'");
   expect("end_header", "end_header here", "line 9: 'end_header' must stand alone");
@@ -272,6 +272,64 @@ TEST_F(MeshIoTest, PlyHeaderOutsideTheGrammarIsRefused) {
   std::string commented = kCubePly;
   commented.insert(commented.find("element"), "comment made by hand \xff\nobj_info x\n\t \n");
   EXPECT_EQ(LoadMesh(Write("commented.ply", commented)).parts[0].triangles.size(), 12u);
+  expect("format ascii 1.0", "Created by hand\nformat ascii 1.0", "line 2: 'Created' before the 'format' line");
+  ExpectInputErrorNaming(Write("no_elements.ply", "ply\nformat ascii 1.0\nCreated by hand\nend_header\n0 0 0\n"),
+                         "PLY header line 4: 'end_header' before a 'vertex' element");
+  expect("format ascii 1.0", "format ascii 1.0\nCreated by \x01", "line 3: a character that is not printable");
+}
+
+// Lines assimp passes over are read, as Blender's "Created by ..." in assimp's own Wuson.ply;
+// between an element's properties, where assimp ends the element's property list (its later
+// properties then belong to nothing and the mesh comes out empty), they are refused, naming both.
+TEST_F(MeshIoTest, PlyHeaderWithOtherLinesIsReadUnlessTheySplitAnElement) {
+  std::string wuson = kCubePly;
+  wuson.insert(wuson.find("element vertex"), "Created by Blender3D 247 - www.blender.org, source file: \n");
+  wuson.insert(wuson.find("element face"), "obj_info made 2009\nelementary 3\n");
+  wuson.insert(wuson.find("end_header"), "Exported with care\n\ncomment last\n");
+  const Mesh mesh = LoadMesh(Write("wuson_like.ply", wuson));
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  EXPECT_EQ(mesh.parts[0].triangles.size(), 12u);
+  auto expect = [&](const std::string& before, const std::string& line, const std::string& message) {
+    std::string text = kCubePly;
+    text.insert(text.find(before), line);
+    ExpectInputErrorNaming(Write("split.ply", text), message);
+  };
+  expect("property float y", "Created by me\n",
+         "PLY header line 6: a property of element 'vertex' after line 5 ('Created'): assimp ends an element's "
+         "properties at any other line");
+  expect("property list", "comment here\n", "line 9: a property of element 'face' after line 8 ('comment')");
+  expect("property float z", "  \t\n", "line 7: a property of element 'vertex' after line 6 (blank)");
+}
+
+// A face index beyond the vertices is named with its face, its line where the format has lines,
+// and the file's vertex count, in every format with indices; an STL facet without three vertices
+// likewise (assimp would refuse the OBJ and STL files without saying where, and read the OFF file
+// with the index replaced by the last vertex's).
+TEST_F(MeshIoTest, FaceIndexBeyondTheVerticesIsNamed) {
+  const std::string vertices = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+  ExpectInputErrorNaming(Write("far.obj", vertices + "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 12\n"),
+                         "far.obj:12: cannot read mesh: face 4 refers to vertex 12 but the file has 8 vertices (1 to 8)");
+  ExpectInputErrorNaming(Write("zero.obj", vertices + "f 0 1 2\n"), "zero.obj:9: cannot read mesh: face 1 refers to vertex 0");
+  ExpectInputErrorNaming(Write("back.obj", "v 0 0 0\nv 1 0 0\nf 1 2 -3\nv 0 1 0\n"),
+                         "back.obj:3: cannot read mesh: face 1 refers to vertex -3, 3 back, but only 2 vertices precede it");
+  ExpectInputErrorNaming(Write("slashes.obj", vertices + "vt 0 0\nf 1/1 2/1 9/1\n"), "face 1 refers to vertex 9");
+  std::string off = "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+                    "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 3 7 6 12\n4 0 4 7 3\n4 1 2 6 5\n";
+  ExpectInputErrorNaming(Write("far.off", off),
+                         "far.off:14: cannot read mesh: face 4 refers to vertex 12 but the file has 8 vertices (0 to 7)");
+  std::string ply = kCubePly;
+  ply.replace(ply.find("4 3 7 6 2"), 9, "4 3 7 6 8");
+  ExpectInputErrorNaming(Write("far.ply", ply),
+                         "far.ply: cannot read mesh: face 4 refers to vertex 8 but the file has 8 vertices (0 to 7)");
+  std::string stl = CubeStl();
+  const size_t loop = stl.find("endloop", stl.find("endloop") + 1);
+  stl.insert(loop, "vertex 1 1 1\n");  // the second facet: four vertices
+  ExpectInputErrorNaming(Write("four.stl", stl), "four.stl:15: cannot read mesh: facet 2 has 4 vertices; an STL facet has 3");
+  std::string short_stl = CubeStl();
+  short_stl.erase(short_stl.find("vertex"), short_stl.find('\n', short_stl.find("vertex")) - short_stl.find("vertex") + 1);
+  ExpectInputErrorNaming(Write("two.stl", short_stl), "two.stl:6: cannot read mesh: facet 1 has 2 vertices");
+  // In range, and an OBJ index from the end: read.
+  EXPECT_EQ(LoadMesh(Write("fine.obj", vertices + "f 1 3 2\nf -1 -2 -3\n")).parts[0].triangles.size(), 2u);
 }
 
 TEST_F(MeshIoTest, WriteCreatesMissingDirectories) {
