@@ -48,7 +48,9 @@ std::string ObjectSignature(const CorpusJob& job, const ManifestEntry& entry) {
     files.push_back({{"path", Absolute(f)}, {"fnv1a", FileHash(f)}});
   return json{{"software", GRASPSIM_VERSION},
               {"object", {{"name", entry.name}, {"mesh", Absolute(entry.mesh)}, {"fnv1a", FileHash(entry.mesh)},
-                          {"mass", entry.mass}, {"density", entry.density}}},
+                          {"mass", entry.mass}, {"density", entry.density},
+                          {"poses", entry.poses.empty() ? json(nullptr)
+                                                        : json{{"path", Absolute(entry.poses)}, {"fnv1a", FileHash(entry.poses)}}}}},
               {"template", {{"path", Absolute(job.templ.path)}, {"files", files}}},
               {"run", {{"dynamics", OptionToString(job.options.dynamics)}, {"limit", job.options.limit}}}}
       .dump();

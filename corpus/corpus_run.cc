@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/given_poses.h"
 #include "corpus/corpus_resume.h"
 #include "report/results_io.h"
 
@@ -36,8 +37,13 @@ int RunCorpusShard(const CorpusJob& job, int shard, int shards,
     }
     ClearObjectDone(dir);
     Scene scene;
+    PipelineOptions options = job.options;
     try {
       scene = CorpusScene(job.templ, entry);
+      if (!entry.poses.empty()) {  // the object's given poses (a far pose is not warned per object)
+        options.poses = ReadPoseList(entry.poses, scene, false, {});
+        options.poses_source = entry.poses;
+      }
     } catch (const InputError& e) {
       error = e.what();
     }
@@ -46,9 +52,9 @@ int RunCorpusShard(const CorpusJob& job, int shard, int shards,
       const nlohmann::json j = {{"object", entry.name}, {"mesh", entry.mesh}, {"message", error}};
       WriteFileAtomic(dir + "/error.json", j.dump(1) + "\n");
     } else {
-      const SceneRun run = RunScene(scene, job.templ.options, job.options);
+      const SceneRun run = RunScene(scene, job.templ.options, options);
       fs::remove(dir + "/error.json");
-      WriteSceneOutputs(scene, job.templ.options, run, job.options, dir);
+      WriteSceneOutputs(scene, job.templ.options, run, options, dir);
     }
     MarkObjectDone(dir, signature);
     if (on_object) on_object(entry.name, error);

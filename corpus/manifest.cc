@@ -64,7 +64,7 @@ Manifest LoadManifest(const std::string& path, double default_density) {
   const fs::path folder = fs::path(path).parent_path();
   m.name = CorpusName(folder.empty() ? fs::path(".") : folder);
   std::vector<std::string> columns;
-  int name_col = -1, mesh_col = -1, mass_col = -1, density_col = -1;
+  int name_col = -1, mesh_col = -1, mass_col = -1, density_col = -1, poses_col = -1;
   std::string raw;
   for (int line = 1; std::getline(in, raw); ++line) {
     const std::string text = Trim(raw);
@@ -77,8 +77,9 @@ Manifest LoadManifest(const std::string& path, double default_density) {
                     : cells[i] == "mesh"    ? &mesh_col
                     : cells[i] == "mass"    ? &mass_col
                     : cells[i] == "density" ? &density_col
+                    : cells[i] == "poses"   ? &poses_col
                                             : nullptr;
-        if (!slot) throw InputError(path, "unknown column '" + cells[i] + "' (name, mesh, mass, density)", line);
+        if (!slot) throw InputError(path, "unknown column '" + cells[i] + "' (name, mesh, mass, density, poses)", line);
         if (*slot >= 0) throw InputError(path, "column '" + cells[i] + "' given twice", line);
         *slot = static_cast<int>(i);
       }
@@ -100,6 +101,7 @@ Manifest LoadManifest(const std::string& path, double default_density) {
     if (mass_col >= 0 && !cells[mass_col].empty()) e.mass = Positive(cells[mass_col], "mass", path, line);
     if (density_col >= 0 && !cells[density_col].empty())
       e.density = Positive(cells[density_col], "density", path, line);
+    if (poses_col >= 0 && !cells[poses_col].empty()) e.poses = (folder / cells[poses_col]).string();
     if (e.mass == 0.0 && e.density == 0.0) e.density = default_density;
     if (e.mass == 0.0 && !(e.density > 0.0))
       throw InputError(path, "object '" + e.name + "' has neither a mass nor a density (give --density)", line);

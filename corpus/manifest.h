@@ -5,7 +5,9 @@
 //   random_0000,random_0000.obj,0.147
 //
 // The header names the columns: `name` and `mesh` (a path relative to the manifest's folder)
-// are required, `mass` (kg) and `density` (kg/m^3) optional; each row needs a mass or a density,
+// are required, `mass` (kg), `density` (kg/m^3) and `poses` (a pose list of core/given_poses.h,
+// relative to the manifest's folder: that object's given poses instead of its bounding box's
+// candidates) optional; each row needs a mass or a density,
 // from its own columns or the default density (--density). Names are unique, non-empty, of
 // letters, digits, '_', '-' and '.'. Bad input throws InputError naming the file and the line.
 #pragma once
@@ -20,6 +22,7 @@ struct ManifestEntry {
   std::string mesh;      // as resolved: the manifest's folder joined with the row's path
   double mass{0.0};      // kg; 0 when the mass comes from the density
   double density{0.0};   // kg/m^3; used when mass is 0
+  std::string poses;     // a pose list, resolved as `mesh` ("" : the bounding box's candidates)
   int line{0};           // in the manifest (0: an object found by listing a folder)
 };
 

@@ -325,3 +325,32 @@ TEST(CorpusUnitTest, CommandsRunWithTheirOutputAndStatus) {
 
 }  // namespace
 }  // namespace graspsim
+
+namespace graspsim {
+namespace {
+
+// A manifest's `poses` column gives an object its given poses (a pose list beside the manifest):
+// that object's results are those of `simulate --scene --poses`; a bad list fails that object only.
+TEST_F(CorpusTest, AManifestPosesColumnGivesAnObjectItsOwnPoses) {
+  std::ofstream(objects_ + "/box_poses.csv") << "id,x,y,z,qw,qx,qy,qz\n5,0,0,-0.3,1,0,0,0\n9,0,0,0.3,0,1,0,0\n";
+  std::ofstream(objects_ + "/bad_poses.csv") << "id,x,y,z,qw,qx,qy,qz\n1,0,0,-0.3,1,0,0,0.5\n";
+  std::ofstream(objects_ + "/manifest.csv") << "name,mesh,mass,poses\nbox,box.obj,0.2,box_poses.csv\n"
+                                            << "other,box.obj,0.2,bad_poses.csv\n";
+  std::string log;
+  ASSERT_EQ(Tool("simulate", Args() + " --out " + dir_ + "/out", &log), 0) << log;
+  const json corpus_box = json::parse(ReadFile(dir_ + "/out/objs/box/results.json"));
+  EXPECT_EQ(corpus_box["summary"]["given"]["poses"], 2);
+  ASSERT_EQ(corpus_box["candidates"].size(), 2u);
+  EXPECT_EQ(corpus_box["candidates"][0]["id"], 5);
+  EXPECT_EQ(corpus_box["candidates"][1]["id"], 9);
+  ASSERT_EQ(Tool("simulate", "--scene " + kData + "box.yaml --poses " + objects_ +
+                                 "/box_poses.csv --dynamics none --quiet --no-render --out " + dir_ + "/single",
+                 &log), 0) << log;
+  const json single_box = json::parse(ReadFile(dir_ + "/single/box/results.json"));
+  EXPECT_TRUE(CompareResults(single_box["candidates"].dump(), corpus_box["candidates"].dump()).empty());
+  const json error = json::parse(ReadFile(dir_ + "/out/objs/other/error.json"));
+  EXPECT_NE(error["message"].get<std::string>().find("bad_poses.csv:2"), std::string::npos) << error.dump();
+}
+
+}  // namespace
+}  // namespace graspsim
