@@ -34,3 +34,11 @@ add_subdirectory(install)
 add_test(NAME slurm.corpus
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_corpus_test.sh ${CMAKE_BINARY_DIR} ${GRASPSIM_SOURCE_DIR})
 set_tests_properties(slurm.corpus PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# Fault injection (tools/kill_test.sh): simulate killed with SIGKILL at random moments leaves
+# every file whole, and the run after the kills equals an uninterrupted one.
+add_test(NAME fault.kill_simulate
+  COMMAND bash ${GRASPSIM_SOURCE_DIR}/tools/kill_test.sh 4 3 ${CMAKE_BINARY_DIR}/kill_test/out --
+          ${CMAKE_BINARY_DIR}/tools/simulate --scene ${GRASPSIM_SOURCE_DIR}/scenes/mug.yaml --limit 80
+          --dynamics top --threads 2 --quiet --out ${CMAKE_BINARY_DIR}/kill_test/out)
+set_tests_properties(fault.kill_simulate PROPERTIES TIMEOUT 300
+  ENVIRONMENT "COMPARE_RESULTS=${CMAKE_BINARY_DIR}/tools/compare_results;PYTHON=${Python3_EXECUTABLE}")
