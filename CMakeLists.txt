@@ -52,6 +52,8 @@ pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # GraspIt!'s body a
 # HACD (Bullet's Extras, no pkg-config file): the build whose library name matches graspsim's
 # double-precision Bullet; its headers' Real is double (core/convex_decomposition.cc checks).
 find_library(HACD_LIBRARY NAMES HACD-float64 REQUIRED)
+# tinygltf (header-only, libtinygltf-dev): the glTF 2.0 writer, inside render/gltf.cc only.
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 
 # The Python module (python/; Debian's python3-dev, python3-numpy, pybind11-dev). Not built under
 # the sanitizers: an ASan runtime cannot be brought into a python3 process by its dlopen of an

@@ -23,6 +23,8 @@
 #include "core/scene_params.h"
 #include "python/scene_handle.h"
 #include "render/camera.h"
+#include "render/gltf.h"
+#include "report/grasp_gltf.h"
 #include "experiment/design_sweep.h"
 #include "report/sweep_outputs.h"
 
@@ -637,6 +639,29 @@ PYBIND11_MODULE(graspsim, m) {
       "`analysis` is the candidate's QsResult (analysed here when not given); `view` is "
       "'approach' (across the closing axis) or a named view such as 'three_quarter'; width and "
       "height default to the scene's render size; `cones` adds the friction cones, `label` a caption.");
+
+  m.def(
+      "export_gltf",
+      [](const SceneRef& s, const py::object& candidate, const std::string& path,
+         const std::optional<QsResult>& analysis, const std::string& posture) {
+        const Candidate c = ResolveCandidate(*s, candidate);
+        if (posture != "final" && posture != "rest") throw py::value_error("posture must be 'final' or 'rest', not '" + posture + "'");
+        if (!IsGltfPath(path)) throw py::value_error("path must end .glb (binary glTF) or .gltf, not '" + path + "'");
+        py::gil_scoped_release release;
+        const QsResult r = analysis ? *analysis : s->Analyze(c, s->ActuationFor(nullptr));
+        const bool final_posture = posture == "final";
+        WriteGltf(GraspGltf(s->scene(), r.palm_in_object, final_posture ? r.final_q : s->scene().hand.RestPosture(),
+                            final_posture ? r.contacts : std::vector<QsContact>{}, GraspGltfOptions{}),
+                  path);
+      },
+      py::arg("scene"), py::arg("candidate"), py::arg("path"), py::arg("analysis") = py::none(),
+      py::arg("posture") = "final",
+      "Writes one grasp as a glTF 2.0 file (`path` ending .glb: binary, .gltf: JSON) for 3D "
+      "viewers, as `render -o grasp.glb` does: nodes 'object', 'hand' with 'hand/<link>' at each "
+      "link's pose, 'contacts' (spheres and normals), 'cones' (friction cones) and 'palm_frame', in "
+      "the object frame (metres) under a root that turns z up into glTF's y up. The hand is after "
+      "the closing ('final', with its contacts) or as placed ('rest'); `analysis` is the "
+      "candidate's QsResult (analysed here when not given).");
 
   py::class_<SweepCell>(m, "SweepCell", "One design cell of the sweep for one object.")
       .def_readonly("object", &SweepCell::object, "The scene's name.")

@@ -10,6 +10,9 @@ foreach(suite core quasistatic dynamics render experiment report tools)
     else()
       target_link_libraries(${suite}_tests PRIVATE ${suite})
     endif()
+    if(suite STREQUAL "report")  # grasp_gltf_test reads the glTF files back with assimp
+      target_link_libraries(${suite}_tests PRIVATE assimp::assimp)
+    endif()
     if(suite STREQUAL "dynamics")  # decomposition_drop_test builds its own Bullet world
       target_link_libraries(${suite}_tests PRIVATE PkgConfig::BULLET)
     endif()

@@ -1,15 +1,19 @@
-// render: a picture of any candidate of a scene, or of the object's convex parts.
+// render: a picture of any candidate of a scene, or of the object's convex parts; or the same
+// as a glTF 2.0 file for 3D viewers.
 //
 //   render --scene scenes/mug.yaml --candidate 12 [--posture rest|final] [--view three_quarter]
 //          [--cones] [--width 800 --height 600] -o grasp.png
 //   render --scene scenes/cup.yaml --decomposition [--candidate 12] [--cache DIR] -o parts.png
+//   render --scene scenes/mug.yaml --candidate 12 [--posture rest|final] -o grasp.glb (or .gltf)
 //
 // Without --scene, the shipped mug (found as by simulate: --scenes-dir DIR, $GRASPSIM_SCENES, ...).
 // `rest`: the hand placed by the approach, fingers at rest; `final`: after the quasistatic
 // closing (Algorithm 1), with its contacts. `--decomposition` draws the object as the dynamic
 // check's body, each convex part in its own colour (a one-surface object's decomposition, loaded
 // from the cache or computed; a convex-part object's parts), with the hand when a candidate is
-// given. Exit codes: 0 success, 2 bad input, 1 internal failure.
+// given. An output ending .glb or .gltf is a glTF 2.0 file (report/grasp_gltf.h: named nodes for
+// the object, the links, the contacts, the cones and the palm frame; view, size and --cones are
+// the pictures' only). Exit codes: 0 success, 2 bad input, 1 internal failure.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -23,7 +27,9 @@
 #include "core/scene.h"
 #include "quasistatic/analysis_stage.h"
 #include "render/camera.h"
+#include "render/gltf.h"
 #include "render/png.h"
+#include "report/grasp_gltf.h"
 #include "report/grasp_pictures.h"
 
 namespace graspsim {
@@ -58,7 +64,7 @@ int Main(int argc, char** argv) {
   app.add_option("--cache", cache_dir, "where convex decompositions are cached (default: out/cache, as simulate)");
   app.add_option("--width", width, "image width (default: the scene's render.width)")->check(CLI::Range(16, 8192));
   app.add_option("--height", height, "image height (default: the scene's render.height)")->check(CLI::Range(16, 8192));
-  app.add_option("-o,--output", output, "PNG file to write")->required();
+  app.add_option("-o,--output", output, "file to write: .png a picture, .glb or .gltf a glTF 2.0 scene")->required();
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   if (candidate_id < 0 && !decomposition) {
     std::cerr << "render: error: --candidate is required (or --decomposition for the object's parts)\n";
@@ -69,6 +75,7 @@ int Main(int argc, char** argv) {
     std::cerr << "render: error: --view approach needs a --candidate\n";
     return 2;
   }
+  const bool gltf = IsGltfPath(output);
   if (scene_path.empty() || !scenes_dir.empty()) scenes_dir = FindScenesDir(scenes_dir);
   if (scene_path.empty()) scene_path = ShippedScene(scenes_dir, "mug");
   const SceneFile file = LoadSceneFile(scene_path, StderrWarnings("render"));
@@ -91,20 +98,21 @@ int Main(int argc, char** argv) {
     }
   }
 
-  RenderOptions ro;
-  ro.width = width > 0 ? width : file.options.render.width;
-  ro.height = height > 0 ? height : file.options.render.height;
-  Renderer renderer(ro);
   GraspPictureOptions o;
   o.view = view;
   o.cones = cones;
   o.object_parts = parts;
-  Image img;
+  GraspGltfOptions g;
+  g.object_parts = parts;
+  Pose palm = Pose::Identity();
+  VecX q = scene.hand.RestPosture();
+  std::vector<QsContact> contacts;
   std::string what;
   if (candidate_id < 0) {
     o.hand = false;
+    g.hand = false;
+    g.palm_frame = false;
     o.label = scene.name + "  " + parts_label;
-    img = RenderGrasp(&renderer, scene, Pose::Identity(), scene.hand.RestPosture(), {}, o);
     what = parts_label;
   } else {
     const std::vector<Candidate> candidates = GenerateCandidates(scene, file.options.planner);
@@ -124,12 +132,24 @@ int Main(int argc, char** argv) {
               std::to_string(static_cast<int>(c.roll_deg)) + ")  " + posture + "\nquasistatic: " +
               OutcomeName(r.outcome) + (r.outcome == QsOutcome::kStable ? "" : " - " + r.message) +
               (parts_label.empty() ? "" : "\n" + parts_label);
-    const std::vector<QsContact> none;
-    img = RenderGrasp(&renderer, scene, r.palm_in_object, final_posture ? r.final_q : scene.hand.RestPosture(),
-                      final_posture ? r.contacts : none, o);
+    palm = r.palm_in_object;
+    if (final_posture) {
+      q = r.final_q;
+      contacts = r.contacts;
+    }
     what = "candidate " + std::to_string(c.id) + ", " + OutcomeName(r.outcome) +
            (parts_label.empty() ? "" : "; " + parts_label);
   }
+  if (gltf) {
+    WriteGltf(GraspGltf(scene, palm, q, contacts, g), output);
+    std::cout << "wrote " << output << ": " << what << "\n";
+    return 0;
+  }
+  RenderOptions ro;
+  ro.width = width > 0 ? width : file.options.render.width;
+  ro.height = height > 0 ? height : file.options.render.height;
+  Renderer renderer(ro);
+  const Image img = RenderGrasp(&renderer, scene, palm, q, contacts, o);
   WritePng(img, output);
   std::cout << "wrote " << output << " (" << img.width << " x " << img.height << "): " << what << "\n";
   return 0;

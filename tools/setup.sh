@@ -35,6 +35,7 @@ PACKAGES=(
   pybind11-dev python3-dev python3-numpy   # the Python module graspsim (python/)
   python3-pytest         # its tests (tests/python/)
   libfreetype-dev fonts-dejavu-core   # text labels in rendered pictures
+  libtinygltf-dev        # tinygltf (header-only): glTF 2.0 export of grasps (render/gltf.cc)
   clang libfuzzer-14-dev # clang and libFuzzer: the loader fuzz targets (bash tools/setup.sh fuzz)
   slurmctld slurmd slurm-client munge   # a one-node Slurm for the corpus tests and benchmark (tools/local_slurm.sh)
 )

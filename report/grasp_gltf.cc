@@ -1,0 +1,67 @@
+#include "report/grasp_gltf.h"
+
+namespace graspsim {
+namespace {
+
+constexpr Color kAxisColors[3] = {{0.85, 0.15, 0.15, 1.0}, {0.15, 0.65, 0.20, 1.0}, {0.15, 0.30, 0.90, 1.0}};
+
+GltfNode& AddNode(GltfDocument* doc, const std::string& name, int parent = -1, const Pose& frame = Pose::Identity()) {
+  GltfNode node;
+  node.name = name;
+  node.parent = parent;
+  node.frame = frame;
+  doc->nodes.push_back(std::move(node));
+  return doc->nodes.back();
+}
+
+}  // namespace
+
+GltfDocument GraspGltf(const Scene& scene, const Pose& palm, const VecX& q, const std::vector<QsContact>& contacts,
+                       const GraspGltfOptions& options) {
+  GltfDocument doc;
+  const double size = scene.object.bbox.Size().norm();
+  if (options.object) {
+    GltfNode& node = AddNode(&doc, "object");
+    if (options.object_parts) {
+      for (size_t i = 0; i < options.object_parts->size(); ++i) {
+        Mesh part;
+        part.parts.push_back((*options.object_parts)[i]);
+        node.items.AddMesh(part, Pose::Identity(), PartColor(static_cast<int>(i))).shading = Shading::kFlat;
+      }
+    } else {
+      node.items.AddMesh(scene.object.mesh, Pose::Identity(), kObjectColor);
+    }
+  }
+  if (options.hand) {
+    std::vector<Pose> poses;
+    ForwardKinematics(scene.hand, palm, q, &poses);
+    AddNode(&doc, "hand");
+    const int hand = static_cast<int>(doc.nodes.size()) - 1;
+    for (int l = 0; l < scene.hand.NumLinks(); ++l) {
+      const Link& link = scene.hand.links[l];
+      const Color color = link.finger < 0 ? kPalmColor : FingerColor(link.finger);
+      GltfNode& node = AddNode(&doc, "hand/" + link.name, hand, poses[l]);
+      for (const Shape& s : link.shapes) node.items.AddMesh(s.ToMesh(), poses[l], color).shading = Shading::kFlat;
+    }
+  }
+  if (options.contacts && !contacts.empty()) {
+    GltfNode& node = AddNode(&doc, "contacts");
+    for (const QsContact& c : contacts) {
+      node.items.AddSphere(c.point, 0.012 * size, kContactColor);
+      node.items.AddSegment(c.point - 0.12 * size * c.normal, c.point, kNormalColor);
+    }
+  }
+  if (options.cones && !contacts.empty()) {
+    GltfNode& node = AddNode(&doc, "cones");
+    for (const QsContact& c : contacts)
+      node.items.AddFrictionCone(c.point, -c.normal, c.mu, 0.08 * size, scene.contact.friction_edges);
+  }
+  if (options.palm_frame) {
+    GltfNode& node = AddNode(&doc, "palm_frame", -1, palm);
+    for (int k = 0; k < 3; ++k)
+      node.items.AddSegment(palm.translation(), palm.translation() + 0.25 * size * palm.linear().col(k), kAxisColors[k]);
+  }
+  return doc;
+}
+
+}  // namespace graspsim

@@ -1,0 +1,197 @@
+// The glTF export read back by an independent reader (assimp's glTF 2.0 importer): node names,
+// triangle counts and positions against the scene, in both the binary and the JSON form.
+#include "report/grasp_gltf.h"
+
+#include <gtest/gtest.h>
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+
+#include "core/actuation.h"
+#include "core/candidates.h"
+#include "core/scene.h"
+#include "quasistatic/analysis_stage.h"
+#include "tests/core/test_util.h"
+
+namespace graspsim {
+namespace {
+
+using test::TempDir;
+
+const aiNode* FindNode(const aiNode* node, const std::string& name) {
+  if (name == node->mName.C_Str()) return node;
+  for (unsigned i = 0; i < node->mNumChildren; ++i)
+    if (const aiNode* found = FindNode(node->mChildren[i], name)) return found;
+  return nullptr;
+}
+
+aiMatrix4x4 GlobalTransform(const aiNode* node) {
+  aiMatrix4x4 m = node->mTransformation;
+  for (const aiNode* p = node->mParent; p; p = p->mParent) m = p->mTransformation * m;
+  return m;
+}
+
+int Triangles(const aiScene* scene, const aiNode* node) {
+  int n = 0;
+  for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+    const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
+    if (mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) n += mesh->mNumFaces;
+  }
+  return n;
+}
+
+// The node's vertices of its TRIANGLES (`lines` false) or LINES meshes, in the node's frame.
+std::vector<Vec3> Vertices(const aiScene* scene, const aiNode* node, bool lines) {
+  std::vector<Vec3> v;
+  for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+    const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
+    if (bool(mesh->mPrimitiveTypes & aiPrimitiveType_LINE) != lines) continue;
+    for (unsigned k = 0; k < mesh->mNumVertices; ++k)
+      v.emplace_back(mesh->mVertices[k].x, mesh->mVertices[k].y, mesh->mVertices[k].z);
+  }
+  return v;
+}
+
+struct Grasp {
+  SceneFile file;
+  QsResult result;
+};
+
+// The mug's candidate 12 closed by Algorithm 1 (it ends with contacts).
+const Grasp& MugGrasp() {
+  static const Grasp grasp = [] {
+    Grasp g{LoadSceneFile(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug.yaml"), {}};
+    const Scene& scene = g.file.scene;
+    QsWorkspace ws(scene);
+    QuasistaticOptions options = g.file.options.quasistatic;
+    options.pose_samples = 0;
+    g.result = AnalyzeCandidate(scene, options, GenerateCandidates(scene, g.file.options.planner)[12],
+                                SceneActuation(scene, g.file.options), &ws).result;
+    return g;
+  }();
+  return grasp;
+}
+
+void CheckFile(const std::string& path) {
+  const Grasp& g = MugGrasp();
+  const Scene& scene = g.file.scene;
+  ASSERT_FALSE(g.result.contacts.empty());
+  Assimp::Importer importer;
+  const aiScene* file = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  ASSERT_NE(file, nullptr) << importer.GetErrorString();
+
+  // The object: every triangle of the mesh, and its bounding box is the scene's.
+  const aiNode* object = FindNode(file->mRootNode, "object");
+  ASSERT_NE(object, nullptr);
+  EXPECT_EQ(Triangles(file, object), scene.object.mesh.NumTriangles());
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Vec3& p : Vertices(file, object, false)) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  EXPECT_LT((lo - scene.object.bbox.min).norm(), 1e-6) << lo.transpose();
+  EXPECT_LT((hi - scene.object.bbox.max).norm(), 1e-6) << hi.transpose();
+
+  // Each link at its pose: the node's global transform is the root's z-up to y-up turn times the
+  // link's pose in the object frame.
+  std::vector<Pose> poses;
+  ForwardKinematics(scene.hand, g.result.palm_in_object, g.result.final_q, &poses);
+  Eigen::Matrix4d y_up = Eigen::Matrix4d::Identity();
+  y_up.block<3, 3>(0, 0) << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+  ASSERT_NE(FindNode(file->mRootNode, "hand"), nullptr);
+  for (int l = 0; l < scene.hand.NumLinks(); ++l) {
+    const aiNode* link = FindNode(file->mRootNode, "hand/" + scene.hand.links[l].name);
+    ASSERT_NE(link, nullptr) << scene.hand.links[l].name;
+    EXPECT_GT(Triangles(file, link), 0);
+    const aiMatrix4x4 m = GlobalTransform(link);
+    const Eigen::Matrix4d want = y_up * poses[l].matrix();
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) EXPECT_NEAR(m[r][c], want(r, c), 1e-6) << scene.hand.links[l].name;
+  }
+
+  // The contacts: each point is the end of its normal's line; the cones have friction_edges facets.
+  const aiNode* contacts = FindNode(file->mRootNode, "contacts");
+  ASSERT_NE(contacts, nullptr);
+  const std::vector<Vec3> line_ends = Vertices(file, contacts, true);
+  for (const QsContact& c : g.result.contacts) {
+    double nearest = 1.0;
+    for (const Vec3& p : line_ends) nearest = std::min(nearest, (p - c.point).norm());
+    EXPECT_LT(nearest, 1e-6) << c.link_name;
+  }
+  EXPECT_GT(Triangles(file, contacts), 0);  // the spheres
+  const aiNode* cones = FindNode(file->mRootNode, "cones");
+  ASSERT_NE(cones, nullptr);
+  EXPECT_EQ(Triangles(file, cones), static_cast<int>(g.result.contacts.size()) * scene.contact.friction_edges);
+  const aiNode* palm = FindNode(file->mRootNode, "palm_frame");
+  ASSERT_NE(palm, nullptr);
+  EXPECT_EQ(Vertices(file, palm, true).size(), 6u);  // three lines of their own colours
+}
+
+TEST(GraspGltfTest, AssimpReadsBackTheBinaryFile) {
+  const Grasp& g = MugGrasp();
+  TempDir dir;
+  const std::string path = dir.path() + "/grasp.glb";
+  const int repeats = 5;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < repeats; ++i)
+    WriteGltf(GraspGltf(g.file.scene, g.result.palm_in_object, g.result.final_q, g.result.contacts, {}), path);
+  const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeats;
+  std::printf("glTF export of the mug's candidate 12 (%zu contacts): %.1f ms, %ju bytes\n", g.result.contacts.size(),
+              ms, static_cast<uintmax_t>(std::filesystem::file_size(path)));
+  std::ifstream in(path, std::ios::binary);
+  std::string magic(4, '\0');
+  in.read(magic.data(), 4);
+  EXPECT_EQ(magic, "glTF");
+  CheckFile(path);
+}
+
+TEST(GraspGltfTest, AssimpReadsBackTheJsonFile) {
+  const Grasp& g = MugGrasp();
+  TempDir dir;
+  const std::string path = dir.path() + "/grasp.gltf";
+  WriteGltf(GraspGltf(g.file.scene, g.result.palm_in_object, g.result.final_q, g.result.contacts, {}), path);
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"version\": \"2.0\""), std::string::npos);
+  EXPECT_NE(text.find("data:application/octet-stream;base64,"), std::string::npos);
+  CheckFile(path);
+}
+
+TEST(GraspGltfTest, OptionsLeaveNodesOut) {
+  const Grasp& g = MugGrasp();
+  GraspGltfOptions options;
+  options.hand = false;
+  options.cones = false;
+  const GltfDocument doc = GraspGltf(g.file.scene, g.result.palm_in_object, g.result.final_q, g.result.contacts, options);
+  std::vector<std::string> names;
+  for (const GltfNode& n : doc.nodes) names.push_back(n.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"object", "contacts", "palm_frame"}));
+}
+
+TEST(GraspGltfTest, BadPathsAndNodesAreRefused) {
+  GltfDocument doc;
+  EXPECT_THROW(WriteGltf(doc, "grasp.png"), std::invalid_argument);
+  doc.nodes.resize(2);
+  doc.nodes[0].name = doc.nodes[1].name = "twice";
+  EXPECT_THROW(GltfBytes(doc, true), std::invalid_argument);
+  doc.nodes[1].name = "other";
+  doc.nodes[1].parent = 1;
+  EXPECT_THROW(GltfBytes(doc, true), std::invalid_argument);
+  bool binary = false;
+  EXPECT_TRUE(IsGltfPath("a/B.GLB", &binary));
+  EXPECT_TRUE(binary);
+  EXPECT_TRUE(IsGltfPath("b.gltf", &binary));
+  EXPECT_FALSE(binary);
+  EXPECT_FALSE(IsGltfPath("c.png"));
+}
+
+}  // namespace
+}  // namespace graspsim
