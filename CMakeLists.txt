@@ -54,6 +54,8 @@ pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # GraspIt!'s body a
 find_library(HACD_LIBRARY NAMES HACD-float64 REQUIRED)
 # tinygltf (header-only, libtinygltf-dev): the glTF 2.0 writer, inside render/gltf.cc only.
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+# three.js r111 (libjs-three): the report's 3D viewer, copied next to report.html (report/).
+find_path(THREE_JS_DIR three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)
 
 # The Python module (python/; Debian's python3-dev, python3-numpy, pybind11-dev). Not built under
 # the sanitizers: an ASan runtime cannot be brought into a python3 process by its dlopen of an

@@ -25,6 +25,9 @@ th { background: #eee; } td:first-child, th:first-child { text-align: left; }
 .paper { color: #777; font-size: 90%; }
 img { max-width: 100%; border: 1px solid #ddd; margin: 4px 0; }
 .grid { display: flex; flex-wrap: wrap; gap: 8px; } .grid img { width: 380px; }
+.viewer-row { display: flex; gap: 12px; align-items: flex-start; }
+#viewer-canvas { width: 800px; height: 560px; border: 1px solid #ddd; }
+#viewer-numbers th { text-align: left; } #viewer-toggles label { margin-right: 0.8em; }
 </style>)";
 
 std::string Header(const std::string& title) {
@@ -138,6 +141,7 @@ std::string SceneReportHtml(const ReportScene& rs, bool dynamics_all) {
   else s << run.num_generated << " generated; ";
   s << "" << run.threads << " threads. Data: <a href=\"results.json\">results.json</a>, "
     << "<a href=\"candidates.csv\">candidates.csv</a>, <a href=\"table2.md\">table2.md</a>.</p>\n";
+  if (rs.viewer.grasps > 0) s << GraspViewerHtml(run);
   s << "<h2>Table II</h2>\n" << Table2Html({rs}, dynamics_all, "");
   s << "<h2>Quasistatic verdict against the dynamic one</h2>\n" << ConfusionHtml({rs});
   s << "<h2>Held per approach face</h2>\n" << FacesHtml({rs});
@@ -152,7 +156,11 @@ std::string SceneReportHtml(const ReportScene& rs, bool dynamics_all) {
     << "<tr><td>quasistatic</td><td>" << Fixed(run.qs_seconds, 2) << "</td><td>" << Fixed(run.qs_cpu_seconds, 2)
     << "</td></tr><tr><td>dynamics</td><td>" << Fixed(run.dyn_seconds, 2) << "</td><td>" << Fixed(run.dyn_cpu_seconds, 2)
     << "</td></tr><tr><td>pictures (" << rs.pictures.pictures << ")</td><td>" << Fixed(rs.pictures.seconds, 2)
-    << "</td><td></td></tr></table>\n";
+    << "</td><td></td></tr>";
+  if (rs.viewer.grasps > 0)
+    s << "<tr><td>3D view (" << rs.viewer.grasps << " grasps, " << Fixed(rs.viewer.bytes / 1e6, 1) << " MB)</td><td>"
+      << Fixed(rs.viewer.seconds, 2) << "</td><td></td></tr>";
+  s << "</table>\n";
   if (!run.top.empty()) {
     s << "<h2>The top grasps</h2>\n<p><img src=\"top_sheet.png\" alt=\"top grasps\"></p>\n<div class=\"grid\">";
     for (int i : run.top) {

@@ -7,6 +7,7 @@
 
 #include "core/scene.h"
 #include "report/grasp_pictures.h"
+#include "report/grasp_viewer.h"
 #include "experiment/pipeline.h"
 
 namespace graspsim {
@@ -15,6 +16,7 @@ struct ReportScene {
   const Scene* scene{nullptr};
   const SceneRun* run{nullptr};
   PictureTimes pictures;
+  ViewerFiles viewer;  // the 3D view's files; its section is on the scene's page when grasps > 0
 };
 
 // The page of one scene; links point into the scene's own folder.

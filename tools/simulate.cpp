@@ -224,15 +224,19 @@ int Main(int argc, char** argv) {
     const SceneRun& run = runs.back();
     WriteSceneOutputs(scene, run_options, run, options, dir);
     PrintSummary(run, std::cout);
-    ReportScene report{&scene, &run, {}};
+    ReportScene report{&scene, &run, {}, {}};
     if (!no_render) {
       report.pictures = WriteRunPictures(scene, run_options.render, run, dir);
+      report.viewer = WriteGraspViewer(scene, run, dir);
       WriteFileAtomic(dir + "/report.html", SceneReportHtml(report, dynamics_all));
       std::printf("  %d pictures in %.2f s (at most %.2f s each)\n", report.pictures.pictures,
                   report.pictures.seconds, report.pictures.max_seconds);
+      if (report.viewer.grasps > 0)
+        std::printf("  3D view: %d grasps, %.1f MB of files in %.2f s\n", report.viewer.grasps,
+                    report.viewer.bytes / 1e6, report.viewer.seconds);
     }
     reports.push_back(report);
-    std::cout << "  wrote " << dir << "/{results.json,candidates.csv,table2.md" << (no_render ? "" : ",report.html,*.png")
+    std::cout << "  wrote " << dir << "/{results.json,candidates.csv,table2.md" << (no_render ? "" : ",report.html,*.png,*.glb,viewer/")
               << "}\n";
   }
   std::vector<const SceneRun*> pointers;

@@ -127,6 +127,19 @@ TEST(SimulateTest, EndToEndFilesExistParseAndAgree) {
   for (const char* variant : {"| review | box |", "| +pose | box |", "| robust | box |"})
     EXPECT_NE(fidelity.find(variant), std::string::npos) << variant;
   EXPECT_NE(ReadFile(dir + "/report.html").find("Fidelity of the quasistatic verdict"), std::string::npos);
+  // The 3D view (report/grasp_viewer.h): the object once, one file per top grasp, the scripts, and
+  // its section on the page.
+  const size_t top = summary["top"].size();
+  ASSERT_GT(top, 0u);
+  EXPECT_TRUE(fs::exists(dir + "/object.glb"));
+  for (size_t rank = 1; rank <= top + 1; ++rank) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "/grasp_%02zu.glb", rank);
+    EXPECT_EQ(fs::exists(dir + name), rank <= top) << name;
+  }
+  for (const char* f : {"three.min.js", "GLTFLoader.js", "OrbitControls.js", "viewer.js", "grasps.js"})
+    EXPECT_GT(fs::file_size(dir + "/viewer/" + f), 0u) << f;
+  EXPECT_NE(ReadFile(dir + "/report.html").find("<canvas id=\"viewer-canvas\">"), std::string::npos);
   // The robust variant's misses: a row per miss, and misses_sheet.png exactly when there is one.
   EXPECT_NE(fidelity.find("## Where the robust variant misses"), std::string::npos) << fidelity;
   const bool misses = fidelity.find("| box | stable, not held |") != std::string::npos ||
