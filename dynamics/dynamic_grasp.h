@@ -77,6 +77,9 @@ class GraspSimulator {
   // `actuation`, on options.dynamics.engine (both: each engine, then the combined verdict);
   // kNoContact, without a run, for a placement that touches nothing.
   DynamicResult Simulate(const Placement& placement, const Actuation& actuation);
+  // Simulate, keeping the state of the run along world -z (each engine's, with engine both) at
+  // `sample_hz` in DynamicResult::samples, for replaying it; the verdict and figures are Simulate's.
+  DynamicResult Record(const Placement& placement, const Actuation& actuation, double sample_hz);
   // The same on one engine (kBullet or kMujoco), whatever the options say.
   DynamicResult SimulateWith(DynamicsEngine engine, const Placement& placement, const Actuation& actuation);
   // The same from the palm pose `palm_in_object` (object frame), the hand at rest, with the
@@ -98,6 +101,7 @@ class GraspSimulator {
   const DynamicsOptions& options_;  // run_.dynamics
   struct Engine;                    // Bullet state reused by every world (collision configuration)
   std::unique_ptr<Engine> engine_;
+  double sample_hz_{0.0};           // Record's rate while it runs; 0 otherwise
 };
 
 // The directions of dynamics.hold_test directions, in the hand frame (+z = the approach, from the

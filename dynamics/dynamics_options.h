@@ -12,6 +12,14 @@
 
 namespace graspsim {
 
+// The state of a dynamic run at one time, kept only when asked for (GraspSimulator::Record): the
+// dynamic check replayed (report/grasp_gltf.h's animation).
+struct DynamicSample {
+  double time{0.0};                       // s since the closing began
+  Pose object_in_palm{Pose::Identity()};  // the object frame in the palm frame
+  VecX q;                                 // joint angles (rad)
+};
+
 struct DynamicResult {
   // kUncertain: dynamics.engine both, and the engines disagree on whether the object is held.
   // kNoContact and kPenetrates are given without a run (a placement that touches nothing, a given
@@ -35,6 +43,7 @@ struct DynamicResult {
   std::string hold_direction;    // hold_test directions: the hand axis whose hold failed ("" if none)
   std::string engine;            // "bullet", "mujoco", or "both" (then `engines` holds each run)
   std::vector<DynamicResult> engines;  // engine both: each engine's own result, Bullet first
+  std::vector<DynamicSample> samples;  // GraspSimulator::Record only: the run at its sample times
 };
 
 const char* VerdictName(DynamicResult::Verdict verdict);  // "held", "dropped", ...

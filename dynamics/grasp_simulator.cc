@@ -126,15 +126,19 @@ DynamicResult GraspSimulator::SimulateWith(DynamicsEngine engine, const Placemen
                                            const Actuation& actuation) {
   // One run: a fresh world, the closing, the hold with gravity `g` along `direction` (in the
   // hand frame; `in_hand` false: along world -z).
+  // Record: the samples of the hold along world -z (the first run) only.
+  const int record_every =
+      sample_hz_ > 0.0 ? std::max(1, static_cast<int>(std::lround(1.0 / (sample_hz_ * options_.timestep)))) : 0;
   auto run = [&](const Vec3& direction, bool in_hand) {
     const auto wall_start = std::chrono::steady_clock::now();
     const double cpu_start = ThreadCpuSeconds();
     const bool table = options_.support == Support::kTable;
     const std::unique_ptr<EngineWorld> world = engine_->worlds.Make(engine, placement.palm_in_object, placement.q, table);
     const Vec3 g = options_.gravity * (in_hand ? Vec3(world->palm_in_world().linear() * direction) : direction);
-    DynamicResult result = JudgeHold(
-        RunProtocol(world.get(), *geometry_, options_, actuation, table, g, run_.quasistatic.unbalanced_threshold),
-        options_);
+    HoldTrajectory trajectory = RunProtocol(world.get(), *geometry_, options_, actuation, table, g,
+                                            run_.quasistatic.unbalanced_threshold, in_hand ? 0 : record_every);
+    DynamicResult result = JudgeHold(trajectory, options_);
+    result.samples = std::move(trajectory.samples);
     result.engine = OptionToString(engine);
     result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     result.cpu_seconds = ThreadCpuSeconds() - cpu_start;
@@ -185,6 +189,16 @@ DynamicResult GraspSimulator::Simulate(const Placement& placement, const Actuati
   if (engine != DynamicsEngine::kBoth) return SimulateWith(engine, placement, placed);
   return CombineEngines(SimulateWith(DynamicsEngine::kBullet, placement, placed),
                         SimulateWith(DynamicsEngine::kMujoco, placement, placed));
+}
+
+DynamicResult GraspSimulator::Record(const Placement& placement, const Actuation& actuation, double sample_hz) {
+  if (!(sample_hz > 0.0)) throw std::invalid_argument("GraspSimulator::Record: the sample rate must be > 0");
+  sample_hz_ = sample_hz;
+  struct Reset {
+    double* hz;
+    ~Reset() { *hz = 0.0; }
+  } reset{&sample_hz_};
+  return Simulate(placement, actuation);
 }
 
 DynamicResult GraspSimulator::SimulateCandidate(const Candidate& candidate, CollisionWorld* collision) {

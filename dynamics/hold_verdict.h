@@ -39,6 +39,7 @@ struct HoldTrajectory {
   Pose final_object_in_palm{Pose::Identity()};
   VecX final_q;                     // joint angles at the end (rad)
   std::vector<int> touching_links;  // hand links touching at the end, ascending
+  std::vector<DynamicSample> samples;  // with RunProtocol's record_every: the start, every that many steps, the end
 };
 
 // Whether the hold has settled at its last sample (docs/design.md section 7, "Early end"):

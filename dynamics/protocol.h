@@ -14,8 +14,11 @@ namespace graspsim::internal {
 
 // Closing, then the hold with gravity `hold_gravity` (world, m/s^2); `table` closes on the table
 // with gravity on instead of the virtual support, whose force is clamped to `support_force` (N;
-// quasistatic.unbalanced_threshold) and its torque to support_force * rho.
+// quasistatic.unbalanced_threshold) and its torque to support_force * rho. `record_every` > 0
+// keeps the state before the first step, after every that many steps and at the end in `samples`
+// (reading the state only: the run is the same).
 HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const DynamicsOptions& opt,
-                           const Actuation& actuation, bool table, const Vec3& hold_gravity, double support_force);
+                           const Actuation& actuation, bool table, const Vec3& hold_gravity, double support_force,
+                           int record_every = 0);
 
 }  // namespace graspsim::internal

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 #include <unordered_map>
 
 #define TINYGLTF_IMPLEMENTATION
@@ -94,6 +95,29 @@ class ModelBuilder {
     if (!lines) p.attributes["NORMAL"] = FloatAccessor(batch.normals, false);
     p.indices = IndexAccessor(batch.indices);
     return p;
+  }
+
+  // Animation data: key times (with the min and max glTF requires) and VEC3 or VEC4 values.
+  int TimeAccessor(const std::vector<float>& times) {
+    tinygltf::Accessor a;
+    a.bufferView = View(times.data(), times.size() * sizeof(float), 0);
+    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.type = TINYGLTF_TYPE_SCALAR;
+    a.count = times.size();
+    a.minValues = {*std::min_element(times.begin(), times.end())};
+    a.maxValues = {*std::max_element(times.begin(), times.end())};
+    model_.accessors.push_back(a);
+    return static_cast<int>(model_.accessors.size()) - 1;
+  }
+
+  int VectorAccessor(const std::vector<float>& values, int width) {
+    tinygltf::Accessor a;
+    a.bufferView = View(values.data(), values.size() * sizeof(float), 0);
+    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.type = width == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4;
+    a.count = values.size() / width;
+    model_.accessors.push_back(a);
+    return static_cast<int>(model_.accessors.size()) - 1;
   }
 
   tinygltf::Model Finish() {
@@ -231,6 +255,42 @@ tinygltf::Model BuildModel(const GltfDocument& document) {
     }
     model.nodes.push_back(std::move(n));
     model.nodes[node.parent + 1].children.push_back(static_cast<int>(i) + 1);
+  }
+  if (!document.tracks.empty()) {
+    tinygltf::Animation animation;
+    animation.name = document.animation_name;
+    for (const GltfTrack& track : document.tracks) {
+      if (track.node < 0 || track.node >= static_cast<int>(document.nodes.size()) || track.times.empty() ||
+          track.frames.size() != track.times.size())
+        throw std::invalid_argument("glTF animation: a track needs a node and one frame per time");
+      const GltfNode& node = document.nodes[track.node];
+      const Pose parent = node.parent < 0 ? Pose::Identity() : document.nodes[node.parent].frame;
+      std::vector<float> times(track.times.begin(), track.times.end()), translations, rotations;
+      Eigen::Quaterniond previous = Eigen::Quaterniond::Identity();
+      for (size_t k = 0; k < track.frames.size(); ++k) {
+        const Pose relative = parent.inverse() * track.frames[k];
+        Eigen::Quaterniond q(relative.linear());
+        if (k > 0 && q.dot(previous) < 0.0) q.coeffs() = -q.coeffs();  // the short way round
+        previous = q;
+        for (int i = 0; i < 3; ++i) translations.push_back(static_cast<float>(relative.translation()[i]));
+        for (double c : {q.x(), q.y(), q.z(), q.w()}) rotations.push_back(static_cast<float>(c));
+      }
+      const int input = builder.TimeAccessor(times);
+      for (const auto& [path, values, width] :
+           {std::make_tuple("translation", &translations, 3), std::make_tuple("rotation", &rotations, 4)}) {
+        tinygltf::AnimationSampler sampler;
+        sampler.input = input;
+        sampler.output = builder.VectorAccessor(*values, width);
+        sampler.interpolation = "LINEAR";
+        animation.samplers.push_back(sampler);
+        tinygltf::AnimationChannel channel;
+        channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
+        channel.target_node = track.node + 1;
+        channel.target_path = path;
+        animation.channels.push_back(channel);
+      }
+    }
+    model.animations.push_back(std::move(animation));
   }
   tinygltf::Scene scene;
   scene.name = document.root_name;

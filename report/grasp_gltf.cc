@@ -1,5 +1,7 @@
 #include "report/grasp_gltf.h"
 
+#include <stdexcept>
+
 namespace graspsim {
 namespace {
 
@@ -61,6 +63,30 @@ GltfDocument GraspGltf(const Scene& scene, const Pose& palm, const VecX& q, cons
     for (int k = 0; k < 3; ++k)
       node.items.AddSegment(palm.translation(), palm.translation() + 0.25 * size * palm.linear().col(k), kAxisColors[k]);
   }
+  return doc;
+}
+
+GltfDocument DynamicGltf(const Scene& scene, const Placement& placement, const std::vector<DynamicSample>& samples) {
+  if (samples.empty()) throw std::invalid_argument("DynamicGltf: a run without samples (GraspSimulator::Record)");
+  const Pose& palm = placement.palm_in_object;
+  GraspGltfOptions options;
+  options.contacts = options.cones = false;
+  GltfDocument doc = GraspGltf(scene, palm, samples.front().q, {}, options);
+  doc.animation_name = "dynamics";
+  std::vector<double> times;
+  for (const DynamicSample& s : samples) times.push_back(s.time);
+  GltfTrack object{0, times, {}};
+  for (const DynamicSample& s : samples) object.frames.push_back(palm * s.object_in_palm);
+  doc.nodes[0].frame = object.frames.front();
+  doc.tracks.push_back(std::move(object));
+  std::vector<std::vector<Pose>> link_frames(scene.hand.NumLinks());
+  std::vector<Pose> poses;
+  for (const DynamicSample& s : samples) {
+    ForwardKinematics(scene.hand, palm, s.q, &poses);
+    for (int l = 0; l < scene.hand.NumLinks(); ++l) link_frames[l].push_back(poses[l]);
+  }
+  for (int l = 0; l < scene.hand.NumLinks(); ++l)  // nodes 2...: the links, after "object" and "hand"
+    doc.tracks.push_back({l + 2, times, std::move(link_frames[l])});
   return doc;
 }
 

@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "core/placement.h"
 #include "core/scene.h"
+#include "dynamics/dynamics_options.h"
 #include "quasistatic/grasp_analysis.h"
 #include "render/gltf.h"
 
@@ -29,5 +31,12 @@ struct GraspGltfOptions {
 // (report/grasp_pictures.h): contact spheres and normals scale with the object's bounding box.
 GltfDocument GraspGltf(const Scene& scene, const Pose& palm, const VecX& q, const std::vector<QsContact>& contacts,
                        const GraspGltfOptions& options);
+
+// A dynamic run replayed (its samples from GraspSimulator::Record) as the animation "dynamics":
+// the palm fixed where `placement` put it, the object ("object") and each link ("hand/<link>")
+// moving as the samples say, in the object frame at the start (the world's axes for an object
+// without `pose`: gravity along -z); the palm frame too, no contacts or cones. The nodes rest at
+// the first sample. Throws std::invalid_argument without samples.
+GltfDocument DynamicGltf(const Scene& scene, const Placement& placement, const std::vector<DynamicSample>& samples);
 
 }  // namespace graspsim

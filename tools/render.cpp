@@ -5,6 +5,7 @@
 //          [--cones] [--width 800 --height 600] -o grasp.png
 //   render --scene scenes/cup.yaml --decomposition [--candidate 12] [--cache DIR] -o parts.png
 //   render --scene scenes/mug.yaml --candidate 12 [--posture rest|final] -o grasp.glb (or .gltf)
+//   render --scene scenes/mug.yaml --candidate 12 --dynamics [--engine bullet|mujoco] -o run.glb
 //
 // Without --scene, the shipped mug (found as by simulate: --scenes-dir DIR, $GRASPSIM_SCENES, ...).
 // `rest`: the hand placed by the approach, fingers at rest; `final`: after the quasistatic
@@ -13,7 +14,9 @@
 // from the cache or computed; a convex-part object's parts), with the hand when a candidate is
 // given. An output ending .glb or .gltf is a glTF 2.0 file (report/grasp_gltf.h: named nodes for
 // the object, the links, the contacts, the cones and the palm frame; view, size and --cones are
-// the pictures' only). Exit codes: 0 success, 2 bad input, 1 internal failure.
+// the pictures' only); with --dynamics, the dynamic check from the same placement replayed as a
+// glTF animation sampled at 50 Hz (report/grasp_gltf.h's DynamicGltf; engine both animates
+// Bullet's run). Exit codes: 0 success, 2 bad input, 1 internal failure.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -24,7 +27,9 @@
 #include "core/error.h"
 #include "core/geometry.h"
 #include "tools/cli.h"
+#include "core/option_names.h"
 #include "core/scene.h"
+#include "dynamics/dynamic_grasp.h"
 #include "quasistatic/analysis_stage.h"
 #include "render/camera.h"
 #include "render/gltf.h"
@@ -34,6 +39,8 @@
 
 namespace graspsim {
 namespace {
+
+constexpr double kSampleHz = 50.0;  // --dynamics: the animation's samples per second
 
 std::string Millimetres(double m) {
   char buf[32];
@@ -45,7 +52,8 @@ int Main(int argc, char** argv) {
   CLI::App app{"graspsim render: a picture of one grasp candidate, or of the object's convex parts"};
   std::string scene_path, posture = "final", view, output, cache_dir = "out/cache";
   int candidate_id = -1, width = 0, height = 0;
-  bool cones = false, decomposition = false;
+  bool cones = false, decomposition = false, dynamics = false;
+  std::string engine;
   std::string scenes_dir;
   app.add_option("--scene", scene_path, "scene YAML file (default: the shipped mug.yaml)");
   AddScenesDirOption(&app, &scenes_dir);
@@ -60,6 +68,9 @@ int Main(int argc, char** argv) {
                  "(three_quarter without one)")
       ->check(CLI::IsMember(views));
   app.add_flag("--cones", cones, "draw the friction cones at the contacts");
+  app.add_flag("--dynamics", dynamics, "with a .glb/.gltf output: the dynamic check replayed as an animation (50 Hz)");
+  app.add_option("--engine", engine, "--dynamics on this engine (default: the scene's dynamics.engine; both: Bullet's run)")
+      ->check(CLI::IsMember({"bullet", "mujoco", "both"}));
   app.add_flag("--decomposition", decomposition, "draw the object's convex parts (the dynamics body) in colours");
   app.add_option("--cache", cache_dir, "where convex decompositions are cached (default: out/cache, as simulate)");
   app.add_option("--width", width, "image width (default: the scene's render.width)")->check(CLI::Range(16, 8192));
@@ -76,6 +87,10 @@ int Main(int argc, char** argv) {
     return 2;
   }
   const bool gltf = IsGltfPath(output);
+  if (dynamics && (!gltf || candidate_id < 0)) {
+    std::cerr << "render: error: --dynamics needs a --candidate and a .glb or .gltf output\n";
+    return 2;
+  }
   if (scene_path.empty() || !scenes_dir.empty()) scenes_dir = FindScenesDir(scenes_dir);
   if (scene_path.empty()) scene_path = ShippedScene(scenes_dir, "mug");
   const SceneFile file = LoadSceneFile(scene_path, StderrWarnings("render"));
@@ -126,7 +141,24 @@ int Main(int argc, char** argv) {
     // The picture shows the closing only: no pose samples.
     QuasistaticOptions options = file.options.quasistatic;
     options.pose_samples = 0;
-    const QsResult r = AnalyzeCandidate(scene, options, c, SceneActuation(scene, file.options), &ws).result;
+    const CandidateAnalysis analysis = AnalyzeCandidate(scene, options, c, SceneActuation(scene, file.options), &ws);
+    const QsResult& r = analysis.result;
+    if (dynamics) {
+      RunOptions run_options = file.options;
+      if (!engine.empty()) StringToOption(engine, &run_options.dynamics.engine);
+      GraspSimulator simulator(scene, geometry, run_options);
+      const DynamicResult d = simulator.Record(analysis.placement, SceneActuation(scene, file.options), kSampleHz);
+      if (d.samples.empty()) {
+        std::cerr << "render: error: candidate " << c.id << " has no dynamic run to replay: " << VerdictName(d.verdict)
+                  << "\n";
+        return 2;
+      }
+      WriteGltf(DynamicGltf(scene, analysis.placement, d.samples), output);
+      std::cout << "wrote " << output << ": candidate " << c.id << ", the dynamic check (" << d.engine << ", "
+                << VerdictName(d.verdict) << "), " << d.samples.size() << " samples over "
+                << d.samples.back().time << " s\n";
+      return 0;
+    }
     const bool final_posture = posture == "final";
     o.label = scene.name + "  candidate " + std::to_string(c.id) + " (" + c.face + ", roll " +
               std::to_string(static_cast<int>(c.roll_deg)) + ")  " + posture + "\nquasistatic: " +

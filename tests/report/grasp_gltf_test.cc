@@ -18,6 +18,7 @@
 #include "core/actuation.h"
 #include "core/candidates.h"
 #include "core/scene.h"
+#include "dynamics/dynamic_grasp.h"
 #include "quasistatic/analysis_stage.h"
 #include "tests/core/test_util.h"
 
@@ -163,6 +164,59 @@ TEST(GraspGltfTest, AssimpReadsBackTheJsonFile) {
   EXPECT_NE(text.find("\"version\": \"2.0\""), std::string::npos);
   EXPECT_NE(text.find("data:application/octet-stream;base64,"), std::string::npos);
   CheckFile(path);
+}
+
+// The dynamic check recorded at 50 Hz on Bullet: the same verdict and figures as without the
+// recording, samples 20 steps apart, and an animation whose last keys are where the run ended.
+TEST(GraspGltfTest, TheDynamicCheckReplayedAsAnAnimation) {
+  SceneFile file = LoadSceneFile(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug.yaml");
+  file.options.dynamics.engine = DynamicsEngine::kBullet;
+  const Scene& scene = file.scene;
+  QsWorkspace ws(scene);
+  QuasistaticOptions options = file.options.quasistatic;
+  options.pose_samples = 0;
+  const Actuation actuation = SceneActuation(scene, file.options);
+  const Placement placement =
+      AnalyzeCandidate(scene, options, GenerateCandidates(scene, file.options.planner)[12], actuation, &ws).placement;
+  GraspSimulator simulator(scene, file.options);
+  const DynamicResult plain = simulator.Simulate(placement, actuation);
+  const DynamicResult recorded = simulator.Record(placement, actuation, 50.0);
+  EXPECT_TRUE(plain.samples.empty());
+  EXPECT_EQ(recorded.verdict, plain.verdict);
+  EXPECT_EQ(recorded.displacement, plain.displacement);
+  EXPECT_EQ(recorded.rotation_deg, plain.rotation_deg);
+  EXPECT_EQ(recorded.steps, plain.steps);
+  const std::vector<DynamicSample>& samples = recorded.samples;
+  ASSERT_EQ(samples.size(), static_cast<size_t>((recorded.steps + 19) / 20 + 1));
+  EXPECT_EQ(samples.front().time, 0.0);
+  EXPECT_NEAR(samples[1].time, 0.02, 1e-12);
+  EXPECT_NEAR(samples.back().time, recorded.steps * file.options.dynamics.timestep, 1e-12);
+  EXPECT_TRUE(samples.back().object_in_palm.isApprox(recorded.final_object_in_palm, 1e-12));
+  EXPECT_TRUE(samples.back().q.isApprox(recorded.final_q, 1e-12));
+
+  TempDir dir;
+  const std::string path = dir.path() + "/run.glb";
+  const auto t0 = std::chrono::steady_clock::now();
+  WriteGltf(DynamicGltf(scene, placement, samples), path);
+  std::printf("the dynamic check as glTF (%zu samples, %s): %.1f ms, %ju bytes\n", samples.size(),
+              VerdictName(recorded.verdict),
+              1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+              static_cast<uintmax_t>(std::filesystem::file_size(path)));
+  Assimp::Importer importer;
+  const aiScene* file_scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  ASSERT_NE(file_scene, nullptr) << importer.GetErrorString();
+  ASSERT_EQ(file_scene->mNumAnimations, 1u);
+  const aiAnimation* animation = file_scene->mAnimations[0];
+  EXPECT_STREQ(animation->mName.C_Str(), "dynamics");
+  EXPECT_EQ(animation->mNumChannels, static_cast<unsigned>(scene.hand.NumLinks() + 1));
+  const aiNodeAnim* object = nullptr;
+  for (unsigned i = 0; i < animation->mNumChannels; ++i)
+    if (std::string(animation->mChannels[i]->mNodeName.C_Str()) == "object") object = animation->mChannels[i];
+  ASSERT_NE(object, nullptr);
+  ASSERT_EQ(object->mNumPositionKeys, samples.size());
+  const Vec3 end = (placement.palm_in_object * recorded.final_object_in_palm).translation();
+  const aiVector3D last = object->mPositionKeys[object->mNumPositionKeys - 1].mValue;
+  EXPECT_LT((Vec3(last.x, last.y, last.z) - end).norm(), 1e-6);
 }
 
 TEST(GraspGltfTest, OptionsLeaveNodesOut) {

@@ -1,5 +1,5 @@
-// `render -o grasp.glb|.gltf`: the file by its extension, the posture's nodes, bad input exits 2
-// and writes nothing.
+// `render -o grasp.glb|.gltf`: the file by its extension, the posture's nodes, the dynamic check
+// as an animation, bad input exits 2 and writes nothing.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -36,11 +36,25 @@ TEST(RenderGltfTest, WritesBinaryAndJsonByTheExtension) {
   fs::remove_all(dir);
 }
 
+TEST(RenderGltfTest, TheDynamicCheckAsAnAnimation) {
+  const std::string dir = test::MakeTempDir("graspsim_render_gltf");
+  std::string log;
+  ASSERT_EQ(RunCommand(kRender + " --scene " + kMug + " --candidate 12 --dynamics --engine bullet -o " + dir + "/run.glb",
+                       &log), 0) << log;
+  EXPECT_NE(log.find("the dynamic check (bullet, "), std::string::npos) << log;
+  const std::string glb = ReadFile(dir + "/run.glb");
+  EXPECT_NE(glb.find("\"animations\""), std::string::npos);
+  EXPECT_NE(glb.find("\"dynamics\""), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(RenderGltfTest, BadInputExitsTwoAndWritesNothing) {
   const std::string dir = test::MakeTempDir("graspsim_render_gltf");
   std::string log;
   EXPECT_EQ(RunCommand(kRender + " --scene /nonexistent.yaml --candidate 12 -o " + dir + "/g.glb", &log), 2) << log;
   EXPECT_EQ(RunCommand(kRender + " --scene " + kMug + " --candidate 100000 -o " + dir + "/g.glb", &log), 2) << log;
+  EXPECT_EQ(RunCommand(kRender + " --scene " + kMug + " --candidate 12 --dynamics -o " + dir + "/g.png", &log), 2) << log;
+  EXPECT_NE(log.find("--dynamics needs"), std::string::npos) << log;
   EXPECT_TRUE(fs::is_empty(dir));
   fs::remove_all(dir);
 }
