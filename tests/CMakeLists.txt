@@ -10,6 +10,9 @@ foreach(suite core quasistatic dynamics render experiment report tools)
     else()
       target_link_libraries(${suite}_tests PRIVATE ${suite})
     endif()
+    if(suite STREQUAL "report")  # grasp_gltf_test reads the glTF files back with assimp
+      target_link_libraries(${suite}_tests PRIVATE assimp::assimp)
+    endif()
     if(suite STREQUAL "dynamics")  # decomposition_drop_test builds its own Bullet world
       target_link_libraries(${suite}_tests PRIVATE PkgConfig::BULLET)
     endif()
@@ -27,6 +30,10 @@ add_subdirectory(fuzz)
 if(GRASPSIM_PYTHON)
   add_subdirectory(python)
 endif()
+# The report's 3D view opened in headless Chromium (Debian's chromium; tests/browser/).
+add_test(NAME browser.report
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_browser_test.sh ${CMAKE_BINARY_DIR} ${GRASPSIM_SOURCE_DIR})
+set_tests_properties(browser.report PROPERTIES TIMEOUT 300)
 # `cmake --install` into a folder of its own, then an outside project built against it.
 add_subdirectory(install)
 # simulate and sweep --slurm against a one-node Slurm the test starts and stops itself

@@ -97,7 +97,10 @@ std::optional<int> ParseCommandLine(CLI::App* app, int argc, char** argv) {
   return std::nullopt;
 }
 
-void CheckOutputFile(const std::string& path, const std::string& extension) {
+void CheckOutputFile(const std::string& path, const std::vector<std::string>& extensions) {
+  std::string extension;  // "a .png" or "a .png, .glb or .gltf"
+  for (size_t i = 0; i < extensions.size(); ++i)
+    extension += (i == 0 ? "" : i + 1 == extensions.size() ? " or " : ", ") + extensions[i];
   const fs::path file(path);
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -105,7 +108,7 @@ void CheckOutputFile(const std::string& path, const std::string& extension) {
   if (path.empty()) throw InputError("-o", "no file name given: give the " + extension + " file to write");
   if (file.filename().empty() || fs::is_directory(file, ec))
     throw InputError(path, "is a folder, not a file name: give the " + extension + " file to write");
-  if (ext != extension)
+  if (std::find(extensions.begin(), extensions.end(), ext) == extensions.end())
     throw InputError(path, "only " + extension + " files are written: give a name ending in " + extension +
                                (ext.empty() ? std::string() : " (not " + file.extension().string() + ")"));
   const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");

@@ -38,10 +38,10 @@ std::vector<std::string> PaperScenes(const std::string& scenes_dir);
 std::optional<int> ParseCommandLine(CLI::App* app, int argc, char** argv);
 
 // Checks an output file named on the command line before any work is done: InputError naming
-// `path` when it is a folder, its extension is not `extension` (lower case, e.g. ".png"; any
+// `path` when it is a folder, its extension is none of `extensions` (lower case, e.g. ".png"; any
 // case matches), its folder does not exist, is not a folder or is not writable, or it exists and
 // is not a regular file.
-void CheckOutputFile(const std::string& path, const std::string& extension);
+void CheckOutputFile(const std::string& path, const std::vector<std::string>& extensions);
 
 // Checks an output folder named on the command line by `flag` (e.g. "--out") before any work:
 // InputError naming `dir` when it is not a folder, or when the nearest folder of its path that

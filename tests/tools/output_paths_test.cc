@@ -38,9 +38,9 @@ TEST(OutputPathsTest, BadRenderOutputPathsExitTwoNamingThePath) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {dir + "/", "is a folder, not a file name"},
       {dir, "is a folder, not a file name"},
-      {dir + "/grasp.jpg", "only .png files are written: give a name ending in .png (not .jpg)"},
+      {dir + "/grasp.jpg", "only .png, .glb or .gltf files are written: give a name ending in .png, .glb or .gltf (not .jpg)"},
       {dir + "/grasp.jpeg", "(not .jpeg)"},
-      {dir + "/grasp", "only .png files are written"},
+      {dir + "/grasp", "only .png, .glb or .gltf files are written"},
       {dir + "/grasp.png.tmp", "(not .tmp)"},
       {dir + "/missing/grasp.png", "its folder " + dir + "/missing does not exist"},
       {dir + "/file/grasp.png", dir + "/file is not a folder"},
