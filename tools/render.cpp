@@ -2,7 +2,7 @@
 // as a glTF 2.0 file for 3D viewers.
 //
 //   render --scene scenes/mug.yaml --candidate 12 [--posture rest|final] [--view three_quarter]
-//          [--cones] [--width 800 --height 600] -o grasp.png   (PNG only; its folder must exist)
+//          [--cones] [--width 800 --height 600] -o grasp.png   (its folder must exist)
 //   render --scene scenes/cup.yaml --decomposition [--candidate 12] [--cache DIR] -o parts.png
 //   render --scene scenes/mug.yaml --candidate 12 [--posture rest|final] -o grasp.glb (or .gltf)
 //   render --scene scenes/mug.yaml --candidate 12 --dynamics [--engine bullet|mujoco] -o run.glb
