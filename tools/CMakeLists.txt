@@ -1,6 +1,6 @@
 # Each tools/<name>.cpp with a main() is one CLI, a thin main over the libraries; tools/cli.cc holds
 # what they share (CLI11 flags, the shipped scenes, exit codes).
-add_library(tools_cli STATIC cli.cc)
+add_library(tools_cli STATIC cli.cc pose_flags.cc)
 # The source tree's scenes/ is one place the CLIs look for the shipped scenes.
 target_compile_definitions(tools_cli PRIVATE GRASPSIM_SOURCE_DIR="${GRASPSIM_SOURCE_DIR}")
 target_link_libraries(tools_cli PUBLIC core corpus report experiment objects CLI11::CLI11 TBB::tbb

@@ -6,6 +6,8 @@
 //   render --scene scenes/cup.yaml --decomposition [--candidate 12] [--cache DIR] -o parts.png
 //   render --scene scenes/mug.yaml --candidate 12 [--posture rest|final] -o grasp.glb (or .gltf)
 //   render --scene scenes/mug.yaml --candidate 12 --dynamics [--engine bullet|mujoco] -o run.glb
+//   render --scene scenes/mug.yaml --pose "x y z qw qx qy qz" [--advance] -o mine.png
+//   render --scene scenes/mug.yaml --poses my_grasps.csv --candidate 17 -o grasp17.png
 //
 // Without --scene, the shipped mug (found as by simulate: --scenes-dir DIR, $GRASPSIM_SCENES, ...).
 // `rest`: the hand placed by the approach, fingers at rest; `final`: after the quasistatic
@@ -19,6 +21,7 @@
 // Bullet's run). Exit codes: 0 success, 2 bad input, 1 internal failure.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -33,6 +36,7 @@
 #include "quasistatic/analysis_stage.h"
 #include "render/camera.h"
 #include "render/gltf.h"
+#include "tools/pose_flags.h"
 #include "render/png.h"
 #include "report/grasp_gltf.h"
 #include "report/grasp_pictures.h"
@@ -76,8 +80,17 @@ int Main(int argc, char** argv) {
   app.add_option("--width", width, "image width (default: the scene's render.width)")->check(CLI::Range(16, 8192));
   app.add_option("--height", height, "image height (default: the scene's render.height)")->check(CLI::Range(16, 8192));
   app.add_option("-o,--output", output, "file to write: .png a picture, .glb or .gltf a glTF 2.0 scene")->required();
+  PoseFlags pose_flags;
+  AddPoseOptions(&app, &pose_flags, "draw");
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
   CheckOutputFile(output, {".png", ".glb", ".gltf"});
+  CheckPoseFlags(pose_flags);
+  if (!pose_flags.pose.empty()) {
+    if (candidate_id > 0) throw InputError("--pose", "is candidate 0: no --candidate " + std::to_string(candidate_id));
+    candidate_id = 0;
+  }
+  if (!pose_flags.poses.empty() && candidate_id < 0)
+    throw InputError(pose_flags.poses, "give --candidate ID: the id of the pose to draw");
   if (candidate_id < 0 && !decomposition) {
     std::cerr << "render: error: --candidate is required (or --decomposition for the object's parts)\n";
     return 2;
@@ -131,13 +144,21 @@ int Main(int argc, char** argv) {
     o.label = scene.name + "  " + parts_label;
     what = parts_label;
   } else {
-    const std::vector<Candidate> candidates = GenerateCandidates(scene, file.options.planner);
-    if (candidate_id >= static_cast<int>(candidates.size())) {
-      std::cerr << "render: error: " << scene_path << " has " << candidates.size() << " candidates (0.."
-                << candidates.size() - 1 << "), not " << candidate_id << "\n";
-      return 2;
+    Candidate c;
+    if (pose_flags.Given()) {  // a given pose: the one --pose, or the list's pose of that id
+      const std::vector<Candidate> poses = GivenPoses(pose_flags, scene, StderrWarnings("render"));
+      const auto it = std::find_if(poses.begin(), poses.end(), [&](const Candidate& p) { return p.id == candidate_id; });
+      if (it == poses.end()) throw InputError(pose_flags.Source(), "no pose of id " + std::to_string(candidate_id));
+      c = *it;
+    } else {
+      const std::vector<Candidate> candidates = GenerateCandidates(scene, file.options.planner);
+      if (candidate_id >= static_cast<int>(candidates.size())) {
+        std::cerr << "render: error: " << scene_path << " has " << candidates.size() << " candidates (0.."
+                  << candidates.size() - 1 << "), not " << candidate_id << "\n";
+        return 2;
+      }
+      c = candidates[candidate_id];
     }
-    const Candidate& c = candidates[candidate_id];
     QsWorkspace ws(scene, geometry);
     // The picture shows the closing only: no pose samples.
     QuasistaticOptions options = file.options.quasistatic;
@@ -161,8 +182,9 @@ int Main(int argc, char** argv) {
       return 0;
     }
     const bool final_posture = posture == "final";
-    o.label = scene.name + "  candidate " + std::to_string(c.id) + " (" + c.face + ", roll " +
-              std::to_string(static_cast<int>(c.roll_deg)) + ")  " + posture + "\nquasistatic: " +
+    const std::string where = c.given ? std::string(" (a given pose)")
+                                      : " (" + c.face + ", roll " + std::to_string(static_cast<int>(c.roll_deg)) + ")";
+    o.label = scene.name + "  candidate " + std::to_string(c.id) + where + "  " + posture + "\nquasistatic: " +
               OutcomeName(r.outcome) + (r.outcome == QsOutcome::kStable ? "" : " - " + r.message) +
               (parts_label.empty() ? "" : "\n" + parts_label);
     palm = r.palm_in_object;

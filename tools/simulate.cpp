@@ -27,6 +27,7 @@
 
 #include "core/error.h"
 #include "tools/cli.h"
+#include "tools/pose_flags.h"
 #include "corpus/corpus_simulate.h"
 #include "core/scene.h"
 #include "core/scene_params.h"
@@ -38,7 +39,6 @@
 #include "report/report.h"
 #include "report/results_io.h"
 #include "core/geometry.h"
-#include "core/given_poses.h"
 #include "report/scene_check.h"
 #include "experiment/size_check.h"
 
@@ -111,25 +111,8 @@ int Main(int argc, char** argv) {
                "run a scene beyond the candidate and memory bounds (docs/design.md section 6, \"Size bounds\")");
   app.add_flag("--fresh", fresh, "corpus: run every object again, also those an earlier run finished with the same inputs");
   app.add_option("--cache", cache_dir, "where surface objects' convex decompositions are cached (default: OUT/cache)");
-  std::string pose_text, poses_file, pose_frame = "palm";
-  std::vector<double> pose_joints;
-  bool advance = false;
-  app.add_option("--pose", pose_text,
-                 "analyse this palm pose instead of the bounding box's candidates: \"x y z qw qx qy qz\", the palm "
-                 "frame (origin on the palm face, +z the approach, +x the closing axis) in the object frame (the "
-                 "mesh's, scale applied), metres and a unit quaternion; candidate id 0");
-  app.add_option("--poses", poses_file,
-                 "analyse the poses of this list instead: CSV (id,x,y,z,qw,qx,qy,qz[,approach_x,approach_y,"
-                 "approach_z][,advance][,<joint name>...]) or JSON/YAML ({frame: palm|graspit, poses: [{id, pose, "
-                 "joints, approach, advance}]}); ids kept");
-  app.add_option("--pose-frame", pose_frame,
-                 "the frame of --pose: palm (default), or graspit (a GraspIt! robot's own frame, mm, as its world "
-                 "files write it)")
-      ->check(CLI::IsMember({"palm", "graspit"}));
-  app.add_option("--joints", pose_joints, "start posture of --pose: one angle per joint (rad), in the hand's order");
-  app.add_flag("--advance", advance,
-               "advance given poses along their approach (the palm's +z) to first contact, backing off first from "
-               "one inside the object; without it a given pose is analysed where it is");
+  PoseFlags pose_flags;
+  AddPoseOptions(&app, &pose_flags, "analyse");
   CorpusFlags corpus;
   AddCorpusOptions(&app, &corpus);
   if (const std::optional<int> code = ParseCommandLine(&app, argc, argv)) return *code;
@@ -139,15 +122,10 @@ int Main(int argc, char** argv) {
   if (!dump_qp.empty()) CheckOutputFolder(dump_qp, "--dump-qp");
   PipelineOptions::DynamicsMode mode = PipelineOptions::DynamicsMode::kNone;  // --dynamics, checked above
   if (!no_dynamics) StringToOption(dynamics, &mode);
-  const bool given = !pose_text.empty() || !poses_file.empty();
-  if (!pose_text.empty() && !poses_file.empty())
-    throw InputError(poses_file, "give --pose or --poses, not both");
-  if (!given && (advance || !pose_joints.empty() || pose_frame != "palm"))
-    throw InputError("--pose", "--advance, --joints and --pose-frame are for given poses (--pose, --poses)");
-  if (!pose_joints.empty() && pose_text.empty())
-    throw InputError(poses_file, "--joints is for --pose; a pose list gives its joints in the file");
+  const bool given = pose_flags.Given();
+  CheckPoseFlags(pose_flags);
   if (corpus.Given()) {
-    if (given) throw InputError(poses_file.empty() ? "--pose" : poses_file, "given poses go with one --scene, not a corpus");
+    if (given) throw InputError(pose_flags.Source(), "given poses go with one --scene, not a corpus");
     if (all || !scene_paths.empty() || check || only >= 0 || !dump_qp.empty() || !engine.empty())
       throw InputError(corpus.manifest.empty() ? corpus.objects_dir : corpus.manifest,
                        "a corpus (--objects, --manifest) goes without --scene, --all, --check, --candidate, "
@@ -171,37 +149,16 @@ int Main(int argc, char** argv) {
   }
   if (scene_paths.empty()) scene_paths.push_back(ShippedScene(scenes_dir, "mug"));
   if (given && scene_paths.size() != 1)
-    throw InputError(poses_file.empty() ? "--pose" : poses_file,
-                     "given poses are in one object's frame: give exactly one --scene (not --all)");
+    throw InputError(pose_flags.Source(), "given poses are in one object's frame: give exactly one --scene (not --all)");
 
   std::vector<SceneFile> scenes;  // all loaded before any work starts: bad input writes nothing
   for (const std::string& path : scene_paths) scenes.push_back(LoadSceneFile(path, StderrWarnings("simulate")));
   if (!engine.empty())
     for (SceneFile& file : scenes) StringToOption(engine, &file.options.dynamics.engine);
-  std::vector<Candidate> poses;  // given poses, read (and checked) before any work
-  std::string poses_source;
-  if (given) {
-    const Scene& scene = scenes[0].scene;
-    const WarningSink warn = StderrWarnings("simulate");
-    if (!poses_file.empty()) {
-      poses = ReadPoseList(poses_file, scene, advance, warn);
-      poses_source = poses_file;
-    } else {
-      const PoseSource source{"--pose", -1};
-      Pose pose = PoseFromText(pose_text, source);
-      if (pose_frame == "graspit") {
-        if (!scene.hand.graspit)
-          throw InputError("--pose-frame", "graspit needs a GraspIt! robot; the hand '" + scene.hand.name + "' is not one");
-        pose.translation() *= 1e-3;
-        pose = PalmFromBase(scene.hand, pose);
-      }
-      const VecX joints = Eigen::Map<const VecX>(pose_joints.data(), pose_joints.size());
-      poses = {GivenCandidate(scene, 0, pose, joints, Vec3::Zero(), advance, source)};
-      poses_source = "--pose";
-      const std::string w = FarPoseWarning(scene, poses[0], source);
-      if (!w.empty()) warn(w);
-    }
-  }
+  // Given poses, read (and checked) before any work.
+  const std::vector<Candidate> poses =
+      given ? GivenPoses(pose_flags, scenes[0].scene, StderrWarnings("simulate")) : std::vector<Candidate>();
+  const std::string poses_source = given ? pose_flags.Source() : "";
   if (!no_size_limit && !given)  // every scene before any work, the decomposition's of --check included
     for (const auto& [scene, run_options] : scenes) CheckSize(scene, run_options.planner);
   if (check) {

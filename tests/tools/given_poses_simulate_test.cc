@@ -107,5 +107,22 @@ TEST(GivenPosesSimulateTest, BadPosesAndFlagsExit2AndWriteNothing) {
   fs::remove_all(out);
 }
 
+TEST(GivenPosesSimulateTest, RenderDrawsAGivenPose) {
+  const std::string out = test::MakeTempDir("graspsim_given_render");
+  const std::string render = std::string(GRASPSIM_BINARY_DIR) + "/tools/render --scene " + kSource + "/scenes/mug.yaml ";
+  std::ofstream(out + "/p.csv") << "id,x,y,z,qw,qx,qy,qz\n17,-0.05005,0,0.0275,0.5,0.5,0.5,0.5\n";
+  std::string log;
+  EXPECT_EQ(test::RunCommand(render + "--pose '-0.05005 0 0.0275 0.5 0.5 0.5 0.5' -o " + out + "/a.png", &log), 0) << log;
+  EXPECT_TRUE(fs::exists(out + "/a.png"));
+  EXPECT_EQ(test::RunCommand(render + "--poses " + out + "/p.csv --candidate 17 -o " + out + "/b.glb", &log), 0) << log;
+  EXPECT_TRUE(fs::exists(out + "/b.glb"));
+  EXPECT_EQ(test::RunCommand(render + "--poses " + out + "/p.csv -o " + out + "/c.png", &log), 2) << log;
+  EXPECT_NE(log.find("give --candidate ID"), std::string::npos) << log;
+  EXPECT_EQ(test::RunCommand(render + "--poses " + out + "/p.csv --candidate 3 -o " + out + "/c.png", &log), 2) << log;
+  EXPECT_NE(log.find("no pose of id 3"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out + "/c.png"));
+  fs::remove_all(out);
+}
+
 }  // namespace
 }  // namespace graspsim
