@@ -4,6 +4,7 @@
 // advanced to first contact, and the bounding box's candidate given back as a pose).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -282,6 +283,36 @@ TEST(GivenPosePlacementTest, AStartPostureIsTheSpringsRest) {
                    "poses.txt", 7, "joint '" + hand.joints[0].name + "'.*beyond its limits");
   ExpectInputError([&] { GivenCandidate(scene, 0, Pose::Identity(), VecX::Zero(2), Vec3::Zero(), false, kHere); },
                    "poses.txt", 7, "posture has 2 angles");
+}
+
+}  // namespace
+}  // namespace graspsim
+
+namespace graspsim {
+namespace {
+
+// With a GraspIt! installation ($GRASPIT): the harvardHand's palm, read from its own body file in
+// GraspIt!'s robot frame and placed by a GraspIt! pose, lies where graspsim's palm link lies when
+// the pose is converted (skipped without GRASPIT).
+TEST(GivenPoseFrameTest, HarvardHandPalmFromItsOwnFileUnderAGraspitPose) {
+  const char* root = std::getenv("GRASPIT");
+  const std::string dir = root ? std::string(root) + "/models/robots/harvardHand" : "";
+  if (dir.empty() || !fs::exists(dir + "/harvardHand.xml")) GTEST_SKIP() << "no $GRASPIT/models/robots/harvardHand";
+  const Hand hand = LoadGraspitRobot(dir + "/harvardHand.xml");
+  const GraspitBody palm = ReadGraspitBody(dir + "/iv/palm.xml");
+  const Mesh own = LoadGraspitGeometry(palm, 1.0);  // GraspIt!'s robot frame, m
+  const Pose base_in_object = PoseFromGraspitTransform("(0.7 0.1 -0.1 0.7)[40 -25 130]", kHere);
+  const Pose palm_in_object = PalmFromBase(hand, base_in_object);
+  // GraspIt!'s approach (+x of harvardHand.xml) is the palm's +z.
+  EXPECT_TRUE((palm_in_object.linear().col(2)).isApprox(base_in_object.linear().col(0), 1e-12));
+  const Mesh ours = hand.links[0].shapes[0].ToMesh();
+  ASSERT_EQ(own.parts.size(), ours.parts.size());
+  for (size_t p = 0; p < own.parts.size(); ++p) {
+    ASSERT_EQ(own.parts[p].vertices.size(), ours.parts[p].vertices.size());
+    for (size_t v = 0; v < own.parts[p].vertices.size(); ++v)
+      EXPECT_LT((base_in_object * own.parts[p].vertices[v] - palm_in_object * ours.parts[p].vertices[v]).norm(), 1e-9)
+          << "part " << p << " vertex " << v;
+  }
 }
 
 }  // namespace
