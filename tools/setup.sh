@@ -94,11 +94,11 @@ case "$cmd" in
     dir="$ROOT/build-fuzz"
     CC=clang CXX=clang++ cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DGRASPSIM_FUZZ=ON >/dev/null
-    cmake --build "$dir" -j "$JOBS" --target fuzz_mesh fuzz_scene fuzz_urdf
+    cmake --build "$dir" -j "$JOBS" --target fuzz_mesh fuzz_scene fuzz_urdf fuzz_poses
     found=0
     # One target at a time, one process each; each runs on a copy of its corpus, so the
     # committed corpus stays as it is. Leaks inside assimp and urdfdom are suppressed.
-    for target in fuzz_mesh fuzz_scene fuzz_urdf; do
+    for target in fuzz_mesh fuzz_scene fuzz_urdf fuzz_poses; do
       work="$dir/fuzz-runs/$target"
       rm -rf "$work" && mkdir -p "$work/corpus" "$work/artifacts"
       cp "$ROOT/tests/fuzz/corpus/$target/"* "$work/corpus/"

@@ -3,13 +3,14 @@
 #  - every build: <t>_replay (the target with replay_main.cc) is a ctest that runs the corpus
 #    and a fixed number of deterministic mutations of it;
 #  - GRASPSIM_FUZZ=ON (clang): <t> is the libFuzzer binary (bash tools/setup.sh fuzz runs it).
-set(FUZZ_TARGETS fuzz_mesh fuzz_scene fuzz_urdf)
+set(FUZZ_TARGETS fuzz_mesh fuzz_scene fuzz_urdf fuzz_poses)
 set(FUZZ_MUTATIONS 2000)  # per target: under 10 s in Release
 # Under GRASPSIM_SANITIZED=1 (ASan, UBSan), under 20 s each: assimp's OBJ reader fills two 16 MB
 # buffers per file, slow in a sanitized process.
 set(FUZZ_SANITIZED_MUTATIONS_fuzz_mesh 200)
 set(FUZZ_SANITIZED_MUTATIONS_fuzz_scene 500)
 set(FUZZ_SANITIZED_MUTATIONS_fuzz_urdf 500)
+set(FUZZ_SANITIZED_MUTATIONS_fuzz_poses 500)
 
 foreach(target ${FUZZ_TARGETS})
   add_executable(${target}_replay ${target}.cc replay_main.cc)
