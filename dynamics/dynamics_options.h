@@ -18,6 +18,7 @@ struct DynamicSample {
   double time{0.0};                       // s since the closing began
   Pose object_in_palm{Pose::Identity()};  // the object frame in the palm frame
   VecX q;                                 // joint angles (rad)
+  bool hold{false};                       // taken in the hold (support off, gravity on), not the closing
 };
 
 struct DynamicResult {

@@ -73,15 +73,16 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
   run.hold_start_pose = object_in_palm();
   run.hold_start_com = run.com0;
   VecX q(n), qd(n);
-  auto record = [&](int steps_taken) {
+  auto record = [&](int steps_taken, bool hold) {
     DynamicSample s;
     s.time = steps_taken * dt;
+    s.hold = hold;
     s.object_in_palm = object_in_palm();
     VecX rate(n);
     w->JointState(&s.q, &rate);
     run.samples.push_back(std::move(s));
   };
-  if (record_every > 0) record(0);
+  if (record_every > 0) record(0, false);
 
   // run.close_steps drops to the steps taken when the closing settles early.
   for (int step = 0; step < run.close_steps + hold_steps; ++step) {
@@ -119,7 +120,7 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
     run.com.push_back(com_in_palm());
     run.rotation.emplace_back(in_palm.linear());
     run.links.push_back(static_cast<int>(std::count_if(touching.begin(), touching.end(), [](char c) { return c != 0; })));
-    if (record_every > 0 && run.steps % record_every == 0) record(run.steps);
+    if (record_every > 0 && run.steps % record_every == 0) record(run.steps, !closing);
     if (opt.early_exit && HoldShouldStop(run, opt)) break;
     if (closing && closing_can_end) {
       std::uint64_t set = 0;
@@ -131,7 +132,8 @@ HoldTrajectory RunProtocol(EngineWorld* w, const SceneGeometry& geometry, const 
       if (ClosingSettled(run, opt)) run.close_steps = step + 1;  // the hold starts with the next step
     }
   }
-  if (record_every > 0 && run.steps % record_every != 0 && run.sim_error.empty()) record(run.steps);
+  if (record_every > 0 && run.steps % record_every != 0 && run.sim_error.empty())
+    record(run.steps, run.steps > run.close_steps);
   VecX qd_end;
   w->JointState(&run.final_q, &qd_end);
   run.final_object_in_palm = object_in_palm();

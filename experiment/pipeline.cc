@@ -55,7 +55,9 @@ void SimulateAll(const Scene& scene, const RunOptions& run, const std::shared_pt
     std::unique_ptr<GraspSimulator>& sim = simulators.local();
     if (!sim) sim = std::make_unique<GraspSimulator>(scene, geometry, run);
     CandidateRecord& r = (*records)[which[k]];
-    r.dyn = sim->Simulate(r.placement, actuation);
+    // The top grasps' runs are kept for the report's replay; a recorded run is the same run.
+    const bool record = options.record_hz > 0.0 && r.rank > 0;
+    r.dyn = record ? sim->Record(r.placement, actuation, options.record_hz) : sim->Simulate(r.placement, actuation);
     r.has_dynamics = true;
     progress.Tick();
   });

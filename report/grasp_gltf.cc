@@ -66,7 +66,8 @@ GltfDocument GraspGltf(const Scene& scene, const Pose& palm, const VecX& q, cons
   return doc;
 }
 
-GltfDocument DynamicGltf(const Scene& scene, const Placement& placement, const std::vector<DynamicSample>& samples) {
+GltfDocument DynamicGltf(const Scene& scene, const Placement& placement, const std::vector<DynamicSample>& samples,
+                         bool with_object) {
   if (samples.empty()) throw std::invalid_argument("DynamicGltf: a run without samples (GraspSimulator::Record)");
   const Pose& palm = placement.palm_in_object;
   GraspGltfOptions options;
@@ -78,6 +79,7 @@ GltfDocument DynamicGltf(const Scene& scene, const Placement& placement, const s
   GltfTrack object{0, times, {}};
   for (const DynamicSample& s : samples) object.frames.push_back(palm * s.object_in_palm);
   doc.nodes[0].frame = object.frames.front();
+  if (!with_object) doc.nodes[0].items = RenderScene();
   doc.tracks.push_back(std::move(object));
   std::vector<std::vector<Pose>> link_frames(scene.hand.NumLinks());
   std::vector<Pose> poses;

@@ -32,11 +32,16 @@ struct GraspGltfOptions {
 GltfDocument GraspGltf(const Scene& scene, const Pose& palm, const VecX& q, const std::vector<QsContact>& contacts,
                        const GraspGltfOptions& options);
 
+// The rate at which a replayed run is sampled (render --dynamics, the report's play bar): 50 Hz.
+constexpr double kReplaySampleHz = 50.0;
+
 // A dynamic run replayed (its samples from GraspSimulator::Record) as the animation "dynamics":
 // the palm fixed where `placement` put it, the object ("object") and each link ("hand/<link>")
 // moving as the samples say, in the object frame at the start (the world's axes for an object
 // without `pose`: gravity along -z); the palm frame too, no contacts or cones. The nodes rest at
-// the first sample. Throws std::invalid_argument without samples.
-GltfDocument DynamicGltf(const Scene& scene, const Placement& placement, const std::vector<DynamicSample>& samples);
+// the first sample. `with_object` false leaves the "object" node without its mesh (a viewer that
+// holds the object already hangs it there). Throws std::invalid_argument without samples.
+GltfDocument DynamicGltf(const Scene& scene, const Placement& placement, const std::vector<DynamicSample>& samples,
+                         bool with_object = true);
 
 }  // namespace graspsim

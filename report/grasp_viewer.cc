@@ -25,8 +25,10 @@ const char* const kThreeFiles[][2] = {
     {"OrbitControls.js", GRASPSIM_THREE_JS_DIR "/examples/js/controls/OrbitControls.js"},
 };
 
-// The page's script: loads the object and the grasps from grasps.js, shows one grasp at a time,
-// and reports its first frame (or the first error) in #viewer-status.
+// The page's script: loads the object and the grasps from grasps.js, shows one grasp at a time
+// (its static posture, or its recorded dynamic runs on the play bar), and reports its first frame
+// (or the first error) in #viewer-status. With the URL's fragment #play-test it also plays the run
+// that moved the object most and writes what it saw into the status line's data-run-* attributes.
 const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps (report.html): three.js r111, no network.
 (function () {
   'use strict';
@@ -61,15 +63,17 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps (report.ht
   scene.add(camera);
   var controls = new THREE.OrbitControls(camera, canvas);
   var objectRoot = null, grasps = [], current = -1;
+  var runs = [];  // per grasp: its recorded runs, each {info, root, mixer}, the first engine's first
+  var mode = 'static', time = 0, playing = false, last = 0;
 
   function bytes(b64) {
     var s = atob(b64), a = new Uint8Array(s.length);
     for (var i = 0; i < s.length; ++i) a[i] = s.charCodeAt(i);
     return a.buffer;
   }
-  function parse(b64) {
+  function parse(b64) {  // the whole glTF: its scene and its animations
     return new Promise(function (resolve, reject) {
-      new THREE.GLTFLoader().parse(bytes(b64), '', function (gltf) { resolve(gltf.scene); }, reject);
+      new THREE.GLTFLoader().parse(bytes(b64), '', resolve, reject);
     });
   }
   function render() { renderer.render(scene, camera); }
@@ -83,7 +87,9 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps (report.ht
     var boxes = document.querySelectorAll('#viewer-toggles input');
     for (var b = 0; b < boxes.length; ++b) {
       var name = boxes[b].getAttribute('data-node');
-      [objectRoot].concat(grasps).forEach(function (root) {
+      var roots = [objectRoot].concat(grasps);
+      runs.forEach(function (list) { list.forEach(function (r) { roots.push(r.root); }); });
+      roots.forEach(function (root) {
         var node = root.getObjectByName(name);
         if (node) node.visible = boxes[b].checked;
       });
@@ -120,12 +126,124 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps (report.ht
       return '<tr><th>' + r[0] + '</th><td>' + r[1] + '</td></tr>';
     }).join('');
   }
+  function showRuns() {  // the mode's roots: the static grasp over the object, or the grasp's runs
+    var engines = document.querySelectorAll('#viewer-runs input');
+    objectRoot.visible = mode === 'static';
+    grasps.forEach(function (g, k) { g.visible = mode === 'static' && k === current; });
+    runs.forEach(function (list, k) {
+      list.forEach(function (r, e) { r.root.visible = mode === 'run' && k === current && engines[e].checked; });
+    });
+  }
+  function duration() {
+    return Math.max.apply(null, runs[current].map(function (r) { return r.info.duration; }));
+  }
+  function setTime(t) {  // every run of the grasp shown at time t (s), each held at its own end
+    time = Math.min(Math.max(t, 0), duration());
+    runs[current].forEach(function (r) { r.mixer.setTime(Math.min(time, r.info.duration)); });
+    document.getElementById('viewer-time').value = String(time);
+    document.getElementById('viewer-clock').textContent = time.toFixed(2) + ' / ' + duration().toFixed(2) + ' s';
+    document.getElementById('viewer-phase').textContent = runs[current].map(function (r) {
+      var hold = r.info.hold_from !== null && time >= r.info.hold_from;
+      return r.info.engine + ': ' + (hold ? 'hold' : 'closing');
+    }).join(', ');
+    render();
+  }
+  function setMode(m) {
+    mode = m;
+    if (mode === 'static') pause();
+    document.getElementById('viewer-static').disabled = mode === 'static';
+    showRuns();
+    if (mode === 'run') setTime(time); else render();
+  }
+  function tick(now) {
+    if (!playing) return;
+    setTime(time + (now - last) / 1000);
+    last = now;
+    if (time >= duration()) { pause(); return; }
+    requestAnimationFrame(tick);
+  }
+  function play() {
+    if (mode !== 'run') setMode('run');
+    if (time >= duration()) setTime(0);
+    playing = true;
+    last = performance.now();
+    document.getElementById('viewer-play-button').textContent = 'pause';
+    requestAnimationFrame(tick);
+  }
+  function pause() {
+    playing = false;
+    document.getElementById('viewer-play-button').textContent = 'play';
+  }
+  function playBar(i) {  // the play bar of grasp i: hidden without a recorded run
+    var bar = document.getElementById('viewer-play'), list = runs[i];
+    bar.hidden = list.length === 0;
+    if (list.length === 0) return;
+    document.getElementById('viewer-time').max = String(duration());
+    document.getElementById('viewer-runs').innerHTML = list.map(function (r, e) {
+      return '<label><input type="checkbox" checked> ' + r.info.engine + (e > 0 ? ' (translucent)' : '') +
+             ': ' + r.info.verdict + '</label>';
+    }).join(' ');
+    var engines = document.querySelectorAll('#viewer-runs input');
+    for (var e = 0; e < engines.length; ++e) engines[e].addEventListener('change', function () { showRuns(); render(); });
+  }
   function show(i) {
     current = i;
-    grasps.forEach(function (g, k) { g.visible = k === i; });
+    pause();
+    time = 0;
+    playBar(i);
+    if (runs[i].length === 0) mode = 'static';
     figures(data.grasps[i]);
     frame();
     applyToggles();
+    setMode(mode);
+  }
+  function run(info, gltf, second) {  // a recorded run: the object's mesh hung on its "object" node
+    var root = gltf.scene, node = root.getObjectByName('object');
+    var mesh = objectRoot.getObjectByName('object').clone();
+    mesh.name = 'object-mesh';
+    node.add(mesh);
+    if (second) {  // the second engine translucent over the first
+      root.traverse(function (o) {
+        if (!o.material) return;
+        o.material = o.material.clone();
+        o.material.transparent = true;
+        o.material.opacity = 0.35;
+        o.material.depthWrite = false;
+      });
+    }
+    var mixer = new THREE.AnimationMixer(root);
+    var action = mixer.clipAction(gltf.animations[0]);
+    action.setLoop(THREE.LoopOnce);
+    action.clampWhenFinished = true;
+    action.play();
+    mixer.setTime(0);
+    root.visible = false;
+    scene.add(root);
+    return {info: info, root: root, mixer: mixer};
+  }
+  function objectAt(r, t) {  // the run's object node in the world at time t
+    r.mixer.setTime(Math.min(t, r.info.duration));
+    r.root.updateMatrixWorld(true);
+    return r.root.getObjectByName('object').getWorldPosition(new THREE.Vector3());
+  }
+  function playTest() {  // #play-test: the run that moved the object most, shown mid-run
+    var best = null;
+    runs.forEach(function (list, i) {
+      if (list.length === 0) return;
+      var r = list[0], start = objectAt(r, 0), moved = objectAt(r, r.info.duration).distanceTo(start);
+      if (!best || moved > best.moved) best = {grasp: i, moved: moved};
+    });
+    if (!best) { fail('#play-test: no grasp has a recorded run'); return; }
+    document.getElementById('viewer-grasp').value = String(best.grasp);
+    show(best.grasp);
+    setMode('run');
+    setTime(0.5 * duration());
+    var p = drawnPixels();
+    if (p.drawn === 0) { fail('the canvas is blank mid-run'); return; }
+    status.setAttribute('data-run-grasp', String(data.grasps[best.grasp].rank));
+    status.setAttribute('data-run-moved-mm', (1e3 * best.moved).toFixed(3));
+    status.setAttribute('data-run-time', time.toFixed(3));
+    status.setAttribute('data-run-pixels', String(p.drawn));
   }
   function drawnPixels() {  // pixels of the drawing buffer that are not the white background
     var gl = renderer.getContext(), w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
@@ -136,11 +254,17 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps (report.ht
     return {drawn: n, total: w * h};
   }
 
-  Promise.all([parse(data.object)].concat(data.grasps.map(function (g) { return parse(g.data); })))
-    .then(function (roots) {
-      objectRoot = roots[0];
+  var files = [data.object].concat(data.grasps.map(function (g) { return g.data; }));
+  data.grasps.forEach(function (g) { g.runs.forEach(function (r) { files.push(r.data); }); });
+  Promise.all(files.map(parse))
+    .then(function (gltfs) {
+      objectRoot = gltfs[0].scene;
       scene.add(objectRoot);
-      grasps = roots.slice(1);
+      grasps = gltfs.slice(1, 1 + data.grasps.length).map(function (g) { return g.scene; });
+      var next = 1 + data.grasps.length;
+      runs = data.grasps.map(function (g) {
+        return g.runs.map(function (r, e) { return run(r, gltfs[next++], e > 0); });
+      });
       grasps.forEach(function (r) {
         // Contacts and cones drawn over the links and the object, as in the pictures.
         ['contacts', 'cones'].forEach(function (name) {
@@ -159,6 +283,13 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps (report.ht
       select.addEventListener('change', function () { show(Number(select.value)); });
       var boxes = document.querySelectorAll('#viewer-toggles input');
       for (var b = 0; b < boxes.length; ++b) boxes[b].addEventListener('change', applyToggles);
+      document.getElementById('viewer-play-button').addEventListener('click', function () { if (playing) pause(); else play(); });
+      document.getElementById('viewer-static').addEventListener('click', function () { setMode('static'); });
+      document.getElementById('viewer-time').addEventListener('input', function (e) {
+        pause();
+        if (mode !== 'run') setMode('run');
+        setTime(Number(e.target.value));
+      });
       resize();
       show(0);
       var p = drawnPixels();
@@ -170,6 +301,8 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps (report.ht
       status.setAttribute('data-pixels', String(p.drawn));
       controls.addEventListener('change', render);
       window.addEventListener('resize', function () { resize(); render(); });
+      window.GRASPSIM_TEST = {show: show, setMode: setMode, setTime: setTime, objectAt: objectAt, runs: runs};
+      if (window.location.hash === '#play-test') playTest();
     })
     .catch(function (e) { fail(e && e.message ? e.message : String(e)); });
 })();
@@ -243,6 +376,32 @@ ViewerFiles WriteGraspViewer(const Scene& scene, const SceneRun& run, const std:
     g["moved_mm"] = Number(r.dyn.displacement * 1e3);
     g["rotation_deg"] = Number(r.dyn.rotation_deg);
     g["data"] = Base64(glb);
+    g["runs"] = nlohmann::json::array();
+    // The recorded dynamic check (PipelineOptions::record_hz): each engine's run, Bullet first.
+    const std::vector<DynamicResult> single{r.dyn};
+    const std::vector<DynamicResult>& runs = r.dyn.engines.empty() ? single : r.dyn.engines;
+    for (const DynamicResult& d : runs) {
+      if (!r.has_dynamics || d.samples.empty()) continue;
+      std::snprintf(name, sizeof(name), "grasp_%02d_run_%s.glb", r.rank, d.engine.c_str());
+      const std::string run_glb = GltfBytes(DynamicGltf(scene, r.placement, d.samples, /*with_object=*/false), true);
+      write(name, run_glb);
+      ++files.runs;
+      nlohmann::json run;
+      run["engine"] = d.engine;
+      run["verdict"] = VerdictName(d.verdict);
+      run["file"] = name;
+      run["duration"] = d.samples.back().time;
+      nlohmann::json hold_from = nullptr;  // the first sample of the hold
+      for (const DynamicSample& sample : d.samples)
+        if (sample.hold) {
+          hold_from = sample.time;
+          break;
+        }
+      run["hold_from"] = hold_from;
+      run["moved_mm"] = Number(d.displacement * 1e3);
+      run["data"] = Base64(run_glb);
+      g["runs"].push_back(std::move(run));
+    }
     data["grasps"].push_back(std::move(g));
   }
   write("viewer/grasps.js", "window.GRASPSIM_VIEWER = " + data.dump() + ";\n");
@@ -260,7 +419,10 @@ std::string GraspViewerHtml(const SceneRun& run) {
                                     {"cones", "friction cones"}, {"palm_frame", "palm frame"}};
   for (const auto& [node, label] : toggles)
     s += std::string("<label><input type=\"checkbox\" data-node=\"") + node + "\" checked> " + label + "</label> ";
-  s += "</span></p>\n<div class=\"viewer-row\"><canvas id=\"viewer-canvas\"></canvas><table id=\"viewer-numbers\">"
+  s += "</span></p>\n<p id=\"viewer-play\" hidden><button type=\"button\" id=\"viewer-play-button\">play</button> "
+       "<label>dynamic check <input type=\"range\" id=\"viewer-time\" min=\"0\" max=\"1\" step=\"0.02\" value=\"0\">"
+       "</label> <span id=\"viewer-clock\"></span> <span id=\"viewer-phase\"></span> <span id=\"viewer-runs\"></span> "
+       "<button type=\"button\" id=\"viewer-static\" disabled>static view</button></p>\n<div class=\"viewer-row\"><canvas id=\"viewer-canvas\"></canvas><table id=\"viewer-numbers\">"
        "</table></div>\n<p id=\"viewer-status\" data-state=\"loading\">The 3D view needs JavaScript and WebGL; the "
        "pictures below show the same grasps.</p>\n</div>\n";
   // Any error or console.error from here on, the libraries' own included, ends in #viewer-status.

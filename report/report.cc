@@ -158,7 +158,8 @@ std::string SceneReportHtml(const ReportScene& rs, bool dynamics_all) {
     << "</td></tr><tr><td>pictures (" << rs.pictures.pictures << ")</td><td>" << Fixed(rs.pictures.seconds, 2)
     << "</td><td></td></tr>";
   if (rs.viewer.grasps > 0)
-    s << "<tr><td>3D view (" << rs.viewer.grasps << " grasps, " << Fixed(rs.viewer.bytes / 1e6, 1) << " MB)</td><td>"
+    s << "<tr><td>3D view (" << rs.viewer.grasps << " grasps, " << rs.viewer.runs << " runs, "
+      << Fixed(rs.viewer.bytes / 1e6, 1) << " MB)</td><td>"
       << Fixed(rs.viewer.seconds, 2) << "</td><td></td></tr>";
   s << "</table>\n";
   if (!run.top.empty()) {

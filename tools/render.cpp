@@ -40,7 +40,6 @@
 namespace graspsim {
 namespace {
 
-constexpr double kSampleHz = 50.0;  // --dynamics: the animation's samples per second
 
 std::string Millimetres(double m) {
   char buf[32];
@@ -148,7 +147,7 @@ int Main(int argc, char** argv) {
       RunOptions run_options = file.options;
       if (!engine.empty()) StringToOption(engine, &run_options.dynamics.engine);
       GraspSimulator simulator(scene, geometry, run_options);
-      const DynamicResult d = simulator.Record(analysis.placement, SceneActuation(scene, file.options), kSampleHz);
+      const DynamicResult d = simulator.Record(analysis.placement, SceneActuation(scene, file.options), kReplaySampleHz);
       if (d.samples.empty()) {
         std::cerr << "render: error: candidate " << c.id << " has no dynamic run to replay: " << VerdictName(d.verdict)
                   << "\n";

@@ -34,6 +34,7 @@
 #include "core/atomic_file.h"
 #include "experiment/fidelity.h"
 #include "report/fidelity_report.h"
+#include "report/grasp_gltf.h"
 #include "experiment/pipeline.h"
 #include "report/report.h"
 #include "report/results_io.h"
@@ -230,6 +231,7 @@ int Main(int argc, char** argv) {
   options.variants = !no_fidelity;
   options.size_limit = !no_size_limit;
   options.dynamics = mode;
+  if (!no_render) options.record_hz = kReplaySampleHz;  // the report's play bar
   options.poses = poses;
   options.poses_source = poses_source;
   const bool dynamics_all = options.dynamics == PipelineOptions::DynamicsMode::kAll;
@@ -252,7 +254,7 @@ int Main(int argc, char** argv) {
       std::printf("  %d pictures in %.2f s (at most %.2f s each)\n", report.pictures.pictures,
                   report.pictures.seconds, report.pictures.max_seconds);
       if (report.viewer.grasps > 0)
-        std::printf("  3D view: %d grasps, %.1f MB of files in %.2f s\n", report.viewer.grasps,
+        std::printf("  3D view: %d grasps, %d runs, %.1f MB of files in %.2f s\n", report.viewer.grasps, report.viewer.runs,
                     report.viewer.bytes / 1e6, report.viewer.seconds);
     }
     reports.push_back(report);

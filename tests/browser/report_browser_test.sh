@@ -7,7 +7,10 @@
 # Chromium dumps; a screenshot of the page is written beside it.
 #
 #   report_browser_test.sh BUILD_DIR SOURCE_DIR
-# Writes BUILD_DIR/tests/browser/{run/, dom.html, chromium.log, report_3d.png}. Exit 0 pass, 1 fail.
+# With the fragment #play-test the page also plays the dynamic check of a top grasp (its own hook)
+# and the test fails unless the object node moved more than 0.1 mm and the canvas is drawn mid-run.
+# Writes BUILD_DIR/tests/browser/{run/, dom*.html, chromium*.log, report_3d.png, report_3d_run.png}.
+# Exit 0 pass, 1 fail.
 set -euo pipefail
 build="${1:?usage: report_browser_test.sh BUILD_DIR SOURCE_DIR}"
 source="${2:?usage: report_browser_test.sh BUILD_DIR SOURCE_DIR}"
@@ -45,4 +48,23 @@ if grep -E 'CONSOLE.*Uncaught' "$out/chromium.log"; then fail "an uncaught excep
 chromium "${flags[@]}" --screenshot="$out/report_3d.png" "file://$(realpath "$page")" \
   > /dev/null 2>&1 || fail "chromium could not take the screenshot"
 [ -s "$out/report_3d.png" ] || fail "no screenshot written"
+
+# The play bar: with #play-test the page plays the run that moved the object most to its middle
+# (the grasp's AnimationMixer set from the page's own hook) and writes how far the object node
+# moved over the whole run and the pixels drawn mid-run.
+chromium "${flags[@]}" --enable-logging=stderr --v=0 --dump-dom "file://$(realpath "$page")#play-test" \
+  > "$out/dom_play.html" 2> "$out/chromium_play.log" || fail "chromium failed (see $out/chromium_play.log)"
+status="$(grep -o '<p id="viewer-status"[^>]*>[^<]*' "$out/dom_play.html" || true)"
+echo "report_browser_test: $status"
+state="$(sed -n 's/.*data-state="\([^"]*\)".*/\1/p' <<< "$status")"
+moved="$(sed -n 's/.*data-run-moved-mm="\([0-9.]*\)".*/\1/p' <<< "$status")"
+run_pixels="$(sed -n 's/.*data-run-pixels="\([0-9]*\)".*/\1/p' <<< "$status")"
+[ "$state" = "ok" ] || fail "the viewer's state after playing is '$state', not 'ok'"
+[ -n "$moved" ] || fail "the page played no run (no data-run-moved-mm)"
+awk -v m="$moved" 'BEGIN { exit !(m > 0.1) }' || fail "the object node moved $moved mm over the run, not more than 0.1 mm"
+[ "${run_pixels:-0}" -gt 10000 ] || fail "only ${run_pixels:-0} pixels drawn mid-run: the canvas is blank"
+if grep -E 'CONSOLE.*Uncaught' "$out/chromium_play.log"; then fail "an uncaught exception while playing (above)"; fi
+chromium "${flags[@]}" --screenshot="$out/report_3d_run.png" "file://$(realpath "$page")#play-test" \
+  > /dev/null 2>&1 || fail "chromium could not take the mid-run screenshot"
+[ -s "$out/report_3d_run.png" ] || fail "no mid-run screenshot written"
 echo "report_browser_test: wrote $out/report_3d.png; the report folder holds $(du -sk "$out/run/mug" | cut -f1) kB"

@@ -193,6 +193,15 @@ TEST(GraspGltfTest, TheDynamicCheckReplayedAsAnAnimation) {
   EXPECT_NEAR(samples.back().time, recorded.steps * file.options.dynamics.timestep, 1e-12);
   EXPECT_TRUE(samples.back().object_in_palm.isApprox(recorded.final_object_in_palm, 1e-12));
   EXPECT_TRUE(samples.back().q.isApprox(recorded.final_q, 1e-12));
+  // The closing's samples, then the hold's (the first after the first hold step).
+  EXPECT_FALSE(samples.front().hold);
+  EXPECT_TRUE(samples.back().hold);
+  for (size_t i = 1; i < samples.size(); ++i) EXPECT_LE(samples[i - 1].hold, samples[i].hold);
+  // Without the object's mesh (the report's runs): the node is there, its mesh is not.
+  const GltfDocument bare = DynamicGltf(scene, placement, samples, /*with_object=*/false);
+  EXPECT_EQ(bare.nodes[0].name, "object");
+  EXPECT_TRUE(bare.nodes[0].items.meshes.empty());
+  EXPECT_EQ(bare.tracks.size(), static_cast<size_t>(scene.hand.NumLinks() + 1));
 
   TempDir dir;
   const std::string path = dir.path() + "/run.glb";
