@@ -104,11 +104,8 @@ Candidate ReadYamlPose(const YamlReader& r, int index, const Scene& scene, const
     if (!defaults.graspit) r.Fail("transform", "GraspIt!'s transform text needs frame: graspit");
     pose = PoseFromGraspitTransform(r.String("transform"), {r.File(), r.LineOf("transform")});
   }
-  if (defaults.graspit) {
-    // GraspIt! writes millimetres; the transform text is converted already.
-    if (!r.Has("transform")) pose.translation() *= 1e-3;
-    pose = PalmFromBase(scene.hand, pose);
-  }
+  if (defaults.graspit)  // GraspIt! writes millimetres; the transform text is converted already
+    pose = r.Has("transform") ? PalmFromBase(scene.hand, pose) : PalmFromBaseInMillimetres(scene.hand, pose);
   VecX posture;
   if (r.Has("joints")) {
     const YamlReader j = r.Child("joints");
@@ -329,6 +326,11 @@ Pose PoseFromGraspitTransform(const std::string& text, const PoseSource& source)
 }
 
 Pose PalmFromBase(const Hand& hand, const Pose& base_in_object) { return base_in_object * hand.base_in_palm.inverse(); }
+
+Pose PalmFromBaseInMillimetres(const Hand& hand, Pose base_in_object_mm) {
+  base_in_object_mm.translation() *= 1e-3;
+  return PalmFromBase(hand, base_in_object_mm);
+}
 
 std::string FarPoseWarning(const Scene& scene, const Candidate& candidate, const PoseSource& source) {
   const BoundingBox& box = scene.object.bbox;

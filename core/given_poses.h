@@ -51,6 +51,8 @@ Pose PoseFromGraspitTransform(const std::string& text, const PoseSource& source)
 
 // The palm frame in the object frame from a robot's own frame there (GraspIt!'s robot pose).
 Pose PalmFromBase(const Hand& hand, const Pose& base_in_object);
+// The same from that frame with its translation in GraspIt!'s millimetres.
+Pose PalmFromBaseInMillimetres(const Hand& hand, Pose base_in_object_mm);
 
 // Reads a pose list (CSV by its .csv extension, else JSON / YAML); `advance` is the default for
 // poses that do not say. Throws InputError naming the file and line for anything it cannot read,

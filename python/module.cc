@@ -243,8 +243,7 @@ Candidate CandidateFromPose(const SceneHandle& s, const Matrix4& pose, int id, c
   if (frame == "graspit") {
     if (!scene.hand.graspit)
       throw py::value_error("frame 'graspit' needs a GraspIt! robot; the hand '" + scene.hand.name + "' is not one");
-    palm.translation() *= 1e-3;
-    palm = PalmFromBase(scene.hand, palm);
+    palm = PalmFromBaseInMillimetres(scene.hand, palm);
   }
   const PoseSource source{"pose", -1};
   Candidate c = GivenCandidate(scene, id, palm, joints.value_or(VecX()), approach.value_or(Vec3::Zero()), advance, source);

@@ -40,8 +40,7 @@ std::vector<Candidate> GivenPoses(const PoseFlags& flags, const Scene& scene, co
   if (flags.frame == "graspit") {
     if (!scene.hand.graspit)
       throw InputError("--pose-frame", "graspit needs a GraspIt! robot; the hand '" + scene.hand.name + "' is not one");
-    pose.translation() *= 1e-3;
-    pose = PalmFromBase(scene.hand, pose);
+    pose = PalmFromBaseInMillimetres(scene.hand, pose);
   }
   const VecX joints = Eigen::Map<const VecX>(flags.joints.data(), flags.joints.size());
   std::vector<Candidate> poses = {GivenCandidate(scene, 0, pose, joints, Vec3::Zero(), flags.advance, source)};
