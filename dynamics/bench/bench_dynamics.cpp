@@ -2,7 +2,8 @@
 // (slip speed) over the first N candidates of a scene, with the scene's protocol.
 //
 //   bench_dynamics [--scene scenes/mug.yaml] [--n 20] [--first 0] [--stride 1] [--iterations K]
-//                  [--timestep S] [--gjk] [--residual R] [--engine bullet|mujoco|both] [--verbose]
+//                  [--timestep S] [--gjk] [--residual R] [--engine bullet|mujoco|both] [--verbose] [--shapes]
+//                  [--no-pretest]
 // With --engine both, each engine's CPU per candidate and the two engines' agreement.
 #include <algorithm>
 #include <chrono>
@@ -15,6 +16,8 @@
 
 #include "core/candidates.h"
 #include "core/collision.h"
+#include "core/geometry.h"
+#include "core/hand.h"
 #include "core/scene.h"
 #include "core/scene_params.h"
 #include "dynamics/dynamic_grasp.h"
@@ -31,7 +34,35 @@ double CpuSeconds() {
 void Usage() {
   std::fprintf(stderr,
                "usage: bench_dynamics [--scene FILE] [--n N] [--first I] [--stride K] [--iterations K]\n"
-               "                      [--timestep S] [--gjk] [--residual R] [--engine E] [--verbose]\n");
+               "                      [--timestep S] [--gjk] [--residual R] [--engine E] [--verbose] [--shapes]\n                      [--no-pretest]\n");
+}
+
+// What the per-step cost scales with: each body's convex pieces and their points.
+void PrintShapes(const graspsim::Scene& scene, const graspsim::SceneGeometry& geometry) {
+  using graspsim::Shape;
+  for (const graspsim::Link& link : scene.hand.links) {
+    int primitives = 0, hulls = 0;
+    size_t points = 0, most = 0;
+    for (const Shape& shape : link.shapes) {
+      if (shape.type != Shape::Type::kMesh) {
+        ++primitives;
+        continue;
+      }
+      for (const graspsim::MeshPart& part : shape.mesh.parts) {
+        ++hulls;
+        points += part.vertices.size();
+        most = std::max(most, part.vertices.size());
+      }
+    }
+    std::printf("  link %-16s %d primitives, %d hulls, %zu points (largest hull %zu)\n", link.name.c_str(),
+                primitives, hulls, points, most);
+  }
+  size_t points = 0, most = 0;
+  for (const graspsim::MeshPart& part : geometry.object_pieces()) {
+    points += part.vertices.size();
+    most = std::max(most, part.vertices.size());
+  }
+  std::printf("  object: %zu pieces, %zu points (largest %zu)\n", geometry.object_pieces().size(), points, most);
 }
 
 }  // namespace
@@ -41,7 +72,7 @@ int main(int argc, char** argv) {
   std::string scene_path = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug.yaml";
   int n = 20, stride = 1, iterations = -1, first = 0;
   double timestep = -1.0;
-  bool verbose = false, engine_given = false;
+  bool verbose = false, engine_given = false, shapes = false;
   DynamicsEngine engine = DynamicsEngine::kBullet;
   DynamicsOptions options;
   for (int i = 1; i < argc; ++i) {
@@ -59,6 +90,8 @@ int main(int argc, char** argv) {
     else if (a == "--gjk") options.polyhedral_contacts = false;
     else if (a == "--residual") options.solver_residual = std::atof(next());
     else if (a == "--verbose") verbose = true;
+    else if (a == "--shapes") shapes = true;
+    else if (a == "--no-pretest") options.separation_pretest = false;
     else if (a == "--engine") {
       if (!StringToOption(next(), &engine)) { Usage(); return 2; }
       engine_given = true;
@@ -71,6 +104,7 @@ int main(int argc, char** argv) {
   RunOptions& run = file.options;
   run.dynamics.solver_residual = options.solver_residual;
   run.dynamics.polyhedral_contacts = options.polyhedral_contacts;
+  run.dynamics.separation_pretest = options.separation_pretest;
   if (iterations > 0) run.dynamics.solver_iterations = iterations;
   if (timestep > 0.0) run.dynamics.timestep = timestep;
   if (engine_given) run.dynamics.engine = engine;
@@ -82,7 +116,11 @@ int main(int argc, char** argv) {
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto geometry = BuildSceneGeometry(scene);
+  // A surface object's decomposition is built here, not in the first candidate's run.
+  PrepareDynamics(*geometry);
+  const double decomposition = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   GraspSimulator sim(scene, geometry, run);
+  if (shapes) PrintShapes(scene, *geometry);
   CollisionWorld collision(scene, geometry);
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -131,7 +169,8 @@ int main(int argc, char** argv) {
     }
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  std::printf("setup (geometry + collision world): %.3f s\n", setup);
+  std::printf("setup (geometry + collision world): %.3f s, of which the object's pieces %.3f s\n", setup,
+              decomposition);
   std::printf("candidates tried %d: held %d, dropped %d, ejected %d, sim_error %d, no_contact %d, uncertain %d\n",
               tried, counts[0], counts[1], counts[2], counts[3], counts[4], counts[5]);
   if (both_runs > 0) {

@@ -37,18 +37,16 @@ btScalar ProcessingThreshold(const DynamicsOptions& options) {
   return std::min<double>(options.contact_processing_threshold, BT_LARGE_FLOAT);
 }
 
-// The box-hull pair's test before Bullet's convex-convex algorithm (DynamicsOptions::
-// separation_pretest). Bullet runs GJK for every box-hull pair whose bounding boxes overlap and
-// reports a point only when the margin-expanded shapes are closer than the two margins plus the
-// manifold's breaking threshold (and the result's closest-point threshold), i.e. when the distance
-// between the shapes' margin-free cores (the box less its margin, the hull's vertices), which GJK
-// bounds from above, is below twice the margins plus those thresholds. When the cores lie farther
-// apart than that along one of the axes of the box or of the hull's vertex box, one of the box's
-// axes against the vertices themselves, or one of the hull's face normals (polyhedral features),
-// GJK cannot report a point: then the step only refreshes the pair's manifold, as
-// Bullet does after a GJK that found nothing, and the contacts are the same bit for bit. The
-// first call of a pair (which makes its manifold), and pairs whose manifold is not their own, go
-// to Bullet.
+// The test before Bullet's convex-convex algorithm for box-hull and hull-hull pairs
+// (DynamicsOptions::separation_pretest). Bullet runs GJK for every such pair whose bounding boxes
+// overlap and reports a point only when the margin-expanded shapes are closer than the two margins
+// plus the manifold's breaking threshold (and the result's closest-point threshold), i.e. when the
+// distance between the shapes' margin-free cores (a box less its margin, a hull's vertices), which
+// GJK bounds from above, is below twice the margins plus those thresholds. When a separating axis
+// shows the cores farther apart than that (BoxHullCoresApart, HullsCoresApart), GJK cannot report a
+// point: then the step only refreshes the pair's manifold, as Bullet does after a GJK that found
+// nothing, and the contacts are the same bit for bit. The first call of a pair (which makes its
+// manifold), and pairs whose manifold is not their own, go to Bullet.
 class PretestAlgorithm final : public btCollisionAlgorithm {
  public:
   PretestAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, btCollisionAlgorithm* inner)
@@ -62,20 +60,7 @@ class PretestAlgorithm final : public btCollisionAlgorithm {
     btManifoldArray& own = own_;
     own.resize(0);
     inner_->getAllContactManifolds(own);
-    const bool box_first = w0->getCollisionShape()->getShapeType() == BOX_SHAPE_PROXYTYPE;
-    const btCollisionObjectWrapper* bw = box_first ? w0 : w1;
-    const btCollisionObjectWrapper* hw = box_first ? w1 : w0;
-    const auto* box = static_cast<const btBoxShape*>(bw->getCollisionShape());
-    const auto* hull = static_cast<const btConvexHullShape*>(hw->getCollisionShape());
-    if (own.size() == 1 && !bounds_valid_) {
-      bounds_ = HullVertexBounds(*hull);  // a pair algorithm always sees the same two shapes
-      bounds_valid_ = true;
-    }
-    if (own.size() == 1 &&
-        BoxHullCoresApart(*box, bw->getWorldTransform(), *hull, hw->getWorldTransform(),
-                          2 * (box->getMargin() + hull->getMargin()) + own[0]->getContactBreakingThreshold() +
-                              out->m_closestPointDistanceThreshold,
-                          &bounds_)) {
+    if (own.size() == 1 && Apart(w0, w1, own[0]->getContactBreakingThreshold() + out->m_closestPointDistanceThreshold)) {
       out->setPersistentManifold(own[0]);
       out->refreshContactPoints();
       return;
@@ -89,9 +74,35 @@ class PretestAlgorithm final : public btCollisionAlgorithm {
   void getAllContactManifolds(btManifoldArray& manifolds) override { inner_->getAllContactManifolds(manifolds); }
 
  private:
+  // Whether the pair's cores lie farther apart than twice the margins plus `threshold`. A pair
+  // algorithm always sees the same two shapes, so the hulls' vertex boxes are computed once.
+  bool Apart(const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1, double threshold) {
+    const btCollisionShape* s0 = w0->getCollisionShape();
+    const btCollisionShape* s1 = w1->getCollisionShape();
+    const double gap = 2 * (s0->getMargin() + s1->getMargin()) + threshold;
+    const bool box0 = s0->getShapeType() == BOX_SHAPE_PROXYTYPE, box1 = s1->getShapeType() == BOX_SHAPE_PROXYTYPE;
+    if (box0 || box1) {
+      const btCollisionObjectWrapper* bw = box0 ? w0 : w1;
+      const btCollisionObjectWrapper* hw = box0 ? w1 : w0;
+      const auto* hull = static_cast<const btConvexHullShape*>(hw->getCollisionShape());
+      if (!bounds_valid_) bounds_[0] = HullVertexBounds(*hull);
+      bounds_valid_ = true;
+      return BoxHullCoresApart(*static_cast<const btBoxShape*>(bw->getCollisionShape()), bw->getWorldTransform(), *hull,
+                               hw->getWorldTransform(), gap, &bounds_[0]);
+    }
+    const auto* h0 = static_cast<const btConvexHullShape*>(s0);
+    const auto* h1 = static_cast<const btConvexHullShape*>(s1);
+    if (!bounds_valid_) {
+      bounds_[0] = HullVertexBounds(*h0);
+      bounds_[1] = HullVertexBounds(*h1);
+      bounds_valid_ = true;
+    }
+    return HullsCoresApart(*h0, w0->getWorldTransform(), bounds_[0], *h1, w1->getWorldTransform(), bounds_[1], gap);
+  }
+
   btCollisionAlgorithm* inner_;
   btManifoldArray own_;  // the inner algorithm's own manifold, reused between steps
-  HullBounds bounds_;    // the hull's vertex box, from the pair's second step on
+  HullBounds bounds_[2]; // the hulls' vertex boxes, from the pair's second step on
   bool bounds_valid_{false};
 };
 
@@ -173,6 +184,54 @@ bool BoxHullCoresApart(const btBoxShape& box, const btTransform& box_world, cons
   return false;
 }
 
+namespace {
+
+// Two vertex boxes (OBB) apart by more than `gap` along one of their 15 separating axes.
+bool BoxesApart(const HullBounds& a, const btTransform& a_world, const HullBounds& b, const btTransform& b_world,
+                double gap) {
+  const btTransform b_in_a = a_world.inverseTimes(b_world);
+  const btMatrix3x3& r = b_in_a.getBasis();  // b's axes in a's frame (columns)
+  const btVector3 t = b_in_a(b.center) - a.center;
+  btMatrix3x3 m;  // |r|, with a small floor so that near-parallel edges give no false axis
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m[i][j] = std::abs(r[i][j]) + 1e-12;
+  for (int i = 0; i < 3; ++i)  // a's axes
+    if (std::abs(t[i]) - a.half[i] - m[i].dot(b.half) > gap) return true;
+  const btVector3 u = t * r;  // t along b's axes (r^T t)
+  for (int j = 0; j < 3; ++j)  // b's axes
+    if (std::abs(u[j]) - b.half[j] - (m[0][j] * a.half[0] + m[1][j] * a.half[1] + m[2][j] * a.half[2]) > gap)
+      return true;
+  for (int i = 0; i < 3; ++i) {  // a_i x b_j, of length sqrt(1 - r_ij^2)
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double length = std::sqrt(std::max(0.0, 1.0 - r[i][j] * r[i][j]));
+      if (length < 1e-6) continue;
+      const double ra = a.half[i1] * m[i2][j] + a.half[i2] * m[i1][j];
+      const double rb = b.half[j1] * m[i][j2] + b.half[j2] * m[i][j1];
+      if (std::abs(t[i2] * r[i1][j] - t[i1] * r[i2][j]) - ra - rb > gap * length) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+bool HullsCoresApart(const btConvexHullShape& a, const btTransform& a_world, const HullBounds& a_box,
+                     const btConvexHullShape& b, const btTransform& b_world, const HullBounds& b_box, double gap) {
+  if (BoxesApart(a_box, a_world, b_box, b_world, gap)) return true;
+  // Each hull's vertices against the other's vertex box, along that box's axes.
+  auto vertices_apart = [gap](const btConvexHullShape& h, const btTransform& h_world, const HullBounds& box,
+                              const btTransform& box_world) {
+    btVector3 lo, hi;
+    VertexBox(h, box_world.inverseTimes(h_world), &lo, &hi);
+    for (int k = 0; k < 3; ++k)
+      if (lo[k] - (box.center[k] + box.half[k]) > gap || (box.center[k] - box.half[k]) - hi[k] > gap) return true;
+    return false;
+  };
+  return vertices_apart(b, b_world, a_box, a_world) || vertices_apart(a, a_world, b_box, b_world);
+}
+
 BulletWorld::BulletWorld(const SceneGeometry& geometry, const BulletShapes& shapes, const DynamicsOptions& options,
                          btDefaultCollisionConfiguration* config, const Pose& palm_in_object,
                          const VecX& q, bool with_table)
@@ -191,6 +250,10 @@ BulletWorld::BulletWorld(const SceneGeometry& geometry, const BulletShapes& shap
         config->getCollisionAlgorithmCreateFunc(BOX_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE));
     dispatcher_.registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE, pretest_.get());
     dispatcher_.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE, pretest_.get());
+    hull_pretest_ = std::make_unique<PretestCreateFunc>(
+        config->getCollisionAlgorithmCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE));
+    dispatcher_.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE,
+                                            hull_pretest_.get());
   }
   palm_in_world_ = scene_.object.pose * palm_in_object;
   BuildHand(q);

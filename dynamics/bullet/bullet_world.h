@@ -10,8 +10,9 @@
 //   table carries DynamicsOptions::table_friction.
 // - Hand self-collision is off; the palm collides with the object; the table touches the object only.
 // - Bullet's own velocity damping is zero; joint damping is applied as a joint torque (explicit).
-// - Box-hull pairs that a separating axis proves apart skip Bullet's GJK for the step
-//   (DynamicsOptions::separation_pretest, BoxHullCoresApart); the contacts are the same.
+// - Box-hull and hull-hull pairs that a separating axis proves apart skip Bullet's GJK for the
+//   step (DynamicsOptions::separation_pretest, BoxHullCoresApart, HullsCoresApart); the contacts
+//   are the same.
 // - Manifold points farther apart than DynamicsOptions::contact_processing_threshold give the
 //   solver no rows (every collider's contact processing threshold).
 #pragma once
@@ -55,6 +56,13 @@ HullBounds HullVertexBounds(const btConvexHullShape& hull);
 bool BoxHullCoresApart(const btBoxShape& box, const btTransform& box_world, const btConvexHullShape& hull,
                        const btTransform& hull_world, double gap, const HullBounds* bounds = nullptr);
 
+// True when the cores of two hulls (their vertices) lie farther apart than `gap` (m) along one of
+// the 15 axes of their vertex boxes `a_box`, `b_box` (HullVertexBounds: each box's 3 axes and
+// their 9 cross products), or when one hull's vertices lie beyond the other's vertex box along
+// one of that box's axes: lower bounds of their distance, never true for hulls closer than `gap`.
+bool HullsCoresApart(const btConvexHullShape& a, const btTransform& a_world, const HullBounds& a_box,
+                     const btConvexHullShape& b, const btTransform& b_world, const HullBounds& b_box, double gap);
+
 class BulletWorld final : public EngineWorld {
  public:
   // The hand with its palm at `palm_in_object` and joints at `q`, the object at its scene pose;
@@ -96,7 +104,8 @@ class BulletWorld final : public EngineWorld {
   const BulletShapes& shapes_;
   const Scene& scene_;
   const DynamicsOptions& options_;
-  std::unique_ptr<btCollisionAlgorithmCreateFunc> pretest_;  // box-hull pairs (separation_pretest)
+  std::unique_ptr<btCollisionAlgorithmCreateFunc> pretest_;       // box-hull pairs (separation_pretest)
+  std::unique_ptr<btCollisionAlgorithmCreateFunc> hull_pretest_;  // hull-hull pairs
   btCollisionDispatcher dispatcher_;
   btDbvtBroadphase broadphase_;
   btMultiBodyConstraintSolver solver_;

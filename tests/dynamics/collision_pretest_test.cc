@@ -1,5 +1,6 @@
-// The box-hull separation pretest before Bullet's GJK (DynamicsOptions::separation_pretest):
-// the bound by hand, and runs with and without it that must agree bit for bit.
+// The box-hull and hull-hull separation pretests before Bullet's GJK
+// (DynamicsOptions::separation_pretest): the bounds by hand, and runs with and without them that
+// must agree bit for bit.
 #include "dynamics/bullet/bullet_world.h"
 
 #include <gtest/gtest.h>
@@ -12,12 +13,15 @@
 #include "core/collision.h"
 #include "core/scene.h"
 #include "dynamics/dynamic_grasp.h"
+#include "tests/core/test_util.h"
 #include "tests/dynamics/test_hand.h"
 
 namespace graspsim {
 namespace {
 
 using internal::BoxHullCoresApart;
+using internal::HullsCoresApart;
+using internal::HullVertexBounds;
 
 // A 20 mm box (margin 0.5 mm: core half extents 9.5 mm) at the origin, and a 20 mm cube hull
 // with x in [x0, x0 + 0.02], y and z in [-0.01, 0.01].
@@ -73,6 +77,40 @@ TEST(CollisionPretestTest, HullFaceNormalBoundsTheDistance) {
   EXPECT_TRUE(BoxHullCoresApart(box, turned, *near, id, 0.0025, &near_box));
 }
 
+TEST(CollisionPretestTest, HullPairBoundsTheDistance) {
+  const btTransform id = btTransform::getIdentity();
+  const auto a = MakeCube(0.0, false);  // x in [0, 20] mm
+  // Cube b at x0 = 23 mm: 3 mm apart along x, found by the vertex boxes' face axes.
+  const auto b = MakeCube(0.023, false), c = MakeCube(0.021, false);
+  EXPECT_TRUE(HullsCoresApart(*a, id, HullVertexBounds(*a), *b, id, HullVertexBounds(*b), 0.0029));
+  EXPECT_FALSE(HullsCoresApart(*a, id, HullVertexBounds(*a), *b, id, HullVertexBounds(*b), 0.0031));
+  EXPECT_FALSE(HullsCoresApart(*a, id, HullVertexBounds(*a), *c, id, HullVertexBounds(*c), 0.0029));
+  EXPECT_FALSE(HullsCoresApart(*a, id, HullVertexBounds(*a), *a, id, HullVertexBounds(*a), 0.0));
+  // Crossed edges: u, a 20 mm cube turned 45 deg about z, reaches x = 10 sqrt(2) mm with an edge
+  // along z; w, the same cube turned 45 deg about z and then 90 deg about x, placed at x = D,
+  // reaches back to x = D - 10 sqrt(2) mm with an edge along y. They are D - 20 sqrt(2) mm apart
+  // along x = z cross y, an edge-edge axis; on every face axis their projections overlap (along
+  // u's (1, 1, 0)/sqrt(2): w's centre at D/sqrt(2) = 21.4 mm, the two reaching 10 + 17.1 mm).
+  auto centred = [] {
+    auto hull = std::make_unique<btConvexHullShape>();
+    for (int i = 0; i < 8; ++i)
+      hull->addPoint(btVector3((i & 1) ? 0.01 : -0.01, (i & 2) ? 0.01 : -0.01, (i & 4) ? 0.01 : -0.01), false);
+    hull->recalcLocalAabb();
+    hull->setMargin(0.0005);
+    return hull;
+  };
+  const auto u = centred(), w = centred();
+  const internal::HullBounds ub = HullVertexBounds(*u), wb = HullVertexBounds(*w);
+  const btQuaternion turn(btVector3(0, 0, 1), M_PI / 4);
+  const btTransform u_pose(turn, btVector3(0, 0, 0));
+  for (double g : {0.001, 0.002}) {
+    const btTransform w_pose(btQuaternion(btVector3(1, 0, 0), M_PI / 2) * turn, btVector3(0.02 * std::sqrt(2.0) + g, 0, 0));
+    EXPECT_TRUE(HullsCoresApart(*u, u_pose, ub, *w, w_pose, wb, g - 1e-6)) << g;
+    EXPECT_FALSE(HullsCoresApart(*u, u_pose, ub, *w, w_pose, wb, g + 1e-6)) << g;
+    EXPECT_TRUE(HullsCoresApart(*w, w_pose, wb, *u, u_pose, ub, g - 1e-6)) << g;
+  }
+}
+
 // The pretest skips only GJK calls that cannot report a contact, so the runs are identical: the
 // same steps and, bit for bit, the same final object pose and joint angles (mug candidates 16,
 // held, and 248, dropped, both with the boxes of the fingers around the mug's convex parts).
@@ -100,6 +138,44 @@ TEST(CollisionPretestTest, RunsAreTheSameBitForBit) {
     EXPECT_EQ((a.final_q - b.final_q).cwiseAbs().maxCoeff(), 0.0) << c;
     EXPECT_EQ(a.max_penetration, b.max_penetration) << c;
   }
+}
+
+// The same with hull-hull pairs: the GraspIt!-format test hand's mesh links (one hull each) around
+// the mug's convex parts, every candidate of the first six that the hand touches.
+TEST(CollisionPretestTest, HullPairRunsAreTheSameBitForBit) {
+  test::TempDir dir;
+  const std::string path = dir.Write(
+      "scene.yaml", "name: hulls\nhand: " + test::SourcePath("tests/data/graspit/two_finger.yaml") +
+                        "\nobject: {mesh: " + test::SourcePath("scenes/objects/mug.obj") +
+                        ", mass: 0.2}\nplanner: {spacing: 0.03, rolls_deg: [0], faces: [+x, -y]}\n");
+  SceneFile scene = LoadSceneFile(path);
+  scene.options.dynamics.engine = DynamicsEngine::kBullet;
+  if (testing_dyn::Sanitized()) {
+    scene.options.dynamics.close_time = 0.2;
+    scene.options.dynamics.hold_time = 0.1;
+  }
+  const std::vector<Candidate> candidates = GenerateCandidates(scene.scene, scene.options.planner);
+  ASSERT_GE(candidates.size(), 6u);
+  RunOptions with = scene.options, without = scene.options;
+  with.dynamics.separation_pretest = true;
+  without.dynamics.separation_pretest = false;
+  GraspSimulator sim_with(scene.scene, with), sim_without(scene.scene, without);
+  CollisionWorld collision(scene.scene);
+  int touched = 0;
+  for (int c = 0; c < 6; ++c) {
+    const DynamicResult a = sim_with.SimulateCandidate(candidates[c], &collision);
+    const DynamicResult b = sim_without.SimulateCandidate(candidates[c], &collision);
+    EXPECT_EQ(a.verdict, b.verdict) << c;
+    EXPECT_EQ(a.steps, b.steps) << c;
+    if (a.verdict == DynamicResult::Verdict::kNoContact) continue;
+    ++touched;
+    EXPECT_GT(a.max_penetration, 0.0) << c;
+    EXPECT_EQ(a.touching_links, b.touching_links) << c;
+    EXPECT_EQ((a.final_object_in_palm.matrix() - b.final_object_in_palm.matrix()).cwiseAbs().maxCoeff(), 0.0) << c;
+    EXPECT_EQ((a.final_q - b.final_q).cwiseAbs().maxCoeff(), 0.0) << c;
+    EXPECT_EQ(a.max_penetration, b.max_penetration) << c;
+  }
+  EXPECT_GE(touched, 3);
 }
 
 }  // namespace
