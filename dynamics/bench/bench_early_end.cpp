@@ -13,14 +13,16 @@
 // `margin-x2` (the shapes' collision margin halved, doubled), `proc0`, `proc0.05`, `proc0.1`,
 // `proc0.2`, `proc-all` (contact processing threshold 0, 0.05, 0.1, 0.2 mm, infinite: points
 // farther apart give the solver no rows), `no-pretest` (every box-hull pair through Bullet's GJK),
-// `no-levers` (both of Bullet's own: infinite threshold, no pretest); `hold-nudge` is `nudge`
+// `no-levers` (both of Bullet's own: infinite threshold, no pretest); the step levers, also with
+// the hold's early end: `dt1.5`, `dt2`, `dt2.5` (the time step 1.5, 2, 2.5 times the scene's),
+// `iter25`, `iter35` (Bullet's solver iterations), `dt2-iter25` (both); `hold-nudge` is `nudge`
 // with the hold's early end, the noise floor against `--reference hold` (the default protocol).
 // Each scene's line also gives its convex parts' vertex counts.
 //
 //   bench_early_end [--engines bullet,mujoco] [--threads 2] [--stride 1] [--ramp 0.5]
 //                   [--protocols hold,ramp,closing,both,hold-w50,hold-v2,nudge,hold-nudge,
 //                                gjk,margin-half,margin-x2,proc0,proc0.05,proc0.1,proc0.2,proc-all,
-//                                no-pretest,no-levers]
+//                                no-pretest,no-levers,dt1.5,dt2,dt2.5,iter25,iter35,dt2-iter25]
 //                   [--reference full|hold|no-levers] [--hold-test gravity|directions]
 //                   [scenes/mug.yaml ...]   (default: the five Table II scenes)
 #include <algorithm>
@@ -54,7 +56,8 @@ void Usage() {
                "usage: bench_early_end [--engines bullet,mujoco] [--threads N] [--stride K] [--ramp S]\n"
                "                       [--protocols hold,ramp,closing,both,hold-w50,hold-v2,nudge,hold-nudge,\n"
                "                                    gjk,margin-half,margin-x2,proc0,proc0.05,proc0.1,proc0.2,\n"
-               "                                    proc-all,no-pretest,no-levers]\n"
+               "                                    proc-all,no-pretest,no-levers,dt1.5,dt2,dt2.5,iter25,\n"
+               "                                    iter35,dt2-iter25]\n"
                "                       [--reference full|hold|no-levers] [--hold-test gravity|directions] [SCENE.yaml ...]\n");
 }
 
@@ -74,6 +77,8 @@ struct Protocol {
   double margin_factor{1.0};
   double processing_threshold{kKeep};
   int pretest{-1};
+  double timestep_factor{1.0};  // the time step relative to the scene's
+  int iterations{-1};           // Bullet's solver iterations (-1: the scene's)
 };
 const Protocol kProtocols[] = {{"full", false, false, Ramp::kClosing, 1.0, 1.0},
                                {"hold", true, false, Ramp::kClosing, 1.0, 1.0},
@@ -93,7 +98,13 @@ const Protocol kProtocols[] = {{"full", false, false, Ramp::kClosing, 1.0, 1.0},
                                {"proc0.2", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, 2e-4},
                                {"proc-all", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, kAll},
                                {"no-pretest", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, kKeep, 0},
-                               {"no-levers", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, kAll, 0}};
+                               {"no-levers", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, kAll, 0},
+                               {"dt1.5", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, kKeep, -1, 1.5},
+                               {"dt2", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, kKeep, -1, 2.0},
+                               {"dt2.5", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, kKeep, -1, 2.5},
+                               {"iter25", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, kKeep, -1, 1.0, 25},
+                               {"iter35", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, kKeep, -1, 1.0, 35},
+                               {"dt2-iter25", true, false, Ramp::kClosing, 1.0, 1.0, true, 1.0, kKeep, -1, 2.0, 25}};
 
 const Protocol* FindProtocol(const std::string& name) {
   const Protocol* p = std::find_if(std::begin(kProtocols), std::end(kProtocols),
@@ -243,6 +254,8 @@ int main(int argc, char** argv) {
       if (pr.pretest >= 0) d.separation_pretest = pr.pretest == 1;
       d.polyhedral_contacts = pr.polyhedral;
       d.dynamics_margin *= pr.margin_factor;
+      d.timestep *= pr.timestep_factor;
+      if (pr.iterations > 0) d.solver_iterations = pr.iterations;
       geometry[p] = BuildSceneGeometry(variant[p]);
     }
     const std::vector<Candidate> candidates = GenerateCandidates(base.scene, base.options.planner);

@@ -11,6 +11,7 @@
 
 #include "core/scene.h"
 #include "dynamics/bullet/bullet_math.h"
+#include "dynamics/bullet/separation.h"
 
 namespace graspsim::internal {
 namespace {
@@ -55,12 +56,14 @@ btCompoundShape* BulletShapes::NewCompound() {
   return compounds_.back().get();
 }
 
-std::unique_ptr<btConvexHullShape> BulletShapes::MakeHull(const std::vector<Vec3>& points) const {
+std::unique_ptr<btConvexHullShape> BulletShapes::MakeHull(const std::vector<Vec3>& points) {
   auto hull = std::make_unique<btConvexHullShape>();
   for (const Vec3& p : points) hull->addPoint(ToBt(p), false);
   hull->recalcLocalAabb();
   hull->setMargin(margin_);
   if (polyhedral_) hull->initializePolyhedralFeatures();
+  hull_bounds_.push_back(std::make_unique<HullBounds>(HullVertexBounds(*hull)));
+  KeepHullBounds(hull.get(), hull_bounds_.back().get());
   return hull;
 }
 

@@ -18,6 +18,7 @@
 
 #include "core/geometry.h"
 #include "core/hand.h"
+#include "dynamics/bullet/separation.h"
 #include "dynamics/dynamics_options.h"
 
 namespace graspsim::internal {
@@ -50,12 +51,14 @@ class BulletShapes final : public EngineShapes {
   void BuildObject(const SceneGeometry& geometry);
   btCompoundShape* NewCompound();
   std::unique_ptr<btCollisionShape> MakeLeaf(const Shape& shape) const;
-  std::unique_ptr<btConvexHullShape> MakeHull(const std::vector<Vec3>& points) const;
+  // A hull of `points` with its vertex box kept with it (separation.h's HullBoundsOf).
+  std::unique_ptr<btConvexHullShape> MakeHull(const std::vector<Vec3>& points);
 
   double margin_;
   bool polyhedral_;
   std::vector<std::unique_ptr<btCollisionShape>> leaves_;
   std::vector<std::unique_ptr<btCompoundShape>> compounds_;
+  std::vector<std::unique_ptr<HullBounds>> hull_bounds_;  // one per hull, its user pointer
   std::vector<BulletBody> link_bodies_;  // Hand order
   BulletBody object_body_;
   std::unique_ptr<btStaticPlaneShape> table_shape_;

@@ -11,6 +11,7 @@
 
 #include "core/scene.h"
 #include "dynamics/bullet/bullet_math.h"
+#include "dynamics/bullet/separation.h"
 
 namespace graspsim::internal {
 namespace {
@@ -75,35 +76,41 @@ class PretestAlgorithm final : public btCollisionAlgorithm {
 
  private:
   // Whether the pair's cores lie farther apart than twice the margins plus `threshold`. A pair
-  // algorithm always sees the same two shapes, so the hulls' vertex boxes are computed once.
+  // algorithm always sees the same two shapes; a hull's vertex box is the one BulletShapes keeps
+  // with it (HullBoundsOf), else computed here once.
   bool Apart(const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1, double threshold) {
     const btCollisionShape* s0 = w0->getCollisionShape();
     const btCollisionShape* s1 = w1->getCollisionShape();
     const double gap = 2 * (s0->getMargin() + s1->getMargin()) + threshold;
     const bool box0 = s0->getShapeType() == BOX_SHAPE_PROXYTYPE, box1 = s1->getShapeType() == BOX_SHAPE_PROXYTYPE;
+    if (!bounds_set_) {
+      bounds_set_ = true;
+      for (int k = 0; k < 2; ++k) {
+        const btCollisionShape* s = k == 0 ? s0 : s1;
+        if (s->getShapeType() != CONVEX_HULL_SHAPE_PROXYTYPE) continue;
+        bounds_[k] = HullBoundsOf(*static_cast<const btConvexHullShape*>(s));
+        if (!bounds_[k]) {
+          own_bounds_[k] = std::make_unique<HullBounds>(HullVertexBounds(*static_cast<const btConvexHullShape*>(s)));
+          bounds_[k] = own_bounds_[k].get();
+        }
+      }
+    }
     if (box0 || box1) {
       const btCollisionObjectWrapper* bw = box0 ? w0 : w1;
       const btCollisionObjectWrapper* hw = box0 ? w1 : w0;
-      const auto* hull = static_cast<const btConvexHullShape*>(hw->getCollisionShape());
-      if (!bounds_valid_) bounds_[0] = HullVertexBounds(*hull);
-      bounds_valid_ = true;
-      return BoxHullCoresApart(*static_cast<const btBoxShape*>(bw->getCollisionShape()), bw->getWorldTransform(), *hull,
-                               hw->getWorldTransform(), gap, &bounds_[0]);
+      return BoxHullCoresApart(*static_cast<const btBoxShape*>(bw->getCollisionShape()), bw->getWorldTransform(),
+                               *static_cast<const btConvexHullShape*>(hw->getCollisionShape()), hw->getWorldTransform(),
+                               gap, bounds_[box0 ? 1 : 0]);
     }
-    const auto* h0 = static_cast<const btConvexHullShape*>(s0);
-    const auto* h1 = static_cast<const btConvexHullShape*>(s1);
-    if (!bounds_valid_) {
-      bounds_[0] = HullVertexBounds(*h0);
-      bounds_[1] = HullVertexBounds(*h1);
-      bounds_valid_ = true;
-    }
-    return HullsCoresApart(*h0, w0->getWorldTransform(), bounds_[0], *h1, w1->getWorldTransform(), bounds_[1], gap);
+    return HullsCoresApart(*static_cast<const btConvexHullShape*>(s0), w0->getWorldTransform(), *bounds_[0],
+                           *static_cast<const btConvexHullShape*>(s1), w1->getWorldTransform(), *bounds_[1], gap);
   }
 
   btCollisionAlgorithm* inner_;
   btManifoldArray own_;  // the inner algorithm's own manifold, reused between steps
-  HullBounds bounds_[2]; // the hulls' vertex boxes, from the pair's second step on
-  bool bounds_valid_{false};
+  const HullBounds* bounds_[2]{nullptr, nullptr};  // the hulls' vertex boxes (null for a box)
+  std::unique_ptr<HullBounds> own_bounds_[2];      // those not kept with their shape
+  bool bounds_set_{false};
 };
 
 // Makes Bullet's own algorithm for the pair and puts the test in front of it.
@@ -123,114 +130,6 @@ class PretestCreateFunc final : public btCollisionAlgorithmCreateFunc {
 };
 
 }  // namespace
-
-namespace {
-
-// The box of the hull's (scaled) vertices mapped by `to`: lowest and highest coordinates.
-void VertexBox(const btConvexHullShape& hull, const btTransform& to, btVector3* lo, btVector3* hi) {
-  *lo = btVector3(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT);
-  *hi = -*lo;
-  for (int i = 0; i < hull.getNumPoints(); ++i) {
-    const btVector3 v = to(hull.getUnscaledPoints()[i] * hull.getLocalScaling());
-    lo->setMin(v);
-    hi->setMax(v);
-  }
-}
-
-}  // namespace
-
-HullBounds HullVertexBounds(const btConvexHullShape& hull) {
-  btVector3 lo, hi;
-  VertexBox(hull, btTransform::getIdentity(), &lo, &hi);
-  return {0.5 * (lo + hi), 0.5 * (hi - lo)};
-}
-
-bool BoxHullCoresApart(const btBoxShape& box, const btTransform& box_world, const btConvexHullShape& hull,
-                       const btTransform& hull_world, double gap, const HullBounds* bounds) {
-  constexpr double kPlaneTolerance = 1e-9;  // m, the hull's face planes against its vertices
-  const btVector3 half = box.getHalfExtentsWithoutMargin();
-  const btTransform hull_in_box = box_world.inverseTimes(hull_world);
-  if (bounds) {
-    // The hull lies in its vertex box: the two boxes' face axes (six) bound the distance too.
-    const btMatrix3x3& r = hull_in_box.getBasis();  // hull axes in the box frame (columns)
-    const btVector3 t = hull_in_box(bounds->center);  // the vertex box's centre, box frame
-    btMatrix3x3 a;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) a[i][j] = std::abs(r[i][j]);
-    for (int k = 0; k < 3; ++k)
-      if (std::abs(t[k]) - half[k] - a[k].dot(bounds->half) > gap) return true;
-    const btVector3 u = t * r;  // the same centre offset along the hull's axes (r^T t)
-    for (int j = 0; j < 3; ++j)
-      if (std::abs(u[j]) - bounds->half[j] - (a[0][j] * half[0] + a[1][j] * half[1] + a[2][j] * half[2]) > gap)
-        return true;
-  }
-  const btVector3& scale = hull.getLocalScaling();
-  btVector3 lo, hi;
-  VertexBox(hull, hull_in_box, &lo, &hi);
-  for (int k = 0; k < 3; ++k)
-    if (lo[k] - half[k] > gap || -half[k] - hi[k] > gap) return true;
-  const btConvexPolyhedron* poly = hull.getConvexPolyhedron();
-  if (!poly || scale != btVector3(1, 1, 1)) return false;
-  // Face f: n.x + d <= 0 on the hull (n outward, unit); the box core's lowest point along n.
-  const btTransform box_in_hull = hull_in_box.inverse();
-  const btMatrix3x3& r = box_in_hull.getBasis();
-  for (int f = 0; f < poly->m_faces.size(); ++f) {
-    const btScalar* plane = poly->m_faces[f].m_plane;
-    const btVector3 n(plane[0], plane[1], plane[2]);
-    const double box_low = n.dot(box_in_hull.getOrigin()) - std::abs(n.dot(r.getColumn(0))) * half[0] -
-                           std::abs(n.dot(r.getColumn(1))) * half[1] - std::abs(n.dot(r.getColumn(2))) * half[2];
-    if (box_low + plane[3] > gap + kPlaneTolerance) return true;
-  }
-  return false;
-}
-
-namespace {
-
-// Two vertex boxes (OBB) apart by more than `gap` along one of their 15 separating axes.
-bool BoxesApart(const HullBounds& a, const btTransform& a_world, const HullBounds& b, const btTransform& b_world,
-                double gap) {
-  const btTransform b_in_a = a_world.inverseTimes(b_world);
-  const btMatrix3x3& r = b_in_a.getBasis();  // b's axes in a's frame (columns)
-  const btVector3 t = b_in_a(b.center) - a.center;
-  btMatrix3x3 m;  // |r|, with a small floor so that near-parallel edges give no false axis
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m[i][j] = std::abs(r[i][j]) + 1e-12;
-  for (int i = 0; i < 3; ++i)  // a's axes
-    if (std::abs(t[i]) - a.half[i] - m[i].dot(b.half) > gap) return true;
-  const btVector3 u = t * r;  // t along b's axes (r^T t)
-  for (int j = 0; j < 3; ++j)  // b's axes
-    if (std::abs(u[j]) - b.half[j] - (m[0][j] * a.half[0] + m[1][j] * a.half[1] + m[2][j] * a.half[2]) > gap)
-      return true;
-  for (int i = 0; i < 3; ++i) {  // a_i x b_j, of length sqrt(1 - r_ij^2)
-    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-    for (int j = 0; j < 3; ++j) {
-      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-      const double length = std::sqrt(std::max(0.0, 1.0 - r[i][j] * r[i][j]));
-      if (length < 1e-6) continue;
-      const double ra = a.half[i1] * m[i2][j] + a.half[i2] * m[i1][j];
-      const double rb = b.half[j1] * m[i][j2] + b.half[j2] * m[i][j1];
-      if (std::abs(t[i2] * r[i1][j] - t[i1] * r[i2][j]) - ra - rb > gap * length) return true;
-    }
-  }
-  return false;
-}
-
-}  // namespace
-
-bool HullsCoresApart(const btConvexHullShape& a, const btTransform& a_world, const HullBounds& a_box,
-                     const btConvexHullShape& b, const btTransform& b_world, const HullBounds& b_box, double gap) {
-  if (BoxesApart(a_box, a_world, b_box, b_world, gap)) return true;
-  // Each hull's vertices against the other's vertex box, along that box's axes.
-  auto vertices_apart = [gap](const btConvexHullShape& h, const btTransform& h_world, const HullBounds& box,
-                              const btTransform& box_world) {
-    btVector3 lo, hi;
-    VertexBox(h, box_world.inverseTimes(h_world), &lo, &hi);
-    for (int k = 0; k < 3; ++k)
-      if (lo[k] - (box.center[k] + box.half[k]) > gap || (box.center[k] - box.half[k]) - hi[k] > gap) return true;
-    return false;
-  };
-  return vertices_apart(b, b_world, a_box, a_world) || vertices_apart(a, a_world, b_box, b_world);
-}
 
 BulletWorld::BulletWorld(const SceneGeometry& geometry, const BulletShapes& shapes, const DynamicsOptions& options,
                          btDefaultCollisionConfiguration* config, const Pose& palm_in_object,

@@ -41,28 +41,6 @@ namespace graspsim::internal {
 
 constexpr double kMinMass = 1e-4;  // kg, floor for massless links (Featherstone needs mass)
 
-// A hull's vertex box in the hull's frame (centre, half extents).
-struct HullBounds {
-  btVector3 center{0, 0, 0};
-  btVector3 half{0, 0, 0};
-};
-HullBounds HullVertexBounds(const btConvexHullShape& hull);
-
-// True when the margin-free cores of `box` (its half extents less the margin) and `hull` (its
-// vertices) lie farther apart than `gap` (m) along one of the box's axes or one of the hull's face
-// normals (when it has polyhedral features), or, given the hull's vertex box `bounds`, along one
-// of that box's axes: each a lower bound of their distance, so never true for shapes closer than
-// `gap`. The test DynamicsOptions::separation_pretest puts before Bullet's GJK.
-bool BoxHullCoresApart(const btBoxShape& box, const btTransform& box_world, const btConvexHullShape& hull,
-                       const btTransform& hull_world, double gap, const HullBounds* bounds = nullptr);
-
-// True when the cores of two hulls (their vertices) lie farther apart than `gap` (m) along one of
-// the 15 axes of their vertex boxes `a_box`, `b_box` (HullVertexBounds: each box's 3 axes and
-// their 9 cross products), or when one hull's vertices lie beyond the other's vertex box along
-// one of that box's axes: lower bounds of their distance, never true for hulls closer than `gap`.
-bool HullsCoresApart(const btConvexHullShape& a, const btTransform& a_world, const HullBounds& a_box,
-                     const btConvexHullShape& b, const btTransform& b_world, const HullBounds& b_box, double gap);
-
 class BulletWorld final : public EngineWorld {
  public:
   // The hand with its palm at `palm_in_object` and joints at `q`, the object at its scene pose;

@@ -1,10 +1,11 @@
 // The box-hull and hull-hull separation pretests before Bullet's GJK
 // (DynamicsOptions::separation_pretest): the bounds by hand, and runs with and without them that
 // must agree bit for bit.
-#include "dynamics/bullet/bullet_world.h"
+#include "dynamics/bullet/separation.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -70,7 +71,7 @@ TEST(CollisionPretestTest, HullFaceNormalBoundsTheDistance) {
   // the same 6.565 and 2.565 mm, without polyhedral features.
   const auto far = MakeCube(0.020, false), near = MakeCube(0.016, false);
   const internal::HullBounds far_box = internal::HullVertexBounds(*far), near_box = internal::HullVertexBounds(*near);
-  EXPECT_NEAR(far_box.center.x(), 0.030, 1e-15);
+  EXPECT_NEAR(far_box.frame.getOrigin().x(), 0.030, 1e-15);
   EXPECT_NEAR(far_box.half.x(), 0.010, 1e-15);
   EXPECT_TRUE(BoxHullCoresApart(box, turned, *far, id, 0.003, &far_box));
   EXPECT_FALSE(BoxHullCoresApart(box, turned, *near, id, 0.003, &near_box));
@@ -109,6 +110,35 @@ TEST(CollisionPretestTest, HullPairBoundsTheDistance) {
     EXPECT_FALSE(HullsCoresApart(*u, u_pose, ub, *w, w_pose, wb, g + 1e-6)) << g;
     EXPECT_TRUE(HullsCoresApart(*w, w_pose, wb, *u, u_pose, ub, g - 1e-6)) << g;
   }
+}
+
+// A 40 x 10 x 2 mm slab turned 30 deg about z in its hull's frame: the hull frame's box is
+// 39.6 x 28.7 x 2 mm, the fitted box the slab itself, from the principal axes and, with
+// polyhedral features, from a face normal; the vertex box of an axis-aligned cube stays the cube.
+TEST(CollisionPretestTest, VertexBoundsFitTurnedHulls) {
+  for (bool features : {false, true}) {
+    const btTransform turn(btQuaternion(btVector3(0, 0, 1), M_PI / 6), btVector3(0.005, 0, 0));
+    btConvexHullShape slab;
+    for (int i = 0; i < 8; ++i)
+      slab.addPoint(turn(btVector3((i & 1) ? 0.02 : -0.02, (i & 2) ? 0.005 : -0.005, (i & 4) ? 0.001 : -0.001)), false);
+    slab.recalcLocalAabb();
+    if (features) slab.initializePolyhedralFeatures();
+    const internal::HullBounds b = HullVertexBounds(slab);
+    btVector3 half = b.half;
+    std::sort(&half[0], &half[0] + 3);
+    EXPECT_NEAR(half[0], 0.001, 1e-9) << features;
+    EXPECT_NEAR(half[1], 0.005, 1e-9) << features;
+    EXPECT_NEAR(half[2], 0.020, 1e-9) << features;
+    EXPECT_NEAR((b.frame.getOrigin() - btVector3(0.005, 0, 0)).length(), 0.0, 1e-9) << features;
+    // Every vertex inside the box.
+    for (int i = 0; i < slab.getNumPoints(); ++i) {
+      const btVector3 v = b.frame.inverse()(slab.getUnscaledPoints()[i]);
+      for (int k = 0; k < 3; ++k) EXPECT_LE(std::abs(v[k]), b.half[k] + 1e-12);
+    }
+  }
+  const internal::HullBounds cube = HullVertexBounds(*MakeCube(0.0, true));
+  EXPECT_EQ(cube.frame.getBasis(), btMatrix3x3::getIdentity());
+  EXPECT_NEAR(cube.half.x(), 0.01, 1e-15);
 }
 
 // The pretest skips only GJK calls that cannot report a contact, so the runs are identical: the
