@@ -153,8 +153,9 @@ struct DynamicsOptions {
   // touching) but gives the solver no rows; infinity (Bullet's default): every point of the
   // manifold, out to the contact breaking threshold.
   double contact_processing_threshold{1e-4};
-  // Bullet only: box-hull pairs that a separating axis proves farther apart than Bullet would
-  // report a contact skip its GJK for the step; the contacts, and so the run, are the same.
+  // Box-hull and hull-hull pairs (Bullet), box-mesh and mesh-mesh geom pairs (MuJoCo) that a
+  // separating axis proves farther apart than the engine would report a contact skip its narrow
+  // phase for the step; the contacts, and so the run, are the same.
   bool separation_pretest{true};
   // Bullet only: the shapes (dynamics/bullet/bullet_shapes.h, built once per scene and setting).
   double dynamics_margin{0.0005};    // m, Bullet collision margin of every dynamics shape

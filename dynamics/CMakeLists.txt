@@ -1,5 +1,6 @@
 # The engine-neutral protocol here, each engine's adapter in its own folder (bullet/, mujoco/).
-file(GLOB DYN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc ${CMAKE_CURRENT_SOURCE_DIR}/bullet/*.cc
+file(GLOB DYN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc ${CMAKE_CURRENT_SOURCE_DIR}/internal/*.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/bullet/*.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/mujoco/*.cc)
 add_library(dynamics ${DYN_SOURCES})
 target_link_libraries(dynamics PUBLIC core PRIVATE PkgConfig::BULLET mujoco::mujoco)

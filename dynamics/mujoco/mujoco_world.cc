@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "core/principal_frame.h"
+#include "dynamics/mujoco/mujoco_pretest.h"
 
 namespace graspsim::internal {
 namespace {
@@ -212,6 +213,7 @@ MujocoModel::MujocoModel(const SceneGeometry& geometry, const DynamicsOptions& o
     joint_qpos_.push_back(model_->jnt_qposadr[id]);
     joint_dof_.push_back(model_->jnt_dofadr[id]);
   }
+  if (options.separation_pretest) pretest_ = std::make_unique<MujocoPretest>(model_);
   object_body_ = mj_name2id(model_, mjOBJ_BODY, "object");
   object_qpos_ = model_->jnt_qposadr[mj_name2id(model_, mjOBJ_JOINT, "object")];
   table_geom_ = mj_name2id(model_, mjOBJ_GEOM, "table");
@@ -253,6 +255,7 @@ MujocoWorld::MujocoWorld(MujocoModel* model, const Pose& palm_in_object, const V
   data_ = m_.data_;
   mj_resetData(m, data_);
   for (size_t j = 0; j < m_.joint_qpos_.size(); ++j) data_->qpos[m_.joint_qpos_[j]] = q[j];
+  const MujocoPretest::Scope pretest(m_.pretest_.get());
   mj_step1(m, data_);
 }
 
@@ -295,6 +298,7 @@ void MujocoWorld::ApplyObjectWrench(const Vec3& force, const Vec3& torque) {
 }
 
 bool MujocoWorld::Step() {
+  const MujocoPretest::Scope pretest(m_.pretest_.get());
   if (stale_) mj_step1(model_, data_);
   stale_ = false;
   mj_step2(model_, data_);

@@ -35,11 +35,13 @@ struct mjData_;
 
 namespace graspsim::internal {
 
+class MujocoPretest;  // mujoco_pretest.h
+
 class MujocoModel {
  public:
   // Throws std::runtime_error when MuJoCo rejects the generated model.
   MujocoModel(const SceneGeometry& geometry, const DynamicsOptions& options);
-  ~MujocoModel();
+  ~MujocoModel();  // out of line: MujocoPretest is complete there
   MujocoModel(const MujocoModel&) = delete;
   MujocoModel& operator=(const MujocoModel&) = delete;
 
@@ -54,6 +56,7 @@ class MujocoModel {
   std::string xml_;
   mjModel_* model_{nullptr};
   mjData_* data_{nullptr};       // the one run's data, reset by every world
+  std::unique_ptr<MujocoPretest> pretest_;  // DynamicsOptions::separation_pretest, else null
   std::vector<int> link_body_;   // Hand link -> MuJoCo body id
   std::vector<int> joint_qpos_;  // Hand joint -> qpos address
   std::vector<int> joint_dof_;   // Hand joint -> dof address

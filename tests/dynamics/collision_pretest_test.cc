@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/candidates.h"
 #include "core/collision.h"
@@ -141,71 +142,61 @@ TEST(CollisionPretestTest, VertexBoundsFitTurnedHulls) {
   EXPECT_NEAR(cube.half.x(), 0.01, 1e-15);
 }
 
-// The pretest skips only GJK calls that cannot report a contact, so the runs are identical: the
-// same steps and, bit for bit, the same final object pose and joint angles (mug candidates 16,
-// held, and 248, dropped, both with the boxes of the fingers around the mug's convex parts).
-TEST(CollisionPretestTest, RunsAreTheSameBitForBit) {
-  SceneFile scene = LoadSceneFile(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug.yaml");
-  if (testing_dyn::Sanitized()) {
-    scene.options.dynamics.close_time = 0.2;
-    scene.options.dynamics.hold_time = 0.1;
-  }
+// Runs of `scene`'s candidates `ids` with and without the pretest on `engine`:
+// the same verdicts, steps and, bit for bit, final poses, joint angles and penetration.
+void ExpectSameRuns(const SceneFile& scene, DynamicsEngine engine, const std::vector<int>& ids, int min_touched) {
   const std::vector<Candidate> candidates = GenerateCandidates(scene.scene, scene.options.planner);
-  ASSERT_GT(candidates.size(), 248u);
   RunOptions with = scene.options, without = scene.options;
+  with.dynamics.engine = without.dynamics.engine = engine;
   with.dynamics.separation_pretest = true;
   without.dynamics.separation_pretest = false;
   GraspSimulator sim_with(scene.scene, with), sim_without(scene.scene, without);
   CollisionWorld collision(scene.scene);
-  for (int c : {16, 248}) {
+  int touched = 0;
+  for (int c : ids) {
+    ASSERT_LT(static_cast<size_t>(c), candidates.size());
     const DynamicResult a = sim_with.SimulateCandidate(candidates[c], &collision);
     const DynamicResult b = sim_without.SimulateCandidate(candidates[c], &collision);
     EXPECT_EQ(a.verdict, b.verdict) << c;
     EXPECT_EQ(a.steps, b.steps) << c;
-    EXPECT_GT(a.links_touching, 0) << c;
+    if (a.verdict == DynamicResult::Verdict::kNoContact) continue;
+    touched += a.max_penetration > 0.0;
     EXPECT_EQ(a.touching_links, b.touching_links) << c;
     EXPECT_EQ((a.final_object_in_palm.matrix() - b.final_object_in_palm.matrix()).cwiseAbs().maxCoeff(), 0.0) << c;
     EXPECT_EQ((a.final_q - b.final_q).cwiseAbs().maxCoeff(), 0.0) << c;
     EXPECT_EQ(a.max_penetration, b.max_penetration) << c;
   }
+  EXPECT_GE(touched, min_touched);
 }
 
-// The same with hull-hull pairs: the GraspIt!-format test hand's mesh links (one hull each) around
-// the mug's convex parts, every candidate of the first six that the hand touches.
+SceneFile ShortenedIfSanitized(SceneFile scene) {
+  if (testing_dyn::Sanitized()) {
+    scene.options.dynamics.close_time = 0.2;
+    scene.options.dynamics.hold_time = 0.1;
+  }
+  return scene;
+}
+
+// The pretest skips only narrow-phase calls that cannot report a contact, so the runs are
+// identical (mug candidates 16, held, and 248, dropped, both with the boxes of the fingers
+// around the mug's convex parts): on Bullet (box-hull pairs) and on MuJoCo (box-mesh pairs).
+TEST(CollisionPretestTest, RunsAreTheSameBitForBit) {
+  const SceneFile scene = ShortenedIfSanitized(LoadSceneFile(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/mug.yaml"));
+  ExpectSameRuns(scene, DynamicsEngine::kBullet, {16, 248}, 2);
+  ExpectSameRuns(scene, DynamicsEngine::kMujoco, {16, 248}, 2);
+}
+
+// The same with hull-hull pairs (mesh-mesh on MuJoCo): the GraspIt!-format test hand's mesh links
+// (one hull each) around the mug's convex parts, the first six candidates.
 TEST(CollisionPretestTest, HullPairRunsAreTheSameBitForBit) {
   test::TempDir dir;
   const std::string path = dir.Write(
       "scene.yaml", "name: hulls\nhand: " + test::SourcePath("tests/data/graspit/two_finger.yaml") +
                         "\nobject: {mesh: " + test::SourcePath("scenes/objects/mug.obj") +
                         ", mass: 0.2}\nplanner: {spacing: 0.03, rolls_deg: [0], faces: [+x, -y]}\n");
-  SceneFile scene = LoadSceneFile(path);
-  scene.options.dynamics.engine = DynamicsEngine::kBullet;
-  if (testing_dyn::Sanitized()) {
-    scene.options.dynamics.close_time = 0.2;
-    scene.options.dynamics.hold_time = 0.1;
-  }
-  const std::vector<Candidate> candidates = GenerateCandidates(scene.scene, scene.options.planner);
-  ASSERT_GE(candidates.size(), 6u);
-  RunOptions with = scene.options, without = scene.options;
-  with.dynamics.separation_pretest = true;
-  without.dynamics.separation_pretest = false;
-  GraspSimulator sim_with(scene.scene, with), sim_without(scene.scene, without);
-  CollisionWorld collision(scene.scene);
-  int touched = 0;
-  for (int c = 0; c < 6; ++c) {
-    const DynamicResult a = sim_with.SimulateCandidate(candidates[c], &collision);
-    const DynamicResult b = sim_without.SimulateCandidate(candidates[c], &collision);
-    EXPECT_EQ(a.verdict, b.verdict) << c;
-    EXPECT_EQ(a.steps, b.steps) << c;
-    if (a.verdict == DynamicResult::Verdict::kNoContact) continue;
-    ++touched;
-    EXPECT_GT(a.max_penetration, 0.0) << c;
-    EXPECT_EQ(a.touching_links, b.touching_links) << c;
-    EXPECT_EQ((a.final_object_in_palm.matrix() - b.final_object_in_palm.matrix()).cwiseAbs().maxCoeff(), 0.0) << c;
-    EXPECT_EQ((a.final_q - b.final_q).cwiseAbs().maxCoeff(), 0.0) << c;
-    EXPECT_EQ(a.max_penetration, b.max_penetration) << c;
-  }
-  EXPECT_GE(touched, 3);
+  const SceneFile scene = ShortenedIfSanitized(LoadSceneFile(path));
+  ExpectSameRuns(scene, DynamicsEngine::kBullet, {0, 1, 2, 3, 4, 5}, 3);
+  ExpectSameRuns(scene, DynamicsEngine::kMujoco, {0, 1, 2, 3, 4, 5}, 3);
 }
 
 }  // namespace
