@@ -56,6 +56,8 @@ find_library(HACD_LIBRARY NAMES HACD-float64 REQUIRED)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 # three.js r111 (libjs-three): the report's 3D viewer, copied next to report.html (report/).
 find_path(THREE_JS_DIR three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)
+# Chart.js 3 (libjs-chart.js): the report's charts, copied next to report.html and sweep.html (report/).
+find_path(CHART_JS_DIR chart.min.js PATHS /usr/share/javascript/chart.js NO_DEFAULT_PATH REQUIRED)
 
 # The Python module (python/; Debian's python3-dev, python3-numpy, pybind11-dev). Not built under
 # the sanitizers: an ASan runtime cannot be brought into a python3 process by its dlopen of an

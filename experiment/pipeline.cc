@@ -55,13 +55,32 @@ void SimulateAll(const Scene& scene, const RunOptions& run, const std::shared_pt
     std::unique_ptr<GraspSimulator>& sim = simulators.local();
     if (!sim) sim = std::make_unique<GraspSimulator>(scene, geometry, run);
     CandidateRecord& r = (*records)[which[k]];
-    // The top grasps' runs are kept for the report's replay; a recorded run is the same run.
-    const bool record = options.record_hz > 0.0 && r.rank > 0;
+    // The runs are kept for the report's replay (those of the top grasps and of the misses, which
+    // are known only once the variants are scored: KeepReplays drops the others' samples); a
+    // recorded run is the same run.
+    const bool record = options.record_hz > 0.0;
     r.dyn = record ? sim->Record(r.placement, actuation, options.record_hz) : sim->Simulate(r.placement, actuation);
     r.has_dynamics = true;
     progress.Tick();
   });
   progress.Done();
+}
+
+// The recorded runs the report replays: the top grasps' and the misses' of MissesScore (the same
+// misses its pages list); the others' samples are dropped.
+void KeepReplays(SceneRun* run) {
+  std::vector<bool> keep(run->records.size(), false);
+  for (int i : run->top) keep[i] = true;
+  if (const VariantScore* misses = MissesScore(*run)) {
+    for (const VerdictMiss& m : misses->stable_dropped) keep[m.record] = true;
+    for (const VerdictMiss& m : misses->unstable_held) keep[m.record] = true;
+  }
+  for (size_t i = 0; i < run->records.size(); ++i) {
+    if (keep[i]) continue;
+    DynamicResult& d = run->records[i].dyn;
+    std::vector<DynamicSample>().swap(d.samples);
+    for (DynamicResult& e : d.engines) std::vector<DynamicSample>().swap(e.samples);
+  }
 }
 
 }  // namespace
@@ -194,6 +213,7 @@ SceneRun RunScene(const Scene& scene, const RunOptions& run_options, const Pipel
   }
   if (options.variants && options.dynamics == PipelineOptions::DynamicsMode::kAll)
     run.variants = ScoreVariants(scene, run_options, geometry, run.records);
+  if (options.record_hz > 0.0) KeepReplays(&run);
   return run;
 }
 

@@ -31,9 +31,10 @@ struct PipelineOptions {
                                               // the bounding box's candidates, their ids kept
   std::string poses_source;                   // where they came from ("--pose", a pose list's path)
   bool size_limit{true};                      // refuse a scene beyond experiment/size_check.h's bounds
-  double record_hz{0.0};                      // > 0: the top grasps' dynamic runs are recorded at this
-                                              // rate (GraspSimulator::Record, DynamicResult::samples;
-                                              // each engine's with engine both), the others not
+  double record_hz{0.0};                      // > 0: the dynamic runs are recorded at this rate
+                                              // (GraspSimulator::Record, DynamicResult::samples; each
+                                              // engine's with engine both) and those of the top grasps
+                                              // and of the misses (MissesScore) kept, the others not
 };
 
 template <>

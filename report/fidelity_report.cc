@@ -1,5 +1,6 @@
 #include "report/fidelity_report.h"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -7,6 +8,7 @@
 
 #include "experiment/ground_truth.h"
 #include "report/ground_truth_text.h"
+#include "report/charts.h"
 #include "report/held_bins.h"
 #include "report/html_escape.h"
 #include "report/text_format.h"
@@ -296,6 +298,62 @@ Rows AllMissRows(const std::vector<const SceneRun*>& runs) {
   return rows;
 }
 
+// A ratio as a chart's value: NaN (no value) when the denominator is 0.
+double Ratio(int part, int whole) { return whole > 0 ? static_cast<double>(part) / whole : std::nan(""); }
+
+// Precision and recall of each variant over all runs (the scores table's "all" rows, or the one
+// run's), with the counts behind each on hover.
+std::string PrecisionRecallChart(const std::vector<const SceneRun*>& runs, const std::string& label) {
+  ChartSpec chart;
+  chart.title = "Precision and recall per model variant (" + label + (runs.size() > 1 ? ", all objects)" : ")");
+  chart.x_title = "variant";
+  chart.y_max = 1.0;
+  ChartSeries precision{"precision", {}, {}}, recall{"recall", {}, {}};
+  for (size_t v = 0; v < ModelVariants().size(); ++v) {
+    const ConfusionMatrix c = TotalScore(runs, v).confusion;
+    chart.labels.push_back(ModelVariants()[v].name);
+    precision.values.push_back(Ratio(c.stable_held, c.stable_held + c.stable_dropped));
+    precision.notes.push_back(std::to_string(c.stable_held) + " of " + std::to_string(c.stable_held + c.stable_dropped) +
+                              " stable held");
+    recall.values.push_back(Ratio(c.stable_held, c.stable_held + c.unstable_held));
+    recall.notes.push_back(std::to_string(c.stable_held) + " of " + std::to_string(c.stable_held + c.unstable_held) +
+                           " held stable");
+  }
+  chart.series = {precision, recall};
+  return "<div class=\"chart\">" + ChartHtml(chart) + "</div>\n";
+}
+
+// The firmness curve as two line charts (precision, recall against the firmness threshold), a
+// line per variant.
+std::string FirmnessCharts(const std::vector<const SceneRun*>& runs) {
+  ChartSpec precision, recall;
+  precision.type = recall.type = "line";
+  precision.title = "Precision against the firmness threshold";
+  recall.title = "Recall against the firmness threshold";
+  precision.x_title = recall.x_title = "holds firmer than (share of the held limits)";
+  precision.y_max = recall.y_max = 1.0;
+  for (double t : FirmnessThresholds()) {
+    std::ostringstream label;
+    label << t;
+    precision.labels.push_back(label.str());
+  }
+  recall.labels = precision.labels;
+  for (size_t v = 0; v < ModelVariants().size(); ++v) {
+    const VariantScore t = TotalScore(runs, v);
+    ChartSeries p{t.name, {}, {}}, r{t.name, {}, {}};
+    for (const ConfusionMatrix& c : t.firmness) {
+      p.values.push_back(Ratio(c.stable_held, c.stable_held + c.stable_dropped));
+      p.notes.push_back(std::to_string(c.stable_held) + "/" + std::to_string(c.stable_held + c.stable_dropped));
+      r.values.push_back(Ratio(c.stable_held, c.stable_held + c.unstable_held));
+      r.notes.push_back(std::to_string(c.stable_held) + "/" + std::to_string(c.stable_held + c.unstable_held));
+    }
+    precision.series.push_back(std::move(p));
+    recall.series.push_back(std::move(r));
+  }
+  return "<div class=\"charts\"><div class=\"chart\">" + ChartHtml(precision) + "</div><div class=\"chart\">" +
+         ChartHtml(recall) + "</div></div>\n";
+}
+
 }  // namespace
 
 std::string FidelityMarkdown(const std::vector<const SceneRun*>& runs) {
@@ -351,18 +409,19 @@ std::string FidelityHtml(const std::vector<const SceneRun*>& runs) {
   const VariantScore lead = TotalScore(runs, 0);
   const std::string label = GroundTruthLabel(lead.engine);
   s << "</ul>\n<p>" << HtmlEscape("Held: " + GroundTruthPhrase(runs) + ".") << "</p>\n<h3>"
-    << HtmlEscape(ScoresHeading(lead)) << "</h3>\n" << HtmlTable(ScoreColumns(label), ScoreRows(runs)) << "<p>"
-    << HtmlEscape(Legend(lead)) << "</p>\n";
+    << HtmlEscape(ScoresHeading(lead)) << "</h3>\n" << PrecisionRecallChart(runs, label)
+    << HtmlTable(ScoreColumns(label), ScoreRows(runs)) << "<p>" << HtmlEscape(Legend(lead)) << "</p>\n";
   if (lead.both_engines)
     s << "<p>" << HtmlEscape(UncertainList(runs)) << "</p>\n<h3>Against each engine alone (uncertain candidates "
       << "included)</h3>\n" << HtmlTable(kEngineColumns, ScoreRows(runs, EngineCells));
   s << "<h3>Firmness curve, against " << HtmlEscape(Against(lead.engine)) << "</h3>\n<p>" << HtmlEscape(kFirmnessLegend)
-    << "</p>\n" << HtmlTable(FirmnessColumns(), FirmnessRows(runs));
+    << "</p>\n" << FirmnessCharts(runs) << HtmlTable(FirmnessColumns(), FirmnessRows(runs));
   const std::vector<HeldChart> charts = HeldCharts(runs);
   if (!charts.empty()) {
-    s << "<h3>Held fraction against the continuous figures</h3>\n<p>" << HtmlEscape(kChartsLegend) << "</p>\n<p>";
-    for (const HeldChart& c : charts) s << HeldBinsSvg(c.variant, c.figure, c.bins);
-    s << "</p>\n";
+    s << "<h3>Held fraction against the continuous figures</h3>\n<p>" << HtmlEscape(kChartsLegend)
+      << "</p>\n<div class=\"charts\">";
+    for (const HeldChart& c : charts) s << HeldBinsHtml(c.variant, c.figure, c.bins);
+    s << "</div>\n";
   }
   s << "<h3>Where the " << MissesVariant() << " variant misses</h3>\n<p>" << HtmlEscape(kMissesLegend) << "</p>\n"
     << HtmlTable(kMissColumns, AllMissRows(runs));

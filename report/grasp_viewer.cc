@@ -7,36 +7,42 @@
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
 #include "render/gltf.h"
 #include "report/grasp_gltf.h"
+#include "report/html_escape.h"
+#include "experiment/fidelity.h"
 
 namespace graspsim {
 namespace {
 
 // Debian's libjs-three (found by CMake): the library and the two example scripts the viewer uses,
 // as non-module scripts (examples/js/) that extend the global THREE, so they run from file://.
-const char* const kThreeFiles[][2] = {
+// Debian's libjs-chart.js (Chart.js 3, its UMD build that sets the global Chart): the charts.
+const char* const kLibraryFiles[][2] = {
     {"three.min.js", GRASPSIM_THREE_JS_DIR "/three.min.js"},
     {"GLTFLoader.js", GRASPSIM_THREE_JS_DIR "/examples/js/loaders/GLTFLoader.js"},
     {"OrbitControls.js", GRASPSIM_THREE_JS_DIR "/examples/js/controls/OrbitControls.js"},
+    {"chart.min.js", GRASPSIM_CHART_JS_DIR "/chart.min.js"},
 };
 
-// The page's script: loads the object and the grasps from grasps.js, shows one grasp at a time
-// (its static posture, or its recorded dynamic runs on the play bar), and reports its first frame
-// (or the first error) in #viewer-status. With the URL's fragment #play-test it also plays the run
-// that moved the object most and writes what it saw into the status line's data-run-* attributes.
-const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps (report.html): three.js r111, no network.
+// The page's script: loads the object and the grasps (the top grasps, then the misses) from
+// grasps.js, or on the page over several objects each object's grasps.js as the object selector
+// names it; shows one grasp at a time (its static posture, or its recorded dynamic runs on the play
+// bar), and reports its first frame (or the first error) in #viewer-status. With the URL's fragment
+// #play-test[=dropped|=overlay] it also plays a run and writes what it saw into data-run-*.
+const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps and the misses (report.html): three.js r111, no network.
 (function () {
   'use strict';
   var status = document.getElementById('viewer-status');
-  var fail = window.GRASPSIM_FAIL;  // the page's error hook (GraspViewerHtml), set before any script
+  var fail = window.GRASPSIM_FAIL;  // the page's error hook (PageErrorHookHtml), set before any script
   function failed() { return status.getAttribute('data-state') === 'error'; }
-  var data = window.GRASPSIM_VIEWER;
-  if (!fail || !window.THREE || !THREE.GLTFLoader || !THREE.OrbitControls || !data) {
+  var objectSelect = document.getElementById('viewer-object');  // the page over several objects
+  if (!fail || !window.THREE || !THREE.GLTFLoader || !THREE.OrbitControls || (!objectSelect && !window.GRASPSIM_VIEWER)) {
     status.textContent = 'error: the viewer\'s scripts (viewer/*.js) did not load';
     status.setAttribute('data-state', 'error');
     return;
@@ -62,6 +68,7 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps (report.ht
   camera.add(key);  // lit the same way from any side, as the pictures
   scene.add(camera);
   var controls = new THREE.OrbitControls(camera, canvas);
+  var data = null, prefix = '';  // the object shown: its grasps.js, and its folder from this page
   var objectRoot = null, grasps = [], current = -1;
   var runs = [];  // per grasp: its recorded runs, each {info, root, mixer}, the first engine's first
   var mode = 'static', time = 0, playing = false, last = 0;
@@ -83,13 +90,16 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps (report.ht
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
   }
+  function roots() {
+    var all = [objectRoot].concat(grasps);
+    runs.forEach(function (list) { list.forEach(function (r) { all.push(r.root); }); });
+    return all;
+  }
   function applyToggles() {
     var boxes = document.querySelectorAll('#viewer-toggles input');
     for (var b = 0; b < boxes.length; ++b) {
       var name = boxes[b].getAttribute('data-node');
-      var roots = [objectRoot].concat(grasps);
-      runs.forEach(function (list) { list.forEach(function (r) { roots.push(r.root); }); });
-      roots.forEach(function (root) {
+      roots().forEach(function (root) {
         var node = root.getObjectByName(name);
         if (node) node.visible = boxes[b].checked;
       });
@@ -109,19 +119,22 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps (report.ht
     controls.target.copy(centre);
     controls.update();
   }
+  function fixed(v, digits) { return v === null ? '-' : v.toFixed(digits); }
   function figures(g) {
-    var rows = [
-      ['rank', '#' + g.rank],
+    var rows = g.kind === 'miss'
+        ? [['miss', g.miss + ' (the ' + g.variant + ' variant\'s verdict against the dynamic check)']]
+        : [['rank', '#' + g.rank]];
+    rows = rows.concat([
       ['candidate', g.candidate + ' (' + g.face + ', roll ' + g.roll_deg + ' deg)'],
-      ['quasistatic outcome', g.outcome],
-      ['quality |o| (N)', g.quality.toPrecision(3)],
-      ['epsilon', g.epsilon.toFixed(3)],
+      ['quasistatic outcome', g.outcome + (g.kind === 'miss' ? ' (' + g.variant + ')' : '')],
+      ['quality |o| (N)', g.quality === null ? '-' : g.quality.toPrecision(3)],
+      ['epsilon', fixed(g.epsilon, 3)],
       ['contacts', String(g.contacts)],
       ['links touching', String(g.links)],
       ['dynamic verdict', g.verdict],
-      ['moved over the hold', g.verdict === 'not run' ? '-' : g.moved_mm.toFixed(1) + ' mm, ' + g.rotation_deg.toFixed(1) + ' deg'],
-      ['file', '<a href="' + g.file + '">' + g.file + '</a>']
-    ];
+      ['moved over the hold', g.verdict === 'not run' ? '-' : fixed(g.moved_mm, 1) + ' mm, ' + fixed(g.rotation_deg, 1) + ' deg'],
+      ['file', '<a href="' + prefix + g.file + '">' + g.file + '</a>']
+    ]);
     document.getElementById('viewer-numbers').innerHTML = rows.map(function (r) {
       return '<tr><th>' + r[0] + '</th><td>' + r[1] + '</td></tr>';
     }).join('');
@@ -226,25 +239,6 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps (report.ht
     r.root.updateMatrixWorld(true);
     return r.root.getObjectByName('object').getWorldPosition(new THREE.Vector3());
   }
-  function playTest() {  // #play-test: the run that moved the object most, shown mid-run
-    var best = null;
-    runs.forEach(function (list, i) {
-      if (list.length === 0) return;
-      var r = list[0], start = objectAt(r, 0), moved = objectAt(r, r.info.duration).distanceTo(start);
-      if (!best || moved > best.moved) best = {grasp: i, moved: moved};
-    });
-    if (!best) { fail('#play-test: no grasp has a recorded run'); return; }
-    document.getElementById('viewer-grasp').value = String(best.grasp);
-    show(best.grasp);
-    setMode('run');
-    setTime(0.5 * duration());
-    var p = drawnPixels();
-    if (p.drawn === 0) { fail('the canvas is blank mid-run'); return; }
-    status.setAttribute('data-run-grasp', String(data.grasps[best.grasp].rank));
-    status.setAttribute('data-run-moved-mm', (1e3 * best.moved).toFixed(3));
-    status.setAttribute('data-run-time', time.toFixed(3));
-    status.setAttribute('data-run-pixels', String(p.drawn));
-  }
   function drawnPixels() {  // pixels of the drawing buffer that are not the white background
     var gl = renderer.getContext(), w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
     var px = new Uint8Array(w * h * 4);
@@ -253,16 +247,38 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps (report.ht
     for (var i = 0; i < px.length; i += 4) if (px[i] < 250 || px[i + 1] < 250 || px[i + 2] < 250) ++n;
     return {drawn: n, total: w * h};
   }
-
-  var files = [data.object].concat(data.grasps.map(function (g) { return g.data; }));
-  data.grasps.forEach(function (g) { g.runs.forEach(function (r) { files.push(r.data); }); });
-  Promise.all(files.map(parse))
-    .then(function (gltfs) {
+  function dispose(root) {
+    scene.remove(root);
+    root.traverse(function (o) {
+      if (o.geometry) o.geometry.dispose();
+      if (o.material) o.material.dispose();
+    });
+  }
+  function clear() {  // the object shown before, removed from the scene
+    if (objectRoot) roots().forEach(dispose);
+    objectRoot = null;
+    grasps = [];
+    runs = [];
+    current = -1;
+    mode = 'static';
+    pause();
+  }
+  function optionText(g) {
+    return g.kind === 'miss' ? 'candidate ' + g.candidate + ': ' + g.miss + ' (' + g.verdict + ')'
+                             : '#' + g.rank + ': candidate ' + g.candidate + ', ' + g.verdict;
+  }
+  function build(d, folder) {  // the object of grasps.js `d`, its files in `folder`
+    var files = [d.object].concat(d.grasps.map(function (g) { return g.data; }));
+    d.grasps.forEach(function (g) { g.runs.forEach(function (r) { files.push(r.data); }); });
+    return Promise.all(files.map(parse)).then(function (gltfs) {
+      clear();
+      data = d;
+      prefix = folder;
       objectRoot = gltfs[0].scene;
       scene.add(objectRoot);
-      grasps = gltfs.slice(1, 1 + data.grasps.length).map(function (g) { return g.scene; });
-      var next = 1 + data.grasps.length;
-      runs = data.grasps.map(function (g) {
+      grasps = gltfs.slice(1, 1 + d.grasps.length).map(function (g) { return g.scene; });
+      var next = 1 + d.grasps.length;
+      runs = d.grasps.map(function (g) {
         return g.runs.map(function (r, e) { return run(r, gltfs[next++], e > 0); });
       });
       grasps.forEach(function (r) {
@@ -274,37 +290,221 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps (report.ht
         scene.add(r);
       });
       var select = document.getElementById('viewer-grasp');
-      data.grasps.forEach(function (g, k) {
-        var option = document.createElement('option');
-        option.value = k;
-        option.textContent = '#' + g.rank + ': candidate ' + g.candidate + ', ' + g.verdict;
-        select.appendChild(option);
-      });
-      select.addEventListener('change', function () { show(Number(select.value)); });
-      var boxes = document.querySelectorAll('#viewer-toggles input');
-      for (var b = 0; b < boxes.length; ++b) boxes[b].addEventListener('change', applyToggles);
-      document.getElementById('viewer-play-button').addEventListener('click', function () { if (playing) pause(); else play(); });
-      document.getElementById('viewer-static').addEventListener('click', function () { setMode('static'); });
-      document.getElementById('viewer-time').addEventListener('input', function (e) {
-        pause();
-        if (mode !== 'run') setMode('run');
-        setTime(Number(e.target.value));
+      select.innerHTML = '';
+      [['top', 'top grasps'], ['miss', 'misses of the ' + (d.misses_variant || '') + ' verdict']].forEach(function (kind) {
+        var group = document.createElement('optgroup');
+        group.label = kind[1];
+        d.grasps.forEach(function (g, k) {
+          if (g.kind !== kind[0]) return;
+          var option = document.createElement('option');
+          option.value = k;
+          option.textContent = optionText(g);
+          group.appendChild(option);
+        });
+        if (group.children.length > 0) select.appendChild(group);
       });
       resize();
+      select.value = '0';
       show(0);
       var p = drawnPixels();
       if (failed()) return;
       if (p.drawn === 0) { fail('the canvas is blank after the first frame'); return; }
-      status.textContent = 'grasp #' + data.grasps[0].rank + ' shown: ' + p.drawn + ' of ' + p.total +
-                           ' pixels drawn. Drag to turn, scroll to zoom, right-drag to pan.';
+      var g = d.grasps[0];
+      status.textContent = d.scene + ': ' + (g.kind === 'miss' ? 'candidate ' + g.candidate : 'grasp #' + g.rank) +
+                           ' shown: ' + p.drawn + ' of ' + p.total + ' pixels drawn. Drag to turn, scroll to zoom, right-drag to pan.';
       status.setAttribute('data-state', 'ok');
+      status.setAttribute('data-object', d.scene);
       status.setAttribute('data-pixels', String(p.drawn));
-      controls.addEventListener('change', render);
-      window.addEventListener('resize', function () { resize(); render(); });
-      window.GRASPSIM_TEST = {show: show, setMode: setMode, setTime: setTime, objectAt: objectAt, runs: runs};
-      if (window.location.hash === '#play-test') playTest();
-    })
-    .catch(function (e) { fail(e && e.message ? e.message : String(e)); });
+      status.setAttribute('data-grasps', String(d.grasps.length));
+      status.setAttribute('data-misses', String(d.grasps.filter(function (x) { return x.kind === 'miss'; }).length));
+      status.setAttribute('data-runs', String(runs.reduce(function (n, l) { return n + l.length; }, 0)));
+      status.setAttribute('data-engines', String(Math.max.apply(null, runs.map(function (l) { return l.length; }))));
+      if (!status.hasAttribute('data-loaded-ms')) status.setAttribute('data-loaded-ms', performance.now().toFixed(0));
+    });
+  }
+  function loadObject(name) {  // the page over several objects: <name>/viewer/grasps.js, added as a script
+    return new Promise(function (resolve, reject) {
+      var script = document.createElement('script');
+      script.src = name + '/viewer/grasps.js';
+      script.onload = function () { document.head.removeChild(script); resolve(window.GRASPSIM_VIEWER); };
+      script.onerror = function () { reject(new Error(script.src + ' did not load')); };
+      document.head.appendChild(script);
+    }).then(function (d) { return build(d, name + '/'); });
+  }
+
+  // The test hooks (the URL's fragment): #play-test plays the run that moved the object most,
+  // #play-test=dropped a miss that dropped the object, #play-test=overlay a grasp run on both
+  // engines; each to the middle of its run (a dropped run to the middle of its hold), writing what it saw.
+  function pickRun(which) {
+    var best = null;
+    runs.forEach(function (list, i) {
+      if (list.length === 0) return;
+      var g = data.grasps[i];
+      if (which === 'dropped' && !(g.kind === 'miss' && list[0].info.verdict === 'dropped')) return;
+      if (which === 'overlay' && list.length < 2) return;
+      var r = list[0], moved = objectAt(r, r.info.duration).distanceTo(objectAt(r, 0));
+      if (!best || moved > best.moved) best = {grasp: i, moved: moved};
+    });
+    return best;
+  }
+  function playTest(which) {
+    var best = pickRun(which);
+    if (!best) { fail('#play-test' + (which ? '=' + which : '') + ': no grasp has such a recorded run'); return; }
+    document.getElementById('viewer-grasp').value = String(best.grasp);
+    show(best.grasp);
+    setMode('run');
+    var first = runs[best.grasp][0];
+    var start = first.root.getObjectByName('object').getWorldPosition(new THREE.Vector3());
+    var hold = first.info.hold_from;
+    setTime(which === 'dropped' && hold !== null ? hold + 0.5 * (first.info.duration - hold) : 0.5 * duration());
+    var shown = first.root.getObjectByName('object').getWorldPosition(new THREE.Vector3());
+    var p = drawnPixels();
+    if (p.drawn === 0) { fail('the canvas is blank mid-run'); return; }
+    var visible = runs[best.grasp].filter(function (r) { return r.root.visible; }).length;
+    var g = data.grasps[best.grasp];
+    status.setAttribute('data-run-grasp', g.kind === 'miss' ? 'miss ' + g.candidate : String(g.rank));
+    status.setAttribute('data-run-kind', g.kind);
+    status.setAttribute('data-run-verdict', first.info.verdict);
+    status.setAttribute('data-run-moved-mm', (1e3 * best.moved).toFixed(3));
+    status.setAttribute('data-run-step-mm', (1e3 * shown.distanceTo(start)).toFixed(3));
+    status.setAttribute('data-run-time', time.toFixed(3));
+    status.setAttribute('data-run-visible', String(visible));
+    status.setAttribute('data-run-pixels', String(p.drawn));
+  }
+
+  var select = document.getElementById('viewer-grasp');
+  select.addEventListener('change', function () { show(Number(select.value)); });
+  var boxes = document.querySelectorAll('#viewer-toggles input');
+  for (var b = 0; b < boxes.length; ++b) boxes[b].addEventListener('change', applyToggles);
+  document.getElementById('viewer-play-button').addEventListener('click', function () { if (playing) pause(); else play(); });
+  document.getElementById('viewer-static').addEventListener('click', function () { setMode('static'); });
+  document.getElementById('viewer-time').addEventListener('input', function (e) {
+    pause();
+    if (mode !== 'run') setMode('run');
+    setTime(Number(e.target.value));
+  });
+  controls.addEventListener('change', render);
+  window.addEventListener('resize', function () { if (objectRoot) { resize(); render(); } });
+  var first = objectSelect ? loadObject(objectSelect.value) : build(window.GRASPSIM_VIEWER, '');
+  if (objectSelect)
+    objectSelect.addEventListener('change', function () {
+      status.setAttribute('data-state', 'loading');
+      loadObject(objectSelect.value).catch(function (e) { fail(e && e.message ? e.message : String(e)); });
+    });
+  first.then(function () {
+    window.GRASPSIM_TEST = {show: show, setMode: setMode, setTime: setTime, objectAt: objectAt, runs: function () { return runs; }};
+    var hash = window.location.hash;
+    if (hash === '#play-test') playTest('');
+    else if (hash.indexOf('#play-test=') === 0) playTest(hash.slice('#play-test='.length));
+  }).catch(function (e) { fail(e && e.message ? e.message : String(e)); });
+})();
+)JS";
+
+// The charts' script (report/charts.h): draws each canvas.graspsim-chart with Chart.js.
+const char kChartsJs[] = R"JS(// graspsim's charts (report.html, sweep.html): Chart.js 3 from the page's viewer/ folder, no network.
+// Each <canvas class="graspsim-chart" data-chart="{...}"> holds its spec: "bar" or "line" (labels,
+// series of values with optional notes shown on hover, y_max), or "heatmap" (x_labels, y_labels,
+// values[row][column], min, max). After drawing, #charts-status says how many charts were drawn
+// and the fewest pixels one of them covers, or the error met.
+(function () {
+  'use strict';
+  var status = document.getElementById('charts-status');
+  if (!status) return;
+  var fail = window.GRASPSIM_FAIL || function (m) { status.setAttribute('data-state', 'error'); status.textContent = 'error: ' + m; };
+  var canvases = document.querySelectorAll('canvas.graspsim-chart');
+  if (!window.Chart) {
+    status.textContent = 'error: the charting script (viewer/chart.min.js) did not load; the tables show the same figures.';
+    status.setAttribute('data-state', 'error');
+    return;
+  }
+  var palette = ['#4878a8', '#e08a3c', '#5aa05a', '#c84848', '#8a6cb4', '#8c6450', '#d07cb8', '#7f7f7f'];
+  function axis(title, extra) {
+    var a = {title: {display: !!title, text: title || ''}};
+    for (var k in extra) a[k] = extra[k];
+    return a;
+  }
+  function lineOrBar(spec) {
+    return {
+      type: spec.type,
+      data: {
+        labels: spec.labels,
+        datasets: spec.series.map(function (s, i) {
+          return {label: s.label, data: s.values, notes: s.notes || null, backgroundColor: palette[i % palette.length],
+                  borderColor: palette[i % palette.length], fill: false, spanGaps: true};
+        })
+      },
+      options: {
+        scales: {x: axis(spec.x_title, {}), y: axis(spec.y_title, spec.y_max !== undefined ? {min: 0, max: spec.y_max} : {min: 0})},
+        plugins: {
+          title: {display: true, text: spec.title},
+          legend: {display: spec.series.length > 1},
+          tooltip: {callbacks: {label: function (c) {
+            var v = c.raw === null ? '-' : Number(c.raw).toFixed(spec.digits === undefined ? 2 : spec.digits);
+            var note = c.dataset.notes ? ' (' + c.dataset.notes[c.dataIndex] + ')' : '';
+            return c.dataset.label + ': ' + v + note;
+          }}}
+        }
+      }
+    };
+  }
+  function colour(v, lo, hi) {  // white to the bars' blue
+    var f = hi > lo ? Math.min(Math.max((v - lo) / (hi - lo), 0), 1) : 0;
+    var r = Math.round(255 + f * (0x30 - 255)), g = Math.round(255 + f * (0x60 - 255)), b = Math.round(255 + f * (0xa0 - 255));
+    return 'rgb(' + r + ',' + g + ',' + b + ')';
+  }
+  function heatmap(spec) {
+    var points = [], nx = spec.x_labels.length, ny = spec.y_labels.length;
+    spec.values.forEach(function (row, y) { row.forEach(function (v, x) { if (v !== null) points.push({x: x, y: y, v: v}); }); });
+    function half(c) {
+      var a = c.chart.chartArea;
+      return a ? 0.5 * Math.min(a.width / nx, a.height / ny) : 8;
+    }
+    return {
+      type: 'scatter',
+      data: {datasets: [{label: spec.scale_title, data: points, pointStyle: 'rect', radius: half, hoverRadius: half,
+                         borderColor: '#999', borderWidth: 0.5,
+                         backgroundColor: function (c) { return c.raw ? colour(c.raw.v, spec.min, spec.max) : '#fff'; }}]},
+      options: {
+        scales: {
+          x: axis(spec.x_title, {min: -0.5, max: nx - 0.5, ticks: {stepSize: 1, callback: function (v) { return spec.x_labels[v]; }}, grid: {display: false}}),
+          y: axis(spec.y_title, {min: -0.5, max: ny - 0.5, ticks: {stepSize: 1, callback: function (v) { return spec.y_labels[v]; }}, grid: {display: false}})
+        },
+        plugins: {
+          title: {display: true, text: spec.title},
+          legend: {display: false},
+          tooltip: {callbacks: {label: function (c) {
+            return spec.x_title + ' ' + spec.x_labels[c.raw.x] + ', ' + spec.y_title + ' ' + spec.y_labels[c.raw.y] + ': ' +
+                   spec.scale_title + ' ' + c.raw.v.toFixed(3);
+          }}}
+        }
+      }
+    };
+  }
+  function covered(canvas) {  // pixels the chart drew (not transparent)
+    var px = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data, n = 0;
+    for (var i = 3; i < px.length; i += 4) if (px[i] > 0) ++n;
+    return n;
+  }
+  try {
+    var fewest = null;
+    for (var i = 0; i < canvases.length; ++i) {
+      var spec = JSON.parse(canvases[i].getAttribute('data-chart'));
+      var config = spec.type === 'heatmap' ? heatmap(spec) : lineOrBar(spec);
+      config.options.animation = false;  // drawn at once: the page's first frame holds every chart
+      config.options.responsive = false;
+      new Chart(canvases[i].getContext('2d'), config);
+      var n = covered(canvases[i]);
+      if (n === 0) { fail('chart ' + (i + 1) + ' (' + spec.title + ') is blank'); return; }
+      fewest = fewest === null ? n : Math.min(fewest, n);
+    }
+    if (status.getAttribute('data-state') === 'error') return;
+    status.textContent = canvases.length + ' charts drawn (hover for the values; the tables beside them hold the same figures).';
+    status.setAttribute('data-state', 'ok');
+    status.setAttribute('data-charts', String(canvases.length));
+    status.setAttribute('data-fewest-pixels', String(fewest === null ? 0 : fewest));
+  } catch (e) {
+    fail(e && e.message ? e.message : String(e));
+  }
 })();
 )JS";
 
@@ -326,18 +526,103 @@ std::string Base64(const std::string& bytes) {
 
 std::string ReadWhole(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read (libjs-three)");
+  if (!in) throw std::runtime_error(path + ": cannot read (libjs-three, libjs-chart.js)");
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 // A JSON number for the figures: NaN and infinities (a grasp without a GWS) as null.
 nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
+// A grasp the view shows: a top grasp (its own analysis) or a miss (the misses variant's).
+struct Shown {
+  const CandidateRecord* record;
+  const QsResult* qs;
+  std::string kind;  // "top" or "miss"
+  std::string miss;  // a miss's kind: "stable, not held" or "held, not stable"
+  std::string base;  // its file's name without ".glb": grasp_01, miss_01
+};
+
+std::vector<Shown> ShownGrasps(const SceneRun& run) {
+  std::vector<Shown> shown;
+  char name[32];
+  for (int i : run.top) {
+    const CandidateRecord& r = run.records[i];
+    std::snprintf(name, sizeof(name), "grasp_%02d", r.rank);
+    shown.push_back({&r, &r.qs, "top", "", name});
+  }
+  if (const VariantScore* misses = MissesScore(run)) {
+    int n = 0;
+    auto add = [&](const VerdictMiss& m, const char* kind) {
+      std::snprintf(name, sizeof(name), "miss_%02d", ++n);
+      shown.push_back({&run.records[m.record], &m.qs, "miss", kind, name});
+    };
+    for (const VerdictMiss& m : misses->stable_dropped) add(m, "stable, not held");
+    for (const VerdictMiss& m : misses->unstable_held) add(m, "held, not stable");
+  }
+  return shown;
+}
+
+// The page's error hook, the first script of the page: any error, rejected promise or
+// console.error, the libraries' own included, sets <html data-error> and ends in the first status
+// line the page has (#viewer-status, else #charts-status).
+const char kErrorHook[] = R"JS(<script>(function () {
+  function fail(message) {
+    var root = document.documentElement;
+    if (!root.hasAttribute('data-error')) root.setAttribute('data-error', message);
+    var status = document.getElementById('viewer-status') || document.getElementById('charts-status');
+    if (!status || status.getAttribute('data-state') === 'error') return;
+    status.textContent = 'error: ' + message;
+    status.setAttribute('data-state', 'error');
+  }
+  window.GRASPSIM_FAIL = fail;
+  window.addEventListener('error', function (e) { fail(e.message); });
+  window.addEventListener('unhandledrejection', function (e) { fail(String(e.reason)); });
+  var consoleError = console.error;
+  console.error = function () { fail(Array.prototype.join.call(arguments, ' ')); consoleError.apply(console, arguments); };
+})();</script>
+)JS";
+
+// The view's section: `chooser` (an object selector, or nothing) ahead of the grasp selector.
+std::string ViewerSection(const std::string& heading, const std::string& chooser, const std::string& viewer_dir,
+                          bool own_grasps) {
+  std::string s = "<h2>" + heading + "</h2>\n<div id=\"viewer\">\n<p id=\"viewer-controls\">" + chooser +
+                  "<label>grasp <select id=\"viewer-grasp\"></select></label> <span id=\"viewer-toggles\">";
+  const char* const toggles[][2] = {{"object", "object"}, {"hand", "hand"}, {"contacts", "contacts and normals"},
+                                    {"cones", "friction cones"}, {"palm_frame", "palm frame"}};
+  for (const auto& [node, label] : toggles)
+    s += std::string("<label><input type=\"checkbox\" data-node=\"") + node + "\" checked> " + label + "</label> ";
+  s += "</span></p>\n<p id=\"viewer-play\" hidden><button type=\"button\" id=\"viewer-play-button\">play</button> "
+       "<label>dynamic check <input type=\"range\" id=\"viewer-time\" min=\"0\" max=\"1\" step=\"0.02\" value=\"0\">"
+       "</label> <span id=\"viewer-clock\"></span> <span id=\"viewer-phase\"></span> <span id=\"viewer-runs\"></span> "
+       "<button type=\"button\" id=\"viewer-static\" disabled>static view</button></p>\n<div class=\"viewer-row\"><canvas id=\"viewer-canvas\"></canvas><table id=\"viewer-numbers\">"
+       "</table></div>\n<p id=\"viewer-status\" data-state=\"loading\">The 3D view needs JavaScript and WebGL; the "
+       "pictures below show the same grasps.</p>\n</div>\n";
+  for (const char* script : {"three.min.js", "GLTFLoader.js", "OrbitControls.js"})
+    s += "<script src=\"" + viewer_dir + script + "\"></script>\n";
+  if (own_grasps) s += "<script src=\"" + viewer_dir + "grasps.js\"></script>\n";
+  s += "<script src=\"" + viewer_dir + "viewer.js\"></script>\n";
+  return s;
+}
+
 }  // namespace
+
+uintmax_t WriteReportScripts(const std::string& dir) {
+  RemoveStaleTemporaries(dir + "/viewer");
+  uintmax_t bytes = 0;
+  auto write = [&](const std::string& name, const std::string& content) {
+    WriteFileAtomic(dir + "/viewer/" + name, content);
+    bytes += content.size();
+  };
+  write("viewer.js", kViewerJs);
+  write("charts.js", kChartsJs);
+  for (const auto& [name, source] : kLibraryFiles) write(name, ReadWhole(source));
+  return bytes;
+}
 
 ViewerFiles WriteGraspViewer(const Scene& scene, const SceneRun& run, const std::string& dir) {
   ViewerFiles files;
-  if (run.top.empty()) return files;
+  const std::vector<Shown> shown = ShownGrasps(run);
+  if (shown.empty()) return files;
   const auto t0 = std::chrono::steady_clock::now();
   RemoveStaleTemporaries(dir + "/viewer");
   auto write = [&](const std::string& name, const std::string& content) {
@@ -352,44 +637,49 @@ ViewerFiles WriteGraspViewer(const Scene& scene, const SceneRun& run, const std:
   data["scene"] = scene.name;
   data["object"] = Base64(object);
   data["grasps"] = nlohmann::json::array();
+  if (const VariantScore* misses = MissesScore(run)) data["misses_variant"] = misses->name;
   GraspGltfOptions hand_only;
   hand_only.object = false;
-  for (int i : run.top) {
-    const CandidateRecord& r = run.records[i];
-    char name[32];
-    std::snprintf(name, sizeof(name), "grasp_%02d.glb", r.rank);
-    const std::string glb = GltfBytes(GraspGltf(scene, r.qs.palm_in_object, r.qs.final_q, r.qs.contacts, hand_only), true);
+  for (const Shown& sh : shown) {
+    const CandidateRecord& r = *sh.record;
+    const QsResult& qs = *sh.qs;
+    const std::string name = sh.base + ".glb";
+    const std::string glb = GltfBytes(GraspGltf(scene, qs.palm_in_object, qs.final_q, qs.contacts, hand_only), true);
     write(name, glb);
-    ++files.grasps;
+    ++(sh.kind == "top" ? files.grasps : files.misses);
     nlohmann::json g;
+    g["kind"] = sh.kind;
+    if (sh.kind == "miss") {
+      g["miss"] = sh.miss;
+      g["variant"] = data["misses_variant"];
+    }
     g["file"] = name;
     g["rank"] = r.rank;
     g["candidate"] = r.candidate.id;
     g["face"] = r.candidate.face;
     g["roll_deg"] = r.candidate.roll_deg;
-    g["outcome"] = OutcomeName(r.qs.outcome);
-    g["quality"] = Number(r.qs.quality);
-    g["epsilon"] = Number(r.qs.epsilon);
-    g["contacts"] = r.qs.contacts.size();
-    g["links"] = r.qs.num_links;
+    g["outcome"] = OutcomeName(qs.outcome);
+    g["quality"] = Number(qs.quality);
+    g["epsilon"] = Number(qs.epsilon);
+    g["contacts"] = qs.contacts.size();
+    g["links"] = qs.num_links;
     g["verdict"] = r.has_dynamics ? VerdictName(r.dyn.verdict) : "not run";
     g["moved_mm"] = Number(r.dyn.displacement * 1e3);
     g["rotation_deg"] = Number(r.dyn.rotation_deg);
     g["data"] = Base64(glb);
     g["runs"] = nlohmann::json::array();
-    // The recorded dynamic check (PipelineOptions::record_hz): each engine's run, Bullet first.
+    // The recorded dynamic check (PipelineOptions::record_hz): each engine's run, Bullet first;
+    // kept only here (the page's one copy: a run without the object's mesh is no file to open
+    // alone, and render --dynamics -o writes a whole one).
     const std::vector<DynamicResult> single{r.dyn};
     const std::vector<DynamicResult>& runs = r.dyn.engines.empty() ? single : r.dyn.engines;
     for (const DynamicResult& d : runs) {
       if (!r.has_dynamics || d.samples.empty()) continue;
-      std::snprintf(name, sizeof(name), "grasp_%02d_run_%s.glb", r.rank, d.engine.c_str());
       const std::string run_glb = GltfBytes(DynamicGltf(scene, r.placement, d.samples, /*with_object=*/false), true);
-      write(name, run_glb);
       ++files.runs;
       nlohmann::json run;
       run["engine"] = d.engine;
       run["verdict"] = VerdictName(d.verdict);
-      run["file"] = name;
       run["duration"] = d.samples.back().time;
       nlohmann::json hold_from = nullptr;  // the first sample of the hold
       for (const DynamicSample& sample : d.samples)
@@ -405,43 +695,25 @@ ViewerFiles WriteGraspViewer(const Scene& scene, const SceneRun& run, const std:
     data["grasps"].push_back(std::move(g));
   }
   write("viewer/grasps.js", "window.GRASPSIM_VIEWER = " + data.dump() + ";\n");
-  write("viewer/viewer.js", kViewerJs);
-  for (const auto& [name, source] : kThreeFiles) write(std::string("viewer/") + name, ReadWhole(source));
   files.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return files;
 }
 
+std::string PageErrorHookHtml() { return kErrorHook; }
+
 std::string GraspViewerHtml(const SceneRun& run) {
-  if (run.top.empty()) return "";
-  std::string s = "<h2>The top grasps in 3D</h2>\n<div id=\"viewer\">\n<p id=\"viewer-controls\"><label>grasp "
-                  "<select id=\"viewer-grasp\"></select></label> <span id=\"viewer-toggles\">";
-  const char* const toggles[][2] = {{"object", "object"}, {"hand", "hand"}, {"contacts", "contacts and normals"},
-                                    {"cones", "friction cones"}, {"palm_frame", "palm frame"}};
-  for (const auto& [node, label] : toggles)
-    s += std::string("<label><input type=\"checkbox\" data-node=\"") + node + "\" checked> " + label + "</label> ";
-  s += "</span></p>\n<p id=\"viewer-play\" hidden><button type=\"button\" id=\"viewer-play-button\">play</button> "
-       "<label>dynamic check <input type=\"range\" id=\"viewer-time\" min=\"0\" max=\"1\" step=\"0.02\" value=\"0\">"
-       "</label> <span id=\"viewer-clock\"></span> <span id=\"viewer-phase\"></span> <span id=\"viewer-runs\"></span> "
-       "<button type=\"button\" id=\"viewer-static\" disabled>static view</button></p>\n<div class=\"viewer-row\"><canvas id=\"viewer-canvas\"></canvas><table id=\"viewer-numbers\">"
-       "</table></div>\n<p id=\"viewer-status\" data-state=\"loading\">The 3D view needs JavaScript and WebGL; the "
-       "pictures below show the same grasps.</p>\n</div>\n";
-  // Any error or console.error from here on, the libraries' own included, ends in #viewer-status.
-  s += "<script>(function () {\n"
-       "  var status = document.getElementById('viewer-status');\n"
-       "  function fail(message) {\n"
-       "    if (status.getAttribute('data-state') === 'error') return;\n"
-       "    status.textContent = 'error: ' + message;\n"
-       "    status.setAttribute('data-state', 'error');\n"
-       "  }\n"
-       "  window.GRASPSIM_FAIL = fail;\n"
-       "  window.addEventListener('error', function (e) { fail(e.message); });\n"
-       "  window.addEventListener('unhandledrejection', function (e) { fail(String(e.reason)); });\n"
-       "  var consoleError = console.error;\n"
-       "  console.error = function () { fail(Array.prototype.join.call(arguments, ' ')); consoleError.apply(console, arguments); };\n"
-       "})();</script>\n";
-  for (const char* script : {"three.min.js", "GLTFLoader.js", "OrbitControls.js", "grasps.js", "viewer.js"})
-    s += std::string("<script src=\"viewer/") + script + "\"></script>\n";
-  return s;
+  if (ShownGrasps(run).empty()) return "";
+  return ViewerSection("The top grasps and the misses in 3D", "", "viewer/", true);
+}
+
+std::string CombinedGraspViewerHtml(const std::vector<const SceneRun*>& runs) {
+  std::string options;
+  for (const SceneRun* r : runs)
+    if (!ShownGrasps(*r).empty())
+      options += "<option value=\"" + HtmlEscape(r->name) + "\">" + HtmlEscape(r->name) + "</option>";
+  if (options.empty()) return "";
+  return ViewerSection("The objects' grasps in 3D",
+                       "<label>object <select id=\"viewer-object\">" + options + "</select></label> ", "viewer/", false);
 }
 
 }  // namespace graspsim

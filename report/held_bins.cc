@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
+#include "report/charts.h"
 #include "report/html_escape.h"
 
 namespace graspsim {
@@ -51,35 +53,29 @@ std::string HeldBinsMarkdown(const std::string& figure, const std::vector<HeldBi
   return s.str();
 }
 
-std::string HeldBinsSvg(const std::string& title, const std::string& figure, const std::vector<HeldBin>& bins) {
-  const int bar = 70, gap = 20, left = 50, top = 40, height = 160, bottom = 50;
-  const int width = left + static_cast<int>(bins.size()) * (bar + gap) + gap;
-  std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << top + height + bottom
-    << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
-  s << "<text x=\"" << left << "\" y=\"18\" font-size=\"14\">" << HtmlEscape(title) << "</text>\n";
-  // Axis: held fraction 0..1.
-  s << "<line x1=\"" << left << "\" y1=\"" << top << "\" x2=\"" << left << "\" y2=\"" << top + height
-    << "\" stroke=\"black\"/>\n<line x1=\"" << left << "\" y1=\"" << top + height << "\" x2=\"" << width
-    << "\" y2=\"" << top + height << "\" stroke=\"black\"/>\n";
-  for (int t = 0; t <= 4; ++t) {
-    const double y = top + height - t * height / 4.0;
-    s << "<text x=\"" << left - 6 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">" << Num(t / 4.0) << "</text>\n";
-  }
+std::string HeldBinsHtml(const std::string& title, const std::string& figure, const std::vector<HeldBin>& bins) {
+  ChartSpec chart;
+  chart.title = title;
+  chart.x_title = figure;
+  chart.y_title = "held fraction";
+  chart.y_max = 1.0;
+  ChartSeries held{"held fraction", {}, {}};
+  std::ostringstream table;
+  table << "<table><tr><th>" << HtmlEscape(figure) << "</th><th>candidates</th><th>held</th><th>held fraction</th></tr>\n";
   for (size_t i = 0; i < bins.size(); ++i) {
     const HeldBin& b = bins[i];
-    const int x = left + gap + static_cast<int>(i) * (bar + gap);
-    const double h = b.Fraction() * height;
-    s << "<rect x=\"" << x << "\" y=\"" << top + height - h << "\" width=\"" << bar << "\" height=\"" << h
-      << "\" fill=\"#4878a8\"/>\n";
-    s << "<text x=\"" << x + bar / 2 << "\" y=\"" << top + height - h - 4 << "\" text-anchor=\"middle\">"
-      << b.held << "/" << b.candidates << "</text>\n";
-    s << "<text x=\"" << x + bar / 2 << "\" y=\"" << top + height + 16 << "\" text-anchor=\"middle\">"
-      << HtmlEscape(Label(b, i + 1 == bins.size())) << "</text>\n";
+    const std::string label = Label(b, i + 1 == bins.size());
+    char frac[16];
+    std::snprintf(frac, sizeof(frac), "%.2f", b.Fraction());
+    chart.labels.push_back(label);
+    held.values.push_back(b.candidates > 0 ? b.Fraction() : std::numeric_limits<double>::quiet_NaN());
+    held.notes.push_back(std::to_string(b.held) + "/" + std::to_string(b.candidates) + " held");
+    table << "<tr><td>" << HtmlEscape(label) << "</td><td>" << b.candidates << "</td><td>" << b.held << "</td><td>"
+          << (b.candidates > 0 ? frac : "-") << "</td></tr>\n";
   }
-  s << "<text x=\"" << left + (width - left) / 2 << "\" y=\"" << top + height + 38 << "\" text-anchor=\"middle\">"
-    << HtmlEscape(figure) << " (bars: held fraction)</text>\n</svg>\n";
-  return s.str();
+  chart.series.push_back(std::move(held));
+  table << "</table>\n";
+  return "<div class=\"chart\">" + ChartHtml(chart) + table.str() + "</div>\n";
 }
 
 }  // namespace graspsim

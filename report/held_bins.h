@@ -1,5 +1,5 @@
 // The held fraction against a continuous figure of the quasistatic analysis (the weight margin,
-// the pose robustness), binned: for fidelity.md a table, for report.html a bar chart drawn as SVG.
+// the pose robustness), binned: for fidelity.md a table, for report.html a bar chart and a table.
 #pragma once
 
 #include <string>
@@ -23,7 +23,8 @@ std::vector<HeldBin> BinHeld(const std::vector<std::pair<double, bool>>& values,
 // A markdown table: bin, candidates, held, held fraction.
 std::string HeldBinsMarkdown(const std::string& figure, const std::vector<HeldBin>& bins);
 
-// An SVG bar chart (held fraction per bin, with each bin's count written above its bar).
-std::string HeldBinsSvg(const std::string& title, const std::string& figure, const std::vector<HeldBin>& bins);
+// A bar chart of the held fraction per bin (report/charts.h: drawn by Chart.js, each bin's held /
+// candidates on hover), with the same figures beneath it as an HTML table (the page without scripts).
+std::string HeldBinsHtml(const std::string& title, const std::string& figure, const std::vector<HeldBin>& bins);
 
 }  // namespace graspsim

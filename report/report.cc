@@ -4,6 +4,7 @@
 #include <map>
 #include <sstream>
 
+#include "report/charts.h"
 #include "report/face_table.h"
 #include "experiment/fidelity.h"
 #include "report/fidelity_report.h"
@@ -28,11 +29,12 @@ img { max-width: 100%; border: 1px solid #ddd; margin: 4px 0; }
 .viewer-row { display: flex; gap: 12px; align-items: flex-start; }
 #viewer-canvas { width: 800px; height: 560px; border: 1px solid #ddd; }
 #viewer-numbers th { text-align: left; } #viewer-toggles label { margin-right: 0.8em; }
+.charts { display: flex; flex-wrap: wrap; gap: 16px; align-items: flex-start; } .chart { margin: 0.5em 0; }
 </style>)";
 
 std::string Header(const std::string& title) {
   return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + HtmlEscape(title) + "</title>" +
-         kStyle + "</head><body>\n<h1>" + HtmlEscape(title) + "</h1>\n";
+         kStyle + PageErrorHookHtml() + "</head><body>\n<h1>" + HtmlEscape(title) + "</h1>\n";
 }
 
 // Table II rows: ours, with the paper's figure beneath each cell.
@@ -141,7 +143,7 @@ std::string SceneReportHtml(const ReportScene& rs, bool dynamics_all) {
   else s << run.num_generated << " generated; ";
   s << "" << run.threads << " threads. Data: <a href=\"results.json\">results.json</a>, "
     << "<a href=\"candidates.csv\">candidates.csv</a>, <a href=\"table2.md\">table2.md</a>.</p>\n";
-  if (rs.viewer.grasps > 0) s << GraspViewerHtml(run);
+  s << GraspViewerHtml(run);
   s << "<h2>Table II</h2>\n" << Table2Html({rs}, dynamics_all, "");
   s << "<h2>Quasistatic verdict against the dynamic one</h2>\n" << ConfusionHtml({rs});
   s << "<h2>Held per approach face</h2>\n" << FacesHtml({rs});
@@ -157,8 +159,8 @@ std::string SceneReportHtml(const ReportScene& rs, bool dynamics_all) {
     << "</td></tr><tr><td>dynamics</td><td>" << Fixed(run.dyn_seconds, 2) << "</td><td>" << Fixed(run.dyn_cpu_seconds, 2)
     << "</td></tr><tr><td>pictures (" << rs.pictures.pictures << ")</td><td>" << Fixed(rs.pictures.seconds, 2)
     << "</td><td></td></tr>";
-  if (rs.viewer.grasps > 0)
-    s << "<tr><td>3D view (" << rs.viewer.grasps << " grasps, " << rs.viewer.runs << " runs, "
+  if (rs.viewer.grasps + rs.viewer.misses > 0)
+    s << "<tr><td>3D view (" << rs.viewer.grasps << " grasps, " << rs.viewer.misses << " misses, " << rs.viewer.runs << " runs, "
       << Fixed(rs.viewer.bytes / 1e6, 1) << " MB)</td><td>"
       << Fixed(rs.viewer.seconds, 2) << "</td><td></td></tr>";
   s << "</table>\n";
@@ -171,7 +173,8 @@ std::string SceneReportHtml(const ReportScene& rs, bool dynamics_all) {
     }
     s << "</div>\n";
   }
-  s << "<h2>Candidates</h2>\n<p><img src=\"candidates.png\" alt=\"candidate set\"></p>\n</body></html>\n";
+  s << "<h2>Candidates</h2>\n<p><img src=\"candidates.png\" alt=\"candidate set\"></p>\n"
+    << ChartScriptsHtml() << "</body></html>\n";
   return s.str();
 }
 
@@ -179,12 +182,13 @@ std::string CombinedReportHtml(const std::vector<ReportScene>& scenes, bool dyna
   std::ostringstream s;
   s << Header("graspsim: Table II");
   s << "<p>Data: <a href=\"table2.md\">table2.md</a>, <a href=\"fidelity.md\">fidelity.md</a>; each object's page holds its pictures and files.</p>\n";
+  std::vector<const SceneRun*> runs;
+  for (const ReportScene& rs : scenes) runs.push_back(rs.run);
+  s << CombinedGraspViewerHtml(runs);
   s << "<h2>Table II</h2>\n" << Table2Html(scenes, dynamics_all, "./");
   s << "<h2>Quasistatic verdict against the dynamic one</h2>\n" << ConfusionHtml(scenes);
   s << "<h2>Held per approach face</h2>\n" << FacesHtml(scenes);
   s << EnginesHtml(scenes);
-  std::vector<const SceneRun*> runs;
-  for (const ReportScene& rs : scenes) runs.push_back(rs.run);
   s << FidelityHtml(runs);
   s << "<h2>Objects</h2>\n";
   for (const ReportScene& rs : scenes) {
@@ -192,7 +196,7 @@ std::string CombinedReportHtml(const std::vector<ReportScene>& scenes, bool dyna
     s << "<h3><a href=\"" << n << "/report.html\">" << HtmlEscape(n) << "</a></h3>\n";
     if (!rs.run->top.empty()) s << "<p><img src=\"" << n << "/top_sheet.png\" alt=\"" << HtmlEscape(n) << "\"></p>\n";
   }
-  s << "</body></html>\n";
+  s << ChartScriptsHtml() << "</body></html>\n";
   return s.str();
 }
 

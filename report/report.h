@@ -16,7 +16,7 @@ struct ReportScene {
   const Scene* scene{nullptr};
   const SceneRun* run{nullptr};
   PictureTimes pictures;
-  ViewerFiles viewer;  // the 3D view's files; its section is on the scene's page when grasps > 0
+  ViewerFiles viewer;  // the 3D view's files (the section is on the page when the run has grasps or misses)
 };
 
 // The page of one scene; links point into the scene's own folder.

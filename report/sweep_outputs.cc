@@ -10,6 +10,9 @@
 
 #include "core/atomic_file.h"
 #include "render/heatmap.h"
+#include "report/charts.h"
+#include "report/grasp_viewer.h"
+#include "report/html_escape.h"
 #include "render/png.h"
 #include "experiment/sweep_state.h"
 
@@ -78,6 +81,15 @@ SweepSummary WriteSweepOutputs(const std::vector<SweepCell>& cells, const SweepO
   }
   WriteFileAtomic(options.out_dir + "/sweep.json", jout.dump(1) + "\n");
 
+  // Each heatmap as a PNG and, in sweep.html, as a chart (each cell's value on hover) above a table.
+  std::ostringstream page;
+  page << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>graspsim: design sweep</title>"
+       << "<style>body { font-family: DejaVu Sans, Helvetica, Arial, sans-serif; margin: 2em; color: #222; } "
+          "table { border-collapse: collapse; margin: 0.5em 0 2em; } th, td { border: 1px solid #bbb; padding: 3px 8px; "
+          "text-align: right; } th { background: #eee; }</style>"
+       << PageErrorHookHtml() << "</head><body>\n<h1>graspsim: design sweep</h1>\n<p>Data: <a href=\"sweep.csv\">"
+       << "sweep.csv</a>, <a href=\"sweep.json\">sweep.json</a>, <a href=\"best.txt\">best.txt</a>. Each object's "
+       << "stable grasps normalized to its maximum, over torque ratio (columns) and stiffness ratio (rows).</p>\n";
   auto heatmap = [&](const MatX& values, const std::string& title, const std::string& file) {
     HeatmapSpec spec;
     spec.values = values;
@@ -90,6 +102,20 @@ SweepSummary WriteSweepOutputs(const std::vector<SweepCell>& cells, const SweepO
     spec.value_min = 0.0;
     spec.value_max = 1.0;
     WritePng(RenderHeatmap(spec), options.out_dir + "/" + file);
+    page << "<h2>" << HtmlEscape(title) << "</h2>\n" << HeatmapChartHtml(spec) << "<p><a href=\"" << file << "\">"
+         << file << "</a></p>\n<table><tr><th>stiffness \\ torque</th>";
+    for (const std::string& x : spec.x_labels) page << "<th>" << HtmlEscape(x) << "</th>";
+    page << "</tr>\n";
+    for (int r = static_cast<int>(values.rows()) - 1; r >= 0; --r) {  // the top row first, as drawn
+      page << "<tr><th>" << HtmlEscape(spec.y_labels[r]) << "</th>";
+      for (int c = 0; c < values.cols(); ++c) {
+        char cell[32];
+        std::snprintf(cell, sizeof(cell), "%.3f", values(r, c));
+        page << "<td>" << (std::isfinite(values(r, c)) ? cell : "-") << "</td>";
+      }
+      page << "</tr>\n";
+    }
+    page << "</table>\n";
   };
   for (const std::string& o : objects)
     heatmap(normalized[o], o + ": stable grasps (max " + std::to_string(static_cast<int>(counts[o].maxCoeff())) +
@@ -98,6 +124,9 @@ SweepSummary WriteSweepOutputs(const std::vector<SweepCell>& cells, const SweepO
   heatmap(average, "average over " + std::to_string(objects.size()) + " objects: best torque " +
                        FormatRatio(summary.best_torque_ratio) + ", stiffness " + FormatRatio(summary.best_stiffness_ratio),
           "heatmap_average.png");
+  page << ChartScriptsHtml() << "</body></html>\n";
+  WriteReportScripts(options.out_dir);
+  WriteFileAtomic(options.out_dir + "/sweep.html", page.str());
   std::string failures;
   for (const SweepFailure& f : failed) failures += "not run (failed to load): " + f.object + ": " + f.message + "\n";
   WriteFileAtomic(options.out_dir + "/best.txt",

@@ -1,5 +1,6 @@
 // The design sweep's outputs: sweep.csv, sweep.json, a heatmap per object (normalized to its
-// maximum), the average heatmap with the best cell, and best.txt.
+// maximum), the average heatmap with the best cell, best.txt, and sweep.html (the heatmaps as charts
+// with each cell's value on hover, and as tables; its scripts in viewer/).
 #pragma once
 
 #include <string>

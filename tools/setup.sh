@@ -37,6 +37,7 @@ PACKAGES=(
   libfreetype-dev fonts-dejavu-core   # text labels in rendered pictures
   libtinygltf-dev        # tinygltf (header-only): glTF 2.0 export of grasps (render/gltf.cc)
   libjs-three            # three.js r111: the report's 3D view, copied next to report.html
+  libjs-chart.js         # Chart.js 3: the report's and the sweep's charts, copied next to their pages
   chromium libgl1-mesa-dri fonts-liberation   # headless Chromium (with what it recommends for drawing): the report's 3D view tested in a browser (tests/browser/)
   clang libfuzzer-14-dev # clang and libFuzzer: the loader fuzz targets (bash tools/setup.sh fuzz)
   slurmctld slurmd slurm-client munge   # a one-node Slurm for the corpus tests and benchmark (tools/local_slurm.sh)

@@ -207,12 +207,13 @@ int Main(int argc, char** argv) {
     if (!no_render) {
       report.pictures = WriteRunPictures(scene, run_options.render, run, dir);
       report.viewer = WriteGraspViewer(scene, run, dir);
+      WriteReportScripts(dir);
       WriteFileAtomic(dir + "/report.html", SceneReportHtml(report, dynamics_all));
       std::printf("  %d pictures in %.2f s (at most %.2f s each)\n", report.pictures.pictures,
                   report.pictures.seconds, report.pictures.max_seconds);
-      if (report.viewer.grasps > 0)
-        std::printf("  3D view: %d grasps, %d runs, %.1f MB of files in %.2f s\n", report.viewer.grasps, report.viewer.runs,
-                    report.viewer.bytes / 1e6, report.viewer.seconds);
+      if (report.viewer.grasps + report.viewer.misses > 0)
+        std::printf("  3D view: %d grasps, %d misses, %d runs, %.1f MB of files in %.2f s\n", report.viewer.grasps,
+                    report.viewer.misses, report.viewer.runs, report.viewer.bytes / 1e6, report.viewer.seconds);
     }
     reports.push_back(report);
     std::cout << "  wrote " << dir << "/{results.json,candidates.csv,table2.md" << (no_render ? "" : ",report.html,*.png,*.glb,viewer/")
@@ -224,7 +225,10 @@ int Main(int argc, char** argv) {
   WriteFileAtomic(out_dir + "/fidelity.md", FidelityMarkdown(pointers));
   if (runs.size() > 1) {
     WriteFileAtomic(out_dir + "/table2.md", table);
-    if (!no_render) WriteFileAtomic(out_dir + "/report.html", CombinedReportHtml(reports, dynamics_all));
+    if (!no_render) {
+      WriteReportScripts(out_dir);
+      WriteFileAtomic(out_dir + "/report.html", CombinedReportHtml(reports, dynamics_all));
+    }
   }
   std::cout << "\n" << table;
   return 0;

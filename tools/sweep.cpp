@@ -80,7 +80,7 @@ int Main(int argc, char** argv) {
   std::printf("best design (average of normalized counts %.2f): torque ratio %.2f, stiffness ratio %.2f "
               "(the paper: 0.6, 0.3)\n",
               s.best_average, s.best_torque_ratio, s.best_stiffness_ratio);
-  std::printf("wrote %s/{sweep.csv,sweep.json,best.txt,heatmap_*.png}\n", options.out_dir.c_str());
+  std::printf("wrote %s/{sweep.csv,sweep.json,best.txt,heatmap_*.png,sweep.html,viewer/}\n", options.out_dir.c_str());
   return 0;
 }
 

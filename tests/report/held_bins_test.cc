@@ -29,11 +29,16 @@ TEST(HeldBinsTest, TableAndChartShowEveryBin) {
   const std::string md = HeldBinsMarkdown("margin", bins);
   EXPECT_NE(md.find("| [0, 0.5) | 1 | 1 | 1.00 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| [0.5, 1] | 1 | 0 | 0.00 |"), std::string::npos) << md;
-  const std::string svg = HeldBinsSvg("+weight", "margin", bins);
-  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
-  EXPECT_NE(svg.find(">1/1<"), std::string::npos);
-  EXPECT_NE(svg.find(">0/1<"), std::string::npos);
-  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  const std::string html = HeldBinsHtml("+weight", "margin", bins);
+  EXPECT_EQ(html.find("<svg"), std::string::npos);
+  // The chart's figures (the canvas's JSON, HTML-escaped): each bin's label, fraction and count.
+  EXPECT_NE(html.find("<canvas class=\"graspsim-chart\""), std::string::npos) << html;
+  EXPECT_NE(html.find("&quot;labels&quot;:[&quot;[0, 0.5)&quot;,&quot;[0.5, 1]&quot;]"), std::string::npos) << html;
+  EXPECT_NE(html.find("&quot;values&quot;:[1.0,0.0]"), std::string::npos) << html;
+  EXPECT_NE(html.find("&quot;notes&quot;:[&quot;1/1 held&quot;,&quot;0/1 held&quot;]"), std::string::npos) << html;
+  // The table beneath it, for a page without scripts.
+  EXPECT_NE(html.find("<tr><td>[0, 0.5)</td><td>1</td><td>1</td><td>1.00</td></tr>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<tr><td>[0.5, 1]</td><td>1</td><td>0</td><td>0.00</td></tr>"), std::string::npos) << html;
 }
 
 TEST(HeldBinsTest, EdgesMustIncrease) {

@@ -137,14 +137,31 @@ TEST(SimulateTest, EndToEndFilesExistParseAndAgree) {
     std::snprintf(name, sizeof(name), "/grasp_%02zu.glb", rank);
     EXPECT_EQ(fs::exists(dir + name), rank <= top) << name;
   }
-  for (const char* f : {"three.min.js", "GLTFLoader.js", "OrbitControls.js", "viewer.js", "grasps.js"})
+  for (const char* f : {"three.min.js", "GLTFLoader.js", "OrbitControls.js", "chart.min.js", "viewer.js", "charts.js",
+                        "grasps.js"})
     EXPECT_GT(fs::file_size(dir + "/viewer/" + f), 0u) << f;
-  EXPECT_NE(ReadFile(dir + "/report.html").find("<canvas id=\"viewer-canvas\">"), std::string::npos);
+  const std::string page = ReadFile(dir + "/report.html");
+  EXPECT_NE(page.find("<canvas id=\"viewer-canvas\">"), std::string::npos);
+  EXPECT_NE(page.find("<canvas class=\"graspsim-chart\""), std::string::npos);
   // The robust variant's misses: a row per miss, and misses_sheet.png exactly when there is one.
   EXPECT_NE(fidelity.find("## Where the robust variant misses"), std::string::npos) << fidelity;
-  const bool misses = fidelity.find("| box | stable, not held |") != std::string::npos ||
-                      fidelity.find("| box | held, not stable |") != std::string::npos;
-  EXPECT_EQ(fs::exists(dir + "/misses_sheet.png"), misses);
+  auto count = [](const std::string& text, const std::string& what) {
+    size_t n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  const size_t misses = count(fidelity, "| box | stable, not held |") + count(fidelity, "| box | held, not stable |");
+  EXPECT_EQ(fs::exists(dir + "/misses_sheet.png"), misses > 0);
+  // Each miss in the 3D view too, its file and its recorded runs (one per engine, as the top grasps').
+  for (size_t k = 1; k <= misses + 1; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "/miss_%02zu.glb", k);
+    EXPECT_EQ(fs::exists(dir + name), k <= misses) << name;
+  }
+  const std::string grasps_js = ReadFile(dir + "/viewer/grasps.js");
+  EXPECT_EQ(count(grasps_js, "\"kind\":\"miss\""), misses);
+  const size_t engines = results["parameters"]["engine"] == "both" ? 2 : 1;
+  EXPECT_EQ(count(grasps_js, "\"engine\":"), engines * (top + misses));
   fs::remove_all(out);
 }
 
