@@ -332,9 +332,10 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps and the mi
     }).then(function (d) { return build(d, name + '/'); });
   }
 
-  // The test hooks (the URL's fragment): #play-test plays the run that moved the object most,
-  // #play-test=dropped a miss that dropped the object, #play-test=overlay a grasp run on both
-  // engines; each to the middle of its run (a dropped run to the middle of its hold), writing what it saw.
+  // The test hooks (the URL's fragment): #play-test plays the run that moved the object most to
+  // its middle, #play-test=dropped the miss that dropped the object furthest to the middle of its
+  // hold, #play-test=overlay the grasp whose two engines' objects end furthest apart to the end of
+  // the shorter run; each writes what it saw.
   function pickRun(which) {
     var best = null;
     runs.forEach(function (list, i) {
@@ -343,9 +344,14 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps and the mi
       if (which === 'dropped' && !(g.kind === 'miss' && list[0].info.verdict === 'dropped')) return;
       if (which === 'overlay' && list.length < 2) return;
       var r = list[0], moved = objectAt(r, r.info.duration).distanceTo(objectAt(r, 0));
-      if (!best || moved > best.moved) best = {grasp: i, moved: moved};
+      var score = moved;
+      if (which === 'overlay') score = objectAt(r, apartAt(list)).distanceTo(objectAt(list[1], apartAt(list)));
+      if (!best || score > best.score) best = {grasp: i, moved: moved, score: score};
     });
     return best;
+  }
+  function apartAt(list) {  // overlay: where the two engines are compared, the end of the shorter run
+    return Math.min(list[0].info.duration, list[1].info.duration);
   }
   function playTest(which) {
     var best = pickRun(which);
@@ -356,7 +362,8 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps and the mi
     var first = runs[best.grasp][0];
     var start = first.root.getObjectByName('object').getWorldPosition(new THREE.Vector3());
     var hold = first.info.hold_from;
-    setTime(which === 'dropped' && hold !== null ? hold + 0.5 * (first.info.duration - hold) : 0.5 * duration());
+    if (which === 'overlay') setTime(apartAt(runs[best.grasp]));
+    else setTime(which === 'dropped' && hold !== null ? hold + 0.5 * (first.info.duration - hold) : 0.5 * duration());
     var shown = first.root.getObjectByName('object').getWorldPosition(new THREE.Vector3());
     var p = drawnPixels();
     if (p.drawn === 0) { fail('the canvas is blank mid-run'); return; }
@@ -369,6 +376,7 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps and the mi
     status.setAttribute('data-run-step-mm', (1e3 * shown.distanceTo(start)).toFixed(3));
     status.setAttribute('data-run-time', time.toFixed(3));
     status.setAttribute('data-run-visible', String(visible));
+    if (which === 'overlay') status.setAttribute('data-run-apart-mm', (1e3 * best.score).toFixed(3));
     status.setAttribute('data-run-pixels', String(p.drawn));
   }
 
@@ -455,9 +463,12 @@ const char kChartsJs[] = R"JS(// graspsim's charts (report.html, sweep.html): Ch
   function heatmap(spec) {
     var points = [], nx = spec.x_labels.length, ny = spec.y_labels.length;
     spec.values.forEach(function (row, y) { row.forEach(function (v, x) { if (v !== null) points.push({x: x, y: y, v: v}); }); });
-    function half(c) {
+    function half(c) {  // a 'rect' point of radius r is a square of side r * sqrt(2): one cell
       var a = c.chart.chartArea;
-      return a ? 0.5 * Math.min(a.width / nx, a.height / ny) : 8;
+      return a ? 0.97 * Math.min(a.width / nx, a.height / ny) / Math.SQRT2 : 8;
+    }
+    function ticks(labels) {  // a tick at each cell's centre, named by its label
+      return function (scale) { scale.ticks = labels.map(function (l, i) { return {value: i, label: l}; }); };
     }
     return {
       type: 'scatter',
@@ -466,8 +477,10 @@ const char kChartsJs[] = R"JS(// graspsim's charts (report.html, sweep.html): Ch
                          backgroundColor: function (c) { return c.raw ? colour(c.raw.v, spec.min, spec.max) : '#fff'; }}]},
       options: {
         scales: {
-          x: axis(spec.x_title, {min: -0.5, max: nx - 0.5, ticks: {stepSize: 1, callback: function (v) { return spec.x_labels[v]; }}, grid: {display: false}}),
-          y: axis(spec.y_title, {min: -0.5, max: ny - 0.5, ticks: {stepSize: 1, callback: function (v) { return spec.y_labels[v]; }}, grid: {display: false}})
+          x: axis(spec.x_title, {min: -0.5, max: nx - 0.5, afterBuildTicks: ticks(spec.x_labels),
+                                 ticks: {callback: function (v) { return spec.x_labels[v]; }}, grid: {display: false}}),
+          y: axis(spec.y_title, {min: -0.5, max: ny - 0.5, afterBuildTicks: ticks(spec.y_labels),
+                                 ticks: {callback: function (v) { return spec.y_labels[v]; }}, grid: {display: false}})
         },
         plugins: {
           title: {display: true, text: spec.title},
@@ -606,16 +619,17 @@ std::string ViewerSection(const std::string& heading, const std::string& chooser
 
 }  // namespace
 
-uintmax_t WriteReportScripts(const std::string& dir) {
+uintmax_t WriteReportScripts(const std::string& dir, bool viewer) {
   RemoveStaleTemporaries(dir + "/viewer");
   uintmax_t bytes = 0;
   auto write = [&](const std::string& name, const std::string& content) {
     WriteFileAtomic(dir + "/viewer/" + name, content);
     bytes += content.size();
   };
-  write("viewer.js", kViewerJs);
+  if (viewer) write("viewer.js", kViewerJs);
   write("charts.js", kChartsJs);
-  for (const auto& [name, source] : kLibraryFiles) write(name, ReadWhole(source));
+  for (const auto& [name, source] : kLibraryFiles)
+    if (viewer || std::string(name) == "chart.min.js") write(name, ReadWhole(source));
   return bytes;
 }
 

@@ -30,10 +30,10 @@ struct ViewerFiles {
 // held there only. Nothing is written for a run without top grasps or misses.
 ViewerFiles WriteGraspViewer(const Scene& scene, const SceneRun& run, const std::string& dir);
 
-// Writes the pages' scripts into `dir`/viewer/: three.js r111 with its GLTFLoader and
-// OrbitControls (Debian's libjs-three), Chart.js (libjs-chart.js), viewer.js and charts.js.
-// Returns the bytes written.
-uintmax_t WriteReportScripts(const std::string& dir);
+// Writes the pages' scripts into `dir`/viewer/: Chart.js (Debian's libjs-chart.js) and charts.js,
+// and with `viewer` three.js r111 with its GLTFLoader and OrbitControls (libjs-three) and
+// viewer.js. Returns the bytes written.
+uintmax_t WriteReportScripts(const std::string& dir, bool viewer = true);
 
 // The page's first script (in its head): every error, rejected promise or console.error sets
 // <html data-error="..."> and the first status line's state (#viewer-status, else #charts-status).

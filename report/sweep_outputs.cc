@@ -125,7 +125,7 @@ SweepSummary WriteSweepOutputs(const std::vector<SweepCell>& cells, const SweepO
                        FormatRatio(summary.best_torque_ratio) + ", stiffness " + FormatRatio(summary.best_stiffness_ratio),
           "heatmap_average.png");
   page << ChartScriptsHtml() << "</body></html>\n";
-  WriteReportScripts(options.out_dir);
+  WriteReportScripts(options.out_dir, /*viewer=*/false);
   WriteFileAtomic(options.out_dir + "/sweep.html", page.str());
   std::string failures;
   for (const SweepFailure& f : failed) failures += "not run (failed to load): " + f.object + ": " + f.message + "\n";

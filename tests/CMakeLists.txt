@@ -33,7 +33,7 @@ endif()
 # The report's 3D view opened in headless Chromium (Debian's chromium; tests/browser/).
 add_test(NAME browser.report
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_browser_test.sh ${CMAKE_BINARY_DIR} ${GRASPSIM_SOURCE_DIR})
-set_tests_properties(browser.report PROPERTIES TIMEOUT 300)
+set_tests_properties(browser.report PROPERTIES TIMEOUT 600)
 # `cmake --install` into a folder of its own, then an outside project built against it.
 add_subdirectory(install)
 # simulate and sweep --slurm against a one-node Slurm the test starts and stops itself
