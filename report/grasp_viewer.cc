@@ -152,7 +152,7 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps and the mi
   }
   function setTime(t) {  // every run of the grasp shown at time t (s), each held at its own end
     time = Math.min(Math.max(t, 0), duration());
-    runs[current].forEach(function (r) { r.mixer.setTime(Math.min(time, r.info.duration)); });
+    runs[current].forEach(function (r) { seek(r, time); });
     document.getElementById('viewer-time').value = String(time);
     document.getElementById('viewer-clock').textContent = time.toFixed(2) + ' / ' + duration().toFixed(2) + ' s';
     document.getElementById('viewer-phase').textContent = runs[current].map(function (r) {
@@ -232,10 +232,16 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps and the mi
     mixer.setTime(0);
     root.visible = false;
     scene.add(root);
-    return {info: info, root: root, mixer: mixer};
+    return {info: info, root: root, mixer: mixer, action: action};
+  }
+  function seek(r, t) {  // the run at time t (s), held at its end
+    // A LoopOnce action that reached its end is paused (clampWhenFinished) and would stay at the
+    // time mixer.setTime gives it, 0: unpaused first.
+    r.action.paused = false;
+    r.mixer.setTime(Math.min(t, r.info.duration));
   }
   function objectAt(r, t) {  // the run's object node in the world at time t
-    r.mixer.setTime(Math.min(t, r.info.duration));
+    seek(r, t);
     r.root.updateMatrixWorld(true);
     return r.root.getObjectByName('object').getWorldPosition(new THREE.Vector3());
   }
@@ -365,6 +371,10 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps and the mi
     if (which === 'overlay') setTime(apartAt(runs[best.grasp]));
     else setTime(which === 'dropped' && hold !== null ? hold + 0.5 * (first.info.duration - hold) : 0.5 * duration());
     var shown = first.root.getObjectByName('object').getWorldPosition(new THREE.Vector3());
+    var target = time;  // played to the end and back: the same place (a run that ended still seeks)
+    setTime(duration());
+    setTime(target);
+    var again = first.root.getObjectByName('object').getWorldPosition(new THREE.Vector3());
     var p = drawnPixels();
     if (p.drawn === 0) { fail('the canvas is blank mid-run'); return; }
     var visible = runs[best.grasp].filter(function (r) { return r.root.visible; }).length;
@@ -374,6 +384,7 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps and the mi
     status.setAttribute('data-run-verdict', first.info.verdict);
     status.setAttribute('data-run-moved-mm', (1e3 * best.moved).toFixed(3));
     status.setAttribute('data-run-step-mm', (1e3 * shown.distanceTo(start)).toFixed(3));
+    status.setAttribute('data-run-replay-mm', (1e3 * again.distanceTo(shown)).toFixed(3));
     status.setAttribute('data-run-time', time.toFixed(3));
     status.setAttribute('data-run-visible', String(visible));
     if (which === 'overlay') status.setAttribute('data-run-apart-mm', (1e3 * best.score).toFixed(3));

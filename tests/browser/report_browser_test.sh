@@ -74,13 +74,17 @@ charts_ok() {
   [ "$(attr data-fewest-pixels "$charts")" -gt 1000 ] || fail "$1: a chart is (nearly) blank"
 }
 # played NAME MIN_MM: a run was played to a time where its object node is more than MIN_MM from
-# where it started, the canvas drawn.
+# where it started, the canvas drawn, and seeking to the run's end and back finds it there again.
 played() {
   local step
   step="$(attr data-run-step-mm "$viewer")"
   [ -n "$step" ] || fail "$1: the page played no run (no data-run-step-mm)"
   awk -v m="$step" -v min="$2" 'BEGIN { exit !(m > min) }' || fail "$1: the object node moved $step mm, not more than $2 mm"
   [ "$(attr data-run-pixels "$viewer")" -gt 10000 ] || fail "$1: the canvas is blank mid-run"
+  # Played to the end and back to that time, the object node is where it was (a run that reached
+  # its end is not stuck at its start).
+  awk -v m="$(attr data-run-replay-mm "$viewer")" 'BEGIN { exit !(m != "" && m < 0.01) }' ||
+    fail "$1: back from the run's end the object node is $(attr data-run-replay-mm "$viewer") mm off"
 }
 shot() {  # shot FILE URL [WIDTHxHEIGHT]
   chromium "${flags[@]}" --window-size="${3:-1280,800}" --screenshot="$out/$1" "$2" > /dev/null 2>&1 ||
