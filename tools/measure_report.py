@@ -20,6 +20,7 @@ import argparse
 import json
 import os
 import re
+import shutil
 import statistics
 import subprocess
 import sys
@@ -116,9 +117,9 @@ s.add(new THREE.HemisphereLight(0xffffff, 0x777777, 0.65));
 r.render(s, camera);
 var gl = r.getContext(), px = new Uint8Array(800 * 560 * 4);
 gl.readPixels(0, 0, 800, 560, gl.RGBA, gl.UNSIGNED_BYTE, px);
-var status = document.getElementById('viewer-status');
-status.setAttribute('data-loaded-ms', performance.now().toFixed(0));
-status.setAttribute('data-state', 'ok');
+var line = document.getElementById('viewer-status');  // not "status": window.status is a string
+line.setAttribute('data-loaded-ms', performance.now().toFixed(0));
+line.setAttribute('data-state', 'ok');
 </script></body></html>
 """
 
@@ -181,10 +182,11 @@ def main():
         print("export: %.3f s for %d grasps and misses with their runs: %.1f ms a grasp" % (export_s, shown, 1e3 * export_s / shown))
     three = os.path.realpath(os.path.join(a.out, "viewer", "three.min.js"))
     baseline_dir = tempfile.TemporaryDirectory()
-    if os.path.exists(three):
+    if os.path.exists(three):  # beside its own copy of three.min.js, as the report's pages have theirs
+        shutil.copy(three, os.path.join(baseline_dir.name, "three.min.js"))
         baseline = os.path.join(baseline_dir.name, "three_js_alone.html")
         with open(baseline, "w") as f:
-            f.write(BASELINE % ("file://" + three))
+            f.write(BASELINE % "three.min.js")
         pages.insert(0, baseline)
     for page in pages:
         inside, outside = [], []
