@@ -82,6 +82,7 @@ bool Closest(const internal::ProximityShape& ls, const btTransform& shape_tf,
 
 CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const SceneGeometry> geometry)
     : geometry_(std::move(geometry)), hand_(&scene.hand) {
+  surface_hints_.assign(geometry_->proximity().link_shapes().size(), -1);
   SetHandState(Pose::Identity(), scene.hand.RestPosture());
 }
 
@@ -108,7 +109,7 @@ void CollisionWorld::VisitPairs(int link, const std::function<double()>& bound,
       if (AabbGap(smin, smax, ToBt(b.min), ToBt(b.max)) > bound()) continue;
       ContactPoint cp;
       ++num_queries_;
-      if (surface->Closest(s, shape_pose, &cp, bound())) {
+      if (surface->Closest(s, shape_pose, &cp, bound(), &surface_hints_[s])) {
         cp.link = link;
         visit(cp, s);
       }
@@ -135,15 +136,24 @@ double CollisionWorld::LinkDistance(int link, ContactPoint* closest, double max_
   return best;
 }
 
-double CollisionWorld::HandDistance(int* closest_link) const {
+double CollisionWorld::HandDistance(int* closest_link, int first) const {
   double best = std::numeric_limits<double>::infinity();
+  int best_link = -1;
+  if (first >= 0 && first < hand_->NumLinks()) {
+    best = LinkDistance(first, nullptr, best);
+    if (best < std::numeric_limits<double>::infinity()) best_link = first;
+  }
   for (int l = 0; l < hand_->NumLinks(); ++l) {
-    const double d = LinkDistance(l, nullptr, best);
-    if (d < best) {
+    if (l == first) continue;
+    // A link before `best_link` at the same distance is the one the index order finds first.
+    const bool earlier = best_link >= 0 && l < best_link;
+    const double d = LinkDistance(l, nullptr, earlier ? std::nextafter(best, std::numeric_limits<double>::infinity()) : best);
+    if (d < best || (earlier && d == best)) {
       best = d;
-      if (closest_link) *closest_link = l;
+      best_link = l;
     }
   }
+  if (closest_link && best_link >= 0) *closest_link = best_link;
   return best;
 }
 
@@ -155,7 +165,10 @@ std::vector<ContactPoint> CollisionWorld::SurfaceContacts(int link, double toler
     const Pose shape_pose = link_poses_[link] * ls.origin;
     ContactPoint cp;
     ++num_queries_;
-    if (!surface->Closest(s, shape_pose, &cp, std::nextafter(tolerance, std::numeric_limits<double>::infinity())) || cp.distance > tolerance) continue;
+    if (!surface->Closest(s, shape_pose, &cp, std::nextafter(tolerance, std::numeric_limits<double>::infinity()),
+                          &surface_hints_[s]) ||
+        cp.distance > tolerance)
+      continue;
     cp.link = link;
     out.push_back(cp);
     if (!patches) continue;

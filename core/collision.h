@@ -41,8 +41,12 @@ class CollisionWorld {
   // `closest` (if not null) receives the closest pair. At `max_distance` or beyond the value is
   // only known to be that far: +infinity (or the exact distance, when it was cheap to find).
   double LinkDistance(int link, ContactPoint* closest = nullptr, double max_distance = 1.0) const;
-  // Min of LinkDistance over all links (the palm included).
-  double HandDistance(int* closest_link = nullptr) const;
+  // Min of LinkDistance over all links (the palm included); `closest_link` receives the first
+  // link (by index) at that distance. A link `first` (when >= 0) is queried first, so that its
+  // distance bounds the others' queries from the start; the answer is the same unless a link
+  // overlaps the object (a negative distance bounds the later queries to nothing: then the
+  // answer is some overlapping link's depth, as in the index order).
+  double HandDistance(int* closest_link = nullptr, int first = -1) const;
   // Contact points of `link` with the object within `tolerance` (m): for convex-part objects one
   // per (link shape, object part) pair, or with `patches` the corners of each pair's contact
   // polygon (docs/design.md section 5, at most 8 per pair, 2 mm apart; a pair touching at a
@@ -68,6 +72,9 @@ class CollisionWorld {
   std::vector<Pose> link_poses_;
   const Hand* hand_;
   mutable int num_queries_{0};
+  // One surface: per link shape, the triangle nearest at its last query (-1 before), the hint of
+  // its next one (a bound that changes no answer: internal/surface_proximity.h).
+  mutable std::vector<int> surface_hints_;
 };
 
 }  // namespace graspsim

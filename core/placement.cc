@@ -15,12 +15,12 @@ Placement Advance(const Pose& start, const Vec3& dir, const VecX& q, double reac
   result.palm_in_object = start;
   result.q = q;
   double travel = 0.0;
+  int link = -1;  // the nearest link of the last step, queried first at the next (no result changes)
   for (int iter = 0; iter < 200 && travel <= reach; ++iter) {
     Pose palm = start;
     palm.translation() += travel * dir;
     world->SetHandState(palm, q);
-    int link = -1;
-    const double d = world->HandDistance(&link);
+    const double d = world->HandDistance(&link, link);
     if (!std::isfinite(d)) break;
     if (d <= gap + tolerance) {
       if (d < gap - tolerance) break;  // started in penetration: not a valid approach

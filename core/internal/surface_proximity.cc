@@ -16,6 +16,7 @@
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/detail/gjk_solver_libccd.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <cmath>
@@ -29,6 +30,13 @@ using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
 
 // A distance below which the two nearest points do not give a direction (m).
 constexpr double kDirectionless = 1e-7;
+
+// The GJK tolerance of every distance query (m).
+constexpr double kDistanceTolerance = 1e-9;
+
+// A hinted triangle's distance plus this bounds the search (m): far above the GJK tolerance, so
+// that the hinted triangle (and any nearer one) is still found by the search itself.
+constexpr double kHintMargin = 1e-7;
 
 Geometry ConvexHullGeometry(const std::vector<Vec3>& points) {
   const MeshPart hull = ConvexHullPart(points, "link hull");
@@ -70,6 +78,33 @@ Geometry LinkGeometry(const Shape& s, int mesh_part) {
   throw std::logic_error("unknown shape type");
 }
 
+// The distance (m) from link geometry `g` at `tf` to the triangle p1 p2 p3 (object frame) by the
+// solver and tolerance of the BVH query's own leaf tests; false when they overlap or the solver
+// gave nothing.
+bool TriangleDistance(const fcl::CollisionGeometryd& g, const fcl::Transform3d& tf, const fcl::Vector3d& p1,
+                      const fcl::Vector3d& p2, const fcl::Vector3d& p3, double* d) {
+  fcl::detail::GJKSolver_libccd<double> solver;
+  solver.distance_tolerance = kDistanceTolerance;
+  const fcl::Transform3d identity = fcl::Transform3d::Identity();
+  bool ok = false;
+  switch (g.getNodeType()) {
+    case fcl::GEOM_BOX:
+      ok = solver.shapeTriangleDistance(static_cast<const fcl::Boxd&>(g), tf, p1, p2, p3, identity, d);
+      break;
+    case fcl::GEOM_CYLINDER:
+      ok = solver.shapeTriangleDistance(static_cast<const fcl::Cylinderd&>(g), tf, p1, p2, p3, identity, d);
+      break;
+    case fcl::GEOM_SPHERE:
+      ok = solver.shapeTriangleDistance(static_cast<const fcl::Sphered&>(g), tf, p1, p2, p3, identity, d);
+      break;
+    case fcl::GEOM_CONVEX:
+      ok = solver.shapeTriangleDistance(static_cast<const fcl::Convexd&>(g), tf, p1, p2, p3, identity, d);
+      break;
+    default: return false;
+  }
+  return ok && std::isfinite(*d) && *d > 0.0;
+}
+
 }  // namespace
 
 struct SurfaceProximity::Model {
@@ -107,18 +142,41 @@ SurfaceProximity::SurfaceProximity(const MeshPart& surface, const std::vector<co
 
 SurfaceProximity::~SurfaceProximity() = default;
 
-bool SurfaceProximity::Closest(int shape, const Pose& shape_pose, ContactPoint* out, double bound) const {
+int SurfaceProximity::NumTriangles() const { return model_->mesh->num_tris; }
+
+bool SurfaceProximity::Closest(int shape, const Pose& shape_pose, ContactPoint* out, double bound, int* hint) const {
   const fcl::Transform3d link_tf(shape_pose.matrix());
   const fcl::Transform3d identity = fcl::Transform3d::Identity();
   fcl::DistanceRequestd request(/*enable_nearest_points=*/true);
-  request.distance_tolerance = 1e-9;
+  request.distance_tolerance = kDistanceTolerance;
   fcl::DistanceResultd result;
   // FCL keeps the smallest distance found so far in the result and prunes every bounding volume
   // at least that far: starting from `bound` prunes what lies beyond it from the start.
   if (bound < result.min_distance) result.min_distance = bound;
+  // A hinted triangle at u: no volume nearer than u + margin is pruned, so the search still
+  // visits, in its own order, every triangle that could be the answer (a volume is never farther
+  // than its triangles), and finds the same first nearest one.
+  bool hinted = false;
+  if (hint && *hint >= 0 && *hint < model_->mesh->num_tris) {
+    const fcl::Triangle& t = model_->mesh->tri_indices[*hint];
+    double u = 0.0;
+    if (TriangleDistance(*model_->links[shape], link_tf, model_->mesh->vertices[t[0]], model_->mesh->vertices[t[1]],
+                         model_->mesh->vertices[t[2]], &u) &&
+        u + kHintMargin < result.min_distance) {
+      result.min_distance = u + kHintMargin;
+      hinted = true;
+    }
+  }
   // The mesh first: FCL 0.7 reports the nearest points of a shape-mesh query in the order of
   // its internal mesh-shape call, so this order gives nearest_points[0] on the mesh.
   fcl::distance(model_->mesh.get(), identity, model_->links[shape].get(), link_tf, request, result);
+  if (hinted && result.b1 == fcl::DistanceResultd::NONE) {
+    // Not found below the hint's bound (never expected): the search without it.
+    result = fcl::DistanceResultd();
+    if (bound < result.min_distance) result.min_distance = bound;
+    fcl::distance(model_->mesh.get(), identity, model_->links[shape].get(), link_tf, request, result);
+  }
+  if (hint && result.b1 != fcl::DistanceResultd::NONE) *hint = static_cast<int>(result.b1);
   out->part = 0;
   if (result.b1 == fcl::DistanceResultd::NONE && !(result.min_distance < bound)) return false;
   if (result.min_distance > 0.0) {
@@ -171,7 +229,7 @@ void SurfaceProximity::AddPatchPoints(int shape, const Pose& shape_pose, double 
     fcl::Transform3d at = fcl::Transform3d::Identity();
     at.translation() = c;
     fcl::DistanceRequestd request(/*enable_nearest_points=*/true);
-    request.distance_tolerance = 1e-9;
+    request.distance_tolerance = kDistanceTolerance;
     fcl::DistanceResultd result;
     result.min_distance = std::nextafter(tolerance, std::numeric_limits<double>::infinity());  // prunes beyond it
     fcl::distance(model_->mesh.get(), identity, model_->point.get(), at, request, result);

@@ -30,8 +30,14 @@ class SurfaceProximity {
   // the object, signed distance (< 0 when they overlap; its depth is then only an estimate).
   // False when the query gave nothing or the distance is `bound` (m) or more: the hierarchy is
   // not searched beyond it, which makes far queries cheap.
+  // `hint` (if not null) names a triangle likely to be near, -1 for none, and receives the
+  // closest triangle found: the hint's own distance bounds the search from the start. The answer
+  // is the unhinted one (the same triangle and points): the search visits the hierarchy in the
+  // same order and only skips volumes farther than a triangle already known.
   bool Closest(int shape, const Pose& shape_pose, ContactPoint* out,
-               double bound = std::numeric_limits<double>::infinity()) const;
+               double bound = std::numeric_limits<double>::infinity(), int* hint = nullptr) const;
+
+  int NumTriangles() const;
 
   // The patch around a contact: the corners of link shape `shape` (box corners, points on a
   // cylinder's rims, a hull's vertices) within `tolerance` (m) of the surface, each as a contact
