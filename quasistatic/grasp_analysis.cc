@@ -82,6 +82,10 @@ double SaturatedTorque(const Actuation& act, int j, double s) {
   return torque;
 }
 
+// A lower bound this far beyond a query's bound proves the query would find nothing within it:
+// far above the distance solvers' accuracy (m).
+constexpr double kSkipMargin = 1e-6;
+
 class Closer {
  public:
   Closer(const Scene& scene, const QuasistaticOptions& options, const Placement& placement, const Actuation& actuation,
@@ -96,6 +100,9 @@ class Closer {
     state_.limit.assign(hand_.NumJoints(), 0);
     state_.link_touching.assign(hand_.NumLinks(), false);
     for (int j = 0; j < hand_.NumJoints(); ++j) FreeAngle(hand_.joints[j], act_, j, 0.0, &state_.limit[j]);
+    for (int l = 0; l < hand_.NumLinks(); ++l) chains_.push_back(hand_.JointsToRoot(l));
+    known_distance_.assign(hand_.NumLinks(), -std::numeric_limits<double>::infinity());
+    known_q_.assign(hand_.NumLinks(), state_.q);
   }
 
   // Runs Algorithm 1; fills the result's outcome and figures.
@@ -195,7 +202,10 @@ class Closer {
         // A link farther than this neither touches nor shortens the step: its distance need
         // not be known beyond it (LinkDistance then returns +infinity).
         const double bound = std::min(1.0, std::max(2.0 * tol_, dalpha * v + tol_));
-        const double d = ws_->world()->LinkDistance(l, nullptr, bound);
+        // A link that cannot have come within the bound since it was last queried would get
+        // +infinity: the query is skipped (the same answer).
+        const double d = DistanceLowerBound(l) >= bound + kSkipMargin ? std::numeric_limits<double>::infinity()
+                                                                       : QueryDistance(l, bound);
         if (d <= tol_) {
           if (!model_.block_on_opposing || Blocks(l, ws_->world()->LinkContacts(l, tol_, model_.patches))) return HandleNewContacts();
           last_step[l] = 0.5 * tol_ / v;  // touching without opposing the motion: keeps closing
@@ -214,6 +224,25 @@ class Closer {
       if (next >= alpha_max || next >= limit_alpha || next >= tendon_alpha || !AnyLinkMoving()) return true;
     }
     return true;  // many small steps: the outer loop continues from here
+  }
+
+  // LinkDistance(l, bound), remembered with the posture as a lower bound of later distances: the
+  // distance found, or the bound when the link is farther.
+  double QueryDistance(int l, double bound) {
+    const double d = ws_->world()->LinkDistance(l, nullptr, bound);
+    known_distance_[l] = std::isfinite(d) ? d : bound;
+    known_q_[l] = state_.q;
+    return d;
+  }
+
+  // A lower bound of link l's distance now: the last one known less how far its points can have
+  // moved since (each joint above it turned by |dq| moves them at most |dq| times their reach);
+  // -infinity before its first query.
+  double DistanceLowerBound(int l) const {
+    if (!(known_distance_[l] > -std::numeric_limits<double>::infinity())) return known_distance_[l];
+    double moved = 0.0;
+    for (int j : chains_[l]) moved += std::abs(state_.q[j] - known_q_[l][j]) * reach_[l][j];
+    return known_distance_[l] - moved;
   }
 
   // Motion of a point of link l (object frame) per newton of tendon force, from the joints now moving.
@@ -638,6 +667,9 @@ class Closer {
   double threshold_;  // N, the closing QPs' push-away threshold on |o_f|
   double tol_{1e-4};
   ClosingState state_;
+  std::vector<std::vector<int>> chains_;  // JointsToRoot of each link
+  std::vector<double> known_distance_;    // per link, a distance (or bound) known at known_q_
+  std::vector<VecX> known_q_;
   VecX final_beta_;             // the final QP's edge forces, QpContacts() order
   std::string weight_message_;  // why the grasp does not hold its weight
 };
