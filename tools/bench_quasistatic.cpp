@@ -54,8 +54,9 @@ std::pair<double, double> Bench(const Scene& scene, const RunOptions& options, i
   std::printf("per candidate: median %.2f ms, p90 %.2f ms, mean %.2f ms, max %.2f ms\n",
               1e3 * Percentile(per_candidate, 0.5), 1e3 * Percentile(per_candidate, 0.9),
               1e3 * total / per_candidate.size(), 1e3 * Percentile(per_candidate, 1.0));
-  std::printf("per candidate, processor time of the thread: median %.2f ms, p90 %.2f ms\n",
-              1e3 * Percentile(per_candidate_cpu, 0.5), 1e3 * Percentile(per_candidate_cpu, 0.9));
+  std::printf("per candidate, processor time of the thread: median %.2f ms, p90 %.2f ms, mean %.2f ms\n",
+              1e3 * Percentile(per_candidate_cpu, 0.5), 1e3 * Percentile(per_candidate_cpu, 0.9),
+              1e3 * std::accumulate(per_candidate_cpu.begin(), per_candidate_cpu.end(), 0.0) / per_candidate_cpu.size());
   std::printf("per stable candidate: median %.2f ms (%zu stable; the paper: 100-200 ms)\n",
               1e3 * Percentile(stable_times, 0.5), stable_times.size());
   std::printf("per QP (candidate means): median %.2f ms, p90 %.2f ms; QPs per candidate: mean %.2f, max %.0f\n",
