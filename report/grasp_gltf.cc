@@ -1,6 +1,11 @@
 #include "report/grasp_gltf.h"
 
+#include <cmath>
+#include <set>
 #include <stdexcept>
+#include <string>
+#include <tuple>
+#include <utility>
 
 namespace graspsim {
 namespace {
@@ -62,6 +67,35 @@ GltfDocument GraspGltf(const Scene& scene, const Pose& palm, const VecX& q, cons
     GltfNode& node = AddNode(&doc, "palm_frame", -1, palm);
     for (int k = 0; k < 3; ++k)
       node.items.AddSegment(palm.translation(), palm.translation() + 0.25 * size * palm.linear().col(k), kAxisColors[k]);
+  }
+  return doc;
+}
+
+GltfDocument ObjectGltf(const Scene& scene, const std::vector<MeshPart>* pieces,
+                        const std::vector<Candidate>& candidates) {
+  GraspGltfOptions only_object;
+  only_object.hand = only_object.contacts = only_object.cones = only_object.palm_frame = false;
+  GltfDocument doc = GraspGltf(scene, Pose::Identity(), scene.hand.RestPosture(), {}, only_object);
+  if (pieces) {
+    only_object.object_parts = pieces;
+    GltfDocument parts = GraspGltf(scene, Pose::Identity(), scene.hand.RestPosture(), {}, only_object);
+    GltfNode& node = AddNode(&doc, "decomposition");
+    node.items = std::move(parts.nodes.front().items);
+  }
+  if (!candidates.empty()) {
+    GltfNode& node = AddNode(&doc, "candidates");
+    node.items.AddWireBox(scene.object.bbox, Pose::Identity());
+    const double size = scene.object.bbox.Size().norm();
+    std::set<std::pair<std::string, std::tuple<long, long, long>>> seen;
+    for (const Candidate& c : candidates) {
+      if (c.given) continue;
+      const auto key = std::make_pair(c.face, std::make_tuple(std::lround(c.face_point.x() * 1e4),
+                                                              std::lround(c.face_point.y() * 1e4),
+                                                              std::lround(c.face_point.z() * 1e4)));
+      if (!seen.insert(key).second) continue;
+      const Vec3 end = c.face_point - 0.02 * size * c.approach;
+      node.items.AddSegment(end - 0.18 * size * c.approach, end, kApproachColor);
+    }
   }
   return doc;
 }

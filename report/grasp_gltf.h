@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/candidates.h"
 #include "core/placement.h"
 #include "core/scene.h"
 #include "dynamics/dynamics_options.h"
@@ -31,6 +32,14 @@ struct GraspGltfOptions {
 // (report/grasp_pictures.h): contact spheres and normals scale with the object's bounding box.
 GltfDocument GraspGltf(const Scene& scene, const Pose& palm, const VecX& q, const std::vector<QsContact>& contacts,
                        const GraspGltfOptions& options);
+
+// The object alone, as the report's 3D view loads it once (object frame): ["object"] its mesh,
+// ["decomposition"] `pieces` (the dynamics body: convex parts or a surface's decomposition hulls),
+// each in its PartColor, when given, and ["candidates"] the bounding box and, for each of
+// `candidates`' face points, a line along its approach ending outside the box (the candidate set of
+// candidates.png), when there are any.
+GltfDocument ObjectGltf(const Scene& scene, const std::vector<MeshPart>* pieces,
+                        const std::vector<Candidate>& candidates);
 
 // The rate at which a replayed run is sampled (render --dynamics, the report's play bar): 50 Hz.
 constexpr double kReplaySampleHz = 50.0;

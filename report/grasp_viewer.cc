@@ -34,7 +34,9 @@ const char* const kLibraryFiles[][2] = {
 // grasps.js, or on the page over several objects each object's grasps.js as the object selector
 // names it; shows one grasp at a time (its static posture, or its recorded dynamic runs on the play
 // bar), and reports its first frame (or the first error) in #viewer-status. With the URL's fragment
-// #play-test[=dropped|=overlay] it also plays a run and writes what it saw into data-run-*.
+// #play-test[=dropped|=overlay] it also plays a run and writes what it saw into data-run-*; with
+// #toggle-test it shows the convex decomposition and the candidate set instead of the object's mesh
+// and writes what it saw into data-toggle-*.
 const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps and the misses (report.html): three.js r111, no network.
 (function () {
   'use strict';
@@ -100,7 +102,8 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps and the mi
     for (var b = 0; b < boxes.length; ++b) {
       var name = boxes[b].getAttribute('data-node');
       roots().forEach(function (root) {
-        var node = root.getObjectByName(name);
+        // In a run the "object" node moves the object's mesh, parts and candidates: the toggle is the mesh's.
+        var node = root.getObjectByName(name === 'object' && root !== objectRoot ? 'object-mesh' : name);
         if (node) node.visible = boxes[b].checked;
       });
     }
@@ -215,6 +218,10 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps and the mi
     var mesh = objectRoot.getObjectByName('object').clone();
     mesh.name = 'object-mesh';
     node.add(mesh);
+    ['decomposition', 'candidates'].forEach(function (name) {  // they move with the object too
+      var part = objectRoot.getObjectByName(name);
+      if (part) node.add(part.clone());
+    });
     if (second) {  // the second engine translucent over the first
       root.traverse(function (o) {
         if (!o.material) return;
@@ -391,6 +398,31 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps and the mi
     status.setAttribute('data-run-pixels', String(p.drawn));
   }
 
+  // #toggle-test: the object's mesh off, its convex decomposition and the candidate set on; writes
+  // how many meshes and lines they show, the pixels drawn, and whether a recorded run carries them.
+  function toggleTest() {
+    var boxes = document.querySelectorAll('#viewer-toggles input');
+    for (var b = 0; b < boxes.length; ++b) {
+      var name = boxes[b].getAttribute('data-node');
+      if (name === 'object') boxes[b].checked = false;
+      if (name === 'decomposition' || name === 'candidates') boxes[b].checked = true;
+    }
+    applyToggles();
+    var counts = {decomposition: 0, candidates: 0};
+    Object.keys(counts).forEach(function (name) {
+      var node = objectRoot.getObjectByName(name);
+      if (node && node.visible) node.traverse(function (o) { if (o.isMesh || o.isLineSegments) counts[name]++; });
+    });
+    var withRun = runs.filter(function (list) {
+      return list.length > 0 && list[0].root.getObjectByName('decomposition');
+    }).length;
+    status.setAttribute('data-toggle-decomposition', String(counts.decomposition));
+    status.setAttribute('data-toggle-candidates', String(counts.candidates));
+    status.setAttribute('data-toggle-object', String(objectRoot.getObjectByName('object').visible));
+    status.setAttribute('data-toggle-runs', String(withRun));
+    status.setAttribute('data-toggle-pixels', String(drawnPixels().drawn));
+  }
+
   var select = document.getElementById('viewer-grasp');
   select.addEventListener('change', function () { show(Number(select.value)); });
   var boxes = document.querySelectorAll('#viewer-toggles input');
@@ -415,6 +447,7 @@ const char kViewerJs[] = R"JS(// graspsim's 3D view of the top grasps and the mi
     var hash = window.location.hash;
     if (hash === '#play-test') playTest('');
     else if (hash.indexOf('#play-test=') === 0) playTest(hash.slice('#play-test='.length));
+    else if (hash === '#toggle-test') toggleTest();
   }).catch(function (e) { fail(e && e.message ? e.message : String(e)); });
 })();
 )JS";
@@ -611,10 +644,16 @@ std::string ViewerSection(const std::string& heading, const std::string& chooser
                           bool own_grasps) {
   std::string s = "<h2>" + heading + "</h2>\n<div id=\"viewer\">\n<p id=\"viewer-controls\">" + chooser +
                   "<label>grasp <select id=\"viewer-grasp\"></select></label> <span id=\"viewer-toggles\">";
-  const char* const toggles[][2] = {{"object", "object"}, {"hand", "hand"}, {"contacts", "contacts and normals"},
-                                    {"cones", "friction cones"}, {"palm_frame", "palm frame"}};
-  for (const auto& [node, label] : toggles)
-    s += std::string("<label><input type=\"checkbox\" data-node=\"") + node + "\" checked> " + label + "</label> ";
+  // Shown at first: the grasp; the dynamics body and the candidate set on demand.
+  const char* const toggles[][3] = {{"object", "object", " checked"},
+                                    {"hand", "hand", " checked"},
+                                    {"contacts", "contacts and normals", " checked"},
+                                    {"cones", "friction cones", " checked"},
+                                    {"palm_frame", "palm frame", " checked"},
+                                    {"decomposition", "convex decomposition", ""},
+                                    {"candidates", "candidate set", ""}};
+  for (const auto& [node, label, checked] : toggles)
+    s += std::string("<label><input type=\"checkbox\" data-node=\"") + node + "\"" + checked + "> " + label + "</label> ";
   s += "</span></p>\n<p id=\"viewer-play\" hidden><button type=\"button\" id=\"viewer-play-button\">play</button> "
        "<label>dynamic check <input type=\"range\" id=\"viewer-time\" min=\"0\" max=\"1\" step=\"0.02\" value=\"0\">"
        "</label> <span id=\"viewer-clock\"></span> <span id=\"viewer-phase\"></span> <span id=\"viewer-runs\"></span> "
@@ -644,7 +683,8 @@ uintmax_t WriteReportScripts(const std::string& dir, bool viewer) {
   return bytes;
 }
 
-ViewerFiles WriteGraspViewer(const Scene& scene, const SceneRun& run, const std::string& dir) {
+ViewerFiles WriteGraspViewer(const Scene& scene, const SceneRun& run, const std::string& dir,
+                             const std::vector<MeshPart>* pieces) {
   ViewerFiles files;
   const std::vector<Shown> shown = ShownGrasps(run);
   if (shown.empty()) return files;
@@ -654,9 +694,10 @@ ViewerFiles WriteGraspViewer(const Scene& scene, const SceneRun& run, const std:
     WriteFileAtomic(dir + "/" + name, content);
     files.bytes += content.size();
   };
-  GraspGltfOptions only_object;
-  only_object.hand = only_object.contacts = only_object.cones = only_object.palm_frame = false;
-  const std::string object = GltfBytes(GraspGltf(scene, Pose::Identity(), scene.hand.RestPosture(), {}, only_object), true);
+  std::vector<Candidate> candidates;
+  candidates.reserve(run.records.size());
+  for (const CandidateRecord& r : run.records) candidates.push_back(r.candidate);
+  const std::string object = GltfBytes(ObjectGltf(scene, pieces, candidates), true);
   write("object.glb", object);
   nlohmann::json data;
   data["scene"] = scene.name;

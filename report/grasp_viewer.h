@@ -20,7 +20,8 @@ struct ViewerFiles {
   uintmax_t bytes{0};     // the files written (object.glb, grasp_*.glb, miss_*.glb, viewer/grasps.js)
 };
 
-// Writes into `dir`: object.glb (the object alone, once), grasp_01.glb... (each top grasp's hand at
+// Writes into `dir`: object.glb (the object alone, once, with its convex decomposition and the
+// candidate set), grasp_01.glb... (each top grasp's hand at
 // its final posture with its contacts, cones and palm frame, without the object; both in the object
 // frame, so a viewer lays them over each other), miss_01.glb... (the same of each miss the report
 // lists, MissesScore's: its stable-but-dropped grasps, then its held-but-unstable ones, at the misses
@@ -28,7 +29,10 @@ struct ViewerFiles {
 // figures (a page opened from file:// cannot fetch files) and each recorded dynamic run of the
 // grasp (DynamicGltf without the object's mesh, which the viewer hangs on the run's "object" node),
 // held there only. Nothing is written for a run without top grasps or misses.
-ViewerFiles WriteGraspViewer(const Scene& scene, const SceneRun& run, const std::string& dir);
+// object.glb also holds the dynamics body `pieces` (when given) and the candidate set
+// (ObjectGltf), which the view's toggles show on demand.
+ViewerFiles WriteGraspViewer(const Scene& scene, const SceneRun& run, const std::string& dir,
+                             const std::vector<MeshPart>* pieces = nullptr);
 
 // Writes the pages' scripts into `dir`/viewer/: Chart.js (Debian's libjs-chart.js) and charts.js,
 // and with `viewer` three.js r111 with its GLTFLoader and OrbitControls (libjs-three) and

@@ -206,7 +206,17 @@ int Main(int argc, char** argv) {
     ReportScene report{&scene, &run, {}, {}};
     if (!no_render) {
       report.pictures = WriteRunPictures(scene, run_options.render, run, dir);
-      report.viewer = WriteGraspViewer(scene, run, dir);
+      // The dynamics body for the view's decomposition toggle: the convex parts, or a surface
+      // object's decomposition (from the cache the run filled).
+      std::shared_ptr<const SceneGeometry> geometry;
+      const std::vector<MeshPart>* pieces = &scene.object.mesh.parts;
+      if (!scene.object.convex_parts) {
+        GeometryOptions geometry_options;
+        geometry_options.decomposition_cache_dir = cache;
+        geometry = BuildSceneGeometry(scene, geometry_options);
+        pieces = &geometry->object_pieces();
+      }
+      report.viewer = WriteGraspViewer(scene, run, dir, pieces);
       WriteReportScripts(dir);
       WriteFileAtomic(dir + "/report.html", SceneReportHtml(report, dynamics_all));
       std::printf("  %d pictures in %.2f s (at most %.2f s each)\n", report.pictures.pictures,

@@ -7,7 +7,8 @@
 # with its software WebGL (SwiftShader). The test fails on an error of the page's scripts or a
 # console error (the page's hook: <html data-error>, a status line's data-state "error"), an
 # uncaught exception in Chromium's log, a 3D view or a chart left blank, a script from the network,
-# a run that does not move the object when played, or a missing overlay of the two engines. The
+# a run that does not move the object when played, a missing overlay of the two engines, or toggles
+# that do not show the convex decomposition and the candidate set. The
 # pages' status lines (#viewer-status, #charts-status; report/grasp_viewer.h, report/charts.h) are
 # read from the DOM Chromium dumps; screenshots are written beside them.
 #
@@ -16,7 +17,8 @@
 # most to its middle, #play-test=overlay a grasp's two engines, #play-test=dropped a dropped miss to
 # the middle of its hold; each writes what it saw into data-run-*.
 # Writes BUILD_DIR/tests/browser/{run/, run_drop/, dom_*.html, chromium_*.log, report_3d.png,
-# report_3d_run.png, report_3d_overlay.png, report_3d_dropped.png, report_charts.png}.
+# report_3d_run.png, report_3d_overlay.png, report_3d_dropped.png, report_3d_decomposition.png,
+# report_charts.png}.
 # Exit 0 pass, 1 fail.
 set -euo pipefail
 build="${1:?usage: report_browser_test.sh BUILD_DIR SOURCE_DIR}"
@@ -107,6 +109,17 @@ viewer_ok play
 played play 0.1
 awk -v m="$(attr data-run-moved-mm "$viewer")" 'BEGIN { exit !(m > 0.1) }' || fail "play: the run moved the object node too little"
 shot report_3d_run.png "$(url "$out/run/phone/report.html" "#play-test")"
+
+# The convex decomposition and the candidate set in place of the object's mesh, and carried by the
+# recorded runs too.
+visit toggles "$(url "$out/run/phone/report.html" "#toggle-test")"
+viewer_ok toggles
+[ "$(attr data-toggle-object "$viewer")" = "false" ] || fail "toggles: the object's mesh is still shown"
+[ "$(attr data-toggle-decomposition "$viewer")" -gt 0 ] || fail "toggles: no convex part shown"
+[ "$(attr data-toggle-candidates "$viewer")" -gt 0 ] || fail "toggles: no candidate line shown"
+[ "$(attr data-toggle-runs "$viewer")" -gt 0 ] || fail "toggles: no recorded run carries the decomposition"
+[ "$(attr data-toggle-pixels "$viewer")" -gt 10000 ] || fail "toggles: the canvas is blank"
+shot report_3d_decomposition.png "$(url "$out/run/phone/report.html" "#toggle-test")"
 
 # The two engines overlaid: a grasp with both runs, both shown.
 visit overlay "$(url "$out/run/phone/report.html" "#play-test=overlay")"

@@ -14,6 +14,10 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <set>
+#include <string>
+#include <tuple>
+#include <utility>
 
 #include "core/actuation.h"
 #include "core/candidates.h"
@@ -226,6 +230,51 @@ TEST(GraspGltfTest, TheDynamicCheckReplayedAsAnAnimation) {
   const Vec3 end = (placement.palm_in_object * recorded.final_object_in_palm).translation();
   const aiVector3D last = object->mPositionKeys[object->mNumPositionKeys - 1].mValue;
   EXPECT_LT((Vec3(last.x, last.y, last.z) - end).norm(), 1e-6);
+}
+
+int Lines(const aiScene* scene, const aiNode* node) {
+  int n = 0;
+  for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+    const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
+    if (mesh->mPrimitiveTypes & aiPrimitiveType_LINE) n += mesh->mNumFaces;
+  }
+  return n;
+}
+
+// The report's object file: the mesh, the convex parts (each of its triangles) and the candidate
+// set (the box's 12 edges and a line per face point, each outside the box), read back by assimp.
+TEST(GraspGltfTest, TheObjectWithItsDecompositionAndCandidateSet) {
+  const Grasp& g = MugGrasp();
+  const Scene& scene = g.file.scene;
+  const std::vector<Candidate> candidates = GenerateCandidates(scene, g.file.options.planner);
+  TempDir dir;
+  const std::string path = dir.path() + "/object.glb";
+  WriteGltf(ObjectGltf(scene, &scene.object.mesh.parts, candidates), path);
+  Assimp::Importer importer;
+  const aiScene* file = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  ASSERT_NE(file, nullptr) << importer.GetErrorString();
+  const aiNode* object = FindNode(file->mRootNode, "object");
+  const aiNode* parts = FindNode(file->mRootNode, "decomposition");
+  const aiNode* set = FindNode(file->mRootNode, "candidates");
+  ASSERT_TRUE(object && parts && set);
+  EXPECT_EQ(Triangles(file, object), scene.object.mesh.NumTriangles());
+  EXPECT_EQ(Triangles(file, parts), scene.object.mesh.NumTriangles());  // the mug is its convex parts
+  EXPECT_GE(parts->mNumMeshes, 8u);  // one primitive per part colour
+  std::set<std::pair<std::string, std::tuple<long, long, long>>> points;
+  for (const Candidate& c : candidates)
+    points.insert({c.face, {std::lround(c.face_point.x() * 1e4), std::lround(c.face_point.y() * 1e4),
+                            std::lround(c.face_point.z() * 1e4)}});
+  ASSERT_LT(points.size(), candidates.size());  // two rolls per face point
+  EXPECT_EQ(Lines(file, set), static_cast<int>(points.size()) + 12);
+  const BoundingBox& box = scene.object.bbox;
+  int outside = 0;
+  for (const Vec3& p : Vertices(file, set, true))
+    outside += (p.array() < box.min.array() - 1e-9).any() || (p.array() > box.max.array() + 1e-9).any();
+  EXPECT_EQ(outside, 2 * static_cast<int>(points.size()));  // the box's own corners lie on it
+  // Without parts or candidates, the object alone.
+  const GltfDocument alone = ObjectGltf(scene, nullptr, {});
+  ASSERT_EQ(alone.nodes.size(), 1u);
+  EXPECT_EQ(alone.nodes[0].name, "object");
 }
 
 TEST(GraspGltfTest, OptionsLeaveNodesOut) {
