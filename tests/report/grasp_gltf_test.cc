@@ -44,11 +44,12 @@ aiMatrix4x4 GlobalTransform(const aiNode* node) {
   return m;
 }
 
-int Triangles(const aiScene* scene, const aiNode* node) {
+// The node's faces of its meshes of primitive `type` (triangles by default, or lines).
+int Triangles(const aiScene* scene, const aiNode* node, unsigned type = aiPrimitiveType_TRIANGLE) {
   int n = 0;
   for (unsigned i = 0; i < node->mNumMeshes; ++i) {
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
-    if (mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) n += mesh->mNumFaces;
+    if (mesh->mPrimitiveTypes & type) n += mesh->mNumFaces;
   }
   return n;
 }
@@ -232,15 +233,6 @@ TEST(GraspGltfTest, TheDynamicCheckReplayedAsAnAnimation) {
   EXPECT_LT((Vec3(last.x, last.y, last.z) - end).norm(), 1e-6);
 }
 
-int Lines(const aiScene* scene, const aiNode* node) {
-  int n = 0;
-  for (unsigned i = 0; i < node->mNumMeshes; ++i) {
-    const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
-    if (mesh->mPrimitiveTypes & aiPrimitiveType_LINE) n += mesh->mNumFaces;
-  }
-  return n;
-}
-
 // The report's object file: the mesh, the convex parts (each of its triangles) and the candidate
 // set (the box's 12 edges and a line per face point, each outside the box), read back by assimp.
 TEST(GraspGltfTest, TheObjectWithItsDecompositionAndCandidateSet) {
@@ -265,7 +257,7 @@ TEST(GraspGltfTest, TheObjectWithItsDecompositionAndCandidateSet) {
     points.insert({c.face, {std::lround(c.face_point.x() * 1e4), std::lround(c.face_point.y() * 1e4),
                             std::lround(c.face_point.z() * 1e4)}});
   ASSERT_LT(points.size(), candidates.size());  // two rolls per face point
-  EXPECT_EQ(Lines(file, set), static_cast<int>(points.size()) + 12);
+  EXPECT_EQ(Triangles(file, set, aiPrimitiveType_LINE), static_cast<int>(points.size()) + 12);
   const BoundingBox& box = scene.object.bbox;
   int outside = 0;
   for (const Vec3& p : Vertices(file, set, true))
