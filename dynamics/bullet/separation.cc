@@ -21,12 +21,22 @@ void VertexBox(const btConvexHullShape& hull, const btTransform& to, btVector3* 
   }
 }
 
-// A box's frame in world (rotation, centre), from its frame in a body and the body's pose.
-void BoxInWorld(const btTransform& body_world, const btTransform& box_in_body, Mat3* rotation, Vec3* center) {
-  const btTransform t = body_world * box_in_body;
-  const Pose p = bt::FromBt(t);
-  *rotation = p.linear();
-  *center = p.translation();
+// Whether the hull's vertices mapped by `to` into a box's frame lie beyond the box of `half`
+// extents (centred at its origin) by more than `gap` along one of its axes.
+bool VerticesBeyondBox(const btConvexHullShape& hull, const btTransform& to, const btVector3& half, double gap) {
+  btVector3 lo, hi;
+  VertexBox(hull, to, &lo, &hi);
+  for (int k = 0; k < 3; ++k)
+    if (lo[k] - half[k] > gap || -half[k] - hi[k] > gap) return true;
+  return false;
+}
+
+// Two boxes, each its half extents and its frame in world, apart by more than `gap` (BoxesApart).
+bool WorldBoxesApart(const btVector3& a_half, const btTransform& a_world, const btVector3& b_half,
+                     const btTransform& b_world, double gap) {
+  const Pose a = bt::FromBt(a_world), b = bt::FromBt(b_world);
+  return BoxesApart(bt::FromBt(a_half), a.linear(), a.translation(), bt::FromBt(b_half), b.linear(), b.translation(),
+                    gap);
 }
 
 }  // namespace
@@ -60,19 +70,10 @@ bool BoxHullCoresApart(const btBoxShape& box, const btTransform& box_world, cons
   constexpr double kPlaneTolerance = 1e-9;  // m, the hull's face planes against its vertices
   const btVector3 half = box.getHalfExtentsWithoutMargin();
   // The hull lies in its vertex box: the two boxes' 15 axes bound the distance too.
-  if (bounds) {
-    Mat3 ra, rb;
-    Vec3 ca, cb;
-    BoxInWorld(box_world, btTransform::getIdentity(), &ra, &ca);
-    BoxInWorld(hull_world, bounds->frame, &rb, &cb);
-    if (BoxesApart(bt::FromBt(half), ra, ca, bt::FromBt(bounds->half), rb, cb, gap)) return true;
-  }
+  if (bounds && WorldBoxesApart(half, box_world, bounds->half, hull_world * bounds->frame, gap)) return true;
   const btTransform hull_in_box = box_world.inverseTimes(hull_world);
   const btVector3& scale = hull.getLocalScaling();
-  btVector3 lo, hi;
-  VertexBox(hull, hull_in_box, &lo, &hi);
-  for (int k = 0; k < 3; ++k)
-    if (lo[k] - half[k] > gap || -half[k] - hi[k] > gap) return true;
+  if (VerticesBeyondBox(hull, hull_in_box, half, gap)) return true;
   const btConvexPolyhedron* poly = hull.getConvexPolyhedron();
   if (!poly || scale != btVector3(1, 1, 1)) return false;
   // Face f: n.x + d <= 0 on the hull (n outward, unit); the box core's lowest point along n.
@@ -91,21 +92,10 @@ bool BoxHullCoresApart(const btBoxShape& box, const btTransform& box_world, cons
 bool HullsCoresApart(const btConvexHullShape& a, const btTransform& a_world, const HullBounds& a_box,
                      const btConvexHullShape& b, const btTransform& b_world, const HullBounds& b_box, double gap) {
   const btTransform a_box_world = a_world * a_box.frame, b_box_world = b_world * b_box.frame;
-  Mat3 ra, rb;
-  Vec3 ca, cb;
-  BoxInWorld(a_world, a_box.frame, &ra, &ca);
-  BoxInWorld(b_world, b_box.frame, &rb, &cb);
-  if (BoxesApart(bt::FromBt(a_box.half), ra, ca, bt::FromBt(b_box.half), rb, cb, gap)) return true;
+  if (WorldBoxesApart(a_box.half, a_box_world, b_box.half, b_box_world, gap)) return true;
   // Each hull's vertices against the other's vertex box, along that box's axes.
-  auto vertices_apart = [gap](const btConvexHullShape& h, const btTransform& h_world, const btVector3& half,
-                              const btTransform& box_world) {
-    btVector3 lo, hi;
-    VertexBox(h, box_world.inverseTimes(h_world), &lo, &hi);
-    for (int k = 0; k < 3; ++k)
-      if (lo[k] - half[k] > gap || -half[k] - hi[k] > gap) return true;
-    return false;
-  };
-  return vertices_apart(b, b_world, a_box.half, a_box_world) || vertices_apart(a, a_world, b_box.half, b_box_world);
+  return VerticesBeyondBox(b, a_box_world.inverseTimes(b_world), a_box.half, gap) ||
+         VerticesBeyondBox(a, b_box_world.inverseTimes(a_world), b_box.half, gap);
 }
 
 }  // namespace graspsim::internal
