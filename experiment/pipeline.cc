@@ -156,6 +156,7 @@ SceneRun RunScene(const Scene& scene, const RunOptions& run_options, const Pipel
     run.decomposition_warning = DeviationWarning(*d, run.decomposition_bound, scene.object.mesh_path);
     run.decomposition_from_cache = d->from_cache;
     run.decomposition_seconds = d->seconds;
+    run.decomposition_hulls = d->hulls;
   }
   const Actuation actuation = SceneActuation(scene, run_options);
   QuasistaticOptions qs_options = run_options.quasistatic;

@@ -142,6 +142,7 @@ struct SceneRun {
   std::string decomposition_warning;     // DeviationWarning: "" when within the bound
   bool decomposition_from_cache{false};
   double decomposition_seconds{0.0};     // compute or cache-load time
+  std::vector<MeshPart> decomposition_hulls;  // a surface object's dynamics body, when the run built it
   std::vector<VariantScore> variants;    // options.variants with dynamics kAll (else empty)
   double GSuccess() const;               // %G-S as a fraction
   double QsSuccess() const;              // %QS-S as a fraction

@@ -206,16 +206,11 @@ int Main(int argc, char** argv) {
     ReportScene report{&scene, &run, {}, {}};
     if (!no_render) {
       report.pictures = WriteRunPictures(scene, run_options.render, run, dir);
-      // The dynamics body for the view's decomposition toggle: the convex parts, or a surface
-      // object's decomposition (from the cache the run filled).
-      std::shared_ptr<const SceneGeometry> geometry;
-      const std::vector<MeshPart>* pieces = &scene.object.mesh.parts;
-      if (!scene.object.convex_parts) {
-        GeometryOptions geometry_options;
-        geometry_options.decomposition_cache_dir = cache;
-        geometry = BuildSceneGeometry(scene, geometry_options);
-        pieces = &geometry->object_pieces();
-      }
+      // The dynamics body for the view's decomposition toggle: the convex parts, or the surface
+      // object's decomposition the run built (none in a run without dynamics).
+      const std::vector<MeshPart>* pieces =
+          scene.object.convex_parts ? &scene.object.mesh.parts
+                                    : (run.decomposition_hulls.empty() ? nullptr : &run.decomposition_hulls);
       report.viewer = WriteGraspViewer(scene, run, dir, pieces);
       WriteReportScripts(dir);
       WriteFileAtomic(dir + "/report.html", SceneReportHtml(report, dynamics_all));
